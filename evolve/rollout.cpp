@@ -1,0 +1,24 @@
+#include "evolve/rollout.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace testbed {
+
+Outcome rollout(Episode& episode, Policy& policy, std::span<const double> start, Rng rng,
+                const DecisionObserver& observer) {
+  episode.reset(start, rng);
+  while (!episode.done()) {
+    const int action = policy.act(episode.observation());
+    if (action < 0 || action >= episode.num_actions()) {
+      throw std::out_of_range("policy '" + policy.name() + "' chose action " +
+                              std::to_string(action) + "; allowed 0.." +
+                              std::to_string(episode.num_actions() - 1));
+    }
+    episode.step(action);
+    if (observer) observer(episode);
+  }
+  return episode.outcome();
+}
+
+}  // namespace testbed

@@ -1,0 +1,24 @@
+# Trajectory types: plain data plus their file format, no physics engine. render/ links
+# only this target.
+add_library(testbed_trajectory
+  acrobot/trajectory.cpp)
+target_include_directories(testbed_trajectory PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(testbed_trajectory PUBLIC testbed_core)
+
+add_library(testbed_sims
+  acrobot/baseline_policies.cpp
+  acrobot/benchmark.cpp
+  acrobot/crossval.cpp
+  acrobot/crossval_checks.cpp
+  acrobot/dynamics.cpp
+  acrobot/engine.cpp
+  acrobot/episode.cpp
+  acrobot/ode_engine.cpp
+  acrobot/ode_model.cpp
+  acrobot/params.cpp
+  acrobot/rk4_engine.cpp
+  acrobot/start_states.cpp)
+target_include_directories(testbed_sims PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(testbed_sims
+  PUBLIC testbed_core testbed_trajectory Eigen3::Eigen
+  PRIVATE PkgConfig::ODE)

@@ -1,0 +1,72 @@
+#pragma once
+// The acrobot height task on the Task/Episode seam: 4 state variables observed, 3 actions
+// (torque -1, 0, +1 N m), the goal tested after every decision, at most max_decisions
+// decisions. The outcome's reward is the number of decisions taken (max_decisions when
+// the goal was not reached); lower is better.
+#include <array>
+#include <memory>
+
+#include "sims/acrobot/engine.hpp"
+#include "sims/acrobot/trajectory.hpp"
+#include "sims/task.hpp"
+
+namespace testbed::acrobot {
+
+inline constexpr int kNumActions = 3;
+// Action index -> elbow torque: 0 -> -1, 1 -> 0, 2 -> +1 N m (Gymnasium's order).
+inline double torque_of_action(int a) { return static_cast<double>(a - 1); }
+
+class AcrobotEpisode final : public Episode {
+ public:
+  explicit AcrobotEpisode(const Params& params);
+
+  // `start` is empty (hanging at rest) or (theta1, theta2, dtheta1, dtheta2).
+  void reset(std::span<const double> start, Rng rng) override;
+  void reset(const State& start);
+  std::span<const double> observation() const override { return observation_; }
+  int num_actions() const override { return kNumActions; }
+  void step(int action) override;
+  bool done() const override { return reached_ || decisions_ >= params_.max_decisions; }
+  Outcome outcome() const override;
+
+  const Params& params() const { return params_; }
+  const State& state() const { return state_; }
+  int decisions() const { return decisions_; }
+  bool reached() const { return reached_; }
+  double time_s() const { return decisions_ * params_.decision_interval_s; }
+  // Highest tip position over every integration-step instant so far (m above the hands).
+  double max_tip_height() const { return max_height_; }
+
+  // Records frames into `t` from the next reset on (nullptr stops recording).
+  void record_to(Trajectory* t) { recording_ = t; }
+
+ private:
+  void observe();
+  void record_frame(double torque);
+
+  Params params_;
+  std::unique_ptr<Engine> engine_;
+  State state_;
+  std::array<double, 4> observation_{};
+  int decisions_ = 0;
+  bool reached_ = false;
+  double max_height_ = 0.0;
+  Trajectory* recording_ = nullptr;
+};
+
+class AcrobotTask final : public Task {
+ public:
+  explicit AcrobotTask(const Params& params) : params_(params) {}
+  std::string name() const override { return "acrobot"; }
+  int observation_size() const override { return 4; }
+  int num_actions() const override { return kNumActions; }
+  std::unique_ptr<Episode> make_episode() const override {
+    return std::make_unique<AcrobotEpisode>(params_);
+  }
+  const Params& params() const { return params_; }
+
+ private:
+  Params params_;
+};
+
+}  // namespace testbed::acrobot

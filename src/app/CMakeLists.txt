@@ -1,0 +1,13 @@
+add_library(testbed_cli
+  acrobot_command.cpp
+  args.cpp
+  bench_command.cpp
+  crossval_command.cpp
+  task_options.cpp)
+target_include_directories(testbed_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(testbed_cli PUBLIC testbed_evolve)
+
+add_executable(testbed main.cpp)
+target_link_libraries(testbed PRIVATE testbed_cli)
+# build/testbed, whatever the build directory is called.
+set_target_properties(testbed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,153 @@
+// testbed acrobot run: one episode of the acrobot height task with a baseline policy.
+#include <cstdio>
+#include <optional>
+
+#include "app/args.hpp"
+#include "app/commands.hpp"
+#include "app/task_options.hpp"
+#include "core/error.hpp"
+#include "core/json_file.hpp"
+#include "evolve/rollout.hpp"
+#include "sims/acrobot/baseline_policies.hpp"
+#include "sims/acrobot/dynamics.hpp"
+#include "sims/acrobot/episode.hpp"
+#include "sims/acrobot/start_states.hpp"
+
+namespace testbed::cli {
+
+namespace {
+
+using namespace testbed::acrobot;
+
+class BaselinePolicy final : public Policy {
+ public:
+  BaselinePolicy(Baseline b, Rng rng) : baseline_(b), rng_(rng) {}
+  std::string name() const override { return std::string(baseline_name(baseline_)); }
+  int act(std::span<const double> obs) override {
+    return baseline_action(baseline_, State{obs[0], obs[1], obs[2], obs[3]}, rng_);
+  }
+
+ private:
+  Baseline baseline_;
+  Rng rng_;
+};
+
+Json state_json(const State& s) {
+  return Json{{"theta1", s.theta1}, {"theta2", s.theta2}, {"dtheta1", s.dtheta1}, {"dtheta2", s.dtheta2}};
+}
+
+int run(std::span<const std::string> args) {
+  ArgParser parser("testbed acrobot run",
+                   "Runs one acrobot episode (height task) and prints its result. Angles are\n"
+                   "Sutton & Barto radians: theta1 = 0 hanging, counter-clockwise positive.");
+  TaskOptions task;
+  task.alias(parser, "--engine", "acrobot.engine", "ode|rk4", "physics engine (default ode)");
+  task.alias(parser, "--case", "acrobot.case", "1|2",
+             "update case: 1 = 5 Hz / 0.05 s steps, 2 = 20 Hz / 0.005 s steps (default 1)");
+  std::string policy_name = "pump";
+  parser.option("--policy", "pump|zero|random", "policy (default pump: tau = -sign(dtheta1))",
+                [&](const std::string& v) { policy_name = v; });
+  std::optional<double> theta1, theta1_seed;
+  parser.option("--theta1", "X", "start angle of link 1 in radians (default 0, hanging)",
+                [&](const std::string& v) { theta1 = parse_finite("--theta1", v); });
+  parser.option("--theta1-seed", "X",
+                "start angle in seed 001's convention (1.5 pi = hanging), converted",
+                [&](const std::string& v) { theta1_seed = parse_finite("--theta1-seed", v); });
+  std::uint64_t seed = 1;
+  parser.option("--seed", "S", "seed of the random policy's stream (default 1)",
+                [&](const std::string& v) { seed = parse_seed("--seed", v); });
+  std::string record;
+  parser.option("--record", "FILE", "write the trajectory (JSON, versioned) to FILE",
+                [&](const std::string& v) { record = v; });
+  bool json = false;
+  parser.flag("--json", "print one JSON object instead of text", &json);
+  task.add_to(parser);
+  if (!parser.parse(args)) return 0;
+
+  if (theta1 && theta1_seed) throw UsageError("testbed acrobot run: give --theta1 or --theta1-seed, not both");
+  const Baseline baseline = parse_baseline(policy_name, "--policy");
+  const Config config = task.build();
+  ConfigReader reader(config);
+  const Params params = read_params(reader);
+  reader.finish();
+  if (auto warning = params.coarse_ode_warning()) std::fprintf(stderr, "%s\n", warning->c_str());
+
+  State start = hanging();
+  if (theta1) start.theta1 = wrap_angle(*theta1);
+  if (theta1_seed) start.theta1 = theta1_from_seed(*theta1_seed);
+
+  AcrobotEpisode episode(params);
+  Trajectory trajectory;
+  if (!record.empty()) episode.record_to(&trajectory);
+  BaselinePolicy policy(baseline, Rng::stream(seed, {0}));
+
+  if (!json) {
+    std::printf("acrobot: engine %s, case %d (decision every %g s, %d x %g s steps",
+                std::string(engine_name(params.engine)).c_str(), params.case_id,
+                params.decision_interval_s, params.steps_per_decision, params.integration_step_s());
+    if (params.engine == EngineKind::ode) std::printf(", ODE step %g s", params.ode_step_s());
+    std::printf("), lc %g m, velocity limits %s, policy %s\n", params.model.lc1,
+                params.model.velocity_limits ? "on" : "off", policy.name().c_str());
+    std::printf("start: theta1 %.6f rad, theta2 %.6f rad, at rest\n", start.theta1, start.theta2);
+  }
+  // Progress every 5 s of simulated time.
+  const int report_every = std::max(1, static_cast<int>(5.0 / params.decision_interval_s + 0.5));
+  const auto start_array = start.as_array();
+  const Outcome outcome = rollout(
+      episode, policy, start_array, Rng::stream(seed, {1}), [&](const Episode&) {
+        if (json || episode.done() || episode.decisions() % report_every != 0) return;
+        std::printf("  t %6.1f s  decision %4d  tip height %+.3f m  (max %+.3f m)\n",
+                    episode.time_s(), episode.decisions(), tip_height(params.model, episode.state()),
+                    episode.max_tip_height());
+        std::fflush(stdout);
+      });
+
+  if (!record.empty()) {
+    trajectory.policy = policy.name();
+    save_trajectory(record, trajectory);
+  }
+  if (json) {
+    Json out{{"engine", engine_name(params.engine)},
+             {"case", params.case_id},
+             {"lc", params.model.lc1},
+             {"velocity_limits", params.model.velocity_limits},
+             {"ode_step_s", params.engine == EngineKind::ode ? Json(params.ode_step_s()) : Json()},
+             {"policy", policy.name()},
+             {"start", state_json(start)},
+             {"reached", outcome.success},
+             {"decisions", outcome.decisions},
+             {"time_s", outcome.simulated_s},
+             {"max_height", episode.max_tip_height()},
+             {"final_state", state_json(episode.state())},
+             {"provenance", provenance()}};
+    std::printf("%s\n", out.dump(2).c_str());
+  } else if (outcome.success) {
+    std::printf("result: goal reached after %lld decisions (%.2f s simulated), max tip height %.3f m\n",
+                static_cast<long long>(outcome.decisions), outcome.simulated_s, episode.max_tip_height());
+  } else {
+    std::printf("result: goal not reached in %lld decisions (%.2f s simulated), max tip height %.3f m\n",
+                static_cast<long long>(outcome.decisions), outcome.simulated_s, episode.max_tip_height());
+  }
+  if (!json && !record.empty()) std::printf("trajectory written to %s\n", record.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int acrobot_command(std::span<const std::string> args) {
+  const char* usage =
+      "usage: testbed acrobot run [options]\n\n"
+      "subcommands:\n"
+      "  run    run one acrobot episode with a baseline policy (see 'testbed acrobot run --help')\n";
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+    std::fputs(usage, stdout);
+    return 0;
+  }
+  if (args.empty()) throw UsageError("testbed acrobot: missing subcommand (allowed: run)");
+  if (args[0] != "run") {
+    throw UsageError("testbed acrobot: unknown subcommand '" + args[0] + "' (allowed: run)");
+  }
+  return run(args.subspan(1));
+}
+
+}  // namespace testbed::cli

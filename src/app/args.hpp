@@ -1,0 +1,52 @@
+#pragma once
+// A small command-line parser with the project's error conventions: every mistake is a
+// UsageError naming the command, the flag and what is allowed (the CLI exits 2).
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace testbed::cli {
+
+class ArgParser {
+ public:
+  ArgParser(std::string command, std::string summary);
+
+  // --name (no value).
+  void flag(const std::string& name, const std::string& help, bool* out);
+  // --name VALUE or --name=VALUE; `on_value` runs for each occurrence, in order.
+  void option(const std::string& name, const std::string& metavar, const std::string& help,
+              std::function<void(const std::string&)> on_value);
+  // A positional argument, in declaration order.
+  void positional(const std::string& metavar, const std::string& help, std::string* out,
+                  bool required);
+
+  // Returns false when --help was asked for (the help text has then been printed).
+  bool parse(std::span<const std::string> args);
+  std::string help() const;
+  const std::string& command() const { return command_; }
+
+ private:
+  struct Option {
+    std::string name, metavar, help;
+    std::function<void(const std::string&)> on_value;  // null for flags
+    bool* flag = nullptr;
+  };
+  struct Positional {
+    std::string metavar, help;
+    std::string* out;
+    bool required;
+  };
+  std::string command_, summary_;
+  std::vector<Option> options_;
+  std::vector<Positional> positionals_;
+};
+
+// Value parsers for option callbacks; errors name the flag.
+double parse_finite(const std::string& flag, const std::string& text);
+std::int64_t parse_integer(const std::string& flag, const std::string& text, std::int64_t lo,
+                           std::int64_t hi);
+std::uint64_t parse_seed(const std::string& flag, const std::string& text);
+
+}  // namespace testbed::cli

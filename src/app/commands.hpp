@@ -1,0 +1,13 @@
+#pragma once
+// The subcommands of `testbed`. Each takes the arguments after its own name and returns
+// the process exit code; bad input throws UserError (exit 2, handled in main).
+#include <span>
+#include <string>
+
+namespace testbed::cli {
+
+int acrobot_command(std::span<const std::string> args);
+int crossval_command(std::span<const std::string> args);
+int bench_command(std::span<const std::string> args);
+
+}  // namespace testbed::cli

@@ -1,0 +1,58 @@
+// testbed: the one executable. Exit codes: 0 success, 1 a check or run failed,
+// 2 bad input (usage, config, files), 3 internal error.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "core/error.hpp"
+#include "core/version.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: testbed <command> [arguments]\n\n"
+    "commands:\n"
+    "  acrobot run         run one acrobot episode (engine ode|rk4, case 1|2)\n"
+    "  crossval acrobot    cross-validate the ODE acrobot against the RK4 reference\n"
+    "  bench acrobot       measure engine costs per decision\n\n"
+    "Every command takes --help. 'testbed --version' prints the version and git commit.\n";
+
+int dispatch(const std::vector<std::string>& args) {
+  if (args.empty()) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  const std::string& cmd = args[0];
+  const std::span<const std::string> rest(args.data() + 1, args.size() - 1);
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (cmd == "--version") {
+    std::printf("testbed %s (commit %s, %s build)\n", std::string(testbed::version()).c_str(),
+                std::string(testbed::git_commit()).c_str(), std::string(testbed::build_type()).c_str());
+    return 0;
+  }
+  if (cmd == "acrobot") return testbed::cli::acrobot_command(rest);
+  if (cmd == "crossval") return testbed::cli::crossval_command(rest);
+  if (cmd == "bench") return testbed::cli::bench_command(rest);
+  throw testbed::UsageError("unknown command '" + cmd +
+                            "' (allowed: acrobot, crossval, bench; see 'testbed --help')");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    return dispatch(args);
+  } catch (const testbed::UserError& e) {
+    std::fprintf(stderr, "testbed: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "testbed: internal error: %s\n", e.what());
+    return 3;
+  }
+}

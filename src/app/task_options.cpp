@@ -1,0 +1,32 @@
+#include "app/task_options.hpp"
+
+#include "core/error.hpp"
+
+namespace testbed::cli {
+
+void TaskOptions::add_to(ArgParser& parser) {
+  parser.option("--config", "FILE", "TOML config file with task parameters",
+                [this](const std::string& v) {
+                  if (!config_file_.empty()) throw UsageError("--config may be given only once");
+                  config_file_ = v;
+                });
+  parser.option("--set", "KEY=VALUE",
+                "override one config key, e.g. --set acrobot.lc=1.0 (repeatable)",
+                [this](const std::string& v) { assignments_.emplace_back(v, ""); });
+}
+
+void TaskOptions::alias(ArgParser& parser, const std::string& flag, const std::string& key,
+                        const std::string& metavar, const std::string& help) {
+  parser.option(flag, metavar, help + " (same as --set " + key + "=" + metavar + ")",
+                [this, flag, key](const std::string& v) {
+                  assignments_.emplace_back(key + "=" + v, flag + " " + v);
+                });
+}
+
+Config TaskOptions::build() const {
+  Config config = config_file_.empty() ? Config() : Config::load(config_file_);
+  for (const auto& [assignment, source] : assignments_) config.set(assignment, source);
+  return config;
+}
+
+}  // namespace testbed::cli

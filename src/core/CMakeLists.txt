@@ -1,0 +1,11 @@
+add_library(testbed_core
+  atomic_file.cpp
+  config.cpp
+  json_file.cpp
+  rng.cpp
+  ${TESTBED_VERSION_CPP})
+add_dependencies(testbed_core testbed_version_info)
+target_include_directories(testbed_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(testbed_core
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE tomlplusplus::tomlplusplus)

@@ -1,0 +1,48 @@
+#include "core/json_file.hpp"
+
+#include <string>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/version.hpp"
+
+namespace testbed {
+
+void write_json_file(const std::filesystem::path& path, const Json& doc) {
+  write_file_atomic(path, doc.dump(2) + "\n");
+}
+
+Json read_json_file(const std::filesystem::path& path) {
+  const std::string text = read_file(path);
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw FileError("'" + path.string() + "' is not valid JSON: " + e.what());
+  }
+}
+
+int check_format(const Json& doc, std::string_view format, int max_version,
+                 std::string_view source) {
+  const std::string where(source);
+  if (!doc.is_object()) throw FileError(where + ": expected a JSON object at top level");
+  const auto f = doc.find("format");
+  if (f == doc.end() || !f->is_string() || f->get<std::string>() != format) {
+    throw FileError(where + ": key 'format' must be \"" + std::string(format) + "\"");
+  }
+  const auto v = doc.find("version");
+  if (v == doc.end() || !v->is_number_integer() || v->get<int>() < 1 ||
+      v->get<int>() > max_version) {
+    throw FileError(where + ": key 'version' must be an integer from 1 to " +
+                    std::to_string(max_version) + " (this build reads up to version " +
+                    std::to_string(max_version) + ")");
+  }
+  return v->get<int>();
+}
+
+Json provenance() {
+  return Json{{"testbed_version", std::string(version())},
+              {"git_commit", std::string(git_commit())},
+              {"build_type", std::string(build_type())}};
+}
+
+}  // namespace testbed

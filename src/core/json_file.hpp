@@ -1,0 +1,29 @@
+#pragma once
+// JSON output and input with the project's conventions: every result file is written
+// atomically and carries a format name and version; readers check both and name the file
+// in every error.
+#include <filesystem>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+namespace testbed {
+
+using Json = nlohmann::json;
+
+// Writes `doc` pretty-printed (2-space indent, trailing newline), atomically.
+void write_json_file(const std::filesystem::path& path, const Json& doc);
+
+// Parses a file; a syntax error becomes a FileError naming the file and position.
+Json read_json_file(const std::filesystem::path& path);
+
+// Checks doc["format"] == format and 1 <= doc["version"] <= max_version; returns the
+// version. `source` names the file in errors.
+int check_format(const Json& doc, std::string_view format, int max_version,
+                 std::string_view source);
+
+// Provenance block for result files: version, git commit, build type. Holds nothing that
+// varies between equivalent runs (no time, host, path or thread count).
+Json provenance();
+
+}  // namespace testbed
