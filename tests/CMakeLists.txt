@@ -1,2 +1,26 @@
 find_package(GTest 1.12 REQUIRED)
 include(GoogleTest)
+
+add_executable(testbed_tests
+  app/args_test.cpp
+  app/cli_test.cpp
+  core/atomic_file_test.cpp
+  core/config_test.cpp
+  core/json_file_test.cpp
+  core/rng_test.cpp
+  evolve/rollout_test.cpp
+  sims/acrobot/crossval_test.cpp
+  sims/acrobot/dynamics_test.cpp
+  sims/acrobot/engine_test.cpp
+  sims/acrobot/episode_test.cpp
+  sims/acrobot/params_test.cpp
+  sims/acrobot/start_states_test.cpp
+  sims/acrobot/trajectory_test.cpp)
+target_include_directories(testbed_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(testbed_tests PRIVATE testbed_cli GTest::gtest_main)
+# The CLI tests run the real executable.
+add_dependencies(testbed_tests testbed)
+target_compile_definitions(testbed_tests PRIVATE
+  TESTBED_BINARY="$<TARGET_FILE:testbed>"
+  TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(testbed_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

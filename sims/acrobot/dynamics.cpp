@@ -7,31 +7,48 @@
 
 namespace testbed::acrobot {
 
-Eigen::Matrix2d mass_matrix(const Model& m, double theta2) {
-  const double c2 = std::cos(theta2);
+namespace {
+
+Eigen::Matrix2d mass_matrix_at(const Model& m, double cos_theta2) {
   const double d1 = m.m1 * m.lc1 * m.lc1 +
-                    m.m2 * (m.l1 * m.l1 + m.lc2 * m.lc2 + 2.0 * m.l1 * m.lc2 * c2) + m.i1 + m.i2;
-  const double d2 = m.m2 * (m.lc2 * m.lc2 + m.l1 * m.lc2 * c2) + m.i2;
+                    m.m2 * (m.l1 * m.l1 + m.lc2 * m.lc2 + 2.0 * m.l1 * m.lc2 * cos_theta2) + m.i1 +
+                    m.i2;
+  const double d2 = m.m2 * (m.lc2 * m.lc2 + m.l1 * m.lc2 * cos_theta2) + m.i2;
   const double d22 = m.m2 * m.lc2 * m.lc2 + m.i2;
   Eigen::Matrix2d M;
   M << d1, d2, d2, d22;
   return M;
 }
 
-Eigen::Vector2d bias_forces(const Model& m, const State& s) {
-  const double s2 = std::sin(s.theta2);
+Eigen::Vector2d bias_forces_at(const Model& m, const State& s, double sin_theta1,
+                               double sin_theta2, double sin_theta12) {
   const double coupling = m.m2 * m.l1 * m.lc2;
-  const double gravity2 = m.m2 * m.lc2 * m.g * std::sin(s.theta1 + s.theta2);
-  const double h1 = -coupling * s.dtheta2 * s.dtheta2 * s2 -
-                    2.0 * coupling * s.dtheta2 * s.dtheta1 * s2 +
-                    (m.m1 * m.lc1 + m.m2 * m.l1) * m.g * std::sin(s.theta1) + gravity2;
-  const double h2 = coupling * s.dtheta1 * s.dtheta1 * s2 + gravity2;
+  const double gravity2 = m.m2 * m.lc2 * m.g * sin_theta12;
+  const double h1 = -coupling * s.dtheta2 * s.dtheta2 * sin_theta2 -
+                    2.0 * coupling * s.dtheta2 * s.dtheta1 * sin_theta2 +
+                    (m.m1 * m.lc1 + m.m2 * m.l1) * m.g * sin_theta1 + gravity2;
+  const double h2 = coupling * s.dtheta1 * s.dtheta1 * sin_theta2 + gravity2;
   return {h1, h2};
 }
 
+}  // namespace
+
+Eigen::Matrix2d mass_matrix(const Model& m, double theta2) {
+  return mass_matrix_at(m, std::cos(theta2));
+}
+
+Eigen::Vector2d bias_forces(const Model& m, const State& s) {
+  return bias_forces_at(m, s, std::sin(s.theta1), std::sin(s.theta2), std::sin(s.theta1 + s.theta2));
+}
+
 Eigen::Vector2d accelerations(const Model& m, const State& s, double torque) {
-  const Eigen::Vector2d rhs = Eigen::Vector2d(0.0, torque) - bias_forces(m, s);
-  return mass_matrix(m, s.theta2).inverse() * rhs;
+  // The RK4 engine's inner loop: two sin/cos pairs (which the compiler fuses into sincos
+  // calls) and the angle-sum identity instead of a third call for sin(theta1 + theta2).
+  const double sin1 = std::sin(s.theta1), cos1 = std::cos(s.theta1);
+  const double sin2 = std::sin(s.theta2), cos2 = std::cos(s.theta2);
+  const double sin12 = sin1 * cos2 + cos1 * sin2;
+  const Eigen::Vector2d rhs = Eigen::Vector2d(0.0, torque) - bias_forces_at(m, s, sin1, sin2, sin12);
+  return mass_matrix_at(m, cos2).inverse() * rhs;
 }
 
 Eigen::Vector2d accelerations_book(const Model& m, const State& s, double torque) {

@@ -53,14 +53,15 @@ void AcrobotEpisode::step(int action) {
   if (done()) throw std::logic_error("acrobot episode stepped after it ended");
   const double torque = torque_of_action(action);
   record_frame(torque);
+  double height = 0.0;
   for (int i = 0; i < params_.steps_per_decision; ++i) {
     engine_->step(torque);
     state_ = engine_->state();
-    const double h = tip_height(params_.model, state_);
-    if (h > max_height_) max_height_ = h;
+    height = tip_height(params_.model, state_);
+    if (height > max_height_) max_height_ = height;
   }
   ++decisions_;
-  reached_ = goal_reached(params_.model, state_);
+  reached_ = height > params_.model.l1;  // goal_reached(), without recomputing the height
   observe();
   if (done()) record_frame(0.0);
 }

@@ -22,12 +22,20 @@ void Rk4Engine::set_state(const State& s) {
 
 State Rk4Engine::state() const { return State{s_[0], s_[1], s_[2], s_[3]}; }
 
+namespace {
+// Only sin and cos of the angles enter the dynamics, so wrapping is cosmetic; doing it
+// after every step keeps the angles small, as Gymnasium does. The range test skips the
+// (slow) remainder in the common case.
+double keep_wrapped(double a) { return (a > kPi || a <= -kPi) ? wrap_angle(a) : a; }
+}  // namespace
+
 void Rk4Engine::step(double torque) {
   s_ = rk4_step(model_, s_, torque, h_);
-  // Only sin and cos of the angles enter the dynamics, so wrapping is cosmetic; doing it
-  // every step keeps the angles small, as Gymnasium does.
-  const State next = clamp_rates(model_, State{s_[0], s_[1], s_[2], s_[3]}.wrapped());
-  s_ = {next.theta1, next.theta2, next.dtheta1, next.dtheta2};
+  s_[0] = keep_wrapped(s_[0]);
+  s_[1] = keep_wrapped(s_[1]);
+  const State next = clamp_rates(model_, State{s_[0], s_[1], s_[2], s_[3]});
+  s_[2] = next.dtheta1;
+  s_[3] = next.dtheta2;
 }
 
 double Rk4Engine::body_energy() const { return energy(model_, state()); }

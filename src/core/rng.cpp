@@ -20,11 +20,15 @@ std::uint64_t mix64(std::uint64_t x) {
 }
 
 std::uint64_t stream_key(std::uint64_t seed, std::initializer_list<std::uint64_t> ids) {
-  std::uint64_t h = mix64(seed + kGolden);
+  // The seed and the ids go through different functions, so (seed a, id b) and (seed b,
+  // id a) cannot meet; each id's salt depends on its position, so order matters.
+  constexpr std::uint64_t kSeedSalt = 0xD1B54A32D192ED03ull;
+  constexpr std::uint64_t kIdSalt = 0xA0761D6478BD642Full;
+  std::uint64_t h = mix64(seed ^ kSeedSalt);
   std::uint64_t position = 0;
   for (std::uint64_t id : ids) {
     ++position;
-    h = mix64(h ^ mix64(id + kGolden * position));
+    h = mix64(h + kGolden) ^ mix64(id + kIdSalt * position);
   }
   // The length goes in last so that (a) and (a, 0) differ.
   return mix64(h + position);

@@ -1,0 +1,190 @@
+// End-to-end tests of the `testbed` executable: what a user types and sees.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/json_file.hpp"
+#include "sims/acrobot/trajectory.hpp"
+
+namespace testbed {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("testbed_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Runs the binary with `args` from the test's own working directory.
+  Result run(const std::string& args) {
+    const std::string cmd = "cd '" + dir_.string() + "' && '" TESTBED_BINARY "' " + args +
+                            " >'" + (dir_ / "stdout").string() + "' 2>'" + (dir_ / "stderr").string() + "'";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(dir_ / "stdout");
+    r.err = slurp(dir_ / "stderr");
+    fs::remove(dir_ / "stdout");
+    fs::remove(dir_ / "stderr");
+    return r;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, VersionNamesTheCommit) {
+  const Result r = run("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("testbed "), std::string::npos);
+  EXPECT_NE(r.out.find("commit "), std::string::npos);
+}
+
+TEST_F(Cli, EveryCommandHasHelp) {
+  for (const char* cmd : {"--help", "acrobot --help", "acrobot run --help", "crossval --help", "bench --help"}) {
+    const Result r = run(cmd);
+    EXPECT_EQ(r.code, 0) << cmd;
+    EXPECT_NE(r.out.find("usage: testbed"), std::string::npos) << cmd;
+  }
+}
+
+TEST_F(Cli, AcrobotRunPrintsProgressAndResult) {
+  const Result r = run("acrobot run");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("decision   25"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("result: goal reached after 78 decisions"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, AcrobotRunJsonHasTheDocumentedKeys) {
+  const Result r = run("acrobot run --engine rk4 --case 2 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Json j = Json::parse(r.out);
+  for (const char* key : {"engine", "case", "reached", "decisions", "time_s", "max_height"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["engine"], "rk4");
+  EXPECT_EQ(j["case"], 2);
+  EXPECT_EQ(j["decisions"], 335);
+  EXPECT_DOUBLE_EQ(j["time_s"].get<double>(), 335 * 0.05);
+}
+
+TEST_F(Cli, SeedConventionStartEqualsHanging) {
+  const Result a = run("acrobot run --engine rk4 --theta1-seed 4.71238898038469 --json");
+  const Result b = run("acrobot run --engine rk4 --theta1 0 --json");
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_EQ(Json::parse(a.out)["decisions"], Json::parse(b.out)["decisions"]);
+  EXPECT_NEAR(Json::parse(a.out)["start"]["theta1"].get<double>(), 0.0, 1e-12);
+}
+
+TEST_F(Cli, ConfigFileAndSetAndFlagsCompose) {
+  std::ofstream(dir_ / "exp.toml") << "[acrobot]\ncase = 2\nengine = \"rk4\"\n";
+  const Result r = run("acrobot run --config exp.toml --set acrobot.lc=1.0 --case 1 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Json j = Json::parse(r.out);
+  EXPECT_EQ(j["case"], 1);  // the flag came after the file
+  EXPECT_EQ(j["engine"], "rk4");
+  EXPECT_EQ(j["lc"], 1.0);
+  EXPECT_EQ(j["decisions"], 108);  // spec section 2: lc = 1.0 needs 21.6 s in Case 1
+}
+
+TEST_F(Cli, RecordWritesALoadableTrajectoryRelativeToTheWorkingDirectory) {
+  const Result r = run("acrobot run --case 2 --record traj.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const acrobot::Trajectory t = acrobot::load_trajectory(dir_ / "traj.json");
+  EXPECT_EQ(t.decisions, 335);
+  EXPECT_EQ(t.frames.size(), 336u);
+  EXPECT_EQ(t.policy, "pump");
+}
+
+TEST_F(Cli, BadInputExitsTwoWithAClearMessage) {
+  struct Case {
+    std::string args, expect;
+  };
+  std::ofstream(dir_ / "unknown.toml") << "[acrobot]\ncsae = 2\n";
+  std::ofstream(dir_ / "broken.toml") << "[acrobot\n";
+  const Case cases[] = {
+      {"acrobot run --engine bullet", "--engine bullet: key 'acrobot.engine': must be one of \"ode\", \"rk4\""},
+      {"acrobot run --case 3", "must be an integer from 1 to 2"},
+      {"acrobot run --policy best", "unknown policy 'best' (allowed: pump, zero, random)"},
+      {"acrobot run --theta1 nan", "--theta1: 'nan' is not finite"},
+      {"acrobot run --theta1-seed inf", "--theta1-seed: 'inf' is not finite"},
+      {"acrobot run --theta1 1 --theta1-seed 1", "not both"},
+      {"acrobot run --config unknown.toml", "unknown.toml:2: unknown key 'acrobot.csae'"},
+      {"acrobot run --config broken.toml", "broken.toml:1"},
+      {"acrobot run --config missing.toml", "'missing.toml' does not exist"},
+      {"acrobot run --set acrobot.lc=2", "must be a finite number from 0.01 to 1"},
+      {"acrobot run --frobnicate", "unknown flag '--frobnicate'"},
+      {"acrobot walk", "unknown subcommand 'walk'"},
+      {"crossval pendulum", "unknown suite 'pendulum'"},
+      {"bench pendulum", "unknown benchmark 'pendulum'"},
+      {"fly", "unknown command 'fly'"},
+  };
+  for (const Case& c : cases) {
+    const Result r = run(c.args);
+    EXPECT_EQ(r.code, 2) << c.args;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\nstderr: " << r.err;
+  }
+}
+
+TEST_F(Cli, FailedRecordLeavesNoPartialFile) {
+  const Result r = run("acrobot run --record no/such/dir/traj.json");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("no/such/dir/traj.json"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "no"));
+}
+
+TEST_F(Cli, CoarseOdeStepWarns) {
+  const Result r = run("acrobot run --set acrobot.ode_substeps=1 --json");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.err.find("warning: ODE step 0.05 s"), std::string::npos) << r.err;
+  EXPECT_EQ(Json::parse(r.out)["decisions"], 103);  // spec section 7: ODE at 0.05 s
+}
+
+TEST_F(Cli, CrossvalJsonPassesWithAtLeastEightChecks) {
+  const Result r = run("crossval acrobot --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const Json j = Json::parse(r.out);
+  EXPECT_TRUE(j["pass"].get<bool>());
+  ASSERT_GE(j["checks"].size(), 8u);
+  bool has_discriminates = false;
+  for (const Json& c : j["checks"]) {
+    for (const char* key : {"name", "value", "bound", "pass"}) EXPECT_TRUE(c.contains(key)) << key;
+    has_discriminates = has_discriminates || c["name"] == "discriminates";
+  }
+  EXPECT_TRUE(has_discriminates);
+}
+
+TEST_F(Cli, BenchRunsAndReportsRatios) {
+  // Not a timing assertion: only that the command works and reports what it promises.
+  const Result r = run("bench acrobot --repeats 1 --decisions 20 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Json j = Json::parse(r.out);
+  EXPECT_EQ(j["rows"].size(), 6u);
+  EXPECT_EQ(j["ratios"].size(), 4u);
+}
+
+}  // namespace
+}  // namespace testbed

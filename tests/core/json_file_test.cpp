@@ -1,0 +1,50 @@
+#include "core/json_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+
+namespace testbed {
+namespace {
+
+TEST(JsonFile, CheckFormatAcceptsKnownVersions) {
+  EXPECT_EQ(check_format(Json{{"format", "x"}, {"version", 1}}, "x", 2, "f"), 1);
+  EXPECT_EQ(check_format(Json{{"format", "x"}, {"version", 2}}, "x", 2, "f"), 2);
+}
+
+TEST(JsonFile, CheckFormatRejectsOthers) {
+  EXPECT_THROW(check_format(Json::array(), "x", 1, "f"), FileError);
+  EXPECT_THROW(check_format(Json{{"format", "y"}, {"version", 1}}, "x", 1, "f"), FileError);
+  EXPECT_THROW(check_format(Json{{"format", "x"}, {"version", 3}}, "x", 2, "f"), FileError);
+  EXPECT_THROW(check_format(Json{{"format", "x"}, {"version", "1"}}, "x", 2, "f"), FileError);
+  EXPECT_THROW(check_format(Json{{"format", "x"}}, "x", 2, "f"), FileError);
+}
+
+TEST(JsonFile, RoundTripAndSyntaxErrors) {
+  const auto p = std::filesystem::temp_directory_path() / "testbed_json_file_test.json";
+  const Json doc{{"a", 0.1}, {"b", {1, 2, 3}}};
+  write_json_file(p, doc);
+  EXPECT_EQ(read_json_file(p), doc);  // doubles survive the round trip exactly
+  write_file_atomic(p, "{\"a\": ");
+  try {
+    read_json_file(p);
+    FAIL();
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos);
+  }
+  std::filesystem::remove(p);
+}
+
+TEST(JsonFile, ProvenanceHasNoRunVaryingFields) {
+  const Json p = provenance();
+  EXPECT_TRUE(p.contains("git_commit"));
+  EXPECT_TRUE(p.contains("build_type"));
+  EXPECT_TRUE(p.contains("testbed_version"));
+  EXPECT_EQ(p.size(), 3u);
+}
+
+}  // namespace
+}  // namespace testbed
