@@ -152,10 +152,12 @@ std::vector<Check> period_checks() {
 namespace {
 
 // Spec section 8.9: the pump from the 100 generalisation starts, ODE against RK4.
-std::vector<Check> compare_ensembles(const std::string& prefix, int case_id, int ode_substeps) {
+std::vector<Check> compare_ensembles(const std::string& prefix, int case_id, int ode_substeps,
+                                     bool velocity_limits = true) {
   Params rk4 = Params::for_case(case_id, EngineKind::rk4);
   Params ode = Params::for_case(case_id, EngineKind::ode);
   ode.ode_substeps = ode_substeps;
+  rk4.model.velocity_limits = ode.model.velocity_limits = velocity_limits;
   const xv::EnsembleStats a = xv::pump_ensemble(rk4);
   const xv::EnsembleStats b = xv::pump_ensemble(ode);
   const std::string detail = describe("rk4", a) + "; " + describe("ode", b);
@@ -174,11 +176,15 @@ std::vector<Check> compare_ensembles(const std::string& prefix, int case_id, int
 
 std::vector<Check> ensemble_checks() {
   std::vector<Check> checks;
-  for (int case_id : {1, 2}) {
-    const Params p = Params::for_case(case_id);
-    const std::vector<Check> c =
-        compare_ensembles("ensemble.case" + std::to_string(case_id), case_id, p.ode_substeps);
-    checks.insert(checks.end(), c.begin(), c.end());
+  // With the velocity limits on (the default) and off (spec section 1: run both).
+  for (const bool limits : {true, false}) {
+    for (int case_id : {1, 2}) {
+      const std::string prefix =
+          "ensemble.case" + std::to_string(case_id) + (limits ? "" : ".no_limits");
+      const std::vector<Check> c =
+          compare_ensembles(prefix, case_id, Params::for_case(case_id).ode_substeps, limits);
+      checks.insert(checks.end(), c.begin(), c.end());
+    }
   }
   // The same comparison with ODE at Case 1's native 0.05 s step must fail (spec section
   // 8.9: 28 against 92 solved), or the suite could not tell a bad engine from a good one.

@@ -25,7 +25,7 @@ TEST(AcrobotCrossval, SmallOscillationPeriods) { expect_all_pass(period_checks()
 
 TEST(AcrobotCrossval, TimeToGoalEnsembleAndDiscrimination) {
   const std::vector<Check> checks = ensemble_checks();
-  expect_all_pass(checks, 7);
+  expect_all_pass(checks, 13);
   // The discriminating check passes only because its comparison fails: ODE at 0.05 s
   // solves far fewer generalisation starts than RK4 (spec: 28 vs 92).
   const Check& d = checks.back();
