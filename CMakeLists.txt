@@ -26,6 +26,7 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode>=0.16)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(box2d 2.4 REQUIRED CONFIG)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 

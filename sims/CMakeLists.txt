@@ -1,7 +1,8 @@
 # Trajectory types: plain data plus their file format, no physics engine. render/ links
 # only this target.
 add_library(testbed_trajectory
-  acrobot/trajectory.cpp)
+  acrobot/trajectory.cpp
+  keepaway/trajectory.cpp)
 target_include_directories(testbed_trajectory PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_trajectory PUBLIC testbed_core)
 
@@ -17,8 +18,19 @@ add_library(testbed_sims
   acrobot/ode_model.cpp
   acrobot/params.cpp
   acrobot/rk4_engine.cpp
-  acrobot/start_states.cpp)
+  acrobot/start_states.cpp
+  keepaway/baselines.cpp
+  keepaway/benchmark.cpp
+  keepaway/behaviours.cpp
+  keepaway/episode.cpp
+  keepaway/params.cpp
+  keepaway/perception.cpp
+  keepaway/referee.cpp
+  keepaway/server_params.cpp
+  keepaway/skills.cpp
+  keepaway/state_vars.cpp
+  keepaway/world.cpp)
 target_include_directories(testbed_sims PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_sims
   PUBLIC testbed_core testbed_trajectory Eigen3::Eigen
-  PRIVATE PkgConfig::ODE)
+  PRIVATE PkgConfig::ODE box2d::box2d)

@@ -7,6 +7,7 @@
 #include "app/task_options.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
+#include "evolve/baseline_policies.hpp"
 #include "evolve/rollout.hpp"
 #include "sims/acrobot/baseline_policies.hpp"
 #include "sims/acrobot/dynamics.hpp"
@@ -19,19 +20,6 @@ namespace {
 
 using namespace testbed::acrobot;
 
-class BaselinePolicy final : public Policy {
- public:
-  BaselinePolicy(Baseline b, Rng rng) : baseline_(b), rng_(rng) {}
-  std::string name() const override { return std::string(baseline_name(baseline_)); }
-  int act(std::span<const double> obs) override {
-    return baseline_action(baseline_, State{obs[0], obs[1], obs[2], obs[3]}, rng_);
-  }
-
- private:
-  Baseline baseline_;
-  Rng rng_;
-};
-
 Json state_json(const State& s) {
   return Json{{"theta1", s.theta1}, {"theta2", s.theta2}, {"dtheta1", s.dtheta1}, {"dtheta2", s.dtheta2}};
 }
@@ -41,8 +29,8 @@ int run(std::span<const std::string> args) {
                    "Runs one acrobot episode (height task) and prints its result. Angles are\n"
                    "Sutton & Barto radians: theta1 = 0 hanging, counter-clockwise positive.");
   TaskOptions task;
-  task.alias(parser, "--engine", "acrobot.engine", "ode|rk4", "physics engine (default ode)");
-  task.alias(parser, "--case", "acrobot.case", "1|2",
+  task.alias(parser, "--engine", {"acrobot.engine"}, "ode|rk4", "physics engine (default ode)");
+  task.alias(parser, "--case", {"acrobot.case"}, "1|2",
              "update case: 1 = 5 Hz / 0.05 s steps, 2 = 20 Hz / 0.005 s steps (default 1)");
   std::string policy_name = "pump";
   parser.option("--policy", "pump|zero|random", "policy (default pump: tau = -sign(dtheta1))",
@@ -79,7 +67,7 @@ int run(std::span<const std::string> args) {
   AcrobotEpisode episode(params);
   Trajectory trajectory;
   if (!record.empty()) episode.record_to(&trajectory);
-  BaselinePolicy policy(baseline, Rng::stream(seed, {0}));
+  AcrobotBaselinePolicy policy(baseline, Rng::stream(seed, {0}));
 
   if (!json) {
     std::printf("acrobot: engine %s, case %d (decision every %g s, %d x %g s steps",

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "sims/acrobot/benchmark.hpp"
+#include "sims/keepaway/benchmark.hpp"
 
 namespace testbed::cli {
 
@@ -24,6 +25,34 @@ std::string cpu_model() {
   }
   return "unknown";
 }
+int keepaway_bench(int repeats, bool json) {
+  keepaway::KeepawayBenchOptions options;
+  options.repeats = repeats;
+  const keepaway::KeepawayBenchReport r = keepaway::run_keepaway_benchmark(options);
+  const double ratio_best = r.cycle_best_ns / r.raw_best_ns;
+  const double ratio_median = r.cycle_median_ns / r.raw_median_ns;
+  if (json) {
+    std::printf("%s\n", Json{{"benchmark", "keepaway"}, {"cpu", cpu_model()}, {"repeats", repeats},
+                             {"cycles_per_chunk", options.cycles_per_chunk},
+                             {"cycle_best_ns", r.cycle_best_ns}, {"cycle_median_ns", r.cycle_median_ns},
+                             {"box2d_raw_best_ns", r.raw_best_ns}, {"box2d_raw_median_ns", r.raw_median_ns},
+                             {"cycle_over_raw_best", ratio_best}, {"cycle_over_raw_median", ratio_median},
+                             {"x_realtime_per_core", r.x_realtime_best}, {"provenance", provenance()}}
+                            .dump(2)
+                            .c_str());
+    return 0;
+  }
+  std::printf("keepaway benchmark on %s: 3v2, 20 x 20 m, v19, all noise on, hand-coded keepers\n",
+              cpu_model().c_str());
+  std::printf("%d chunks x %d cycles, interleaved with the Box2D-only baseline\n", repeats,
+              options.cycles_per_chunk);
+  std::printf("  whole cycle      best %8.0f ns  median %8.0f ns  -> %.0fx real time per core\n",
+              r.cycle_best_ns, r.cycle_median_ns, r.x_realtime_best);
+  std::printf("  Box2D substeps   best %8.0f ns  median %8.0f ns\n", r.raw_best_ns, r.raw_median_ns);
+  std::printf("  cycle / raw Box2D: best %.2f, median %.2f (target <= 2)\n", ratio_best, ratio_median);
+  return 0;
+}
+
 }  // namespace
 
 int bench_command(std::span<const std::string> args) {
@@ -31,9 +60,10 @@ int bench_command(std::span<const std::string> args) {
                    "Measures costs and prints them as ratios against baselines measured in the\n"
                    "same run (the machines are shared; absolute times are noisy).\n"
                    "Benchmarks: acrobot (ns per decision, rk4 and ode, both cases, against raw\n"
-                   "dWorldStep on the same model).");
+                   "dWorldStep on the same model); keepaway (simulated seconds per wall second\n"
+                   "per core, against raw Box2D stepping of the same bodies).");
   std::string which;
-  parser.positional("BENCHMARK", "acrobot", &which, true);
+  parser.positional("BENCHMARK", "acrobot | keepaway", &which, true);
   acrobot::BenchOptions options;
   parser.option("--repeats", "N", "timed chunks per configuration (default 15)",
                 [&](const std::string& v) { options.repeats = static_cast<int>(parse_integer("--repeats", v, 1, 1000)); });
@@ -44,8 +74,9 @@ int bench_command(std::span<const std::string> args) {
   bool json = false;
   parser.flag("--json", "print JSON instead of a table", &json);
   if (!parser.parse(args)) return 0;
+  if (which == "keepaway") return keepaway_bench(options.repeats, json);
   if (which != "acrobot") {
-    throw UsageError("testbed bench: unknown benchmark '" + which + "' (allowed: acrobot)");
+    throw UsageError("testbed bench: unknown benchmark '" + which + "' (allowed: acrobot, keepaway)");
   }
 
   const acrobot::BenchReport report = acrobot::run_benchmark(options);

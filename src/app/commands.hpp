@@ -9,5 +9,6 @@ namespace testbed::cli {
 int acrobot_command(std::span<const std::string> args);
 int crossval_command(std::span<const std::string> args);
 int bench_command(std::span<const std::string> args);
+int keepaway_command(std::span<const std::string> args);
 
 }  // namespace testbed::cli

@@ -15,6 +15,7 @@ const char* kUsage =
     "usage: testbed <command> [arguments]\n\n"
     "commands:\n"
     "  acrobot run         run one acrobot episode (engine ode|rk4, case 1|2)\n"
+    "  keepaway eval       play keepaway episodes with a baseline policy\n"
     "  crossval acrobot    cross-validate the ODE acrobot against the RK4 reference\n"
     "  bench acrobot       measure engine costs per decision\n\n"
     "Every command takes --help. 'testbed --version' prints the version and git commit.\n";
@@ -36,10 +37,11 @@ int dispatch(const std::vector<std::string>& args) {
     return 0;
   }
   if (cmd == "acrobot") return testbed::cli::acrobot_command(rest);
+  if (cmd == "keepaway") return testbed::cli::keepaway_command(rest);
   if (cmd == "crossval") return testbed::cli::crossval_command(rest);
   if (cmd == "bench") return testbed::cli::bench_command(rest);
   throw testbed::UsageError("unknown command '" + cmd +
-                            "' (allowed: acrobot, crossval, bench; see 'testbed --help')");
+                            "' (allowed: acrobot, keepaway, crossval, bench; see 'testbed --help')");
 }
 
 }  // namespace

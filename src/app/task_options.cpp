@@ -15,12 +15,14 @@ void TaskOptions::add_to(ArgParser& parser) {
                 [this](const std::string& v) { assignments_.emplace_back(v, ""); });
 }
 
-void TaskOptions::alias(ArgParser& parser, const std::string& flag, const std::string& key,
-                        const std::string& metavar, const std::string& help) {
-  parser.option(flag, metavar, help + " (same as --set " + key + "=" + metavar + ")",
-                [this, flag, key](const std::string& v) {
-                  assignments_.emplace_back(key + "=" + v, flag + " " + v);
-                });
+void TaskOptions::alias(ArgParser& parser, const std::string& flag,
+                        const std::vector<std::string>& keys, const std::string& metavar,
+                        const std::string& help) {
+  std::string same;
+  for (const std::string& key : keys) same += (same.empty() ? "" : " ") + ("--set " + key + "=" + metavar);
+  parser.option(flag, metavar, help + " (same as " + same + ")", [this, flag, keys](const std::string& v) {
+    for (const std::string& key : keys) assignments_.emplace_back(key + "=" + v, flag + " " + v);
+  });
 }
 
 Config TaskOptions::build() const {

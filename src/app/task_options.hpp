@@ -14,8 +14,8 @@ namespace testbed::cli {
 class TaskOptions {
  public:
   void add_to(ArgParser& parser);
-  // Adds `flag` VALUE meaning `--set key=VALUE`.
-  void alias(ArgParser& parser, const std::string& flag, const std::string& key,
+  // Adds `flag` VALUE meaning `--set key=VALUE` for each of `keys`.
+  void alias(ArgParser& parser, const std::string& flag, const std::vector<std::string>& keys,
              const std::string& metavar, const std::string& help);
   Config build() const;
 

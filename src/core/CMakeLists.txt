@@ -2,6 +2,7 @@ add_library(testbed_core
   atomic_file.cpp
   config.cpp
   json_file.cpp
+  parallel.cpp
   rng.cpp
   ${TESTBED_VERSION_CPP})
 add_dependencies(testbed_core testbed_version_info)
@@ -9,3 +10,5 @@ target_include_directories(testbed_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(testbed_core
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus)
+find_package(Threads REQUIRED)
+target_link_libraries(testbed_core PUBLIC Threads::Threads)

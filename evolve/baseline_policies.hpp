@@ -1,0 +1,38 @@
+#pragma once
+// The tasks' hand-written baselines behind the Policy interface.
+#include "evolve/policy.hpp"
+#include "sims/acrobot/baseline_policies.hpp"
+#include "sims/acrobot/state.hpp"
+#include "sims/keepaway/baselines.hpp"
+
+namespace testbed {
+
+class AcrobotBaselinePolicy final : public Policy {
+ public:
+  AcrobotBaselinePolicy(acrobot::Baseline b, Rng rng) : baseline_(b), rng_(rng) {}
+  std::string name() const override { return std::string(acrobot::baseline_name(baseline_)); }
+  int act(std::span<const double> obs) override {
+    return acrobot::baseline_action(baseline_, acrobot::State{obs[0], obs[1], obs[2], obs[3]}, rng_);
+  }
+
+ private:
+  acrobot::Baseline baseline_;
+  Rng rng_;
+};
+
+class KeepawayBaselinePolicy final : public Policy {
+ public:
+  KeepawayBaselinePolicy(keepaway::Baseline b, const keepaway::Params& params, Rng rng)
+      : baseline_(b), params_(params), rng_(rng) {}
+  std::string name() const override { return std::string(keepaway::baseline_name(baseline_)); }
+  int act(std::span<const double> obs) override {
+    return keepaway::baseline_action(baseline_, obs, params_, rng_);
+  }
+
+ private:
+  keepaway::Baseline baseline_;
+  keepaway::Params params_;
+  Rng rng_;
+};
+
+}  // namespace testbed

@@ -1,0 +1,43 @@
+#pragma once
+// The fixed behaviours of keepers and takers ([FW] KeepawayPlayer.cc, spec section 6),
+// each a function of the player's own view that returns its one command for the cycle.
+#include "sims/keepaway/command.hpp"
+#include "sims/keepaway/skills.hpp"
+
+namespace testbed::keepaway {
+
+// [UvA] PlayerSettings player confidence threshold: beliefs below it are too old to use.
+inline constexpr double kPlayerConfidenceThreshold = 0.88;
+// Spec section 6: a taker closer than this to the ball makes the holder hide it.
+inline constexpr double kHoldOpponentRadius = 5.0;
+
+class Behaviours {
+ public:
+  explicit Behaviours(const Params& params) : params_(params), skills_(params) {}
+
+  const Skills& skills() const { return skills_; }
+
+  // The ball belief is too old: search (both roles).
+  bool ball_lost(const View& v) const { return v.confidence(v.ball) < kBallConfidenceThreshold; }
+  // A keeper may compute its state: every belief fresh enough, and the player it believes
+  // closest to the ball is a keeper.
+  bool state_computable(const View& v) const;
+
+  // Keeper with the ball: action 0 = HoldBall, a >= 1 = pass to the a-th nearest teammate.
+  Command keeper_with_ball(const View& v, int action) const;
+  // Keeper without the ball: GoToBall if it believes it is the fastest teammate, else GetOpen.
+  Command keeper_without_ball(const View& v) const;
+  // GetOpen towards the best candidate point for a pass from `pass_from`.
+  Command get_open(const View& v, Vec2 pass_from) const;
+  Vec2 get_open_point(const View& v, Vec2 pass_from) const;
+
+  Command taker(const View& v) const;
+
+ private:
+  Command mark(const View& v) const;
+
+  Params params_;
+  Skills skills_;
+};
+
+}  // namespace testbed::keepaway

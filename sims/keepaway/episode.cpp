@@ -1,0 +1,236 @@
+#include "sims/keepaway/episode.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace testbed::keepaway {
+
+KeepawayEpisode::KeepawayEpisode(const Params& params)
+    : params_(params), world_(params), referee_(params), behaviours_(params) {
+  const auto n = static_cast<std::size_t>(params.num_players());
+  const auto k = static_cast<std::size_t>(params.keepers);
+  models_.resize(n);
+  views_.resize(n);
+  said_.resize(k);
+  commands_.resize(n);
+  last_action_.assign(k, 0);
+  last_action_at_.assign(k, -2);
+  kickers_.reserve(n);
+  reset({}, Rng(0));
+}
+
+void KeepawayEpisode::place_start() {
+  // Spec section 1 ([RS] KeepawayRef::resetField).
+  const int K = params_.keepers, T = params_.takers;
+  const double hl = params_.length / 2.0, hw = params_.width / 2.0;
+  const int k0 = static_cast<int>(rng_.below(static_cast<std::uint64_t>(K)));
+  for (int n = 0; n < K; ++n) {
+    const int slot = (k0 + n) % K;
+    if (slot < 3) slot_keeper_[static_cast<std::size_t>(slot)] = n;
+    const double u = rng_.uniform(0.0, 3.0), v = rng_.uniform(0.0, 3.0);
+    Vec2 pos;
+    switch (slot) {
+      case 0: pos = {-hl + u, -hw + v}; break;
+      case 1: pos = {hl - u, -hw + v}; break;
+      case 2: pos = {hl - u, hw - v}; break;
+      default: pos = {rng_.uniform(-1.0, 1.0), rng_.uniform(-1.0, 1.0)}; break;
+    }
+    // The server carries body angles over from the previous episode; episodes here are
+    // independent, so each draws its own (issue 3).
+    world_.place_player(n, pos, rng_.uniform(-180.0, 180.0));
+  }
+  for (int t = 0; t < T; ++t) {
+    const Vec2 pos{-hl + rng_.uniform(0.0, 3.0), hw - rng_.uniform(0.0, 3.0)};
+    world_.place_player(K + t, pos, rng_.uniform(-180.0, 180.0));
+  }
+  world_.place_ball({-hl + 4.0, -hw + 4.0});
+}
+
+void KeepawayEpisode::reset(std::span<const double> start, Rng rng) {
+  if (!start.empty()) throw std::invalid_argument("keepaway draws its own start state; pass none");
+  rng_ = rng;
+  place_start();
+  referee_.reset();
+  for (int i = 0; i < params_.num_players(); ++i) {
+    models_[static_cast<std::size_t>(i)].reset(i, static_cast<int>(rng_.below(3)));
+  }
+  for (Message& m : said_) m = Message{};
+  std::fill(last_action_.begin(), last_action_.end(), 0);
+  std::fill(last_action_at_.begin(), last_action_at_.end(), -2);
+  cycle_ = 0;
+  decisions_ = 0;
+  end_ = EndCause::none;
+  perceived_ = false;
+  scan_ = 0;
+  decider_ = -1;
+  pending_action_ = -1;
+  pass_from_ = pass_to_ = -1;
+  kickers_.clear();
+  if (recording_ != nullptr) {
+    *recording_ = KeepawayTrajectory{};
+    recording_->length = params_.length;
+    recording_->width = params_.width;
+    recording_->keepers = params_.keepers;
+    recording_->takers = params_.takers;
+    recording_->player_radius = params_.server.player_size;
+    recording_->ball_radius = params_.server.ball_size;
+    recording_->profile = std::string(profile_name(params_.profile));
+    record_frame();
+  }
+  advance();
+}
+
+void KeepawayEpisode::step(int action) {
+  if (decider_ < 0) throw std::logic_error("keepaway step() with no decision pending (episode over?)");
+  if (action < 0 || action >= params_.keepers) {
+    throw std::out_of_range("keepaway action must be in [0, " + std::to_string(params_.keepers) +
+                            "), got " + std::to_string(action));
+  }
+  pending_action_ = action;
+  decider_ = -1;
+  advance();
+}
+
+void KeepawayEpisode::perceive() {
+  const int n = params_.num_players();
+  if (params_.noise.perception == Perception::full) {
+    for (int i = 0; i < n; ++i) true_view(world_, i, cycle_, views_[static_cast<std::size_t>(i)]);
+    return;
+  }
+  for (int i = 0; i < n; ++i) {
+    WorldModel& m = models_[static_cast<std::size_t>(i)];
+    m.sense(world_, cycle_, params_);
+    if (i < params_.keepers) {
+      // Hear capacity 1: one teammate's message per cycle, whichever reaches us first.
+      int heard = -1, count = 0;
+      for (int s = 0; s < params_.keepers; ++s) {
+        if (s != i && said_[static_cast<std::size_t>(s)].time >= 0) ++count;
+      }
+      if (count > 0) {
+        int pick = static_cast<int>(rng_.below(static_cast<std::uint64_t>(count)));
+        for (int s = 0; s < params_.keepers && heard < 0; ++s) {
+          if (s != i && said_[static_cast<std::size_t>(s)].time >= 0 && pick-- == 0) heard = s;
+        }
+        m.hear(said_[static_cast<std::size_t>(heard)], params_);
+      }
+    }
+    views_[static_cast<std::size_t>(i)] = m.view();
+  }
+}
+
+void KeepawayEpisode::advance() {
+  const int K = params_.keepers, n = params_.num_players();
+  while (end_ == EndCause::none) {
+    if (!perceived_) {
+      perceive();
+      perceived_ = true;
+      scan_ = 0;
+    }
+    for (; scan_ < n; ++scan_) {
+      const View& v = views_[static_cast<std::size_t>(scan_)];
+      Command& cmd = commands_[static_cast<std::size_t>(scan_)];
+      if (scan_ >= K) {
+        cmd = behaviours_.taker(v);
+        continue;
+      }
+      const auto k = static_cast<std::size_t>(scan_);
+      if (behaviours_.ball_lost(v)) {
+        cmd = behaviours_.skills().search();
+      } else if (!behaviours_.skills().kickable(v)) {
+        cmd = behaviours_.keeper_without_ball(v);
+      } else {
+        int action = 0;
+        if (last_action_at_[k] == cycle_ - 1 && last_action_[k] > 0) {
+          action = last_action_[k];  // a pass in progress goes on without a new decision
+        } else if (!behaviours_.state_computable(v)) {
+          action = 0;  // [FW] without a state the keeper holds
+        } else if (pending_action_ < 0) {
+          decider_ = scan_;
+          keeper_state(v, params_, state_);
+          return;
+        } else {
+          action = pending_action_;
+          pending_action_ = -1;
+          ++decisions_;
+          if (action > 0) {
+            pass_from_ = scan_;
+            pass_to_ = teammates_by_distance(v, params_)[static_cast<std::size_t>(action - 1)];
+          }
+        }
+        last_action_[k] = action;
+        last_action_at_[k] = cycle_;
+        cmd = behaviours_.keeper_with_ball(v, action);
+      }
+    }
+    finish_cycle();
+  }
+}
+
+void KeepawayEpisode::finish_cycle() {
+  kickers_.clear();
+  const bool noisy = params_.noise.perception == Perception::noisy;
+  for (int i = 0; i < params_.num_players(); ++i) {
+    const Command& c = commands_[static_cast<std::size_t>(i)];
+    if (noisy) models_[static_cast<std::size_t>(i)].act(c, params_);
+    switch (c.kind) {
+      case Command::Kind::dash: world_.dash(i, c.power); break;
+      case Command::Kind::turn: world_.turn(i, c.moment, rng_); break;
+      case Command::Kind::kick:
+        if (world_.kick(i, c.power, c.dir_deg, rng_)) kickers_.push_back(i);
+        break;
+      case Command::Kind::none: break;
+    }
+  }
+  world_.step(rng_);
+  ++cycle_;
+  end_ = referee_.analyse(world_);
+  if (end_ == EndCause::none && params_.max_cycles > 0 && cycle_ >= params_.max_cycles) end_ = EndCause::limit;
+  if (recording_ != nullptr) record_frame();
+  pass_from_ = pass_to_ = -1;
+  if (noisy) {
+    for (int k = 0; k < params_.keepers; ++k) {
+      said_[static_cast<std::size_t>(k)] = models_[static_cast<std::size_t>(k)].say(params_);
+    }
+  }
+  perceived_ = false;
+}
+
+void KeepawayEpisode::record_frame() {
+  KeepawayFrame f;
+  f.cycle = cycle_;
+  f.ball_x = world_.ball().pos.x;
+  f.ball_y = world_.ball().pos.y;
+  double nearest = params_.server.kickable_distance();
+  for (int i = 0; i < params_.num_players(); ++i) {
+    const Player& p = world_.player(i);
+    f.players.push_back({p.pos.x, p.pos.y, p.body_deg * kDegToRad});
+    const double d = p.pos.dist(world_.ball().pos);
+    if (i < params_.keepers && d <= nearest) {
+      nearest = d;
+      f.holder = i;
+    }
+  }
+  f.counter = referee_.counter();
+  f.kickers = kickers_;
+  f.pass_from = pass_from_;
+  f.pass_to = pass_to_;
+  recording_->frames.push_back(std::move(f));
+  recording_->end_cause = std::string(end_cause_name(end_));
+  recording_->duration_s = duration_s();
+}
+
+Outcome KeepawayEpisode::outcome() const {
+  Outcome o;
+  o.reward = duration_s();
+  o.decisions = decisions_;
+  o.simulated_s = duration_s();
+  o.end_cause = std::string(end_cause_name(end_));
+  // Seen from the keeper placed in reset slot 0 (specs/sbb.md section 9.4), true state.
+  View v;
+  true_view(world_, slot_keeper_[0], cycle_, v);
+  o.terminal_state.resize(static_cast<std::size_t>(params_.num_end_state_vars()));
+  end_state(v, params_, o.terminal_state);
+  return o;
+}
+
+}  // namespace testbed::keepaway

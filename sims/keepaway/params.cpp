@@ -1,0 +1,47 @@
+#include "sims/keepaway/params.hpp"
+
+#include "core/config.hpp"
+#include "core/error.hpp"
+
+namespace testbed::keepaway {
+
+Params Params::noiseless() const {
+  Params p = *this;
+  p.noise = NoiseParams{0.0, 0.0, 0.0, Perception::full};
+  return p;
+}
+
+Params read_params(ConfigReader& config) {
+  Params p;
+  p.length = config.real("keepaway.length", 20.0, 5.0, 100.0);
+  p.width = config.real("keepaway.width", 20.0, 5.0, 100.0);
+  p.keepers = static_cast<int>(config.integer("keepaway.keepers", 3, 2, kMaxKeepers));
+  p.takers = static_cast<int>(config.integer("keepaway.takers", 2, 1, kMaxTakers));
+  p.profile = config.choice("keepaway.profile", "v19", {"v19", "classic"}) == "classic"
+                  ? Profile::classic
+                  : Profile::v19;
+  p.server = ServerParams::for_profile(p.profile);
+  const bool noise_on = config.choice("keepaway.noise", "on", {"on", "off"}) == "on";
+  const char* scales[] = {"keepaway.movement_noise", "keepaway.kick_noise", "keepaway.turn_noise",
+                          "keepaway.perception"};
+  if (!noise_on) {
+    for (const char* key : scales) {
+      if (config.given(key)) {
+        throw ConfigError(std::string("keepaway.noise = \"off\" turns every noise source off; "
+                                      "remove '") + key + "' or set keepaway.noise = \"on\"");
+      }
+    }
+    p.noise = NoiseParams{0.0, 0.0, 0.0, Perception::full};
+  } else {
+    p.noise.movement = config.real(scales[0], 1.0, 0.0, 10.0);
+    p.noise.kick = config.real(scales[1], 1.0, 0.0, 10.0);
+    p.noise.turn = config.real(scales[2], 1.0, 0.0, 10.0);
+    p.noise.perception =
+        config.choice(scales[3], "noisy", {"noisy", "full"}) == "full" ? Perception::full : Perception::noisy;
+  }
+  p.pass_end_speed = config.real("keepaway.pass_end_speed", 1.2, 0.1, 3.0);
+  p.max_cycles = config.integer("keepaway.max_cycles", 0, 0, 1000000000);
+  return p;
+}
+
+}  // namespace testbed::keepaway

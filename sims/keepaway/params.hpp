@@ -1,0 +1,56 @@
+#pragma once
+// Parameters of a keepaway task: region, teams, server profile, noise sources, and the
+// few behaviour constants the framework fixes.
+#include "sims/keepaway/server_params.hpp"
+
+namespace testbed {
+class ConfigReader;
+}
+
+namespace testbed::keepaway {
+
+enum class Perception {
+  noisy,  // spec section 3.5: quantised sees 2 cycles in 3, world models, say messages
+  full,   // every player sees the true state every cycle
+};
+
+struct NoiseParams {
+  // Multipliers of the server's noise (1 = as the server, 0 = off).
+  double movement = 1.0;  // player_rand, ball_rand
+  double kick = 1.0;      // kick_rand
+  double turn = 1.0;      // turn noise (player_rand on the moment)
+  Perception perception = Perception::noisy;
+};
+
+inline constexpr int kMaxKeepers = 11;
+inline constexpr int kMaxTakers = 11;
+inline constexpr int kMaxPlayers = kMaxKeepers + kMaxTakers;
+
+struct Params {
+  double length = 20.0;  // m, region along x
+  double width = 20.0;   // m, region along y
+  int keepers = 3;
+  int takers = 2;
+  Profile profile = Profile::v19;
+  ServerParams server = ServerParams::for_profile(Profile::v19);
+  NoiseParams noise;
+  // [FW] BasicPlayer: built-in pass_end_speed 1.2 m/cycle (the shipped player.conf says
+  // 1.7, but the scripts never load it; spec section 6).
+  double pass_end_speed = 1.2;
+  // Optional cap on an episode's length in cycles; 0 = none (the server has none).
+  long max_cycles = 0;
+
+  int num_players() const { return keepers + takers; }
+  int num_state_vars() const { return 4 * keepers + 2 * takers - 3; }
+  int num_end_state_vars() const { return 2 * keepers - 1; }
+
+  // Noise off everywhere and full-state perception: a deterministic world for tests.
+  Params noiseless() const;
+};
+
+// Reads keepaway.length, .width, .keepers, .takers, .profile, .noise ("on" | "off"),
+// .movement_noise, .kick_noise, .turn_noise, .perception ("noisy" | "full"),
+// .pass_end_speed and .max_cycles.
+Params read_params(ConfigReader& config);
+
+}  // namespace testbed::keepaway

@@ -1,0 +1,187 @@
+#include "sims/keepaway/perception.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sims/keepaway/world.hpp"
+
+namespace testbed::keepaway {
+
+namespace {
+double quantise(double v, double q) { return std::rint(v / q) * q; }
+
+// What one see reports about an object, turned back into a global belief.
+Belief observe(const View& self, const Mover& obj, bool with_velocity, double body_deg,
+               bool with_body, long now) {
+  const Vec2 rel = obj.pos - self.pos;
+  const double d = rel.norm();
+  const double dq = quantise_distance(d);
+  const double dir_q = quantise(norm_deg(rel.dir_deg() - self.body_deg), 1.0);
+  const double dir_abs = self.body_deg + dir_q;
+  Belief b;
+  b.time = now;
+  b.pos = self.pos + Vec2::polar(dq, dir_abs);
+  if (with_velocity && d > 0.0) {
+    const Vec2 rv = obj.vel - self.vel;
+    const Vec2 e = rel * (1.0 / d);
+    const Vec2 perp{-e.y, e.x};
+    const double dist_chng = rv.x * e.x + rv.y * e.y;
+    const double dir_chng = (rv.x * perp.x + rv.y * perp.y) / d * kRadToDeg;
+    const double dist_chng_q = quantise(dist_chng, 0.02 * dq);
+    const double dir_chng_q = quantise(dir_chng, 0.1);
+    const Vec2 eq = Vec2::polar(1.0, dir_abs);
+    const Vec2 perp_q{-eq.y, eq.x};
+    b.vel = self.vel + eq * dist_chng_q + perp_q * (dir_chng_q * kDegToRad * dq);
+  }
+  if (with_body) b.body_deg = quantise(norm_deg(body_deg), 1.0);
+  return b;
+}
+}  // namespace
+
+double quantise_distance(double d) {
+  // rcssserver visualsenderplayer.cpp: Quantize(exp(Quantize(log(d + EPS), 0.1)), 0.1).
+  return quantise(std::exp(quantise(std::log(d + 1e-10), 0.1)), 0.1);
+}
+
+void true_view(const World& truth, int self, long cycle, View& view) {
+  view.self = self;
+  view.now = cycle;
+  const Player& me = truth.player(self);
+  view.pos = me.pos;
+  view.vel = me.vel;
+  view.body_deg = me.body_deg;
+  view.ball = Belief{truth.ball().pos, truth.ball().vel, 0.0, cycle};
+  for (int i = 0; i < truth.num_players(); ++i) {
+    const Player& p = truth.player(i);
+    view.players[static_cast<std::size_t>(i)] = Belief{p.pos, p.vel, p.body_deg, cycle};
+  }
+}
+
+void WorldModel::reset(int self, int see_phase) {
+  view_ = View{};
+  view_.self = self;
+  see_phase_ = see_phase;
+  own_kick_ = Vec2{};
+}
+
+void WorldModel::act(const Command& c, const Params& params) {
+  own_kick_ = Vec2{};
+  if (c.kind != Command::Kind::kick) return;
+  const ServerParams& s = params.server;
+  const Vec2 rel = view_.ball.pos - view_.pos;
+  if (rel.norm() > s.kickable_distance()) return;  // the server will ignore it
+  const double dir_diff = std::abs(norm_deg(rel.dir_deg() - view_.body_deg));
+  const double dist_diff = std::max(0.0, rel.norm() - s.player_size - s.ball_size);
+  const double eff = 1.0 - 0.25 * dir_diff / 180.0 - 0.25 * dist_diff / s.kickable_margin;
+  const double power = std::clamp(c.power, 0.0, s.max_power);
+  own_kick_ = Vec2::polar(eff * power * s.kick_power_rate, view_.body_deg + c.dir_deg);
+  if (own_kick_.norm() > s.ball_accel_max) own_kick_ = own_kick_.with_norm(s.ball_accel_max);
+}
+
+void WorldModel::sense(const World& truth, long cycle, const Params& params) {
+  view_.now = cycle;
+  const Player& me = truth.player(view_.self);
+  view_.pos = me.pos;
+  view_.vel = me.vel;
+  view_.body_deg = me.body_deg;
+  view_.players[static_cast<std::size_t>(view_.self)] = Belief{me.pos, me.vel, me.body_deg, cycle};
+  // Sees every 150 ms: in each window of 3 cycles, two carry a see.
+  const bool sees = (cycle + see_phase_) % 3 != 2;
+  if (sees) {
+    see(truth, params);
+  } else {
+    predict(params);
+  }
+}
+
+namespace {
+// True when `a` and `b` fall in the same cell of the server's distance and direction
+// quantisation as seen from `self`.
+bool same_cell(const View& self, Vec2 a, Vec2 b) {
+  const Vec2 ra = a - self.pos, rb = b - self.pos;
+  return quantise_distance(ra.norm()) == quantise_distance(rb.norm()) &&
+         std::rint(norm_deg(ra.dir_deg() - self.body_deg)) == std::rint(norm_deg(rb.dir_deg() - self.body_deg));
+}
+}  // namespace
+
+void WorldModel::see(const World& truth, const Params& params) {
+  const long now = view_.now;
+  // The prediction from the last cycle is kept where it is consistent with what the see
+  // reports (it falls in the same quantisation cell): it is more precise than the cell.
+  // The see's velocity always replaces the predicted one.
+  const View before = view_;
+  predict(params);
+  auto fuse = [&](Belief seen, const Belief& predicted, Vec2 truth_pos, bool had_belief) {
+    if (had_belief && same_cell(view_, predicted.pos, truth_pos)) seen.pos = predicted.pos;
+    return seen;
+  };
+  view_.ball = fuse(observe(view_, truth.ball(), true, 0.0, false, now), view_.ball, truth.ball().pos,
+                    before.ball.time > now - 3);
+  for (int i = 0; i < truth.num_players(); ++i) {
+    if (i == view_.self) continue;
+    const Player& p = truth.player(i);
+    Belief& slot = view_.players[static_cast<std::size_t>(i)];
+    const bool known = before.players[static_cast<std::size_t>(i)].time > now - 3;
+    const bool close = p.pos.dist(view_.pos) <= kUnumFarLength;
+    Belief b = fuse(observe(view_, p, close, p.body_deg, close, now), slot, p.pos, known);
+    if (!close) {
+      // Beyond unum_far_length the server sends no velocity or body direction: keep the
+      // old body estimate and assume the player stands.
+      b.body_deg = slot.body_deg;
+    }
+    slot = b;
+  }
+}
+
+void WorldModel::predict(const Params& params) {
+  // One cycle of the server's motion, without noise, including our own kick.
+  view_.ball.vel += own_kick_;
+  if (view_.ball.vel.norm() > params.server.ball_speed_max) {
+    view_.ball.vel = view_.ball.vel.with_norm(params.server.ball_speed_max);
+  }
+  view_.ball.pos += view_.ball.vel;
+  view_.ball.vel *= params.server.ball_decay;
+  for (std::size_t i = 0; i < view_.players.size(); ++i) {
+    if (static_cast<int>(i) == view_.self) continue;
+    Belief& b = view_.players[i];
+    b.pos += b.vel;
+    b.vel *= params.server.player_decay;
+  }
+  // Predicted beliefs keep the time of their information, so confidence keeps falling.
+}
+
+void WorldModel::hear(const Message& m, const Params& params) {
+  if (m.time < 0 || m.speaker == view_.self) return;
+  // The speaker's estimates were current at m.time; bring them to now.
+  auto advance = [&](Belief b, double decay) {
+    for (long t = m.time; t < view_.now; ++t) {
+      b.pos += b.vel;
+      b.vel *= decay;
+    }
+    return b;
+  };
+  if (m.ball.time > view_.ball.time) view_.ball = advance(m.ball, params.server.ball_decay);
+  if (m.taker >= 0) {
+    Belief& t = view_.players[static_cast<std::size_t>(m.taker)];
+    if (m.taker_belief.time > t.time) t = advance(m.taker_belief, params.server.player_decay);
+  }
+}
+
+Message WorldModel::say(const Params& params) const {
+  Message m;
+  m.time = view_.now;
+  m.speaker = view_.self;
+  m.ball = view_.ball;
+  double best = 1e300;
+  for (int i = params.keepers; i < params.num_players(); ++i) {
+    const double d = view_.players[static_cast<std::size_t>(i)].pos.dist(view_.pos);
+    if (d < best) {
+      best = d;
+      m.taker = i;
+    }
+  }
+  if (m.taker >= 0) m.taker_belief = view_.players[static_cast<std::size_t>(m.taker)];
+  return m;
+}
+
+}  // namespace testbed::keepaway

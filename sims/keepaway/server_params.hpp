@@ -1,0 +1,44 @@
+#pragma once
+// The soccer server's physical parameters in its own units (metres, cycles of 100 ms,
+// m/cycle, degrees), for the two profiles of specs/keepaway.md section 3.2. These are
+// the only place server units appear; everything the task exposes is SI.
+#include <string_view>
+
+namespace testbed::keepaway {
+
+enum class Profile { v19, classic };
+std::string_view profile_name(Profile p);
+
+enum class MovementNoise { polar, per_axis };
+
+struct ServerParams {
+  double player_size = 0.3;      // radius, m
+  double ball_size = 0.085;      // radius, m
+  double kickable_margin = 0.7;  // m
+  double player_decay = 0.4;
+  double ball_decay = 0.94;
+  double dash_power_rate = 0.006;
+  double player_accel_max = 1.0;
+  double player_speed_max = 1.05;  // v19 (13.0); classic 1.2 (8.05)
+  double kick_power_rate = 0.027;
+  double ball_accel_max = 2.7;
+  double ball_speed_max = 3.0;  // v19 (12.0); classic 2.7
+  double inertia_moment = 5.0;
+  double player_rand = 0.1;
+  double ball_rand = 0.05;
+  MovementNoise movement_noise = MovementNoise::polar;  // v19 (12.0); classic per-axis
+  double kick_rand = 0.1;                               // v19 (12.0); classic 0
+  double max_power = 100.0;
+  double min_power = -100.0;
+  double max_moment = 180.0;
+  double min_moment = -180.0;
+  int turnover_cycles = 4;  // since 10.0.4; classic 5
+  // Effort stays 1: the keepaway scripts set stamina_inc_max 3500, so nobody tires.
+  double effort = 1.0;
+
+  double kickable_distance() const { return player_size + ball_size + kickable_margin; }  // 1.085 m
+
+  static ServerParams for_profile(Profile p);
+};
+
+}  // namespace testbed::keepaway

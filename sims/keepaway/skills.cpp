@@ -1,0 +1,273 @@
+#include "sims/keepaway/skills.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace testbed::keepaway {
+
+namespace {
+// A player counts as arrived a little inside the kickable distance, so it can kick.
+constexpr double kReachSlack = 0.1;
+}  // namespace
+
+Skills::Skills(const Params& params) : params_(params) {
+  const ServerParams& s = params.server;
+  double vel = 0.0, covered = 0.0;
+  for (std::size_t n = 1; n < run_distance_.size(); ++n) {
+    vel = std::min(vel + s.max_power * s.dash_power_rate * s.effort, s.player_speed_max);
+    covered += vel;
+    vel *= s.player_decay;
+    run_distance_[n] = covered;
+  }
+}
+
+bool Skills::is_opponent(const View& v, int id) const {
+  return (v.self < params_.keepers) != (id < params_.keepers);
+}
+
+bool Skills::kickable(const View& v) const {
+  return v.pos.dist(v.ball.pos) <= params_.server.kickable_distance();
+}
+
+Vec2 Skills::ball_after(const View& v, int n) const {
+  // Closed form of n cycles of x += v; v *= decay.
+  const double decay = params_.server.ball_decay;
+  return v.ball.pos + v.ball.vel * ((1.0 - std::pow(decay, n)) / (1.0 - decay));
+}
+
+namespace {
+// What running-time predictions need of one player, computed once per prediction.
+struct Runner {
+  Vec2 from;  // where its velocity takes it next cycle
+  Vec2 body;  // unit vector of its body direction
+};
+}  // namespace
+
+static int cycles_for(const Runner& r, Vec2 target, double reach,
+                      const std::array<double, 64>& run_distance) {
+  const Vec2 to = target - r.from;
+  const double len = to.norm();
+  const double dist = len - reach;
+  if (dist <= 0.0) return 0;
+  // More than 7 degrees off the body direction costs a turn (a dot-product test).
+  static const double cos_turn = std::cos(kWhenToTurnDeg * kDegToRad);
+  const int turn = to.dot(r.body) < cos_turn * len ? 1 : 0;
+  const auto it = std::lower_bound(run_distance.begin() + 1, run_distance.end(), dist);
+  const int run = it == run_distance.end() ? static_cast<int>(run_distance.size())
+                                           : static_cast<int>(it - run_distance.begin());
+  return turn + run;
+}
+
+int Skills::cycles_to_reach(const View& v, int id, Vec2 target) const {
+  const Belief& p = v.players[static_cast<std::size_t>(id)];
+  return cycles_for(Runner{p.pos + p.vel, Vec2::polar(1.0, p.body_deg)}, target,
+                    params_.server.kickable_distance() - kReachSlack, run_distance_);
+}
+
+Skills::Interception Skills::fastest_to_ball(const View& v, int first, int last) const {
+  Interception best;
+  std::array<Runner, kMaxPlayers> runners;
+  for (int id = first; id < last; ++id) {
+    const Belief& p = v.players[static_cast<std::size_t>(id)];
+    runners[static_cast<std::size_t>(id)] = Runner{p.pos + p.vel, Vec2::polar(1.0, p.body_deg)};
+  }
+  const double reach = params_.server.kickable_distance() - kReachSlack;
+  const double decay = params_.server.ball_decay;
+  Vec2 ball = v.ball.pos, vel = v.ball.vel;
+  for (int n = 0; n <= kPredictionCycles; ++n) {
+    for (int id = first; id < last; ++id) {
+      if (cycles_for(runners[static_cast<std::size_t>(id)], ball, reach, run_distance_) <= n) {
+        best.player = id;
+        best.cycles = n;
+        best.point = ball;
+        return best;
+      }
+    }
+    ball += vel;
+    vel *= decay;
+  }
+  // Nobody within the horizon: the one nearest to where the ball will be.
+  double nearest = 1e300;
+  for (int id = first; id < last; ++id) {
+    const double d = v.players[static_cast<std::size_t>(id)].pos.dist(ball);
+    if (d < nearest) {
+      nearest = d;
+      best.player = id;
+    }
+  }
+  best.point = ball;
+  return best;
+}
+
+Command Skills::turn_to_angle(const View& v, double abs_deg) const {
+  // The server divides the moment by (1 + inertia_moment * speed); ask for that much more.
+  const double moment = norm_deg(abs_deg - v.body_deg) *
+                        (1.0 + params_.server.inertia_moment * v.vel.norm());
+  return Command::turn(std::clamp(moment, params_.server.min_moment, params_.server.max_moment));
+}
+
+Command Skills::turn_to_point(const View& v, Vec2 p) const {
+  return turn_to_angle(v, (p - (v.pos + v.vel)).dir_deg());
+}
+
+Command Skills::move_to(const View& v, Vec2 target) const {
+  // [UvA] moveToPos judges the direction from where the player will roll out to.
+  const Vec2 rolled = v.pos + v.vel * (1.0 / (1.0 - params_.server.player_decay));
+  const Vec2 heading = target - rolled;
+  if (std::abs(norm_deg(heading.dir_deg() - v.body_deg)) > kWhenToTurnDeg) {
+    return turn_to_angle(v, heading.dir_deg());
+  }
+  const Vec2 to = target - (v.pos + v.vel);
+  const Vec2 body = Vec2::polar(1.0, v.body_deg);
+  const double along = to.x * body.x + to.y * body.y;
+  const double rate = params_.server.dash_power_rate * params_.server.effort;
+  return Command::dash(std::clamp(along / rate, 0.0, params_.server.max_power));
+}
+
+std::optional<Command> Skills::intercept_close(const View& v) const {
+  // [UvA] interceptClose, its first cases: if the ball will be within reach next cycle
+  // anyway, face it; else if one dash along the body line brings it within reach, dash.
+  const ServerParams& s = params_.server;
+  const Vec2 ball1 = ball_after(v, 1);
+  const Vec2 me_next = v.pos + v.vel;
+  if (me_next.dist(ball1) < 0.8 * s.kickable_distance()) return turn_to_point(v, ball1);
+  const Vec2 u = Vec2::polar(1.0, v.body_deg);
+  const Vec2 rel = ball1 - me_next;
+  const double along = rel.x * u.x + rel.y * u.y;
+  const double rate = s.dash_power_rate * s.effort;
+  const double power = std::clamp(along / rate, 0.0, s.max_power);
+  if ((me_next + u * (power * rate)).dist(ball1) < 0.95 * s.kickable_distance()) return Command::dash(power);
+  return std::nullopt;
+}
+
+Command Skills::intercept(const View& v) const {
+  if (auto close = intercept_close(v)) return *close;
+  // [UvA] getInterceptionPointBall: look no further than two cycles past the fastest
+  // opponent's time to the ball; if we cannot be there by then, go to where the ball
+  // will be when that opponent reaches it (for a ball an opponent holds: the ball itself).
+  const bool keeper = v.self < params_.keepers;
+  const Interception opp = keeper ? fastest_to_ball(v, params_.keepers, params_.num_players())
+                                  : fastest_to_ball(v, 0, params_.keepers);
+  const int horizon = std::min(kPredictionCycles, opp.cycles + 2);
+  const double decay = params_.server.ball_decay;
+  Vec2 ball = v.ball.pos, vel = v.ball.vel;
+  for (int n = 0; n <= horizon; ++n) {
+    if (cycles_to_reach(v, v.self, ball) <= n) return move_to(v, ball);
+    ball += vel;
+    vel *= decay;
+  }
+  return move_to(v, ball_after(v, opp.cycles));
+}
+
+// [FW/UvA] searchBall turns by the visible angle; with 360-degree vision a quarter turn.
+Command Skills::search() const { return Command::turn(90.0); }
+
+double Skills::kick_rate(const View& v) const {
+  const ServerParams& s = params_.server;
+  const Vec2 rel = v.ball.pos - v.pos;
+  const double dir_diff = std::abs(norm_deg(rel.dir_deg() - v.body_deg));
+  const double dist_diff = std::max(0.0, rel.norm() - s.player_size - s.ball_size);
+  return s.kick_power_rate * (1.0 - 0.25 * dir_diff / 180.0 - 0.25 * dist_diff / s.kickable_margin);
+}
+
+Command Skills::accelerate_ball_to(const View& v, Vec2 vel) const {
+  // [UvA] accelerateBallToVelocity: the exact kick when one is possible, otherwise a
+  // full-power kick whose result points along `vel`.
+  const ServerParams& s = params_.server;
+  const double rate = kick_rate(v);
+  const Vec2 acc = vel - v.ball.vel;
+  if (acc.norm() <= s.ball_accel_max && rate > 0.0) {
+    const double power = acc.norm() / rate;
+    if (power <= s.max_power) return Command::kick(power, norm_deg(acc.dir_deg() - v.body_deg));
+  }
+  const double speed = rate * s.max_power;
+  const double vd = vel.dir_deg();
+  // Component of the ball's velocity across the wanted direction, cancelled by the kick.
+  const Vec2 across = Vec2::polar(1.0, vd + 90.0);
+  const double cross = v.ball.vel.x * across.x + v.ball.vel.y * across.y;
+  double angle = vd;
+  if (speed > 0.0 && std::abs(cross) < speed) angle = vd - std::asin(cross / speed) * kRadToDeg;
+  return Command::kick(s.max_power, norm_deg(angle - v.body_deg));
+}
+
+Command Skills::hold_ball(const View& v, double margin_fraction) const {
+  const ServerParams& s = params_.server;
+  // The opponent nearest the ball.
+  int opp = -1;
+  double opp_dist = 1e300;
+  for (int id = 0; id < params_.num_players(); ++id) {
+    if (!is_opponent(v, id)) continue;
+    const double d = v.players[static_cast<std::size_t>(id)].pos.dist(v.ball.pos);
+    if (d < opp_dist) {
+      opp_dist = d;
+      opp = id;
+    }
+  }
+  double angle = v.body_deg;
+  if (opp >= 0 && opp_dist < 5.0) {
+    const Belief& o = v.players[static_cast<std::size_t>(opp)];
+    // From the opponent through us, turned 45 degrees away from where it is heading.
+    angle = (v.pos - o.pos).dir_deg();
+    angle += norm_deg(angle - o.body_deg) >= 0.0 ? 45.0 : -45.0;
+  }
+  const Vec2 me_next = v.pos + v.vel;
+  const double dist = s.player_size + s.ball_size + margin_fraction * s.kickable_margin;
+  const Vec2 spot = me_next + Vec2::polar(dist, angle);
+  const Vec2 ball_next = v.ball.pos + v.ball.vel;
+  if (ball_next.dist(spot) < 0.3 && ball_next.dist(me_next) < s.kickable_distance() - kReachSlack) {
+    return turn_to_angle(v, angle);
+  }
+  return kick_ball_to_spot(v, angle, margin_fraction);
+}
+
+Command Skills::kick_ball_to_spot(const View& v, double abs_deg, double margin_fraction) const {
+  const ServerParams& s = params_.server;
+  const double dist = s.player_size + s.ball_size + margin_fraction * s.kickable_margin;
+  const Vec2 spot = v.pos + v.vel + Vec2::polar(dist, abs_deg);
+  return accelerate_ball_to(v, spot - v.ball.pos);
+}
+
+Command Skills::kick_to(const View& v, Vec2 target, double end_speed) const {
+  const ServerParams& s = params_.server;
+  const Vec2 path = target - v.ball.pos;
+  // Speed that arrives at end_speed after travelling |path|: from the geometric series,
+  // v0 = end + d (1 - decay) (spec section 6: 1.8 m/cycle for 10 m at end speed 1.2).
+  const double speed = end_speed + path.norm() * (1.0 - s.ball_decay);
+  Vec2 vel = Vec2::polar(speed, path.dir_deg());
+  // If the ball would end inside our own body next cycle, lengthen or shorten its first
+  // step to pass us by ([UvA] kickTo).
+  const Vec2 me_next = v.pos + v.vel;
+  const double body = s.ball_size + s.player_size;
+  if (me_next.dist(v.ball.pos + vel) < body) {
+    const Vec2 u = vel.with_norm(1.0);
+    const Vec2 rel = me_next - v.ball.pos;
+    double along = rel.x * u.x + rel.y * u.y;
+    along += (speed < along) ? -body : body;
+    vel = u * std::max(0.0, along);
+  }
+  const double rate = kick_rate(v);
+  const double needed = rate > 0.0 ? (vel - v.ball.vel).norm() / rate : 1e300;
+  bool opponent_close = false;
+  for (int id = 0; id < params_.num_players(); ++id) {
+    if (is_opponent(v, id) && v.players[static_cast<std::size_t>(id)].pos.dist(v.ball.pos) < 2.0) {
+      opponent_close = true;
+    }
+  }
+  if (needed <= 1.05 * s.max_power || (opponent_close && needed <= 1.30 * s.max_power)) {
+    return accelerate_ball_to(v, vel);
+  }
+  // Too fast for one kick from here: kick as hard as possible if that still gives at
+  // least player_when_to_kick (0.85) of the maximum acceleration, else pull the ball
+  // close to the body for a better kick next cycle.
+  const Vec2 u = vel.with_norm(1.0);
+  const double cross = v.ball.vel.x * -u.y + v.ball.vel.y * u.x;
+  const double along_now = v.ball.vel.x * u.x + v.ball.vel.y * u.y;
+  const double power_speed = rate * s.max_power;
+  const double reachable =
+      std::abs(cross) < power_speed ? along_now + std::sqrt(power_speed * power_speed - cross * cross) : 0.0;
+  if (std::min(reachable, s.ball_speed_max) >= 0.85 * s.ball_accel_max) return accelerate_ball_to(v, vel);
+  // [UvA] kickBallCloseToBody(0) with its default kick ratio 0.16: ball just ahead.
+  return kick_ball_to_spot(v, v.body_deg, 0.16);
+}
+
+}  // namespace testbed::keepaway

@@ -1,0 +1,67 @@
+#pragma once
+// Low-level skills of the framework's players ([FW] BasicPlayer, after UvA Trilearn),
+// computed from a player's own view: predictions of the ball and of running times, and
+// the commands that turn, move, intercept, hold and kick.
+#include <optional>
+
+#include "sims/keepaway/command.hpp"
+#include "sims/keepaway/params.hpp"
+#include "sims/keepaway/perception.hpp"
+
+namespace testbed::keepaway {
+
+// Turn first when the target is more than this far off the body direction
+// ([FW] PlayerSettings "when to turn" angle; spec section 6 GetOpen).
+inline constexpr double kWhenToTurnDeg = 7.0;
+// Ball predictions look this far ahead (spec section 6: fastest teammate, <= 30 cycles).
+inline constexpr int kPredictionCycles = 30;
+
+class Skills {
+ public:
+  explicit Skills(const Params& params);
+
+  // Where the view expects the ball after n cycles of free motion.
+  Vec2 ball_after(const View& v, int n) const;
+  // Cycles player `id` (as the view believes it) needs to get within kickable reach of
+  // `target`: a turn when it is more than 7 degrees off, then dashing from rest.
+  int cycles_to_reach(const View& v, int id, Vec2 target) const;
+
+  struct Interception {
+    int player = -1;  // who gets there first
+    int cycles = kPredictionCycles;
+    Vec2 point;       // where the ball is then
+  };
+  // The first of players [first, last) to reach the ball, by the view's beliefs.
+  Interception fastest_to_ball(const View& v, int first, int last) const;
+
+  Command turn_to_angle(const View& v, double abs_deg) const;
+  Command turn_to_point(const View& v, Vec2 p) const;
+  // Turn if more than 7 degrees off, else dash with the power that arrives (at most 100).
+  Command move_to(const View& v, Vec2 target) const;
+  Command intercept(const View& v) const;
+  std::optional<Command> intercept_close(const View& v) const;
+  Command search() const;
+
+  // Keeps the ball at player_size + ball_size + margin_fraction * kickable_margin from the
+  // body, on the far side of the nearest opponent within 5 m ([FW] holdBall).
+  Command hold_ball(const View& v, double margin_fraction) const;
+  // Kicks the ball to rest, next cycle, at player_size + ball_size + margin_fraction *
+  // kickable_margin from the body in direction abs_deg.
+  Command kick_ball_to_spot(const View& v, double abs_deg, double margin_fraction) const;
+  // Kicks so the ball reaches `target` at `end_speed` m/cycle; when one kick cannot give
+  // the speed, pulls the ball close to the body first (multi-kick pass).
+  Command kick_to(const View& v, Vec2 target, double end_speed) const;
+
+  // Kick power rate of the view's ball position relative to the body (power -> accel).
+  double kick_rate(const View& v) const;
+  bool kickable(const View& v) const;
+
+ private:
+  bool is_opponent(const View& v, int id) const;
+  Command accelerate_ball_to(const View& v, Vec2 vel) const;
+
+  Params params_;
+  std::array<double, 64> run_distance_{};  // metres covered in n cycles of dashing from rest
+};
+
+}  // namespace testbed::keepaway

@@ -1,0 +1,77 @@
+#include "sims/keepaway/state_vars.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace testbed::keepaway {
+
+namespace {
+const Vec2 kCenter{0.0, 0.0};
+
+// Unsigned angle at `at` between a and b, radians in [0, pi].
+double angle_at(Vec2 at, Vec2 a, Vec2 b) {
+  return std::abs(norm_deg((a - at).dir_deg() - (b - at).dir_deg())) * kDegToRad;
+}
+
+template <std::size_t N>
+void sort_by_distance(std::array<int, N>& ids, int count, const View& v) {
+  std::sort(ids.begin(), ids.begin() + count, [&](int a, int b) {
+    const double da = v.players[static_cast<std::size_t>(a)].pos.dist(v.pos);
+    const double db = v.players[static_cast<std::size_t>(b)].pos.dist(v.pos);
+    return da != db ? da < db : a < b;
+  });
+}
+}  // namespace
+
+StateLayout::StateLayout(const Params& p)
+    : dist_to_takers(p.keepers),
+      teammate_to_center(p.keepers + p.takers),
+      taker_to_center(2 * p.keepers - 1 + p.takers),
+      teammate_min_taker_dist(2 * p.keepers - 1 + 2 * p.takers),
+      teammate_min_taker_angle(3 * p.keepers - 2 + 2 * p.takers) {}
+
+std::array<int, kMaxKeepers> teammates_by_distance(const View& v, const Params& p) {
+  std::array<int, kMaxKeepers> ids{};
+  int n = 0;
+  for (int k = 0; k < p.keepers; ++k) {
+    if (k != v.self) ids[static_cast<std::size_t>(n++)] = k;
+  }
+  sort_by_distance(ids, n, v);
+  return ids;
+}
+
+void keeper_state(const View& v, const Params& p, std::span<double> out) {
+  const auto mates = teammates_by_distance(v, p);
+  std::array<int, kMaxTakers> takers{};
+  for (int t = 0; t < p.takers; ++t) takers[static_cast<std::size_t>(t)] = p.keepers + t;
+  sort_by_distance(takers, p.takers, v);
+  auto pos = [&](int id) { return v.players[static_cast<std::size_t>(id)].pos; };
+  const int K = p.keepers, T = p.takers;
+  std::size_t i = 0;
+  out[i++] = v.pos.dist(kCenter);
+  for (int k = 0; k < K - 1; ++k) out[i++] = v.pos.dist(pos(mates[k]));
+  for (int t = 0; t < T; ++t) out[i++] = v.pos.dist(pos(takers[t]));
+  for (int k = 0; k < K - 1; ++k) out[i++] = pos(mates[k]).dist(kCenter);
+  for (int t = 0; t < T; ++t) out[i++] = pos(takers[t]).dist(kCenter);
+  for (int k = 0; k < K - 1; ++k) {
+    double best = 1e300;
+    for (int t = 0; t < T; ++t) best = std::min(best, pos(mates[k]).dist(pos(takers[t])));
+    out[i++] = best;
+  }
+  for (int k = 0; k < K - 1; ++k) {
+    double best = 1e300;
+    for (int t = 0; t < T; ++t) best = std::min(best, angle_at(v.pos, pos(mates[k]), pos(takers[t])));
+    out[i++] = best;
+  }
+}
+
+void end_state(const View& v, const Params& p, std::span<double> out) {
+  const auto mates = teammates_by_distance(v, p);
+  auto pos = [&](int id) { return v.players[static_cast<std::size_t>(id)].pos; };
+  std::size_t i = 0;
+  out[i++] = v.pos.dist(kCenter);
+  for (int k = 0; k < p.keepers - 1; ++k) out[i++] = v.pos.dist(pos(mates[k]));
+  for (int k = 0; k < p.keepers - 1; ++k) out[i++] = pos(mates[k]).dist(kCenter);
+}
+
+}  // namespace testbed::keepaway

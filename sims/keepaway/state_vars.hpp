@@ -1,0 +1,38 @@
+#pragma once
+// The keeper state variables of the framework ([FW] keeperStateVars, spec section 5), in
+// its order, from one keeper's view: 4K + 2T - 3 values (13 for 3v2). Distances in metres;
+// the K - 1 angles in radians (the framework's degrees converted once, per the SI rule).
+#include <array>
+#include <span>
+
+#include "sims/keepaway/params.hpp"
+#include "sims/keepaway/perception.hpp"
+
+namespace testbed::keepaway {
+
+inline constexpr int kMaxStateVars = 4 * kMaxKeepers + 2 * kMaxTakers - 3;
+
+// Other keepers sorted by distance from the viewing keeper (ties by id): the pass
+// targets, action a >= 1 passing to sorted[a - 1].
+std::array<int, kMaxKeepers> teammates_by_distance(const View& v, const Params& p);
+
+// Writes num_state_vars() values into `out`.
+void keeper_state(const View& v, const Params& p, std::span<double> out);
+
+// Index of each group in the state vector, for policies that read it.
+struct StateLayout {
+  int dist_to_center = 0;        // 1
+  int dist_to_teammates = 1;     // K - 1
+  int dist_to_takers;            // T
+  int teammate_to_center;        // K - 1
+  int taker_to_center;           // T
+  int teammate_min_taker_dist;   // K - 1
+  int teammate_min_taker_angle;  // K - 1 (radians)
+  explicit StateLayout(const Params& p);
+};
+
+// The keeper-only end state of specs/sbb.md section 9.4 (2K - 1 values) from keeper
+// `origin`: dist(K, C), dist(K, Ki) for the others sorted by distance, dist(Ki, C).
+void end_state(const View& truth_view_of_origin, const Params& p, std::span<double> out);
+
+}  // namespace testbed::keepaway

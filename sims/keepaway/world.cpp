@@ -1,0 +1,283 @@
+#include "sims/keepaway/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+#include <box2d/box2d.h>
+
+namespace testbed::keepaway {
+
+namespace {
+constexpr double kCycleS = 0.1;
+// Two substeps keep a 3 m/cycle ball at 1.5 m per Box2D step, under b2_maxTranslation (2 m).
+constexpr int kSubsteps = 2;
+
+b2Vec2 to_b2(Vec2 v) { return b2Vec2(static_cast<float>(v.x), static_cast<float>(v.y)); }
+Vec2 from_b2(const b2Vec2& v) { return Vec2{v.x, v.y}; }
+
+// Collects the ids of bodies whose (fat) AABBs touch a query box.
+class IdCollector final : public b2QueryCallback {
+ public:
+  explicit IdCollector(std::vector<int>& out) : out_(out) {}
+  bool ReportFixture(b2Fixture* f) override {
+    out_.push_back(static_cast<int>(f->GetBody()->GetUserData().pointer));
+    return true;
+  }
+
+ private:
+  std::vector<int>& out_;
+};
+}  // namespace
+
+namespace {
+// Box2D 2.4 fills its contact-function table lazily, on the first contact anywhere in the
+// process, without a lock (platform.md section 1). Making one contact on the first World's
+// thread, before any evaluator threads exist, keeps that out of reach of data races.
+void warm_up_box2d() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    b2World w(b2Vec2(0.0f, 0.0f));
+    b2CircleShape c;
+    c.m_radius = 1.0f;
+    b2FixtureDef f;
+    f.shape = &c;
+    f.isSensor = true;
+    b2BodyDef d;
+    d.type = b2_dynamicBody;
+    w.CreateBody(&d)->CreateFixture(&f);
+    w.CreateBody(&d)->CreateFixture(&f);
+    w.Step(0.05f, 1, 1);
+    w.Step(0.05f, 1, 1);
+  });
+}
+}  // namespace
+
+World::World(const Params& params) : params_(params) {
+  warm_up_box2d();
+  world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
+  world_->SetAllowSleeping(false);
+  const int n = params.num_players();
+  players_.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i <= n; ++i) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.allowSleep = false;
+    def.fixedRotation = true;  // body direction is ours, not Box2D's
+    def.linearDamping = 0.0f;  // the server decays after moving; we do that ourselves
+    def.userData.pointer = static_cast<uintptr_t>(i);
+    b2Body* body = world_->CreateBody(&def);
+    b2CircleShape circle;
+    circle.m_radius = static_cast<float>(i < n ? params.server.player_size : params.server.ball_size);
+    b2FixtureDef fixture;
+    fixture.shape = &circle;
+    fixture.density = 1.0f;
+    // Sensors: Box2D reports overlaps but applies no impulses; the server's rule does.
+    fixture.isSensor = true;
+    body->CreateFixture(&fixture);
+    bodies_.push_back(body);
+  }
+  collided_.assign(static_cast<std::size_t>(n + 1), 0);
+}
+
+World::~World() = default;
+
+Mover& World::mover(int index) {
+  return index < num_players() ? static_cast<Mover&>(players_[static_cast<std::size_t>(index)]) : ball_;
+}
+
+void World::sync_body(int index) {
+  // Box2D holds positions in single precision and integrates them; our copy is always
+  // exactly what Box2D holds, so the two never drift apart.
+  Mover& m = mover(index);
+  b2Body* body = bodies_[static_cast<std::size_t>(index)];
+  body->SetTransform(to_b2(m.pos), 0.0f);
+  m.pos = from_b2(body->GetPosition());
+}
+
+void World::place_player(int id, Vec2 pos, double body_deg) {
+  Player& p = players_[static_cast<std::size_t>(id)];
+  p.pos = pos;
+  p.vel = p.accel = Vec2{};
+  p.body_deg = norm_deg(body_deg);
+  p.acted = false;
+  sync_body(id);
+}
+
+void World::place_ball(Vec2 pos, Vec2 vel) {
+  ball_.pos = pos;
+  ball_.vel = vel;
+  ball_.accel = Vec2{};
+  sync_body(num_players());
+}
+
+bool World::kickable(int id) const {
+  return player(id).pos.dist(ball_.pos) <= params_.server.kickable_distance();
+}
+
+void World::dash(int id, double power) {
+  Player& p = players_[static_cast<std::size_t>(id)];
+  if (p.acted) return;
+  p.acted = true;
+  // Forward dashes only: the behaviours never dash backwards, and v14+ servers treat
+  // backward dashes with an extra rate we would otherwise have to model.
+  const double pw = std::clamp(power, 0.0, params_.server.max_power);
+  p.accel += Vec2::polar(params_.server.effort * pw * params_.server.dash_power_rate, p.body_deg);
+}
+
+void World::turn(int id, double moment_deg, Rng& rng) {
+  Player& p = players_[static_cast<std::size_t>(id)];
+  if (p.acted) return;
+  p.acted = true;
+  const ServerParams& s = params_.server;
+  const double moment = std::clamp(moment_deg, s.min_moment, s.max_moment);
+  const double r = s.player_rand * params_.noise.turn;
+  const double noise = r > 0.0 ? rng.uniform(-r, r) : 0.0;
+  p.body_deg = norm_deg(p.body_deg + (1.0 + noise) * moment / (1.0 + s.inertia_moment * p.vel.norm()));
+}
+
+bool World::kick(int id, double power, double dir_deg, Rng& rng) {
+  Player& p = players_[static_cast<std::size_t>(id)];
+  if (p.acted) return false;
+  p.acted = true;
+  if (!kickable(id)) return false;
+  const ServerParams& s = params_.server;
+  const double pw = std::clamp(power, 0.0, s.max_power);
+  const Vec2 rel = ball_.pos - p.pos;
+  const double dir_diff = std::abs(norm_deg(rel.dir_deg() - p.body_deg));
+  const double dist_diff = std::max(0.0, rel.norm() - s.player_size - s.ball_size);
+  // Effective kick power (rcssserver player.cpp, spec section 3.3).
+  const double eff = 1.0 - 0.25 * dir_diff / 180.0 - 0.25 * dist_diff / s.kickable_margin;
+  Vec2 accel = Vec2::polar(eff * pw * s.kick_power_rate, p.body_deg + norm_deg(dir_deg));
+  const double kick_rand = s.kick_rand * params_.noise.kick;
+  if (kick_rand > 0.0) {
+    // v12+ kick noise: a vector of length U(0, kick_rand (power/max) (pos_rate + speed_rate)).
+    const double pos_rate = 0.5 + 0.25 * (dir_diff / 180.0 + dist_diff / s.kickable_margin);
+    const double speed_rate = 0.5 + 0.5 * (ball_.vel.norm() / (s.ball_speed_max * s.ball_decay));
+    const double max_rand = kick_rand * (pw / s.max_power) * (pos_rate + speed_rate);
+    const double len = rng.uniform(0.0, max_rand);
+    accel += Vec2::polar(len, rng.uniform(-180.0, 180.0));
+  }
+  ball_.accel += accel;
+  return true;
+}
+
+void World::move(Mover& m, double accel_max, double speed_max, double rand, Rng& rng) {
+  // rcssserver MPObject::_inc: clip the acceleration, add it, clip the speed, add noise.
+  if (m.accel.x != 0.0 || m.accel.y != 0.0) {
+    if (m.accel.norm() > accel_max) m.accel = m.accel.with_norm(accel_max);
+    m.vel += m.accel;
+    if (m.vel.norm() > speed_max) m.vel = m.vel.with_norm(speed_max);
+  }
+  if (rand > 0.0) {
+    const double r = rand * m.vel.norm();
+    if (params_.server.movement_noise == MovementNoise::polar) {
+      const double len = rng.uniform(0.0, r);
+      m.vel += Vec2::polar(len, rng.uniform(-180.0, 180.0));
+    } else {
+      const double nx = rng.uniform(-r, r);
+      const double ny = rng.uniform(-r, r);
+      m.vel += Vec2{nx, ny};
+    }
+  }
+  m.accel = Vec2{};
+}
+
+void World::integrate() {
+  const int n = num_players();
+  for (int i = 0; i <= n; ++i) {
+    bodies_[static_cast<std::size_t>(i)]->SetLinearVelocity(to_b2(mover(i).vel * (1.0 / kCycleS)));
+  }
+  // Zero damping, no gravity, sensors only: each substep is exactly x += h v.
+  for (int k = 0; k < kSubsteps; ++k) world_->Step(static_cast<float>(kCycleS / kSubsteps), 1, 1);
+  for (int i = 0; i <= n; ++i) mover(i).pos = from_b2(bodies_[static_cast<std::size_t>(i)]->GetPosition());
+}
+
+void World::gather_candidates(bool from_contacts) {
+  candidates_.clear();
+  if (from_contacts) {
+    // After a step, Box2D's contact list holds every pair whose fat AABBs overlap.
+    for (b2Contact* c = world_->GetContactList(); c != nullptr; c = c->GetNext()) {
+      int a = static_cast<int>(c->GetFixtureA()->GetBody()->GetUserData().pointer);
+      int b = static_cast<int>(c->GetFixtureB()->GetBody()->GetUserData().pointer);
+      if (a > b) std::swap(a, b);
+      candidates_.emplace_back(a, b);
+    }
+  } else {
+    // After bodies were pushed, the tree is current but the contact list is not yet.
+    const int n = num_players();
+    for (int i = 0; i <= n; ++i) {
+      const double r = i < n ? params_.server.player_size : params_.server.ball_size;
+      const Vec2 p = mover(i).pos;
+      b2AABB box;
+      box.lowerBound = to_b2(p - Vec2{r, r});
+      box.upperBound = to_b2(p + Vec2{r, r});
+      hits_.clear();
+      IdCollector collect(hits_);
+      world_->QueryAABB(&collect, box);
+      for (int j : hits_) {
+        if (j > i) candidates_.emplace_back(i, j);
+      }
+    }
+  }
+  // Sorted, so the order of resolution never depends on Box2D's internal lists.
+  std::sort(candidates_.begin(), candidates_.end());
+  candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
+}
+
+void World::resolve_overlaps() {
+  const int n = num_players();
+  const ServerParams& s = params_.server;
+  std::fill(collided_.begin(), collided_.end(), 0);
+  auto radius = [&](int i) { return i < n ? s.player_size : s.ball_size; };
+  // The server's rule: push overlapping pairs apart symmetrically about their midpoint,
+  // up to 10 passes.
+  for (int pass = 0; pass < 10; ++pass) {
+    gather_candidates(pass == 0);
+    bool any = false;
+    for (auto [a, b] : candidates_) {
+      Mover& ma = mover(a);
+      Mover& mb = mover(b);
+      const double min_dist = radius(a) + radius(b);
+      const Vec2 d = mb.pos - ma.pos;
+      const double dist = d.norm();
+      if (dist >= min_dist) continue;
+      any = true;
+      const Vec2 mid = (ma.pos + mb.pos) * 0.5;
+      const Vec2 u = dist > 0.0 ? d * (1.0 / dist) : Vec2{1.0, 0.0};
+      ma.pos = mid - u * (0.5 * min_dist);
+      mb.pos = mid + u * (0.5 * min_dist);
+      sync_body(a);
+      sync_body(b);
+      collided_[static_cast<std::size_t>(a)] = collided_[static_cast<std::size_t>(b)] = 1;
+    }
+    if (!any) break;
+  }
+  // Each object in a collision this cycle bounces back at a tenth of its speed (once per
+  // cycle, however many passes it took part in).
+  for (int i = 0; i <= n; ++i) {
+    if (collided_[static_cast<std::size_t>(i)] != 0) mover(i).vel *= -0.1;
+  }
+}
+
+void World::step(Rng& rng) {
+  const ServerParams& s = params_.server;
+  const double move_scale = params_.noise.movement;
+  for (Player& p : players_) move(p, s.player_accel_max, s.player_speed_max, s.player_rand * move_scale, rng);
+  move(ball_, s.ball_accel_max, s.ball_speed_max, s.ball_rand * move_scale, rng);
+  integrate();
+  resolve_overlaps();
+  for (Player& p : players_) {
+    p.vel *= s.player_decay;
+    p.acted = false;
+  }
+  ball_.vel *= s.ball_decay;
+}
+
+void World::copy_state(const World& other) {
+  players_ = other.players_;
+  ball_ = other.ball_;
+  for (int i = 0; i <= num_players(); ++i) sync_body(i);
+}
+
+}  // namespace testbed::keepaway
