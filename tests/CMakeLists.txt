@@ -15,7 +15,13 @@ add_executable(testbed_tests
   sims/acrobot/episode_test.cpp
   sims/acrobot/params_test.cpp
   sims/acrobot/start_states_test.cpp
-  sims/acrobot/trajectory_test.cpp)
+  sims/acrobot/trajectory_test.cpp
+  sims/keepaway/calibration_test.cpp
+  sims/keepaway/episode_test.cpp
+  sims/keepaway/referee_test.cpp
+  sims/keepaway/state_vars_test.cpp
+  sims/keepaway/trajectory_test.cpp
+  sims/keepaway/world_test.cpp)
 target_include_directories(testbed_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(testbed_tests PRIVATE testbed_cli GTest::gtest_main)
 # The CLI tests run the real executable.

@@ -10,6 +10,7 @@
 
 #include "core/json_file.hpp"
 #include "sims/acrobot/trajectory.hpp"
+#include "sims/keepaway/trajectory.hpp"
 
 namespace testbed {
 namespace {
@@ -63,7 +64,8 @@ TEST_F(Cli, VersionNamesTheCommit) {
 }
 
 TEST_F(Cli, EveryCommandHasHelp) {
-  for (const char* cmd : {"--help", "acrobot --help", "acrobot run --help", "crossval --help", "bench --help"}) {
+  for (const char* cmd : {"--help", "acrobot --help", "acrobot run --help", "keepaway --help", "keepaway eval --help",
+                          "crossval --help", "bench --help"}) {
     const Result r = run(cmd);
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("usage: testbed"), std::string::npos) << cmd;
@@ -184,6 +186,73 @@ TEST_F(Cli, BenchRunsAndReportsRatios) {
   const Json j = Json::parse(r.out);
   EXPECT_EQ(j["rows"].size(), 6u);
   EXPECT_EQ(j["ratios"].size(), 4u);
+}
+
+TEST_F(Cli, KeepawayEvalJsonHasTheDocumentedKeysAndIgnoresThreads) {
+  const Result one = run("keepaway eval --policy random --episodes 60 --seed 5 --json");
+  const Result two = run("keepaway eval --policy random --episodes 60 --seed 5 --threads 2 --json");
+  ASSERT_EQ(one.code, 0) << one.err;
+  ASSERT_EQ(two.code, 0) << two.err;
+  const Json a = Json::parse(one.out), b = Json::parse(two.out);
+  for (const char* key : {"episodes", "mean_s", "stderr_s", "std_s", "out_fraction", "taken_fraction",
+                          "sim_hours", "wall_s", "x_realtime"}) {
+    EXPECT_TRUE(a.contains(key)) << key;
+  }
+  EXPECT_EQ(a["episodes"], 60);
+  EXPECT_EQ(a["mean_s"], b["mean_s"]);  // bit-identical whatever the thread count
+  EXPECT_EQ(a["std_s"], b["std_s"]);
+  EXPECT_DOUBLE_EQ(a["out_fraction"].get<double>() + a["taken_fraction"].get<double>(), 1.0);
+}
+
+TEST_F(Cli, KeepawayEvalWritesEpisodesAndTrajectory) {
+  const Result r = run("keepaway eval --policy hand-coded --episodes 7 --episodes-out eps.jsonl --record t.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(dir_ / "eps.jsonl");
+  std::string line;
+  int lines = 0;
+  while (std::getline(in, line)) {
+    const Json j = Json::parse(line);
+    EXPECT_EQ(j["episode"], lines);
+    EXPECT_EQ(j["end_state"].size(), 5u);
+    ++lines;
+  }
+  EXPECT_EQ(lines, 7);
+  const keepaway::KeepawayTrajectory t = keepaway::load_keepaway_trajectory(dir_ / "t.json");
+  EXPECT_EQ(t.policy, "hand-coded");
+  EXPECT_FALSE(t.frames.empty());
+}
+
+TEST_F(Cli, KeepawayBadInputExitsTwo) {
+  struct Case {
+    std::string args, expect;
+  };
+  const Case cases[] = {
+      {"keepaway eval --field 4", "must be a finite number from 5 to 100"},
+      {"keepaway eval --keepers 1", "must be an integer from 2 to 11"},
+      {"keepaway eval --takers 0", "must be an integer from 1 to 11"},
+      {"keepaway eval --policy best", "unknown policy 'best' (allowed: random, always-hold, hand-coded)"},
+      {"keepaway eval --profile v20", "must be one of \"v19\", \"classic\""},
+      {"keepaway eval --noise maybe", "must be one of \"on\", \"off\""},
+      {"keepaway eval --set keepaway.speed=2", "unknown key 'keepaway.speed'"},
+      {"keepaway eval --noise off --set keepaway.kick_noise=1", "turns every noise source off"},
+      {"keepaway eval --episodes 0", "--episodes: '0' must be an integer from 1"},
+      {"keepaway eval --threads 0", "--threads: '0' must be an integer from 1"},
+      {"keepaway eval --episodes 3 --record no/dir/t.json", "no/dir/t.json"},
+      {"keepaway dance", "unknown subcommand 'dance'"},
+  };
+  for (const Case& c : cases) {
+    const Result r = run(c.args);
+    EXPECT_EQ(r.code, 2) << c.args;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\nstderr: " << r.err;
+  }
+}
+
+TEST_F(Cli, BenchKeepawayReportsTheRatio) {
+  const Result r = run("bench keepaway --repeats 1 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Json j = Json::parse(r.out);
+  EXPECT_GT(j["cycle_over_raw_best"].get<double>(), 0.0);
+  EXPECT_GT(j["x_realtime_per_core"].get<double>(), 0.0);
 }
 
 }  // namespace
