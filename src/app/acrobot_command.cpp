@@ -123,19 +123,7 @@ int run(std::span<const std::string> args) {
 }  // namespace
 
 int acrobot_command(std::span<const std::string> args) {
-  const char* usage =
-      "usage: testbed acrobot run [options]\n\n"
-      "subcommands:\n"
-      "  run    run one acrobot episode with a baseline policy (see 'testbed acrobot run --help')\n";
-  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
-    std::fputs(usage, stdout);
-    return 0;
-  }
-  if (args.empty()) throw UsageError("testbed acrobot: missing subcommand (allowed: run)");
-  if (args[0] != "run") {
-    throw UsageError("testbed acrobot: unknown subcommand '" + args[0] + "' (allowed: run)");
-  }
-  return run(args.subspan(1));
+  return run_subcommand("testbed acrobot", {{"run", "run one acrobot episode with a baseline policy", run}}, args);
 }
 
 }  // namespace testbed::cli

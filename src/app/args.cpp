@@ -91,6 +91,24 @@ std::string ArgParser::help() const {
   return s.str();
 }
 
+int run_subcommand(const std::string& command, std::initializer_list<Subcommand> subcommands,
+                   std::span<const std::string> args) {
+  std::string allowed;
+  for (const Subcommand& s : subcommands) allowed += (allowed.empty() ? "" : ", ") + std::string(s.name);
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+    std::printf("usage: %s <subcommand> [options]\n\nsubcommands:\n", command.c_str());
+    for (const Subcommand& s : subcommands) {
+      std::printf("  %-8s %s (see '%s %s --help')\n", s.name, s.summary, command.c_str(), s.name);
+    }
+    return 0;
+  }
+  if (args.empty()) throw UsageError(command + ": missing subcommand (allowed: " + allowed + ")");
+  for (const Subcommand& s : subcommands) {
+    if (args[0] == s.name) return s.run(args.subspan(1));
+  }
+  throw UsageError(command + ": unknown subcommand '" + args[0] + "' (allowed: " + allowed + ")");
+}
+
 double parse_finite(const std::string& flag, const std::string& text) {
   const char* begin = text.c_str();
   char* end = nullptr;

@@ -3,6 +3,7 @@
 // UsageError naming the command, the flag and what is allowed (the CLI exits 2).
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <span>
 #include <string>
 #include <vector>
@@ -42,6 +43,16 @@ class ArgParser {
   std::vector<Option> options_;
   std::vector<Positional> positionals_;
 };
+
+// A command with subcommands ("testbed acrobot run"): prints the list for --help, and
+// names the allowed subcommands when the one given is missing or unknown.
+struct Subcommand {
+  const char* name;
+  const char* summary;
+  int (*run)(std::span<const std::string> args);
+};
+int run_subcommand(const std::string& command, std::initializer_list<Subcommand> subcommands,
+                   std::span<const std::string> args);
 
 // Value parsers for option callbacks; errors name the flag.
 double parse_finite(const std::string& flag, const std::string& text);

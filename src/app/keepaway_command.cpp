@@ -153,17 +153,8 @@ int eval(std::span<const std::string> args) {
 }  // namespace
 
 int keepaway_command(std::span<const std::string> args) {
-  const char* usage =
-      "usage: testbed keepaway eval [options]\n\n"
-      "subcommands:\n"
-      "  eval   play keepaway episodes with a baseline policy (see 'testbed keepaway eval --help')\n";
-  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
-    std::fputs(usage, stdout);
-    return 0;
-  }
-  if (args.empty()) throw UsageError("testbed keepaway: missing subcommand (allowed: eval)");
-  if (args[0] != "eval") throw UsageError("testbed keepaway: unknown subcommand '" + args[0] + "' (allowed: eval)");
-  return eval(args.subspan(1));
+  return run_subcommand("testbed keepaway", {{"eval", "play keepaway episodes with a baseline policy", eval}},
+                        args);
 }
 
 }  // namespace testbed::cli
