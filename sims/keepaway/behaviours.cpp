@@ -46,9 +46,9 @@ Command Behaviours::keeper_with_ball(const View& v, int action) const {
   return skills_.kick_to(v, v.players[static_cast<std::size_t>(target)].pos, params_.pass_end_speed);
 }
 
-Command Behaviours::keeper_without_ball(const View& v) const {
+Command Behaviours::keeper_without_ball(const View& v, InterceptMemory& memory) const {
   const Skills::Interception fastest = skills_.fastest_to_ball(v, 0, params_.keepers);
-  if (fastest.player == v.self) return skills_.intercept(v);
+  if (fastest.player == v.self) return skills_.intercept(v, memory);
   return get_open(v, fastest.point);
 }
 
@@ -83,7 +83,7 @@ Command Behaviours::get_open(const View& v, Vec2 pass_from) const {
   return skills_.move_to(v, point);
 }
 
-Command Behaviours::taker(const View& v) const {
+Command Behaviours::taker(const View& v, InterceptMemory& memory) const {
   if (ball_lost(v)) return skills_.search();
   // Takers ordered by their distance to the ball.
   std::array<int, kMaxTakers> order{};
@@ -95,7 +95,7 @@ Command Behaviours::taker(const View& v) const {
   });
   if (skills_.kickable(v) && order[0] == v.self) return skills_.hold_ball(v, 0.3);  // [FW] holdBall(0.3)
   // (order[0] is the taker closest to the ball: the framework's "closest teammate".)
-  if (params_.takers > 2 && order[0] != v.self && order[1] != v.self) return mark(v);
+  if (params_.takers > 2 && order[0] != v.self && order[1] != v.self) return mark(v, memory);
   // A teammate has it (it is the player closest to the ball, within kicking distance):
   // don't mess with it, face the ball.
   int closest = -1;
@@ -110,10 +110,10 @@ Command Behaviours::taker(const View& v) const {
   if (closest >= params_.keepers && closest != v.self && closest_dist <= params_.server.kickable_distance()) {
     return skills_.turn_to_point(v, v.ball.pos);
   }
-  return skills_.intercept(v);
+  return skills_.intercept(v, memory);
 }
 
-Command Behaviours::mark(const View& v) const {
+Command Behaviours::mark(const View& v, InterceptMemory& memory) const {
   // The keeper nearest the ball holds it; mark the other keeper with the fewest takers in
   // the cone from the holder to it, 4 m from it towards the ball (AB05's BlockPass).
   int holder = 0;
@@ -142,7 +142,7 @@ Command Behaviours::mark(const View& v) const {
       target_dist = d;
     }
   }
-  if (target < 0) return skills_.intercept(v);
+  if (target < 0) return skills_.intercept(v, memory);
   const Vec2 kp = v.players[static_cast<std::size_t>(target)].pos;
   const Vec2 spot = kp + (v.ball.pos - kp).with_norm(std::min(4.0, kp.dist(v.ball.pos)));
   if (v.pos.dist(spot) < 1.0) return skills_.turn_to_point(v, v.ball.pos);

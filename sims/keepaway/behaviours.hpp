@@ -26,15 +26,15 @@ class Behaviours {
   // Keeper with the ball: action 0 = HoldBall, a >= 1 = pass to the a-th nearest teammate.
   Command keeper_with_ball(const View& v, int action) const;
   // Keeper without the ball: GoToBall if it believes it is the fastest teammate, else GetOpen.
-  Command keeper_without_ball(const View& v) const;
+  Command keeper_without_ball(const View& v, InterceptMemory& memory) const;
   // GetOpen towards the best candidate point for a pass from `pass_from`.
   Command get_open(const View& v, Vec2 pass_from) const;
   Vec2 get_open_point(const View& v, Vec2 pass_from) const;
 
-  Command taker(const View& v) const;
+  Command taker(const View& v, InterceptMemory& memory) const;
 
  private:
-  Command mark(const View& v) const;
+  Command mark(const View& v, InterceptMemory& memory) const;
 
   Params params_;
   Skills skills_;

@@ -13,6 +13,7 @@ KeepawayEpisode::KeepawayEpisode(const Params& params)
   views_.resize(n);
   said_.resize(k);
   commands_.resize(n);
+  intercepts_.resize(n);
   last_action_.assign(k, 0);
   last_action_at_.assign(k, -2);
   kickers_.reserve(n);
@@ -55,6 +56,7 @@ void KeepawayEpisode::reset(std::span<const double> start, Rng rng) {
     models_[static_cast<std::size_t>(i)].reset(i, static_cast<int>(rng_.below(3)));
   }
   for (Message& m : said_) m = Message{};
+  for (InterceptMemory& m : intercepts_) m = InterceptMemory{};
   std::fill(last_action_.begin(), last_action_.end(), 0);
   std::fill(last_action_at_.begin(), last_action_at_.end(), -2);
   cycle_ = 0;
@@ -130,14 +132,14 @@ void KeepawayEpisode::advance() {
       const View& v = views_[static_cast<std::size_t>(scan_)];
       Command& cmd = commands_[static_cast<std::size_t>(scan_)];
       if (scan_ >= K) {
-        cmd = behaviours_.taker(v);
+        cmd = behaviours_.taker(v, intercepts_[static_cast<std::size_t>(scan_)]);
         continue;
       }
       const auto k = static_cast<std::size_t>(scan_);
       if (behaviours_.ball_lost(v)) {
         cmd = behaviours_.skills().search();
       } else if (!behaviours_.skills().kickable(v)) {
-        cmd = behaviours_.keeper_without_ball(v);
+        cmd = behaviours_.keeper_without_ball(v, intercepts_[k]);
       } else {
         int action = 0;
         if (last_action_at_[k] == cycle_ - 1 && last_action_[k] > 0) {

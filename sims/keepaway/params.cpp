@@ -40,7 +40,7 @@ Params read_params(ConfigReader& config) {
         config.choice(scales[3], "noisy", {"noisy", "full"}) == "full" ? Perception::full : Perception::noisy;
   }
   p.pass_end_speed = config.real("keepaway.pass_end_speed", 1.2, 0.1, 3.0);
-  p.max_cycles = config.integer("keepaway.max_cycles", 0, 0, 1000000000);
+  p.max_cycles = config.integer("keepaway.max_cycles", 36000, 0, 1000000000);
   return p;
 }
 

@@ -37,8 +37,11 @@ struct Params {
   // [FW] BasicPlayer: built-in pass_end_speed 1.2 m/cycle (the shipped player.conf says
   // 1.7, but the scripts never load it; spec section 6).
   double pass_end_speed = 1.2;
-  // Optional cap on an episode's length in cycles; 0 = none (the server has none).
-  long max_cycles = 0;
+  // Cap on an episode's length in cycles (reported as end cause "limit"); 0 = none, as
+  // the server. The default, one simulated hour, is far beyond any baseline's episodes
+  // but ends the rare deadlock (e.g. takers dithering against a holder with full-state
+  // perception) instead of running forever.
+  long max_cycles = 36000;
 
   int num_players() const { return keepers + takers; }
   int num_state_vars() const { return 4 * keepers + 2 * takers - 3; }

@@ -10,38 +10,56 @@ namespace testbed::keepaway {
 namespace {
 double quantise(double v, double q) { return std::rint(v / q) * q; }
 
-// What one see reports about an object, turned back into a global belief.
-Belief observe(const View& self, const Mover& obj, bool with_velocity, double body_deg,
-               bool with_body, long now) {
+// The log-distance step of the server's distance quantisation (quantize_step 0.1).
+double log_step(double d) { return std::rint(std::log(d + 1e-10) / 0.1); }
+
+// What one see reports about an object, turned back into a global belief, plus the
+// quantisation cell it fell in (log step and the unit vector of the reported direction).
+struct Seen {
+  Belief belief;
+  double step = 0.0;
+  Vec2 dir;
+};
+
+Seen observe(const View& self, const Mover& obj, bool with_velocity, double body_deg, bool with_body,
+             long now) {
   const Vec2 rel = obj.pos - self.pos;
   const double d = rel.norm();
-  const double dq = quantise_distance(d);
+  Seen seen;
+  seen.step = log_step(d);
+  // rcssserver visualsenderplayer.cpp: Quantize(exp(Quantize(log(d + EPS), 0.1)), 0.1).
+  const double dq = quantise(std::exp(seen.step * 0.1), 0.1);
   const double dir_q = quantise(norm_deg(rel.dir_deg() - self.body_deg), 1.0);
-  const double dir_abs = self.body_deg + dir_q;
-  Belief b;
+  seen.dir = Vec2::polar(1.0, self.body_deg + dir_q);
+  Belief& b = seen.belief;
   b.time = now;
-  b.pos = self.pos + Vec2::polar(dq, dir_abs);
+  b.pos = self.pos + seen.dir * dq;
   if (with_velocity && d > 0.0) {
     const Vec2 rv = obj.vel - self.vel;
     const Vec2 e = rel * (1.0 / d);
-    const Vec2 perp{-e.y, e.x};
-    const double dist_chng = rv.x * e.x + rv.y * e.y;
-    const double dir_chng = (rv.x * perp.x + rv.y * perp.y) / d * kRadToDeg;
+    const double dist_chng = rv.dot(e);
+    const double dir_chng = rv.dot(Vec2{-e.y, e.x}) / d * kRadToDeg;
     const double dist_chng_q = quantise(dist_chng, 0.02 * dq);
     const double dir_chng_q = quantise(dir_chng, 0.1);
-    const Vec2 eq = Vec2::polar(1.0, dir_abs);
-    const Vec2 perp_q{-eq.y, eq.x};
-    b.vel = self.vel + eq * dist_chng_q + perp_q * (dir_chng_q * kDegToRad * dq);
+    const Vec2 perp_q{-seen.dir.y, seen.dir.x};
+    b.vel = self.vel + seen.dir * dist_chng_q + perp_q * (dir_chng_q * kDegToRad * dq);
   }
   if (with_body) b.body_deg = quantise(norm_deg(body_deg), 1.0);
-  return b;
+  return seen;
+}
+
+// True when `p` falls in the cell `seen` reports: the same log-distance step and within
+// half a degree of the reported direction (tested without atan2).
+bool in_cell(const View& self, const Seen& seen, Vec2 p) {
+  static const double sin_half_degree = std::sin(0.5 * kDegToRad);
+  const Vec2 r = p - self.pos;
+  const double len = r.norm();
+  return log_step(len) == seen.step && r.dot(seen.dir) > 0.0 &&
+         std::abs(seen.dir.x * r.y - seen.dir.y * r.x) <= sin_half_degree * len;
 }
 }  // namespace
 
-double quantise_distance(double d) {
-  // rcssserver visualsenderplayer.cpp: Quantize(exp(Quantize(log(d + EPS), 0.1)), 0.1).
-  return quantise(std::exp(quantise(std::log(d + 1e-10), 0.1)), 0.1);
-}
+double quantise_distance(double d) { return quantise(std::exp(log_step(d) * 0.1), 0.1); }
 
 void true_view(const World& truth, int self, long cycle, View& view) {
   view.self = self;
@@ -94,16 +112,6 @@ void WorldModel::sense(const World& truth, long cycle, const Params& params) {
   }
 }
 
-namespace {
-// True when `a` and `b` fall in the same cell of the server's distance and direction
-// quantisation as seen from `self`.
-bool same_cell(const View& self, Vec2 a, Vec2 b) {
-  const Vec2 ra = a - self.pos, rb = b - self.pos;
-  return quantise_distance(ra.norm()) == quantise_distance(rb.norm()) &&
-         std::rint(norm_deg(ra.dir_deg() - self.body_deg)) == std::rint(norm_deg(rb.dir_deg() - self.body_deg));
-}
-}  // namespace
-
 void WorldModel::see(const World& truth, const Params& params) {
   const long now = view_.now;
   // The prediction from the last cycle is kept where it is consistent with what the see
@@ -111,19 +119,19 @@ void WorldModel::see(const World& truth, const Params& params) {
   // The see's velocity always replaces the predicted one.
   const View before = view_;
   predict(params);
-  auto fuse = [&](Belief seen, const Belief& predicted, Vec2 truth_pos, bool had_belief) {
-    if (had_belief && same_cell(view_, predicted.pos, truth_pos)) seen.pos = predicted.pos;
-    return seen;
+  auto fuse = [&](const Seen& seen, const Belief& predicted, bool had_belief) {
+    Belief b = seen.belief;
+    if (had_belief && in_cell(view_, seen, predicted.pos)) b.pos = predicted.pos;
+    return b;
   };
-  view_.ball = fuse(observe(view_, truth.ball(), true, 0.0, false, now), view_.ball, truth.ball().pos,
-                    before.ball.time > now - 3);
+  view_.ball = fuse(observe(view_, truth.ball(), true, 0.0, false, now), view_.ball, before.ball.time > now - 3);
   for (int i = 0; i < truth.num_players(); ++i) {
     if (i == view_.self) continue;
     const Player& p = truth.player(i);
     Belief& slot = view_.players[static_cast<std::size_t>(i)];
     const bool known = before.players[static_cast<std::size_t>(i)].time > now - 3;
     const bool close = p.pos.dist(view_.pos) <= kUnumFarLength;
-    Belief b = fuse(observe(view_, p, close, p.body_deg, close, now), slot, p.pos, known);
+    Belief b = fuse(observe(view_, p, close, p.body_deg, close, now), slot, known);
     if (!close) {
       // Beyond unum_far_length the server sends no velocity or body direction: keep the
       // old body estimate and assume the player stands.

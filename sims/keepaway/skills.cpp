@@ -140,23 +140,96 @@ std::optional<Command> Skills::intercept_close(const View& v) const {
   return std::nullopt;
 }
 
-Command Skills::intercept(const View& v) const {
-  if (auto close = intercept_close(v)) return *close;
-  // [UvA] getInterceptionPointBall: look no further than two cycles past the fastest
-  // opponent's time to the ball; if we cannot be there by then, go to where the ball
-  // will be when that opponent reaches it (for a ball an opponent holds: the ball itself).
-  const bool keeper = v.self < params_.keepers;
-  const Interception opp = keeper ? fastest_to_ball(v, params_.keepers, params_.num_players())
-                                  : fastest_to_ball(v, 0, params_.keepers);
-  const int horizon = std::min(kPredictionCycles, opp.cycles + 2);
-  const double decay = params_.server.ball_decay;
-  Vec2 ball = v.ball.pos, vel = v.ball.vel;
-  for (int n = 0; n <= horizon; ++n) {
-    if (cycles_to_reach(v, v.self, ball) <= n) return move_to(v, ball);
-    ball += vel;
-    vel *= decay;
+Command Skills::intercept(const View& v, InterceptMemory& memory) const {
+  // [FW] BasicPlayer::intercept: the close intercept when it applies within two cycles,
+  // else WorldModel::predictCommandToInterceptBall: for each point of the ball's path
+  // (up to 30 cycles, and 20 past the first reachable one) simulate moving there; take the
+  // first reachable point, or a safer or the remembered one close to it.
+  const ServerParams& s = params_.server;
+  const double max_kick = s.kickable_distance();
+  const std::optional<Command> close = intercept_close(v);
+  if (v.now - memory.time > 2) memory.point = Vec2{1e9, 1e9};
+  memory.time = v.now;
+  const BodyState me{v.pos, v.vel, v.body_deg};
+  const double decay = s.player_decay;
+  int first = -1, best = -1, old = -1;
+  double old_gap = 100.0, safest = 10.0;
+  Vec2 ball = v.ball.pos, ball_vel = v.ball.vel, prev = v.ball.pos;
+  for (int n = 0; n <= kPredictionCycles && (first < 0 || n <= first + 20); ++n) {
+    if (n > 0) {
+      prev = ball;
+      ball += ball_vel;
+      ball_vel *= s.ball_decay;
+    }
+    if (std::abs(ball.x) > params_.length / 2.0 + 5.0 || std::abs(ball.y) > params_.width / 2.0 + 5.0) break;
+    const Vec2 speed = n == 0 ? v.ball.vel : ball - prev;
+    const int k = std::min(n, 4);
+    const Vec2 rolled = v.pos + v.vel * ((1.0 - std::pow(decay, k)) / (1.0 - decay));
+    if (rolled.dist(ball) / s.player_speed_max > n + max_kick) continue;
+    BodyState sim = me;
+    for (int i = 0; i < n; ++i) predict_move(sim, move_to_in(sim, ball, n - i, 2.5));
+    const double gap = sim.pos.dist(ball);
+    if (gap >= max_kick) continue;
+    if (first < 0) first = best = n;
+    if (ball.dist(memory.point) < std::min(1.0, old_gap) && gap < 0.7 * max_kick && speed.norm() > 0.6) {
+      old = n;
+      safest = gap;
+      old_gap = ball.dist(memory.point);
+    } else if (gap < safest && safest > 0.5 * max_kick && (n <= best + 3 || (old >= 0 && n <= old + 3))) {
+      best = n;
+      safest = gap;
+      if (old == best - 1) old = best;
+    }
   }
-  return move_to(v, ball_after(v, opp.cycles));
+  const int chosen = (old >= 0 && !(best > old + 2)) ? old : (first >= 0 ? first : kPredictionCycles);
+  const Vec2 point = ball_after(v, chosen);
+  memory.point = point;
+  if (chosen < 3 && close) return *close;
+  const int k = std::min(chosen, 4);
+  const Vec2 rolled = v.pos + v.vel * ((1.0 - std::pow(decay, k)) / (1.0 - decay));
+  // Already where the ball will be: do not move (the framework then turns to face +x).
+  if (rolled.dist(point) < 0.5) return turn_to_angle(v, 0.0);
+  return move_to_in(me, point, std::max(1, chosen), 2.5);
+}
+
+Command Skills::move_to_in(const BodyState& b, Vec2 target, int cycles, double dist_back) const {
+  // [FW] WorldModel::predictCommandToMoveToPos / predictCommandTurnTowards: turn only when
+  // the target lies farther than 0.9 (2 beyond 10 m, 3 beyond 20 m) kickable distances
+  // from the body line, seen from where the player will have rolled to after
+  // min(cycles, 4) cycles, or behind and farther than dist_back; otherwise dash with the
+  // power that arrives in `cycles` cycles.
+  const ServerParams& s = params_.server;
+  const int k = std::min(cycles, 4);
+  const Vec2 rolled = b.pos + b.vel * ((1.0 - std::pow(s.player_decay, k)) / (1.0 - s.player_decay));
+  const Vec2 to = target - rolled;
+  const Vec2 body = Vec2::polar(1.0, b.body_deg);
+  const double off_line = std::abs(body.x * to.y - body.y * to.x);
+  const double dist = b.pos.dist(target);
+  const double ratio = dist > 20.0 ? 3.0 : dist > 10.0 ? 2.0 : 0.9;
+  if (off_line > ratio * s.kickable_distance() || (to.norm() > dist_back && to.dot(body) < 0.0)) {
+    const double moment = norm_deg(to.dir_deg() - b.body_deg) * (1.0 + s.inertia_moment * b.vel.norm());
+    return Command::turn(std::clamp(moment, s.min_moment, s.max_moment));
+  }
+  // [UvA] getPowerForDash: the first speed that covers the distance along the body in
+  // `cycles` cycles, d (1 - decay) / (1 - decay^cycles), capped, less the current speed.
+  const double along = (target - b.pos).dot(body);
+  const double first =
+      std::min(along * (1.0 - s.player_decay) / (1.0 - std::pow(s.player_decay, cycles)), s.player_speed_max);
+  double power = (first - b.vel.dot(body)) / (s.dash_power_rate * s.effort);
+  if (power < 0.0) power /= s.back_dash_rate;  // backward dashes push at back_dash_rate
+  return Command::dash(std::clamp(power, s.min_power, s.max_power));
+}
+
+void Skills::predict_move(BodyState& b, const Command& c) const {
+  const ServerParams& s = params_.server;
+  if (c.kind == Command::Kind::turn) {
+    b.body_deg = norm_deg(b.body_deg + c.moment / (1.0 + s.inertia_moment * b.vel.norm()));
+  } else if (c.kind == Command::Kind::dash) {
+    b.vel += Vec2::polar(dash_acceleration(s, c.power), b.body_deg);
+    if (b.vel.norm() > s.player_speed_max) b.vel = b.vel.with_norm(s.player_speed_max);
+  }
+  b.pos += b.vel;
+  b.vel *= s.player_decay;
 }
 
 // [FW/UvA] searchBall turns by the visible angle; with 360-degree vision a quarter turn.
@@ -214,17 +287,44 @@ Command Skills::hold_ball(const View& v, double margin_fraction) const {
   const double dist = s.player_size + s.ball_size + margin_fraction * s.kickable_margin;
   const Vec2 spot = me_next + Vec2::polar(dist, angle);
   const Vec2 ball_next = v.ball.pos + v.ball.vel;
-  if (ball_next.dist(spot) < 0.3 && ball_next.dist(me_next) < s.kickable_distance() - kReachSlack) {
+  // The ball already sits near the spot and stays well inside reach: just turn.
+  if (v.ball.pos.dist(spot) < 0.3 && ball_next.dist(me_next) < 0.85 * s.kickable_distance()) {
     return turn_to_angle(v, angle);
   }
   return kick_ball_to_spot(v, angle, margin_fraction);
 }
 
 Command Skills::kick_ball_to_spot(const View& v, double abs_deg, double margin_fraction) const {
+  // [UvA] kickBallCloseToBody: the kick that puts the ball on the spot next cycle; when
+  // that needs more than full power and the ball is moving, stop the ball first.
   const ServerParams& s = params_.server;
   const double dist = s.player_size + s.ball_size + margin_fraction * s.kickable_margin;
   const Vec2 spot = v.pos + v.vel + Vec2::polar(dist, abs_deg);
-  return accelerate_ball_to(v, spot - v.ball.pos);
+  const Vec2 shoot = spot - v.ball.pos - v.ball.vel;
+  const double rate = kick_rate(v);
+  double power = rate > 0.0 ? shoot.norm() / rate : 1e300;
+  if (power > s.max_power) {
+    if (v.ball.vel.norm() > 0.1) return freeze_ball(v);
+    power = s.max_power;
+  }
+  return Command::kick(power, norm_deg(shoot.dir_deg() - v.body_deg));
+}
+
+Command Skills::freeze_ball(const View& v) const {
+  // [UvA] freezeBall: cancel the ball's velocity so it stops where it is; if it would then
+  // lie too far out, pull it to a point inside the kickable area instead.
+  const ServerParams& s = params_.server;
+  const double rate = kick_rate(v);
+  const double speed = v.ball.vel.norm();
+  const double power = rate > 0.0 ? std::min(speed / rate, s.max_power) : s.max_power;
+  const Vec2 me_next = v.pos + v.vel;
+  const Vec2 stopped = v.ball.pos + v.ball.vel - v.ball.vel.with_norm(power * rate);
+  if (stopped.dist(me_next) < 0.8 * s.kickable_distance()) {
+    return Command::kick(power, norm_deg(v.ball.vel.dir_deg() + 180.0 - v.body_deg));
+  }
+  const Vec2 to = me_next + (v.ball.pos - me_next).with_norm(
+                                std::min(0.7 * s.kickable_distance(), v.ball.pos.dist(me_next) - 0.1));
+  return accelerate_ball_to(v, to - v.ball.pos);
 }
 
 Command Skills::kick_to(const View& v, Vec2 target, double end_speed) const {

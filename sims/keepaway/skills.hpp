@@ -16,6 +16,20 @@ inline constexpr double kWhenToTurnDeg = 7.0;
 // Ball predictions look this far ahead (spec section 6: fastest teammate, <= 30 cycles).
 inline constexpr int kPredictionCycles = 30;
 
+// What a player remembers of its last interception, so that it keeps heading for the
+// same point rather than turning after every small change of the prediction
+// ([FW] WorldModel::predictCommandToInterceptBall's "old interception point").
+struct InterceptMemory {
+  Vec2 point;
+  long time = -100;  // cycle of the last interception
+};
+
+// A player's predicted body state, for simulating its own moves.
+struct BodyState {
+  Vec2 pos, vel;
+  double body_deg = 0.0;
+};
+
 class Skills {
  public:
   explicit Skills(const Params& params);
@@ -38,7 +52,12 @@ class Skills {
   Command turn_to_point(const View& v, Vec2 p) const;
   // Turn if more than 7 degrees off, else dash with the power that arrives (at most 100).
   Command move_to(const View& v, Vec2 target) const;
-  Command intercept(const View& v) const;
+  Command intercept(const View& v, InterceptMemory& memory) const;
+  // Move so as to arrive at `target` in `cycles` cycles, turning only when it lies well
+  // off the body line (or behind, farther than dist_back).
+  Command move_to_in(const BodyState& b, Vec2 target, int cycles, double dist_back) const;
+  // The server's effect of `c` on a player's body, without noise (prediction).
+  void predict_move(BodyState& b, const Command& c) const;
   std::optional<Command> intercept_close(const View& v) const;
   Command search() const;
 
@@ -59,6 +78,7 @@ class Skills {
  private:
   bool is_opponent(const View& v, int id) const;
   Command accelerate_ball_to(const View& v, Vec2 vel) const;
+  Command freeze_ball(const View& v) const;
 
   Params params_;
   std::array<double, 64> run_distance_{};  // metres covered in n cycles of dashing from rest

@@ -119,10 +119,8 @@ void World::dash(int id, double power) {
   Player& p = players_[static_cast<std::size_t>(id)];
   if (p.acted) return;
   p.acted = true;
-  // Forward dashes only: the behaviours never dash backwards, and v14+ servers treat
-  // backward dashes with an extra rate we would otherwise have to model.
-  const double pw = std::clamp(power, 0.0, params_.server.max_power);
-  p.accel += Vec2::polar(params_.server.effort * pw * params_.server.dash_power_rate, p.body_deg);
+  const double pw = std::clamp(power, params_.server.min_power, params_.server.max_power);
+  p.accel += Vec2::polar(dash_acceleration(params_.server, pw), p.body_deg);
 }
 
 void World::turn(int id, double moment_deg, Rng& rng) {
