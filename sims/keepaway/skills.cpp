@@ -19,6 +19,15 @@ Skills::Skills(const Params& params) : params_(params) {
     vel *= s.player_decay;
     run_distance_[n] = covered;
   }
+  // Powers of the decays as tables: std::pow in the prediction loops cost more than all
+  // the rest of a cycle's behaviours.
+  double pp = 1.0, pb = 1.0;
+  for (std::size_t n = 0; n < player_roll_.size(); ++n) {
+    player_roll_[n] = (1.0 - pp) / (1.0 - s.player_decay);
+    ball_roll_[n] = (1.0 - pb) / (1.0 - s.ball_decay);
+    pp *= s.player_decay;
+    pb *= s.ball_decay;
+  }
 }
 
 bool Skills::is_opponent(const View& v, int id) const {
@@ -31,6 +40,7 @@ bool Skills::kickable(const View& v) const {
 
 Vec2 Skills::ball_after(const View& v, int n) const {
   // Closed form of n cycles of x += v; v *= decay.
+  if (n < static_cast<int>(ball_roll_.size())) return v.ball.pos + v.ball.vel * ball_roll_[static_cast<std::size_t>(n)];
   const double decay = params_.server.ball_decay;
   return v.ball.pos + v.ball.vel * ((1.0 - std::pow(decay, n)) / (1.0 - decay));
 }
@@ -151,7 +161,6 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
   if (v.now - memory.time > 2) memory.point = Vec2{1e9, 1e9};
   memory.time = v.now;
   const BodyState me{v.pos, v.vel, v.body_deg};
-  const double decay = s.player_decay;
   int first = -1, best = -1, old = -1;
   double old_gap = 100.0, safest = 10.0;
   Vec2 ball = v.ball.pos, ball_vel = v.ball.vel, prev = v.ball.pos;
@@ -163,9 +172,14 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
     }
     if (std::abs(ball.x) > params_.length / 2.0 + 5.0 || std::abs(ball.y) > params_.width / 2.0 + 5.0) break;
     const Vec2 speed = n == 0 ? v.ball.vel : ball - prev;
-    const int k = std::min(n, 4);
-    const Vec2 rolled = v.pos + v.vel * ((1.0 - std::pow(decay, k)) / (1.0 - decay));
+    const Vec2 rolled = v.pos + v.vel * player_roll(std::min(n, 4));
     if (rolled.dist(ball) / s.player_speed_max > n + max_kick) continue;
+    // Skip the simulation where its result could change nothing below: past the first
+    // point, only a point near the remembered one, or one within 3 cycles of the best or
+    // remembered one, can be chosen.
+    const bool may_be_old = speed.norm() > 0.6 && ball.dist(memory.point) < std::min(1.0, old_gap);
+    const bool may_be_best = first < 0 || n <= best + 3 || (old >= 0 && n <= old + 3);
+    if (!may_be_old && !may_be_best) continue;
     BodyState sim = me;
     for (int i = 0; i < n; ++i) predict_move(sim, move_to_in(sim, ball, n - i, 2.5));
     const double gap = sim.pos.dist(ball);
@@ -185,8 +199,7 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
   const Vec2 point = ball_after(v, chosen);
   memory.point = point;
   if (chosen < 3 && close) return *close;
-  const int k = std::min(chosen, 4);
-  const Vec2 rolled = v.pos + v.vel * ((1.0 - std::pow(decay, k)) / (1.0 - decay));
+  const Vec2 rolled = v.pos + v.vel * player_roll(std::min(chosen, 4));
   // Already where the ball will be: do not move (the framework then turns to face +x).
   if (rolled.dist(point) < 0.5) return turn_to_angle(v, 0.0);
   return move_to_in(me, point, std::max(1, chosen), 2.5);
@@ -199,10 +212,9 @@ Command Skills::move_to_in(const BodyState& b, Vec2 target, int cycles, double d
   // min(cycles, 4) cycles, or behind and farther than dist_back; otherwise dash with the
   // power that arrives in `cycles` cycles.
   const ServerParams& s = params_.server;
-  const int k = std::min(cycles, 4);
-  const Vec2 rolled = b.pos + b.vel * ((1.0 - std::pow(s.player_decay, k)) / (1.0 - s.player_decay));
+  const Vec2 rolled = b.pos + b.vel * player_roll(std::min(cycles, 4));
   const Vec2 to = target - rolled;
-  const Vec2 body = Vec2::polar(1.0, b.body_deg);
+  const Vec2 body = b.body;
   const double off_line = std::abs(body.x * to.y - body.y * to.x);
   const double dist = b.pos.dist(target);
   const double ratio = dist > 20.0 ? 3.0 : dist > 10.0 ? 2.0 : 0.9;
@@ -213,8 +225,8 @@ Command Skills::move_to_in(const BodyState& b, Vec2 target, int cycles, double d
   // [UvA] getPowerForDash: the first speed that covers the distance along the body in
   // `cycles` cycles, d (1 - decay) / (1 - decay^cycles), capped, less the current speed.
   const double along = (target - b.pos).dot(body);
-  const double first =
-      std::min(along * (1.0 - s.player_decay) / (1.0 - std::pow(s.player_decay, cycles)), s.player_speed_max);
+  // d (1 - decay) / (1 - decay^n) = d / roll(n)
+  const double first = std::min(along / player_roll(cycles), s.player_speed_max);
   double power = (first - b.vel.dot(body)) / (s.dash_power_rate * s.effort);
   if (power < 0.0) power /= s.back_dash_rate;  // backward dashes push at back_dash_rate
   return Command::dash(std::clamp(power, s.min_power, s.max_power));
@@ -224,8 +236,9 @@ void Skills::predict_move(BodyState& b, const Command& c) const {
   const ServerParams& s = params_.server;
   if (c.kind == Command::Kind::turn) {
     b.body_deg = norm_deg(b.body_deg + c.moment / (1.0 + s.inertia_moment * b.vel.norm()));
+    b.body = Vec2::polar(1.0, b.body_deg);
   } else if (c.kind == Command::Kind::dash) {
-    b.vel += Vec2::polar(dash_acceleration(s, c.power), b.body_deg);
+    b.vel += b.body * dash_acceleration(s, c.power);
     if (b.vel.norm() > s.player_speed_max) b.vel = b.vel.with_norm(s.player_speed_max);
   }
   b.pos += b.vel;

@@ -28,6 +28,8 @@ struct InterceptMemory {
 struct BodyState {
   Vec2 pos, vel;
   double body_deg = 0.0;
+  Vec2 body;  // unit vector of body_deg, kept with it (predictions use it every step)
+  BodyState(Vec2 p, Vec2 v, double deg) : pos(p), vel(v), body_deg(deg), body(Vec2::polar(1.0, deg)) {}
 };
 
 class Skills {
@@ -80,8 +82,13 @@ class Skills {
   Command accelerate_ball_to(const View& v, Vec2 vel) const;
   Command freeze_ball(const View& v) const;
 
+  // Distance a player rolls in n cycles per unit of velocity: (1 - decay^n) / (1 - decay).
+  double player_roll(int n) const { return player_roll_[static_cast<std::size_t>(std::min(n, 63))]; }
+
   Params params_;
   std::array<double, 64> run_distance_{};  // metres covered in n cycles of dashing from rest
+  std::array<double, 64> player_roll_{};
+  std::array<double, 64> ball_roll_{};      // the same for the ball
 };
 
 }  // namespace testbed::keepaway

@@ -24,7 +24,6 @@ TEST(KeepawayEpisode, ResetFollowsTheServersDistribution) {
   std::array<int, 3> slot0{};
   const int n = 3000;
   for (int i = 0; i < n; ++i) {
-    Params capped = p;
     e.reset({}, Rng::stream(7, {static_cast<std::uint64_t>(i)}));
     ++slot0[static_cast<std::size_t>(e.keeper_in_slot(0))];
   }
