@@ -2,12 +2,12 @@
 // (v19, all noise on, 3v2 on 20 x 20): 1000 episodes per baseline here, 4000 for the
 // README's table (`testbed keepaway eval --episodes 4000`).
 //
-// The issue asks for every mean within 10 % of rcssserver. This simulator does not meet
-// that yet (README, "Keepaway calibration"): Always Hold runs about 35 % long, Random and
-// Hand-coded about 18 % short. This test pins what holds today, so a change that makes
+// The issue asks for every mean within 10 % of rcssserver. This simulator meets that for
+// Random only (README, "Keepaway calibration"): Always Hold runs about 34 % long and
+// Hand-coded about 22 % short. This test pins what holds today, so a change that makes
 // fidelity worse fails: the ordering of the baselines, each mean within 40 % of the
 // server's, and each out/taken split within 12 points. The margins are 3 standard errors
-// of our own means (2000-episode standard errors are 0.04-0.21 s).
+// of our own means (1000-episode standard errors are about 0.05-0.19 s).
 #include <gtest/gtest.h>
 
 #include <cmath>
