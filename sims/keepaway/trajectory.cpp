@@ -7,26 +7,13 @@
 namespace testbed::keepaway {
 
 namespace {
-[[noreturn]] void bad(std::string_view source, const std::string& what) {
-  throw FileError(std::string(source) + ": " + what);
-}
-
-const Json& field(const Json& obj, const char* key, std::string_view source, const std::string& where = "") {
-  const auto it = obj.find(key);
-  if (it == obj.end()) bad(source, where + "missing key '" + key + "'");
-  return *it;
-}
-
+// A finite number, as the file must hold for every coordinate.
 double number(const Json& v, std::string_view source, const std::string& what) {
-  if (!v.is_number() || !std::isfinite(v.get<double>())) bad(source, what + " must be a finite number");
-  return v.get<double>();
+  return json_number(v, source, what, -1e300, 1e300);
 }
 
 int integer(const Json& v, std::string_view source, const std::string& what, long lo, long hi) {
-  if (!v.is_number_integer() || v.get<long>() < lo || v.get<long>() > hi) {
-    bad(source, what + " must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
-  }
-  return static_cast<int>(v.get<long>());
+  return static_cast<int>(json_integer(v, source, what, lo, hi));
 }
 }  // namespace
 
@@ -58,52 +45,52 @@ Json to_json(const KeepawayTrajectory& t) {
 
 KeepawayTrajectory keepaway_trajectory_from_json(const Json& doc, std::string_view source) {
   check_format(doc, kKeepawayTrajectoryFormat, kKeepawayTrajectoryVersion, source);
-  if (field(doc, "task", source) != "keepaway") bad(source, "key 'task' must be \"keepaway\"");
+  if (json_field(doc, "task", source) != "keepaway") json_error(source, "key 'task' must be \"keepaway\"");
   KeepawayTrajectory t;
-  t.length = number(field(doc, "length", source), source, "key 'length'");
-  t.width = number(field(doc, "width", source), source, "key 'width'");
-  if (t.length < 5 || t.length > 100 || t.width < 5 || t.width > 100) bad(source, "region sizes must be 5 to 100 m");
-  t.keepers = integer(field(doc, "keepers", source), source, "key 'keepers'", 2, 11);
-  t.takers = integer(field(doc, "takers", source), source, "key 'takers'", 1, 11);
-  t.player_radius = number(field(doc, "player_radius", source), source, "key 'player_radius'");
-  t.ball_radius = number(field(doc, "ball_radius", source), source, "key 'ball_radius'");
+  t.length = number(json_field(doc, "length", source), source, "key 'length'");
+  t.width = number(json_field(doc, "width", source), source, "key 'width'");
+  if (t.length < 5 || t.length > 100 || t.width < 5 || t.width > 100) json_error(source, "region sizes must be 5 to 100 m");
+  t.keepers = integer(json_field(doc, "keepers", source), source, "key 'keepers'", 2, 11);
+  t.takers = integer(json_field(doc, "takers", source), source, "key 'takers'", 1, 11);
+  t.player_radius = number(json_field(doc, "player_radius", source), source, "key 'player_radius'");
+  t.ball_radius = number(json_field(doc, "ball_radius", source), source, "key 'ball_radius'");
   for (auto [key, dest] : {std::pair{"profile", &t.profile}, std::pair{"policy", &t.policy},
                            std::pair{"end_cause", &t.end_cause}}) {
-    const Json& v = field(doc, key, source);
-    if (!v.is_string()) bad(source, std::string("key '") + key + "' must be a string");
+    const Json& v = json_field(doc, key, source);
+    if (!v.is_string()) json_error(source, std::string("key '") + key + "' must be a string");
     *dest = v.get<std::string>();
   }
-  t.duration_s = number(field(doc, "duration_s", source), source, "key 'duration_s'");
-  const Json& frames = field(doc, "frames", source);
-  if (!frames.is_array() || frames.empty()) bad(source, "key 'frames' must be a non-empty array");
+  t.duration_s = number(json_field(doc, "duration_s", source), source, "key 'duration_s'");
+  const Json& frames = json_field(doc, "frames", source);
+  if (!frames.is_array() || frames.empty()) json_error(source, "key 'frames' must be a non-empty array");
   const int n = t.keepers + t.takers;
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const Json& f = frames[i];
     const std::string where = "frame " + std::to_string(i) + ": ";
-    if (!f.is_object()) bad(source, where + "must be an object");
+    if (!f.is_object()) json_error(source, where + "must be an object");
     KeepawayFrame fr;
-    fr.cycle = integer(field(f, "cycle", source, where), source, where + "'cycle'", 0, 1000000000);
-    if (!t.frames.empty() && fr.cycle != t.frames.back().cycle + 1) bad(source, where + "cycles must count up by 1");
-    const Json& ball = field(f, "ball", source, where);
-    if (!ball.is_array() || ball.size() != 2) bad(source, where + "'ball' must be [x, y]");
+    fr.cycle = integer(json_field(f, "cycle", source, where), source, where + "'cycle'", 0, 1000000000);
+    if (!t.frames.empty() && fr.cycle != t.frames.back().cycle + 1) json_error(source, where + "cycles must count up by 1");
+    const Json& ball = json_field(f, "ball", source, where);
+    if (!ball.is_array() || ball.size() != 2) json_error(source, where + "'ball' must be [x, y]");
     fr.ball_x = number(ball[0], source, where + "'ball' x");
     fr.ball_y = number(ball[1], source, where + "'ball' y");
-    const Json& players = field(f, "players", source, where);
+    const Json& players = json_field(f, "players", source, where);
     if (!players.is_array() || players.size() != static_cast<std::size_t>(n)) {
-      bad(source, where + "'players' must hold keepers + takers = " + std::to_string(n) + " poses");
+      json_error(source, where + "'players' must hold keepers + takers = " + std::to_string(n) + " poses");
     }
     for (const Json& p : players) {
-      if (!p.is_array() || p.size() != 3) bad(source, where + "each player must be [x, y, angle]");
+      if (!p.is_array() || p.size() != 3) json_error(source, where + "each player must be [x, y, angle]");
       fr.players.push_back({number(p[0], source, where + "player x"), number(p[1], source, where + "player y"),
                             number(p[2], source, where + "player angle")});
     }
-    fr.holder = integer(field(f, "holder", source, where), source, where + "'holder'", -1, t.keepers - 1);
-    fr.counter = integer(field(f, "counter", source, where), source, where + "'counter'", 0, 1000);
-    const Json& kickers = field(f, "kickers", source, where);
-    if (!kickers.is_array()) bad(source, where + "'kickers' must be an array");
+    fr.holder = integer(json_field(f, "holder", source, where), source, where + "'holder'", -1, t.keepers - 1);
+    fr.counter = integer(json_field(f, "counter", source, where), source, where + "'counter'", 0, 1000);
+    const Json& kickers = json_field(f, "kickers", source, where);
+    if (!kickers.is_array()) json_error(source, where + "'kickers' must be an array");
     for (const Json& k : kickers) fr.kickers.push_back(integer(k, source, where + "kicker", 0, n - 1));
-    const Json& pass = field(f, "pass", source, where);
-    if (!pass.is_array() || pass.size() != 2) bad(source, where + "'pass' must be [from, to]");
+    const Json& pass = json_field(f, "pass", source, where);
+    if (!pass.is_array() || pass.size() != 2) json_error(source, where + "'pass' must be [from, to]");
     fr.pass_from = integer(pass[0], source, where + "pass from", -1, t.keepers - 1);
     fr.pass_to = integer(pass[1], source, where + "pass to", -1, t.keepers - 1);
     t.frames.push_back(std::move(fr));

@@ -1,5 +1,7 @@
 #include "core/json_file.hpp"
 
+#include <cmath>
+#include <sstream>
 #include <string>
 
 #include "core/atomic_file.hpp"
@@ -37,6 +39,32 @@ int check_format(const Json& doc, std::string_view format, int max_version,
                     std::to_string(max_version) + ")");
   }
   return v->get<int>();
+}
+
+void json_error(std::string_view source, const std::string& what) {
+  throw FileError(std::string(source) + ": " + what);
+}
+
+const Json& json_field(const Json& obj, const char* key, std::string_view source, const std::string& where) {
+  const auto it = obj.find(key);
+  if (it == obj.end()) json_error(source, where + "missing key '" + key + "'");
+  return *it;
+}
+
+double json_number(const Json& v, std::string_view source, const std::string& what, double lo, double hi) {
+  if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < lo || v.get<double>() > hi) {
+    std::ostringstream range;
+    range << lo << " to " << hi;
+    json_error(source, what + " must be a finite number from " + range.str());
+  }
+  return v.get<double>();
+}
+
+long json_integer(const Json& v, std::string_view source, const std::string& what, long lo, long hi) {
+  if (!v.is_number_integer() || v.get<long>() < lo || v.get<long>() > hi) {
+    json_error(source, what + " must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
+  }
+  return v.get<long>();
 }
 
 Json provenance() {

@@ -3,6 +3,7 @@
 // atomically and carries a format name and version; readers check both and name the file
 // in every error.
 #include <filesystem>
+#include <string>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
@@ -21,6 +22,19 @@ Json read_json_file(const std::filesystem::path& path);
 // version. `source` names the file in errors.
 int check_format(const Json& doc, std::string_view format, int max_version,
                  std::string_view source);
+
+// Validation helpers for readers of versioned files: every failure is a FileError that
+// names `source` (the file), the key or item (`what`) and what is allowed.
+[[noreturn]] void json_error(std::string_view source, const std::string& what);
+// obj[key]; `where` prefixes the message (e.g. "frame 3: ").
+const Json& json_field(const Json& obj, const char* key, std::string_view source,
+                       const std::string& where = "");
+// A finite number in [lo, hi].
+double json_number(const Json& v, std::string_view source, const std::string& what, double lo,
+                   double hi);
+// An integer in [lo, hi].
+long json_integer(const Json& v, std::string_view source, const std::string& what, long lo,
+                  long hi);
 
 // Provenance block for result files: version, git commit, build type. Holds nothing that
 // varies between equivalent runs (no time, host, path or thread count).
