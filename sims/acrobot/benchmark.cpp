@@ -5,6 +5,7 @@
 #include <functional>
 #include <memory>
 
+#include "core/stats.hpp"
 #include "sims/acrobot/crossval_checks.hpp"
 #include "sims/acrobot/episode.hpp"
 #include "sims/acrobot/ode_model.hpp"
@@ -54,11 +55,6 @@ Config raw_config(const std::string& name, const Params& p) {
                 }, {}};
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 }  // namespace
 

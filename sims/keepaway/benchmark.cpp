@@ -3,17 +3,13 @@
 #include <algorithm>
 #include <chrono>
 
+#include "core/stats.hpp"
 #include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/episode.hpp"
 
 namespace testbed::keepaway {
 
 namespace {
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 double now_ns() {
   return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -27,6 +23,7 @@ KeepawayBenchReport run_keepaway_benchmark(const KeepawayBenchOptions& options) 
   std::uint64_t next_episode = 0;
   episode.reset({}, Rng::stream(1, {next_episode++}));
   // Whole cycles: episodes back to back, the hand-coded policy choosing.
+  // Returns the cycles actually run (the last step may run a few past `cycles`).
   auto run_cycles = [&](int cycles) {
     long done = 0;
     while (done < cycles) {
@@ -39,6 +36,7 @@ KeepawayBenchReport run_keepaway_benchmark(const KeepawayBenchOptions& options) 
         done += episode.cycles() - before;
       }
     }
+    return done;
   };
   // The raw baseline: the same bodies with the positions and velocities of live play,
   // stepped by Box2D alone (the same two substeps), refreshed from the episode every
@@ -55,8 +53,8 @@ KeepawayBenchReport run_keepaway_benchmark(const KeepawayBenchOptions& options) 
   std::vector<double> cycle_ns, raw_ns;
   for (int r = 0; r < options.repeats; ++r) {
     double t0 = now_ns();
-    run_cycles(options.cycles_per_chunk);
-    cycle_ns.push_back((now_ns() - t0) / options.cycles_per_chunk);
+    const long ran = run_cycles(options.cycles_per_chunk);
+    cycle_ns.push_back((now_ns() - t0) / static_cast<double>(ran));
     t0 = now_ns();
     run_raw(options.cycles_per_chunk);
     raw_ns.push_back((now_ns() - t0) / options.cycles_per_chunk);
