@@ -8,8 +8,6 @@ namespace testbed::keepaway {
 
 // [UvA] PlayerSettings player confidence threshold: beliefs below it are too old to use.
 inline constexpr double kPlayerConfidenceThreshold = 0.88;
-// Spec section 6: a taker closer than this to the ball makes the holder hide it.
-inline constexpr double kHoldOpponentRadius = 5.0;
 
 class Behaviours {
  public:

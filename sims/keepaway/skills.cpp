@@ -68,12 +68,6 @@ static int cycles_for(const Runner& r, Vec2 target, double reach,
   return turn + run;
 }
 
-int Skills::cycles_to_reach(const View& v, int id, Vec2 target) const {
-  const Belief& p = v.players[static_cast<std::size_t>(id)];
-  return cycles_for(Runner{p.pos + p.vel, Vec2::polar(1.0, p.body_deg)}, target,
-                    params_.server.kickable_distance() - kReachSlack, run_distance_);
-}
-
 Skills::Interception Skills::fastest_to_ball(const View& v, int first, int last) const {
   Interception best;
   std::array<Runner, kMaxPlayers> runners;
@@ -290,7 +284,7 @@ Command Skills::hold_ball(const View& v, double margin_fraction) const {
     }
   }
   double angle = v.body_deg;
-  if (opp >= 0 && opp_dist < 5.0) {
+  if (opp >= 0 && opp_dist < kHoldOpponentRadius) {
     const Belief& o = v.players[static_cast<std::size_t>(opp)];
     // From the opponent through us, turned 45 degrees away from where it is heading.
     angle = (v.pos - o.pos).dir_deg();

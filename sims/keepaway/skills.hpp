@@ -15,6 +15,8 @@ namespace testbed::keepaway {
 inline constexpr double kWhenToTurnDeg = 7.0;
 // Ball predictions look this far ahead (spec section 6: fastest teammate, <= 30 cycles).
 inline constexpr int kPredictionCycles = 30;
+// Spec section 6: a taker closer than this to the ball makes the holder hide it.
+inline constexpr double kHoldOpponentRadius = 5.0;
 
 // What a player remembers of its last interception, so that it keeps heading for the
 // same point rather than turning after every small change of the prediction
@@ -38,16 +40,15 @@ class Skills {
 
   // Where the view expects the ball after n cycles of free motion.
   Vec2 ball_after(const View& v, int n) const;
-  // Cycles player `id` (as the view believes it) needs to get within kickable reach of
-  // `target`: a turn when it is more than 7 degrees off, then dashing from rest.
-  int cycles_to_reach(const View& v, int id, Vec2 target) const;
 
   struct Interception {
     int player = -1;  // who gets there first
     int cycles = kPredictionCycles;
     Vec2 point;       // where the ball is then
   };
-  // The first of players [first, last) to reach the ball, by the view's beliefs.
+  // The first of players [first, last) to reach the ball, by the view's beliefs: each
+  // counted as a turn when the ball is more than 7 degrees off its body, then dashing
+  // from rest.
   Interception fastest_to_ball(const View& v, int first, int last) const;
 
   Command turn_to_angle(const View& v, double abs_deg) const;
