@@ -18,6 +18,7 @@ add_executable(testbed_tests
   sims/acrobot/trajectory_test.cpp
   sims/keepaway/calibration_test.cpp
   sims/keepaway/episode_test.cpp
+  sims/keepaway/perception_test.cpp
   sims/keepaway/referee_test.cpp
   sims/keepaway/state_vars_test.cpp
   sims/keepaway/trajectory_test.cpp
