@@ -53,6 +53,18 @@ class Cli : public ::testing::Test {
     return r;
   }
 
+  // Each command must exit 2 with a message containing `expect`.
+  struct BadInput {
+    std::string args, expect;
+  };
+  void expect_bad_input(std::initializer_list<BadInput> cases) {
+    for (const BadInput& c : cases) {
+      const Result r = run(c.args);
+      EXPECT_EQ(r.code, 2) << c.args;
+      EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\nstderr: " << r.err;
+    }
+  }
+
   fs::path dir_;
 };
 
@@ -122,12 +134,9 @@ TEST_F(Cli, RecordWritesALoadableTrajectoryRelativeToTheWorkingDirectory) {
 }
 
 TEST_F(Cli, BadInputExitsTwoWithAClearMessage) {
-  struct Case {
-    std::string args, expect;
-  };
   std::ofstream(dir_ / "unknown.toml") << "[acrobot]\ncsae = 2\n";
   std::ofstream(dir_ / "broken.toml") << "[acrobot\n";
-  const Case cases[] = {
+  expect_bad_input({
       {"acrobot run --engine bullet", "--engine bullet: key 'acrobot.engine': must be one of \"ode\", \"rk4\""},
       {"acrobot run --case 3", "must be an integer from 1 to 2"},
       {"acrobot run --policy best", "unknown policy 'best' (allowed: pump, zero, random)"},
@@ -143,12 +152,7 @@ TEST_F(Cli, BadInputExitsTwoWithAClearMessage) {
       {"crossval pendulum", "unknown suite 'pendulum'"},
       {"bench pendulum", "unknown benchmark 'pendulum'"},
       {"fly", "unknown command 'fly'"},
-  };
-  for (const Case& c : cases) {
-    const Result r = run(c.args);
-    EXPECT_EQ(r.code, 2) << c.args;
-    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\nstderr: " << r.err;
-  }
+  });
 }
 
 TEST_F(Cli, FailedRecordLeavesNoPartialFile) {
@@ -223,10 +227,7 @@ TEST_F(Cli, KeepawayEvalWritesEpisodesAndTrajectory) {
 }
 
 TEST_F(Cli, KeepawayBadInputExitsTwo) {
-  struct Case {
-    std::string args, expect;
-  };
-  const Case cases[] = {
+  expect_bad_input({
       {"keepaway eval --field 4", "must be a finite number from 5 to 100"},
       {"keepaway eval --keepers 1", "must be an integer from 2 to 11"},
       {"keepaway eval --takers 0", "must be an integer from 1 to 11"},
@@ -239,12 +240,7 @@ TEST_F(Cli, KeepawayBadInputExitsTwo) {
       {"keepaway eval --threads 0", "--threads: '0' must be an integer from 1"},
       {"keepaway eval --episodes 3 --record no/dir/t.json", "no/dir/t.json"},
       {"keepaway dance", "unknown subcommand 'dance'"},
-  };
-  for (const Case& c : cases) {
-    const Result r = run(c.args);
-    EXPECT_EQ(r.code, 2) << c.args;
-    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\nstderr: " << r.err;
-  }
+  });
 }
 
 TEST_F(Cli, BenchKeepawayReportsTheRatio) {
