@@ -78,6 +78,8 @@ World::World(const Params& params) : params_(params) {
     bodies_.push_back(body);
   }
   collided_.assign(static_cast<std::size_t>(n + 1), 0);
+  moved_sum_.assign(static_cast<std::size_t>(n + 1), Vec2{});
+  moved_count_.assign(static_cast<std::size_t>(n + 1), 0);
 }
 
 World::~World() = default;
@@ -228,14 +230,17 @@ void World::resolve_overlaps() {
   const ServerParams& s = params_.server;
   std::fill(collided_.begin(), collided_.end(), 0);
   auto radius = [&](int i) { return i < n ? s.player_size : s.ball_size; };
-  // The server's rule: push overlapping pairs apart symmetrically about their midpoint,
-  // up to 10 passes.
+  // The server's rule ([RS] Stadium::collisions, calcCollisionPos): every overlapping
+  // pair gets new positions symmetric about its midpoint, (r_a + r_b) / 2 from it; an
+  // object in several pairs moves to the mean of its new positions; up to 10 passes.
   for (int pass = 0; pass < 10; ++pass) {
     gather_candidates(pass == 0);
+    std::fill(moved_sum_.begin(), moved_sum_.end(), Vec2{});
+    std::fill(moved_count_.begin(), moved_count_.end(), 0);
     bool any = false;
     for (auto [a, b] : candidates_) {
-      Mover& ma = mover(a);
-      Mover& mb = mover(b);
+      const Mover& ma = mover(a);
+      const Mover& mb = mover(b);
       const double min_dist = radius(a) + radius(b);
       const Vec2 d = mb.pos - ma.pos;
       const double dist = d.norm();
@@ -243,11 +248,18 @@ void World::resolve_overlaps() {
       any = true;
       const Vec2 mid = (ma.pos + mb.pos) * 0.5;
       const Vec2 u = dist > 0.0 ? d * (1.0 / dist) : Vec2{1.0, 0.0};
-      ma.pos = mid - u * (0.5 * min_dist);
-      mb.pos = mid + u * (0.5 * min_dist);
-      sync_body(a);
-      sync_body(b);
+      const double half = 0.5 * min_dist + 1e-10;  // the server's EPS
+      moved_sum_[static_cast<std::size_t>(a)] += mid - u * half;
+      moved_sum_[static_cast<std::size_t>(b)] += mid + u * half;
+      ++moved_count_[static_cast<std::size_t>(a)];
+      ++moved_count_[static_cast<std::size_t>(b)];
       collided_[static_cast<std::size_t>(a)] = collided_[static_cast<std::size_t>(b)] = 1;
+    }
+    for (int i = 0; i <= n; ++i) {
+      const int c = moved_count_[static_cast<std::size_t>(i)];
+      if (c == 0) continue;
+      mover(i).pos = moved_sum_[static_cast<std::size_t>(i)] * (1.0 / c);
+      sync_body(i);
     }
     if (!any) break;
   }

@@ -80,6 +80,8 @@ class World {
   std::vector<std::pair<int, int>> candidates_;  // reused scratch for the broad phase
   std::vector<int> hits_;
   std::vector<char> collided_;
+  std::vector<Vec2> moved_sum_;   // new positions of this pass, summed per object
+  std::vector<int> moved_count_;
 };
 
 }  // namespace testbed::keepaway
