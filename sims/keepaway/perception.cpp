@@ -88,11 +88,8 @@ void WorldModel::act(const Command& c, const Params& params) {
   const ServerParams& s = params.server;
   const Vec2 rel = view_.ball.pos - view_.pos;
   if (rel.norm() > s.kickable_distance()) return;  // the server will ignore it
-  const double dir_diff = std::abs(norm_deg(rel.dir_deg() - view_.body_deg));
-  const double dist_diff = std::max(0.0, rel.norm() - s.player_size - s.ball_size);
-  const double eff = 1.0 - 0.25 * dir_diff / 180.0 - 0.25 * dist_diff / s.kickable_margin;
   const double power = std::clamp(c.power, 0.0, s.max_power);
-  own_kick_ = Vec2::polar(eff * power * s.kick_power_rate, view_.body_deg + c.dir_deg);
+  own_kick_ = Vec2::polar(kick_geometry(s, rel, view_.body_deg).rate * power, view_.body_deg + c.dir_deg);
   if (own_kick_.norm() > s.ball_accel_max) own_kick_ = own_kick_.with_norm(s.ball_accel_max);
 }
 

@@ -2,7 +2,11 @@
 // The soccer server's physical parameters in its own units (metres, cycles of 100 ms,
 // m/cycle, degrees), for the two profiles of specs/keepaway.md section 3.2. These are
 // the only place server units appear; everything the task exposes is SI.
+#include <algorithm>
+#include <cmath>
 #include <string_view>
+
+#include "sims/keepaway/vec2.hpp"
 
 namespace testbed::keepaway {
 
@@ -43,6 +47,23 @@ struct ServerParams {
 
   static ServerParams for_profile(Profile p);
 };
+
+// Where the ball sits relative to a kicker, as the kick formulas use it (rcssserver
+// player.cpp, spec section 3.3): its direction off the body (degrees, unsigned) and its
+// distance beyond touching; `rate` is the effective kick power rate (accel per power).
+struct KickGeometry {
+  double dir_diff = 0.0;
+  double dist_diff = 0.0;
+  double rate = 0.0;
+};
+
+inline KickGeometry kick_geometry(const ServerParams& s, Vec2 ball_rel, double body_deg) {
+  KickGeometry k;
+  k.dir_diff = std::abs(norm_deg(ball_rel.dir_deg() - body_deg));
+  k.dist_diff = std::max(0.0, ball_rel.norm() - s.player_size - s.ball_size);
+  k.rate = s.kick_power_rate * (1.0 - 0.25 * k.dir_diff / 180.0 - 0.25 * k.dist_diff / s.kickable_margin);
+  return k;
+}
 
 // Acceleration (m/cycle^2, signed along the body) of a dash with `power` in [min, max].
 inline double dash_acceleration(const ServerParams& s, double power) {

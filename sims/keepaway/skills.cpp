@@ -243,11 +243,7 @@ void Skills::predict_move(BodyState& b, const Command& c) const {
 Command Skills::search() const { return Command::turn(90.0); }
 
 double Skills::kick_rate(const View& v) const {
-  const ServerParams& s = params_.server;
-  const Vec2 rel = v.ball.pos - v.pos;
-  const double dir_diff = std::abs(norm_deg(rel.dir_deg() - v.body_deg));
-  const double dist_diff = std::max(0.0, rel.norm() - s.player_size - s.ball_size);
-  return s.kick_power_rate * (1.0 - 0.25 * dir_diff / 180.0 - 0.25 * dist_diff / s.kickable_margin);
+  return kick_geometry(params_.server, v.ball.pos - v.pos, v.body_deg).rate;
 }
 
 Command Skills::accelerate_ball_to(const View& v, Vec2 vel) const {

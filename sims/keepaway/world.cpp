@@ -143,16 +143,12 @@ bool World::kick(int id, double power, double dir_deg, Rng& rng) {
   if (!kickable(id)) return false;
   const ServerParams& s = params_.server;
   const double pw = std::clamp(power, 0.0, s.max_power);
-  const Vec2 rel = ball_.pos - p.pos;
-  const double dir_diff = std::abs(norm_deg(rel.dir_deg() - p.body_deg));
-  const double dist_diff = std::max(0.0, rel.norm() - s.player_size - s.ball_size);
-  // Effective kick power (rcssserver player.cpp, spec section 3.3).
-  const double eff = 1.0 - 0.25 * dir_diff / 180.0 - 0.25 * dist_diff / s.kickable_margin;
-  Vec2 accel = Vec2::polar(eff * pw * s.kick_power_rate, p.body_deg + norm_deg(dir_deg));
+  const KickGeometry k = kick_geometry(s, ball_.pos - p.pos, p.body_deg);
+  Vec2 accel = Vec2::polar(k.rate * pw, p.body_deg + norm_deg(dir_deg));
   const double kick_rand = s.kick_rand * params_.noise.kick;
   if (kick_rand > 0.0) {
     // v12+ kick noise: a vector of length U(0, kick_rand (power/max) (pos_rate + speed_rate)).
-    const double pos_rate = 0.5 + 0.25 * (dir_diff / 180.0 + dist_diff / s.kickable_margin);
+    const double pos_rate = 0.5 + 0.25 * (k.dir_diff / 180.0 + k.dist_diff / s.kickable_margin);
     const double speed_rate = 0.5 + 0.5 * (ball_.vel.norm() / (s.ball_speed_max * s.ball_decay));
     const double max_rand = kick_rand * (pw / s.max_power) * (pos_rate + speed_rate);
     const double len = rng.uniform(0.0, max_rand);
