@@ -113,22 +113,21 @@ void WorldModel::see(const World& truth, const Params& params) {
   const long now = view_.now;
   // The prediction from the last cycle is kept where it is consistent with what the see
   // reports (it falls in the same quantisation cell): it is more precise than the cell.
-  // The see's velocity always replaces the predicted one.
-  const View before = view_;
+  // The see's velocity always replaces the predicted one. (Predicting keeps each belief's
+  // time, so "recently known" is read from the predicted beliefs themselves.)
   predict(params);
-  auto fuse = [&](const Seen& seen, const Belief& predicted, bool had_belief) {
+  auto fuse = [&](const Seen& seen, const Belief& predicted) {
     Belief b = seen.belief;
-    if (had_belief && in_cell(view_, seen, predicted.pos)) b.pos = predicted.pos;
+    if (predicted.time > now - 3 && in_cell(view_, seen, predicted.pos)) b.pos = predicted.pos;
     return b;
   };
-  view_.ball = fuse(observe(view_, truth.ball(), true, 0.0, false, now), view_.ball, before.ball.time > now - 3);
+  view_.ball = fuse(observe(view_, truth.ball(), true, 0.0, false, now), view_.ball);
   for (int i = 0; i < truth.num_players(); ++i) {
     if (i == view_.self) continue;
     const Player& p = truth.player(i);
     Belief& slot = view_.players[static_cast<std::size_t>(i)];
-    const bool known = before.players[static_cast<std::size_t>(i)].time > now - 3;
     const bool close = p.pos.dist(view_.pos) <= kUnumFarLength;
-    Belief b = fuse(observe(view_, p, close, p.body_deg, close, now), slot, known);
+    Belief b = fuse(observe(view_, p, close, p.body_deg, close, now), slot);
     if (!close) {
       // Beyond unum_far_length the server sends no velocity or body direction: keep the
       // old body estimate and assume the player stands.
