@@ -9,12 +9,11 @@
 
 namespace testbed {
 
-namespace {
-struct Entry {
+struct ConfigEntry {
   const toml::node* node;
   std::string source;  // "file:line" or "--set key=value"
 };
-}  // namespace
+using Entry = ConfigEntry;
 
 struct Config::Impl {
   // Parsed documents own the nodes that entries point to; unique_ptr keeps them in place.
@@ -135,17 +134,19 @@ std::string num(T v) {
 
 ConfigReader::ConfigReader(const Config& config) : config_(config) {}
 
-bool ConfigReader::given(std::string_view key) {
+const ConfigEntry* ConfigReader::lookup(std::string_view key) {
   known_.emplace(key);
-  return config_.has(key);
+  const auto it = config_.impl_->entries.find(key);
+  return it == config_.impl_->entries.end() ? nullptr : &it->second;
 }
+
+bool ConfigReader::given(std::string_view key) { return lookup(key) != nullptr; }
 
 std::int64_t ConfigReader::integer(std::string_view key, std::int64_t fallback,
                                    std::int64_t lo, std::int64_t hi) {
-  known_.emplace(key);
   std::int64_t v = fallback;
-  if (auto it = config_.impl_->entries.find(key); it != config_.impl_->entries.end()) {
-    const Entry& e = it->second;
+  if (const Entry* found = lookup(key)) {
+    const Entry& e = *found;
     const std::string range = "an integer from " + num(lo) + " to " + num(hi);
     if (!e.node->is_integer()) bad(e, key, "must be " + range + " (got " + describe(*e.node) + ")");
     v = *e.node->value<std::int64_t>();
@@ -156,10 +157,9 @@ std::int64_t ConfigReader::integer(std::string_view key, std::int64_t fallback,
 }
 
 double ConfigReader::real(std::string_view key, double fallback, double lo, double hi) {
-  known_.emplace(key);
   double v = fallback;
-  if (auto it = config_.impl_->entries.find(key); it != config_.impl_->entries.end()) {
-    const Entry& e = it->second;
+  if (const Entry* found = lookup(key)) {
+    const Entry& e = *found;
     const std::string range = "a finite number from " + num(lo) + " to " + num(hi);
     if (!e.node->is_number()) bad(e, key, "must be " + range + " (got " + describe(*e.node) + ")");
     v = *e.node->value<double>();
@@ -170,10 +170,9 @@ double ConfigReader::real(std::string_view key, double fallback, double lo, doub
 }
 
 bool ConfigReader::boolean(std::string_view key, bool fallback) {
-  known_.emplace(key);
   bool v = fallback;
-  if (auto it = config_.impl_->entries.find(key); it != config_.impl_->entries.end()) {
-    const Entry& e = it->second;
+  if (const Entry* found = lookup(key)) {
+    const Entry& e = *found;
     if (!e.node->is_boolean()) bad(e, key, "must be true or false (got " + describe(*e.node) + ")");
     v = *e.node->value<bool>();
   }
@@ -183,10 +182,9 @@ bool ConfigReader::boolean(std::string_view key, bool fallback) {
 
 std::string ConfigReader::choice(std::string_view key, std::string_view fallback,
                                  std::initializer_list<std::string_view> allowed) {
-  known_.emplace(key);
   std::string v(fallback);
-  if (auto it = config_.impl_->entries.find(key); it != config_.impl_->entries.end()) {
-    const Entry& e = it->second;
+  if (const Entry* found = lookup(key)) {
+    const Entry& e = *found;
     std::string list;
     for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string("\"") + std::string(a) + "\"";
     if (!e.node->is_string()) bad(e, key, "must be one of " + list + " (got " + describe(*e.node) + ")");
@@ -201,10 +199,9 @@ std::string ConfigReader::choice(std::string_view key, std::string_view fallback
 
 std::vector<double> ConfigReader::reals(std::string_view key, const std::vector<double>& fallback,
                                         double lo, double hi, std::size_t min_size) {
-  known_.emplace(key);
   std::vector<double> v = fallback;
-  if (auto it = config_.impl_->entries.find(key); it != config_.impl_->entries.end()) {
-    const Entry& e = it->second;
+  if (const Entry* found = lookup(key)) {
+    const Entry& e = *found;
     const std::string what = "must be an array of at least " + num(min_size) +
                              " finite numbers from " + num(lo) + " to " + num(hi);
     const toml::array* arr = e.node->as_array();

@@ -16,6 +16,8 @@
 
 namespace testbed {
 
+struct ConfigEntry;  // one key's value and where it came from (config.cpp)
+
 class Config {
  public:
   Config();
@@ -73,6 +75,9 @@ class ConfigReader {
   const std::map<std::string, Value>& resolved() const { return resolved_; }
 
  private:
+  // Marks `key` known and returns its entry, or nullptr when it was not given.
+  const ConfigEntry* lookup(std::string_view key);
+
   const Config& config_;
   std::set<std::string, std::less<>> known_;
   std::map<std::string, Value> resolved_;
