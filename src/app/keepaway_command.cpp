@@ -142,8 +142,9 @@ int eval(std::span<const std::string> args) {
     return 0;
   }
   std::printf("result: mean duration %.3f s +- %.3f s (standard error), sd %.3f s\n", s.mean, s.se, s.sd);
-  std::printf("        out %.1f %%, taken %.1f %%%s\n", 100 * s.out, 100 * s.taken,
-              s.limit > 0 ? (", cut at max_cycles " + std::to_string(100 * s.limit) + " %").c_str() : "");
+  std::printf("        out %.1f %%, taken %.1f %%", 100 * s.out, 100 * s.taken);
+  if (s.limit > 0) std::printf(", cut at max_cycles %.1f %%", 100 * s.limit);
+  std::printf("\n");
   std::printf("        %.3f simulated hours in %.2f s wall: %.0fx real time\n", hours, wall, s.sim_s / wall);
   if (!episodes_out.empty()) std::printf("episodes written to %s\n", episodes_out.c_str());
   if (!record.empty()) std::printf("trajectory of episode 0 written to %s\n", record.c_str());
