@@ -41,7 +41,6 @@ class KeepawayEpisode final : public Episode {
   long cycles() const { return cycle_; }
   double duration_s() const { return static_cast<double>(cycle_) * kCycleSeconds; }
   EndCause end_cause() const { return end_; }
-  int turnover_counter() const { return referee_.counter(); }
   int keeper_in_slot(int slot) const { return slot_keeper_[static_cast<std::size_t>(slot)]; }
 
   // Records every cycle into `t` from the next reset on (nullptr: off, and free).

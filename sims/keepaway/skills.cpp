@@ -14,7 +14,7 @@ Skills::Skills(const Params& params) : params_(params) {
   const ServerParams& s = params.server;
   double vel = 0.0, covered = 0.0;
   for (std::size_t n = 1; n < run_distance_.size(); ++n) {
-    vel = std::min(vel + s.max_power * s.dash_power_rate * s.effort, s.player_speed_max);
+    vel = std::min(vel + dash_acceleration(s, s.max_power), s.player_speed_max);
     covered += vel;
     vel *= s.player_decay;
     run_distance_[n] = covered;
@@ -103,11 +103,15 @@ Skills::Interception Skills::fastest_to_ball(const View& v, int first, int last)
   return best;
 }
 
-Command Skills::turn_to_angle(const View& v, double abs_deg) const {
+Command Skills::turn_body(double body_deg, Vec2 vel, double abs_deg) const {
   // The server divides the moment by (1 + inertia_moment * speed); ask for that much more.
-  const double moment = norm_deg(abs_deg - v.body_deg) *
-                        (1.0 + params_.server.inertia_moment * v.vel.norm());
-  return Command::turn(std::clamp(moment, params_.server.min_moment, params_.server.max_moment));
+  const ServerParams& s = params_.server;
+  const double moment = norm_deg(abs_deg - body_deg) * (1.0 + s.inertia_moment * vel.norm());
+  return Command::turn(std::clamp(moment, s.min_moment, s.max_moment));
+}
+
+Command Skills::turn_to_angle(const View& v, double abs_deg) const {
+  return turn_body(v.body_deg, v.vel, abs_deg);
 }
 
 Command Skills::turn_to_point(const View& v, Vec2 p) const {
@@ -166,7 +170,7 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
     }
     if (std::abs(ball.x) > params_.length / 2.0 + 5.0 || std::abs(ball.y) > params_.width / 2.0 + 5.0) break;
     const Vec2 speed = n == 0 ? v.ball.vel : ball - prev;
-    const Vec2 rolled = v.pos + v.vel * player_roll(std::min(n, 4));
+    const Vec2 rolled = rolled_out(v.pos, v.vel, n);
     if (rolled.dist(ball) / s.player_speed_max > n + max_kick) continue;
     // Skip the simulation where its result could change nothing below: past the first
     // point, only a point near the remembered one, or one within 3 cycles of the best or
@@ -193,7 +197,7 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
   const Vec2 point = ball_after(v, chosen);
   memory.point = point;
   if (chosen < 3 && close) return *close;
-  const Vec2 rolled = v.pos + v.vel * player_roll(std::min(chosen, 4));
+  const Vec2 rolled = rolled_out(v.pos, v.vel, chosen);
   // Already where the ball will be: do not move (the framework then turns to face +x).
   if (rolled.dist(point) < 0.5) return turn_to_angle(v, 0.0);
   return move_to_in(me, point, std::max(1, chosen), 2.5);
@@ -206,15 +210,14 @@ Command Skills::move_to_in(const BodyState& b, Vec2 target, int cycles, double d
   // min(cycles, 4) cycles, or behind and farther than dist_back; otherwise dash with the
   // power that arrives in `cycles` cycles.
   const ServerParams& s = params_.server;
-  const Vec2 rolled = b.pos + b.vel * player_roll(std::min(cycles, 4));
+  const Vec2 rolled = rolled_out(b.pos, b.vel, cycles);
   const Vec2 to = target - rolled;
   const Vec2 body = b.body;
   const double off_line = std::abs(body.x * to.y - body.y * to.x);
   const double dist = b.pos.dist(target);
   const double ratio = dist > 20.0 ? 3.0 : dist > 10.0 ? 2.0 : 0.9;
   if (off_line > ratio * s.kickable_distance() || (to.norm() > dist_back && to.dot(body) < 0.0)) {
-    const double moment = norm_deg(to.dir_deg() - b.body_deg) * (1.0 + s.inertia_moment * b.vel.norm());
-    return Command::turn(std::clamp(moment, s.min_moment, s.max_moment));
+    return turn_body(b.body_deg, b.vel, to.dir_deg());
   }
   // [UvA] getPowerForDash: the first speed that covers the distance along the body in
   // `cycles` cycles, d (1 - decay) / (1 - decay^cycles), capped, less the current speed.

@@ -85,6 +85,10 @@ class Skills {
 
   // Distance a player rolls in n cycles per unit of velocity: (1 - decay^n) / (1 - decay).
   double player_roll(int n) const { return player_roll_[static_cast<std::size_t>(std::min(n, 63))]; }
+  // Where a player drifts to without dashing, looking at most 4 cycles ahead (the
+  // framework's predictPosAfterNrCycles(obj, min(n, 4))).
+  Vec2 rolled_out(Vec2 pos, Vec2 vel, int cycles) const { return pos + vel * player_roll(std::min(cycles, 4)); }
+  Command turn_body(double body_deg, Vec2 vel, double abs_deg) const;
 
   Params params_;
   std::array<double, 64> run_distance_{};  // metres covered in n cycles of dashing from rest
