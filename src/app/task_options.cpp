@@ -19,7 +19,11 @@ void TaskOptions::alias(ArgParser& parser, const std::string& flag,
                         const std::vector<std::string>& keys, const std::string& metavar,
                         const std::string& help) {
   std::string same;
-  for (const std::string& key : keys) same += (same.empty() ? "" : " ") + ("--set " + key + "=" + metavar);
+  for (const std::string& key : keys) {
+    // append() rather than a + chain: g++ 12 warns falsely (-Wrestrict) on the latter.
+    if (!same.empty()) same.append(" ");
+    same.append("--set ").append(key).append("=").append(metavar);
+  }
   parser.option(flag, metavar, help + " (same as " + same + ")", [this, flag, keys](const std::string& v) {
     for (const std::string& key : keys) assignments_.emplace_back(key + "=" + v, flag + " " + v);
   });
