@@ -7,6 +7,18 @@
 
 namespace testbed {
 
+// Every action equally likely, whatever the observation.
+class UniformRandomPolicy final : public Policy {
+ public:
+  UniformRandomPolicy(int num_actions, Rng rng) : n_(static_cast<std::uint64_t>(num_actions)), rng_(rng) {}
+  std::string name() const override { return "uniform-random"; }
+  int act(std::span<const double>) override { return static_cast<int>(rng_.below(n_)); }
+
+ private:
+  std::uint64_t n_;
+  Rng rng_;
+};
+
 class AcrobotBaselinePolicy final : public Policy {
  public:
   AcrobotBaselinePolicy(acrobot::Baseline b, Rng rng) : baseline_(b), rng_(rng) {}

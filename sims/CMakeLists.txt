@@ -29,8 +29,10 @@ add_library(testbed_sims
   keepaway/server_params.cpp
   keepaway/skills.cpp
   keepaway/state_vars.cpp
-  keepaway/world.cpp)
+  keepaway/world.cpp
+  library_versions.cpp)
 target_include_directories(testbed_sims PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_sims
   PUBLIC testbed_core testbed_trajectory Eigen3::Eigen
   PRIVATE PkgConfig::ODE box2d::box2d)
+target_compile_definitions(testbed_sims PRIVATE TESTBED_ODE_VERSION="${ODE_VERSION}")

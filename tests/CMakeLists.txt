@@ -4,11 +4,16 @@ include(GoogleTest)
 add_executable(testbed_tests
   app/args_test.cpp
   app/cli_test.cpp
+  app/train_cli_test.cpp
   core/atomic_file_test.cpp
   core/config_test.cpp
   core/json_file_test.cpp
   core/rng_test.cpp
+  evolve/lgp_program_test.cpp
   evolve/rollout_test.cpp
+  evolve/sbb_team_test.cpp
+  evolve/sbb_variation_test.cpp
+  evolve/sharing_test.cpp
   sims/acrobot/crossval_test.cpp
   sims/acrobot/dynamics_test.cpp
   sims/acrobot/engine_test.cpp

@@ -41,6 +41,11 @@ double body_energy_of(dBodyID b, double mass, double inertia, double g) {
 OdeAcrobot::OdeAcrobot(const Model& model) : model_(model) {
   ensure_ode_initialised();
   world_ = dWorldCreate();
+  // A threading implementation of its own: the process-wide default one is shared by
+  // every world, and two worlds stepping in two threads trip its single-threaded sync
+  // (ODE INTERNAL ERROR in WaitWakeup).
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
   dWorldSetGravity(world_, 0, 0, -model.g);
   // Auto-disable stays off (ODE's default): a hanging acrobot at rest must not freeze.
   dWorldSetAutoDisableFlag(world_, 0);
@@ -64,7 +69,10 @@ OdeAcrobot::OdeAcrobot(const Model& model) : model_(model) {
   dJointSetHingeAxis(elbow_, 0, kAxisY, 0);
 }
 
-OdeAcrobot::~OdeAcrobot() { dWorldDestroy(world_); }
+OdeAcrobot::~OdeAcrobot() {
+  dWorldDestroy(world_);
+  dThreadingFreeImplementation(threading_);
+}
 
 void OdeAcrobot::place(const State& s) {
   const double a1 = s.theta1;

@@ -43,6 +43,7 @@ class OdeAcrobot {
  private:
   Model model_;
   dWorldID world_;
+  dThreadingImplementationID threading_;
   dBodyID link1_, link2_;
   dJointID shoulder_, elbow_;
 };

@@ -23,6 +23,8 @@ inline constexpr double kGeneralisationLimitS = 20.0;
 class PointPopulation {
  public:
   PointPopulation(int size, Rng& rng);
+  // Points restored from a checkpoint.
+  explicit PointPopulation(std::vector<State> points) : points_(std::move(points)) {}
   // Replaces `gap` distinct points, chosen with uniform probability, by fresh draws.
   // Returns the replaced indices in ascending order.
   std::vector<int> replace(int gap, Rng& rng);

@@ -3,8 +3,11 @@ add_library(testbed_cli
   args.cpp
   bench_command.cpp
   crossval_command.cpp
+  eval_command.cpp
   keepaway_command.cpp
-  task_options.cpp)
+  keepaway_eval.cpp
+  task_options.cpp
+  train_command.cpp)
 target_include_directories(testbed_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(testbed_cli PUBLIC testbed_evolve)
 

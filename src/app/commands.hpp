@@ -10,5 +10,7 @@ int acrobot_command(std::span<const std::string> args);
 int crossval_command(std::span<const std::string> args);
 int bench_command(std::span<const std::string> args);
 int keepaway_command(std::span<const std::string> args);
+int train_command(std::span<const std::string> args);
+int eval_command(std::span<const std::string> args);
 
 }  // namespace testbed::cli

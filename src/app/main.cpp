@@ -15,7 +15,9 @@ const char* kUsage =
     "usage: testbed <command> [arguments]\n\n"
     "commands:\n"
     "  acrobot run         run one acrobot episode (engine ode|rk4, case 1|2)\n"
-    "  keepaway eval       play keepaway episodes with a baseline policy\n"
+    "  train               train SBB policies on keepaway or the acrobot (run directory)\n"
+    "  eval                evaluate a saved policy file on its task\n"
+    "  keepaway eval       play keepaway episodes with a baseline or saved policy\n"
     "  crossval acrobot    cross-validate the ODE acrobot against the RK4 reference\n"
     "  bench acrobot       measure engine costs per decision\n\n"
     "Every command takes --help. 'testbed --version' prints the version and git commit.\n";
@@ -38,10 +40,12 @@ int dispatch(const std::vector<std::string>& args) {
   }
   if (cmd == "acrobot") return testbed::cli::acrobot_command(rest);
   if (cmd == "keepaway") return testbed::cli::keepaway_command(rest);
+  if (cmd == "train") return testbed::cli::train_command(rest);
+  if (cmd == "eval") return testbed::cli::eval_command(rest);
   if (cmd == "crossval") return testbed::cli::crossval_command(rest);
   if (cmd == "bench") return testbed::cli::bench_command(rest);
   throw testbed::UsageError("unknown command '" + cmd +
-                            "' (allowed: acrobot, keepaway, crossval, bench; see 'testbed --help')");
+                            "' (allowed: train, eval, acrobot, keepaway, crossval, bench; see 'testbed --help')");
 }
 
 }  // namespace

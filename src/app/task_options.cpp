@@ -15,6 +15,11 @@ void TaskOptions::add_to(ArgParser& parser) {
                 [this](const std::string& v) { assignments_.emplace_back(v, ""); });
 }
 
+void TaskOptions::use_config_file(const std::string& file) {
+  if (!config_file_.empty()) throw UsageError("give the config file once (positional CONFIG or --config, not both)");
+  config_file_ = file;
+}
+
 void TaskOptions::alias(ArgParser& parser, const std::string& flag,
                         const std::vector<std::string>& keys, const std::string& metavar,
                         const std::string& help) {
@@ -29,8 +34,12 @@ void TaskOptions::alias(ArgParser& parser, const std::string& flag,
   });
 }
 
-Config TaskOptions::build() const {
+Config TaskOptions::build() const { return build({}); }
+
+Config TaskOptions::build(const std::vector<std::pair<std::string, std::string>>& defaults) const {
   Config config = config_file_.empty() ? Config() : Config::load(config_file_);
+  for (const auto& [assignment, source] : defaults)
+    if (!config.has(assignment.substr(0, assignment.find('=')))) config.set(assignment, source);
   for (const auto& [assignment, source] : assignments_) config.set(assignment, source);
   return config;
 }

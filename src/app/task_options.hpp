@@ -14,10 +14,17 @@ namespace testbed::cli {
 class TaskOptions {
  public:
   void add_to(ArgParser& parser);
+  // The config file given another way (a positional argument); --config then conflicts.
+  void use_config_file(const std::string& file);
   // Adds `flag` VALUE meaning `--set key=VALUE` for each of `keys`.
   void alias(ArgParser& parser, const std::string& flag, const std::vector<std::string>& keys,
              const std::string& metavar, const std::string& help);
   Config build() const;
+  // As build(), with `defaults` ("key=value", source) for the keys the config file does
+  // not set; flags then override both.
+  Config build(const std::vector<std::pair<std::string, std::string>>& defaults) const;
+  // True when no --config, --set or named flag was given.
+  bool empty() const { return config_file_.empty() && assignments_.empty(); }
 
  private:
   std::string config_file_;

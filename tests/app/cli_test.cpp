@@ -1,12 +1,5 @@
 // End-to-end tests of the `testbed` executable: what a user types and sees.
-#include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include "app/cli_fixture.hpp"
 
 #include "core/json_file.hpp"
 #include "sims/acrobot/trajectory.hpp"
@@ -14,59 +7,6 @@
 
 namespace testbed {
 namespace {
-
-namespace fs = std::filesystem;
-
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("testbed_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  // Runs the binary with `args` from the test's own working directory.
-  Result run(const std::string& args) {
-    const std::string cmd = "cd '" + dir_.string() + "' && '" TESTBED_BINARY "' " + args +
-                            " >'" + (dir_ / "stdout").string() + "' 2>'" + (dir_ / "stderr").string() + "'";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(dir_ / "stdout");
-    r.err = slurp(dir_ / "stderr");
-    fs::remove(dir_ / "stdout");
-    fs::remove(dir_ / "stderr");
-    return r;
-  }
-
-  // Each command must exit 2 with a message containing `expect`.
-  struct BadInput {
-    std::string args, expect;
-  };
-  void expect_bad_input(std::initializer_list<BadInput> cases) {
-    for (const BadInput& c : cases) {
-      const Result r = run(c.args);
-      EXPECT_EQ(r.code, 2) << c.args;
-      EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\nstderr: " << r.err;
-    }
-  }
-
-  fs::path dir_;
-};
 
 TEST_F(Cli, VersionNamesTheCommit) {
   const Result r = run("--version");
@@ -77,7 +17,7 @@ TEST_F(Cli, VersionNamesTheCommit) {
 
 TEST_F(Cli, EveryCommandHasHelp) {
   for (const char* cmd : {"--help", "acrobot --help", "acrobot run --help", "keepaway --help", "keepaway eval --help",
-                          "crossval --help", "bench --help"}) {
+                          "crossval --help", "bench --help", "train --help", "eval --help"}) {
     const Result r = run(cmd);
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("usage: testbed"), std::string::npos) << cmd;
@@ -231,7 +171,7 @@ TEST_F(Cli, KeepawayBadInputExitsTwo) {
       {"keepaway eval --field 4", "must be a finite number from 5 to 100"},
       {"keepaway eval --keepers 1", "must be an integer from 2 to 11"},
       {"keepaway eval --takers 0", "must be an integer from 1 to 11"},
-      {"keepaway eval --policy best", "unknown policy 'best' (allowed: random, always-hold, hand-coded)"},
+      {"keepaway eval --policy best", "unknown policy 'best' (allowed: random, always-hold, hand-coded, or a policy file FILE.json)"},
       {"keepaway eval --profile v20", "must be one of \"v19\", \"classic\""},
       {"keepaway eval --noise maybe", "must be one of \"on\", \"off\""},
       {"keepaway eval --set keepaway.speed=2", "unknown key 'keepaway.speed'"},

@@ -1,0 +1,56 @@
+#include "evolve/policy_file.hpp"
+
+#include "core/error.hpp"
+
+namespace testbed {
+
+void write_policy_file(const std::filesystem::path& file, const sbb::PolicyModel& model, const std::string& task,
+                       int observation_size, int num_actions, const Json& training) {
+  write_json_file(file, Json{{"format", "testbed-policy"},
+                             {"version", kPolicyFileVersion},
+                             {"algorithm", "sbb"},
+                             {"task", task},
+                             {"observation_size", observation_size},
+                             {"num_actions", num_actions},
+                             {"policy", model.to_json()},
+                             {"training", training},
+                             {"provenance", provenance()}});
+}
+
+PolicyFile read_policy_file(const std::filesystem::path& file) {
+  const std::string src = file.string();
+  const Json doc = read_json_file(file);
+  check_format(doc, "testbed-policy", kPolicyFileVersion, src);
+  PolicyFile p;
+  const Json& algorithm = json_field(doc, "algorithm", src);
+  if (algorithm != "sbb") json_error(src, "'algorithm' must be \"sbb\" (the only one this build reads)");
+  p.algorithm = "sbb";
+  const Json& task = json_field(doc, "task", src);
+  if (task != "keepaway" && task != "acrobot") json_error(src, "'task' must be \"keepaway\" or \"acrobot\"");
+  p.task = task.get<std::string>();
+  p.observation_size = static_cast<int>(json_integer(json_field(doc, "observation_size", src), src, "observation_size", 1, 10000));
+  p.num_actions = static_cast<int>(json_integer(json_field(doc, "num_actions", src), src, "num_actions", 2, 10000));
+  p.sbb = std::make_shared<const sbb::PolicyModel>(
+      sbb::PolicyModel::from_json(json_field(doc, "policy", src), p.observation_size, p.num_actions, src));
+  if (doc.contains("training")) p.training = doc["training"];
+  return p;
+}
+
+std::vector<std::pair<std::string, std::string>> training_task_keys(const PolicyFile& p, const std::string& source) {
+  std::vector<std::pair<std::string, std::string>> keys;
+  if (p.training.is_object() && p.training.contains("task_config") && p.training["task_config"].is_object())
+    for (const auto& [key, value] : p.training["task_config"].items())
+      keys.emplace_back(key + "=" + value.dump(), source + ": training.task_config." + key);
+  return keys;
+}
+
+void check_policy_fits(const PolicyFile& p, const std::string& source, const std::string& task, int observation_size,
+                       int num_actions) {
+  if (p.task != task || p.observation_size != observation_size || p.num_actions != num_actions)
+    throw UserError(source + ": the policy was trained for " + p.task + " with " + std::to_string(p.observation_size) +
+                    " inputs and " + std::to_string(p.num_actions) + " actions; this " + task + " task has " +
+                    std::to_string(observation_size) + " inputs and " + std::to_string(num_actions) +
+                    " actions (set --keepers/--takers to match)");
+}
+
+}  // namespace testbed

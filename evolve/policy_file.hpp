@@ -1,0 +1,45 @@
+#pragma once
+// Policy files: JSON, format "testbed-policy", with the task they were trained for, the
+// observation and action sizes, the policy itself and its provenance. Nothing that
+// varies between equivalent runs (wall time, threads, paths) goes in, so the same
+// config and seed give byte-identical files.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/json_file.hpp"
+#include "evolve/policy.hpp"
+#include "evolve/sbb/policy_model.hpp"
+
+namespace testbed {
+
+inline constexpr int kPolicyFileVersion = 1;
+
+struct PolicyFile {
+  std::string task;       // "keepaway" | "acrobot"
+  std::string algorithm;  // "sbb"
+  int observation_size = 0;
+  int num_actions = 0;
+  Json training;          // seed, config hash, phase, generation
+  std::shared_ptr<const sbb::PolicyModel> sbb;
+
+  std::unique_ptr<Policy> make_policy() const { return sbb->make_policy(); }
+};
+
+void write_policy_file(const std::filesystem::path& file, const sbb::PolicyModel& model, const std::string& task,
+                       int observation_size, int num_actions, const Json& training);
+
+// Validates the whole file (errors name it and the bad entry).
+PolicyFile read_policy_file(const std::filesystem::path& file);
+
+// The task keys the policy was trained with, as ("key=value", source) pairs, so an
+// evaluation can set the task up as in training (empty for files without them).
+std::vector<std::pair<std::string, std::string>> training_task_keys(const PolicyFile& p, const std::string& source);
+
+// Throws UserError unless the file was trained for a task of this name and these sizes.
+void check_policy_fits(const PolicyFile& p, const std::string& source, const std::string& task, int observation_size,
+                       int num_actions);
+
+}  // namespace testbed

@@ -1,0 +1,101 @@
+#include "evolve/run/keepaway_arena.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/rng.hpp"
+
+namespace testbed::run {
+
+std::vector<double> normalised_end_state(std::span<const double> e, const keepaway::Params& p) {
+  const double diagonal = std::sqrt(p.length * p.length + p.width * p.width);
+  std::vector<double> out(e.size());
+  const std::size_t k = static_cast<std::size_t>(p.keepers);
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    // Layout (state_vars.hpp end_state): [0] to centre, [1, K) to keepers, [K, 2K-1) to centre.
+    const double range = (i >= 1 && i < k) ? diagonal : 0.5 * diagonal;
+    out[i] = std::clamp(e[i] / range, 0.0, 1.0);
+  }
+  return out;
+}
+
+KeepawayArena::KeepawayArena(const keepaway::Params& params, const KeepawayFitness& fitness, std::uint64_t seed,
+                             int threads)
+    : task_(params), fitness_(fitness), seed_(seed), threads_(threads) {}
+
+Evaluation KeepawayArena::evaluate(const sbb::Population& pop, std::span<const std::vector<sbb::Team>> libraries,
+                                   int level, int generation, GamePool& pool) {
+  const std::vector<sbb::Team> teams = sbb::compile(pop);
+  std::vector<GameJob> jobs;
+  for (const sbb::Team& t : teams) {
+    const auto& history = histories_[t.host_id];
+    const int n = fitness_.sliding ? fitness_.games
+                                   : std::min(fitness_.games, fitness_.history - static_cast<int>(history.size()));
+    for (int g = 0; g < n; ++g)
+      jobs.push_back(GameJob{&t, level, {},
+                             stream_key(seed_, {kTrainGameStream, static_cast<std::uint64_t>(level),
+                                                static_cast<std::uint64_t>(generation), t.host_id,
+                                                static_cast<std::uint64_t>(g)})});
+  }
+  const std::vector<GameResult> results = pool.play(jobs, libraries);
+  Evaluation e;
+  tally(jobs, results, e);
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    auto& history = histories_[jobs[i].team->host_id];
+    history.push_back(sbb::Game{results[i].outcome.reward,
+                                normalised_end_state(results[i].outcome.terminal_state, task_.params())});
+    if (static_cast<int>(history.size()) > fitness_.history) history.erase(history.begin());
+  }
+  std::vector<std::span<const sbb::Game>> spans;
+  for (const sbb::Team& t : teams) {
+    const auto& h = histories_.at(t.host_id);
+    double sum = 0.0;
+    for (const sbb::Game& g : h) sum += g.reward;
+    e.score[t.host_id] = h.empty() ? 0.0 : sum / static_cast<double>(h.size());
+    spans.emplace_back(h);
+  }
+  if (fitness_.sharing && level == 0) {
+    const std::vector<double> shared = sbb::shared_fitness(spans, fitness_.share, threads_);
+    for (std::size_t i = 0; i < teams.size(); ++i) e.selection[teams[i].host_id] = shared[i];
+  } else {
+    e.selection = e.score;
+  }
+  return e;
+}
+
+void KeepawayArena::after_selection(const std::vector<sbb::Id>& removed, int, int) {
+  for (sbb::Id id : removed) histories_.erase(id);
+}
+
+Json KeepawayArena::save() const {
+  Json hosts = Json::array();
+  for (const auto& [id, history] : histories_) {
+    Json games = Json::array();
+    for (const sbb::Game& g : history) games.push_back({{"reward", g.reward}, {"end_state", g.end_state}});
+    hosts.push_back({{"host", id}, {"games", games}});
+  }
+  return Json{{"histories", hosts}};
+}
+
+void KeepawayArena::load(const Json& state, std::string_view source) {
+  histories_.clear();
+  const Json& hosts = json_field(state, "histories", source, "arena: ");
+  if (!hosts.is_array()) json_error(source, "arena: 'histories' must be an array");
+  const auto dims = static_cast<std::size_t>(task_.params().num_end_state_vars());
+  for (const Json& h : hosts) {
+    const auto id = static_cast<sbb::Id>(json_integer(json_field(h, "host", source, "arena: "), source, "arena host", 1,
+                                                      std::numeric_limits<long>::max()));
+    auto& history = histories_[id];
+    for (const Json& g : json_field(h, "games", source, "arena: ")) {
+      sbb::Game game;
+      game.reward = json_number(json_field(g, "reward", source, "arena game: "), source, "arena game reward", 0, 1e12);
+      const Json& es = json_field(g, "end_state", source, "arena game: ");
+      if (!es.is_array() || es.size() != dims) json_error(source, "arena game: 'end_state' must hold " + std::to_string(dims) + " values");
+      for (const Json& v : es) game.end_state.push_back(json_number(v, source, "arena game end_state", 0, 1));
+      history.push_back(std::move(game));
+    }
+    if (static_cast<int>(history.size()) > fitness_.history) json_error(source, "arena: a history is longer than fitness.history");
+  }
+}
+
+}  // namespace testbed::run

@@ -1,0 +1,39 @@
+#pragma once
+// The seeds' champion protocols. Keepaway (seed 000): at each reporting generation every
+// surviving host plays host_games games, the best of them (highest mean, then smaller
+// id) plays test_games test games; at the end the final champion also plays test_games
+// on other field sizes without retraining. All hosts play the same game streams, and
+// every test uses the same test streams, so comparisons share their noise. Acrobot
+// (seed 001): at the last generation of a level the champion is the host that solved
+// the largest share of the training points (then higher fitness, then smaller id); it
+// reports decisions from hanging and the share of the 100 generalisation starts solved.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/json_file.hpp"
+#include "evolve/run/acrobot_arena.hpp"
+#include "evolve/run/game_pool.hpp"
+#include "evolve/run/train_config.hpp"
+#include "evolve/sbb/team.hpp"
+
+namespace testbed::run {
+
+struct Champion {
+  sbb::Id host = 0;
+  Json report;  // what the protocol measured
+};
+
+using Libraries = std::span<const std::vector<sbb::Team>>;
+
+Champion keepaway_champion(const std::vector<sbb::Team>& teams, Libraries libraries, int level, int generation,
+                           std::uint64_t seed, const Protocol& protocol, GamePool& pool);
+
+// The final champion on each of protocol.other_fields (square regions, in metres).
+Json keepaway_other_fields(const sbb::Team& champion, Libraries libraries, int level, std::uint64_t seed,
+                           const keepaway::Params& trained_on, const Protocol& protocol, int threads);
+
+Champion acrobot_champion(const std::vector<sbb::Team>& teams, Libraries libraries, int level,
+                          const AcrobotArena& arena, const std::map<sbb::Id, double>& score, GamePool& pool);
+
+}  // namespace testbed::run

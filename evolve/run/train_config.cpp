@@ -1,0 +1,65 @@
+#include "evolve/run/train_config.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/config.hpp"
+#include "core/error.hpp"
+
+namespace testbed::run {
+
+std::string_view task_name(TaskKind t) { return t == TaskKind::keepaway ? "keepaway" : "acrobot"; }
+
+namespace {
+
+void read_keepaway_fitness(ConfigReader& c, KeepawayFitness& f) {
+  f.games = static_cast<int>(c.integer("fitness.games", f.games, 1, 100000));
+  f.history = static_cast<int>(c.integer("fitness.history", f.history, 1, 1000000));
+  if (f.history < f.games)
+    throw ConfigError("fitness.history = " + std::to_string(f.history) + " must be at least fitness.games = " +
+                      std::to_string(f.games));
+  f.sliding = c.choice("fitness.history_mode", "sliding", {"sliding", "fill"}) == "sliding";
+  f.sharing = c.boolean("fitness.sharing", f.sharing);
+  f.share.squared_distance = c.choice("fitness.sharing_distance", "rms", {"rms", "squared"}) == "squared";
+  f.share.include_self = c.boolean("fitness.share_include_self", f.share.include_self);
+  f.share.floor = c.real("fitness.share_floor_s", f.share.floor, 1e-9, 1e9);
+}
+
+void read_acrobot_fitness(ConfigReader& c, AcrobotFitness& f) {
+  f.points = static_cast<int>(c.integer("fitness.points", f.points, 1, 100000));
+  f.point_gap = static_cast<int>(c.integer("fitness.point_gap", f.point_gap, 0, 100000));
+  if (f.point_gap > f.points)
+    throw ConfigError("fitness.point_gap = " + std::to_string(f.point_gap) + " must be at most fitness.points = " +
+                      std::to_string(f.points));
+  f.competitive = c.choice("fitness.scheme", "eq2", {"eq2", "competitive"}) == "competitive";
+  f.alpha = c.real("fitness.alpha", f.alpha, 0.0, 100.0);
+}
+
+}  // namespace
+
+TrainConfig read_train_config(ConfigReader& c) {
+  TrainConfig t;
+  t.task = c.choice("train.task", "keepaway", {"keepaway", "acrobot"}) == "keepaway" ? TaskKind::keepaway : TaskKind::acrobot;
+  t.seed = static_cast<std::uint64_t>(c.integer("train.seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+  t.levels = static_cast<int>(c.integer("train.levels", t.levels, 1, 2));
+  t.generations = static_cast<int>(c.integer("train.generations", t.generations, 1, 1000000));
+  t.checkpoint_every = static_cast<int>(c.integer("train.checkpoint_every", t.checkpoint_every, 1, 1000000));
+  t.decision_budget = c.integer("train.decision_budget", t.decision_budget, 1, std::numeric_limits<std::int64_t>::max());
+  t.sbb = sbb::read_params(c);
+  if (t.task == TaskKind::keepaway) {
+    t.keepaway = keepaway::read_params(c);
+    read_keepaway_fitness(c, t.keepaway_fitness);
+    t.protocol.report_at = c.reals("protocol.report_at", t.protocol.report_at, 1, 1000000, 0);
+    for (double g : t.protocol.report_at)
+      if (g != std::floor(g)) throw ConfigError("protocol.report_at: generations must be whole numbers");
+    t.protocol.host_games = static_cast<int>(c.integer("protocol.host_games", t.protocol.host_games, 1, 1000000));
+    t.protocol.test_games = static_cast<int>(c.integer("protocol.test_games", t.protocol.test_games, 1, 100000000));
+    t.protocol.other_fields = c.reals("protocol.other_fields", t.protocol.other_fields, 5, 100, 0);
+  } else {
+    t.acrobot = acrobot::read_params(c);
+    read_acrobot_fitness(c, t.acrobot_fitness);
+  }
+  return t;
+}
+
+}  // namespace testbed::run

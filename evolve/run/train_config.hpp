@@ -1,0 +1,66 @@
+#pragma once
+// Everything a training run reads from its config: the task and its parameters, the SBB
+// parameters, the fitness scheme, the champion protocol and the run's length. Keys:
+// train.*, sbb.* (evolve/sbb/params.hpp), fitness.*, protocol.*, and the task's own
+// keepaway.* or acrobot.*.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "evolve/sbb/params.hpp"
+#include "evolve/sbb/sharing.hpp"
+#include "sims/acrobot/params.hpp"
+#include "sims/keepaway/params.hpp"
+
+namespace testbed {
+class ConfigReader;
+}
+
+namespace testbed::run {
+
+enum class TaskKind { keepaway, acrobot };
+
+struct KeepawayFitness {
+  int games = 10;       // P: games per host per generation
+  int history = 100;    // Phist
+  bool sliding = true;  // history_mode: "sliding" (seed 000) or "fill" (Kelly's later code)
+  bool sharing = true;  // phase 1 only; phase 2 uses the plain mean (seed 000)
+  sbb::SharingOptions share;
+};
+
+struct AcrobotFitness {
+  int points = 60;      // P, besides the fixed hanging start
+  int point_gap = 10;   // Pgap, replaced per generation with uniform probability
+  bool competitive = false;  // false: seed 001 Eq. 2; true: SBB competitive sharing
+  double alpha = 1.0;
+};
+
+struct Protocol {
+  std::vector<double> report_at{1, 125, 250};  // generations of each phase
+  int host_games = 100;   // every host, at a reporting point
+  int test_games = 1000;  // the best of them
+  std::vector<double> other_fields{15, 25, 30};  // final champion, no retraining
+};
+
+struct TrainConfig {
+  TaskKind task = TaskKind::keepaway;
+  std::uint64_t seed = 1;
+  int levels = 2;
+  int generations = 250;  // per level
+  int checkpoint_every = 1;
+  std::int64_t decision_budget = 1000000000;  // seed 001: 10^9 decisions
+  sbb::Params sbb;
+  keepaway::Params keepaway;
+  acrobot::Params acrobot;
+  KeepawayFitness keepaway_fitness;
+  AcrobotFitness acrobot_fitness;
+  Protocol protocol;
+};
+
+std::string_view task_name(TaskKind t);
+
+// Reads and validates every key (ConfigError names the key and what is allowed); the
+// caller calls finish() to reject unknown keys.
+TrainConfig read_train_config(ConfigReader& config);
+
+}  // namespace testbed::run

@@ -1,0 +1,34 @@
+#pragma once
+// `testbed train`: the SBB generation loop over one or two levels (specs/sbb.md 5, 10),
+// with its run directory:
+//   config.toml          the resolved config (every key the run read)
+//   generations.jsonl    one line per generation
+//   checkpoint.json      the whole run state after the last checkpointed generation
+//   champions/phaseL-genGGGG.json   champion policy of each reporting point
+//   champion.json        the final champion
+//   summary.json         status, counts, protocol results, provenance
+// Results depend only on the config (seed included), never on threads or interruptions.
+#include <atomic>
+#include <filesystem>
+#include <string>
+
+namespace testbed::run {
+
+struct TrainOptions {
+  std::filesystem::path dir;
+  int threads = 1;
+  // Stop, as an interrupt would, after this many generations of this invocation (0: no).
+  long stop_after = 0;
+  const std::atomic<bool>* interrupt = nullptr;  // set by SIGINT / SIGTERM
+  bool quiet = false;
+};
+
+enum class TrainStatus { finished, stopped };
+
+// Starts a run in options.dir, which must not exist yet; `config_toml` is the resolved
+// config. Throws UserError for a bad config or an existing directory.
+TrainStatus train_new(const std::string& config_toml, const TrainOptions& options);
+// Continues the run in options.dir from its checkpoint.
+TrainStatus train_resume(const TrainOptions& options);
+
+}  // namespace testbed::run

@@ -1,0 +1,143 @@
+// testbed eval POLICY.json: evaluate a saved policy on its task. Keepaway reports as
+// `keepaway eval` does; the acrobot reports decisions from hanging and the share of the
+// 100 generalisation starts solved within 20 s (seed 001). --trace prints every decision
+// of one episode: the state, every bid and the winner at each level.
+#include <cstdio>
+#include <string>
+
+#include "app/args.hpp"
+#include "app/commands.hpp"
+#include "app/keepaway_eval.hpp"
+#include "app/task_options.hpp"
+#include "core/config.hpp"
+#include "core/error.hpp"
+#include "evolve/evaluate.hpp"
+#include "evolve/policy_file.hpp"
+#include "evolve/rollout.hpp"
+#include "sims/acrobot/episode.hpp"
+#include "sims/acrobot/start_states.hpp"
+#include "sims/keepaway/episode.hpp"
+
+namespace testbed::cli {
+
+namespace {
+
+void print_trace(const PolicyFile& file, Episode& episode, std::span<const double> start, Rng rng) {
+  auto policy = file.sbb->make_policy();
+  long decision = 0;
+  policy->trace([&](int level, const sbb::Team& team, std::span<const double> bids, int winner) {
+    std::printf("  level %d host %llu:", level, static_cast<unsigned long long>(team.host_id));
+    for (std::size_t i = 0; i < bids.size(); ++i)
+      std::printf(" %s%llu:%.6g", static_cast<int>(i) == winner ? "*" : "",
+                  static_cast<unsigned long long>(team.bidders[i].id), bids[i]);
+    const sbb::Bidder& w = team.bidders[static_cast<std::size_t>(winner)];
+    std::printf("  -> symbiont %llu, %s %d\n", static_cast<unsigned long long>(w.id), level == 0 ? "action" : "library host",
+                w.action);
+  });
+  struct Tracing final : Policy {
+    Policy& inner;
+    long& n;
+    Tracing(Policy& p, long& count) : inner(p), n(count) {}
+    std::string name() const override { return inner.name(); }
+    int act(std::span<const double> obs) override {
+      std::printf("decision %ld: state", n++);
+      for (double x : obs) std::printf(" %.4f", x);
+      std::printf("\n");
+      return inner.act(obs);
+    }
+  } tracing(*policy, decision);
+  const Outcome o = rollout(episode, tracing, start, rng);
+  std::printf("episode ended: %s after %lld decisions, reward %.3f\n", o.end_cause.c_str(),
+              static_cast<long long>(o.decisions), o.reward);
+}
+
+int eval_acrobot(const PolicyFile& file, const acrobot::Params& params, bool json) {
+  const acrobot::AcrobotTask task(params);
+  std::vector<acrobot::State> starts{acrobot::hanging()};
+  for (const acrobot::State& s : acrobot::generalisation_starts()) starts.push_back(s);
+  std::vector<Outcome> outcomes(starts.size());
+  auto episode = task.make_episode();
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    auto policy = file.make_policy();
+    const auto a = starts[i].as_array();
+    outcomes[i] = rollout(*episode, *policy, a, Rng(0));
+  }
+  int solved = 0, reached = 0;
+  double time = 0.0;
+  for (std::size_t i = 1; i < outcomes.size(); ++i) {
+    if (!outcomes[i].success) continue;
+    ++reached;
+    time += outcomes[i].simulated_s;
+    solved += outcomes[i].simulated_s <= acrobot::kGeneralisationLimitS + 1e-9;
+  }
+  const double share = solved / 100.0;
+  const Outcome& h = outcomes.front();
+  if (json) {
+    std::printf("%s\n", Json{{"hanging_solved", h.success}, {"hanging_decisions", h.decisions},
+                             {"hanging_time_s", h.simulated_s}, {"generalisation_solved", share},
+                             {"generalisation_reached", reached / 100.0},
+                             {"generalisation_mean_time_s", reached > 0 ? time / reached : 0.0},
+                             {"engine", acrobot::engine_name(params.engine)}, {"case", params.case_id},
+                             {"provenance", provenance()}}
+                            .dump(2)
+                            .c_str());
+    return 0;
+  }
+  std::printf("acrobot eval: engine %s, case %d\n", std::string(acrobot::engine_name(params.engine)).c_str(), params.case_id);
+  std::printf("result: from hanging %s in %lld decisions (%.2f s)\n", h.success ? "goal reached" : "goal not reached",
+              static_cast<long long>(h.decisions), h.simulated_s);
+  std::printf("        generalisation starts solved within %.0f s: %d of 100 (%d reached at all, mean time %.2f s)\n",
+              acrobot::kGeneralisationLimitS, solved, reached, reached > 0 ? time / reached : 0.0);
+  return 0;
+}
+
+}  // namespace
+
+int eval_command(std::span<const std::string> args) {
+  ArgParser parser("testbed eval", "Evaluates a saved policy (from testbed train) on its task.\n\n"
+                                   "  testbed eval POLICY.json [--task keepaway|acrobot] [task flags] [--episodes N] [--json] [--trace]");
+  TaskOptions task;
+  std::string policy_path, task_name;
+  parser.positional("POLICY", "policy file (JSON, format testbed-policy)", &policy_path, true);
+  parser.option("--task", "keepaway|acrobot", "task to evaluate on (default: the one the policy was trained for)",
+                [&](const std::string& v) { task_name = v; });
+  KeepawayEvalOptions keepaway_options;
+  keepaway_options.add_to(parser, task);
+  task.alias(parser, "--engine", {"acrobot.engine"}, "ode|rk4", "acrobot physics engine (default ode)");
+  task.alias(parser, "--case", {"acrobot.case"}, "1|2", "acrobot update case (default 1)");
+  bool trace = false;
+  parser.flag("--trace", "print every decision of one episode: state, bids, winners", &trace);
+  task.add_to(parser);
+  if (!parser.parse(args)) return 0;
+
+  const PolicyFile file = read_policy_file(policy_path);
+  if (task_name.empty()) task_name = file.task;
+  if (task_name != "keepaway" && task_name != "acrobot")
+    throw UsageError("--task: unknown task '" + task_name + "' (allowed: keepaway, acrobot)");
+  // By default the task is set up as in training (the policy file's task_config).
+  const Config config = task.build(task_name == file.task ? training_task_keys(file, policy_path)
+                                                          : std::vector<std::pair<std::string, std::string>>{});
+  ConfigReader reader(config);
+  if (task_name == "keepaway") {
+    const keepaway::Params params = keepaway::read_params(reader);
+    reader.finish();
+    check_policy_fits(file, policy_path, "keepaway", params.num_state_vars(), params.keepers);
+    if (trace) {
+      keepaway::KeepawayEpisode episode(params);
+      print_trace(file, episode, {}, Rng::stream(keepaway_options.seed, {0}));
+      return 0;
+    }
+    return run_keepaway_eval(params, policy_path, [&](std::size_t) { return file.make_policy(); }, keepaway_options);
+  }
+  const acrobot::Params params = acrobot::read_params(reader);
+  reader.finish();
+  check_policy_fits(file, policy_path, "acrobot", 4, acrobot::kNumActions);
+  if (trace) {
+    acrobot::AcrobotEpisode episode(params);
+    print_trace(file, episode, acrobot::hanging().as_array(), Rng(0));
+    return 0;
+  }
+  return eval_acrobot(file, params, keepaway_options.json);
+}
+
+}  // namespace testbed::cli

@@ -1,0 +1,33 @@
+#pragma once
+// Playing and reporting keepaway episodes with any policy: what `testbed keepaway eval`
+// and `testbed eval --task keepaway` share (flags, output, episode log, recording).
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "app/args.hpp"
+#include "app/task_options.hpp"
+#include "evolve/policy.hpp"
+#include "sims/keepaway/params.hpp"
+
+namespace testbed::cli {
+
+struct KeepawayEvalOptions {
+  long episodes = 500;
+  std::uint64_t seed = 1;
+  int threads = 1;
+  std::string episodes_out, record;
+  bool json = false;
+  // Adds --field --keepers --takers --profile --noise (to `task`), --episodes --seed
+  // --threads --episodes-out --record --json.
+  void add_to(ArgParser& parser, TaskOptions& task);
+};
+
+using EpisodePolicyFactory = std::function<std::unique_ptr<Policy>(std::size_t episode)>;
+
+// Plays the episodes (episode i on stream (seed, i)) and prints the report; returns 0.
+int run_keepaway_eval(const keepaway::Params& params, const std::string& policy_name,
+                      const EpisodePolicyFactory& make_policy, const KeepawayEvalOptions& options);
+
+}  // namespace testbed::cli

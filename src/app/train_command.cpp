@@ -1,0 +1,85 @@
+// testbed train: an SBB training run into a run directory, or its continuation.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/args.hpp"
+#include "app/commands.hpp"
+#include "app/task_options.hpp"
+#include "core/config.hpp"
+#include "core/error.hpp"
+#include "evolve/run/train_config.hpp"
+#include "evolve/run/trainer.hpp"
+
+namespace testbed::cli {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_stop_signal(int) { g_interrupted.store(true); }
+
+// Exit code of a run stopped by a signal or --stop-after (128 + SIGINT, as shells report).
+constexpr int kStoppedExit = 130;
+
+}  // namespace
+
+int train_command(std::span<const std::string> args) {
+  ArgParser parser("testbed train",
+                   "Trains SBB policies (specs/sbb.md) on keepaway or the acrobot, as the config\n"
+                   "says, into a run directory (config, per-generation log, checkpoints,\n"
+                   "champion policies, summary). Same config and seed give the same results\n"
+                   "with any --threads. SIGINT/SIGTERM stop at the end of the generation with a\n"
+                   "checkpoint; --resume DIR continues exactly where it stopped.\n\n"
+                   "  testbed train CONFIG [--out DIR] [--seed S] [--threads N] [--set key=value ...]\n"
+                   "  testbed train --resume DIR [--threads N]");
+  TaskOptions task;
+  std::string config_file, out, resume;
+  parser.positional("CONFIG", "TOML experiment config (e.g. assets/experiments/quick.toml)", &config_file, false);
+  parser.option("--out", "DIR", "run directory to create (default runs/<config name>-seed<S>)",
+                [&](const std::string& v) { out = v; });
+  parser.option("--resume", "DIR", "continue the run in DIR from its checkpoint", [&](const std::string& v) { resume = v; });
+  task.alias(parser, "--seed", {"train.seed"}, "S", "run seed");
+  run::TrainOptions options;
+  parser.option("--threads", "N", "worker threads (default 1)",
+                [&](const std::string& v) { options.threads = static_cast<int>(parse_integer("--threads", v, 1, 256)); });
+  parser.option("--stop-after", "G", "stop after G generations of this invocation, as an interrupt would",
+                [&](const std::string& v) { options.stop_after = parse_integer("--stop-after", v, 1, 1000000000); });
+  parser.flag("--quiet", "no progress output", &options.quiet);
+  task.add_to(parser);
+  if (!parser.parse(args)) return 0;
+
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  options.interrupt = &g_interrupted;
+
+  run::TrainStatus status;
+  if (!resume.empty()) {
+    if (!config_file.empty() || !out.empty() || !task.empty())
+      throw UsageError("testbed train --resume DIR takes no CONFIG, --out, --seed or --set: the run directory holds its config");
+    options.dir = resume;
+    status = run::train_resume(options);
+  } else {
+    if (config_file.empty()) throw UsageError("testbed train: give a CONFIG file, or --resume DIR (see --help)");
+    task.use_config_file(config_file);
+    const Config config = task.build();
+    ConfigReader reader(config);
+    const run::TrainConfig train = run::read_train_config(reader);
+    reader.finish();
+    options.dir = out.empty() ? std::filesystem::path("runs") / (std::filesystem::path(config_file).stem().string() +
+                                                                 "-seed" + std::to_string(train.seed))
+                              : std::filesystem::path(out);
+    if (!options.quiet)
+      std::printf("train: %s, %d level%s x %d generations, %d hosts, seed %llu, %d thread%s -> %s\n",
+                  std::string(run::task_name(train.task)).c_str(), train.levels, train.levels == 1 ? "" : "s",
+                  train.generations, train.sbb.hosts, static_cast<unsigned long long>(train.seed), options.threads,
+                  options.threads == 1 ? "" : "s", options.dir.string().c_str());
+    status = run::train_new(reader.resolved_toml(), options);
+  }
+  if (status == run::TrainStatus::stopped) return kStoppedExit;
+  if (!options.quiet) std::printf("run finished: champion %s, summary %s\n", (options.dir / "champion.json").string().c_str(),
+                                  (options.dir / "summary.json").string().c_str());
+  return 0;
+}
+
+}  // namespace testbed::cli

@@ -1,0 +1,69 @@
+#pragma once
+// The fixture of the CLI tests: runs the real `testbed` binary in a scratch directory of
+// its own and captures exit code, stdout and stderr.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace testbed {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+inline std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("testbed_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Runs the binary with `args` from the test's own working directory.
+  Result run(const std::string& args) {
+    const std::string cmd = "cd '" + dir_.string() + "' && '" TESTBED_BINARY "' " + args +
+                            " >'" + (dir_ / "stdout").string() + "' 2>'" + (dir_ / "stderr").string() + "'";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(dir_ / "stdout");
+    r.err = slurp(dir_ / "stderr");
+    fs::remove(dir_ / "stdout");
+    fs::remove(dir_ / "stderr");
+    return r;
+  }
+
+  // Each command must exit 2 with a message containing `expect`.
+  struct BadInput {
+    std::string args, expect;
+  };
+  void expect_bad_input(std::initializer_list<BadInput> cases) {
+    for (const BadInput& c : cases) {
+      const Result r = run(c.args);
+      EXPECT_EQ(r.code, 2) << c.args;
+      EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\nstderr: " << r.err;
+    }
+  }
+
+  fs::path dir_;
+};
+
+}  // namespace testbed

@@ -1,0 +1,215 @@
+// End-to-end tests of `testbed train` and `testbed eval`: the run directory, thread-count
+// determinism, resume equivalence (after --stop-after and after SIGINT), bad input, and
+// that a tiny run learns something.
+#include <regex>
+
+#include "app/cli_fixture.hpp"
+#include "core/json_file.hpp"
+
+namespace testbed {
+namespace {
+
+// 2 phases x 4 generations of 12 hosts: about a second.
+const char* kTinyKeepaway = R"([train]
+task = "keepaway"
+levels = 2
+generations = 4
+[sbb]
+hosts = 12
+gap = 6
+[fitness]
+games = 3
+history = 9
+[protocol]
+report_at = [1, 3]
+host_games = 4
+test_games = 30
+other_fields = [15]
+)";
+
+const char* kTinyAcrobot = R"([train]
+task = "acrobot"
+levels = 2
+generations = 2
+[sbb]
+hosts = 10
+gap = 5
+max_team_size = 10
+init_max_team_size = 10
+[fitness]
+points = 6
+point_gap = 2
+[acrobot]
+engine = "rk4"
+max_decisions = 300
+)";
+
+class TrainCli : public Cli {
+ protected:
+  void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
+  // The per-generation log without its wall-clock times (they differ between runs).
+  std::string log_without_wall(const std::string& run) {
+    return std::regex_replace(slurp(dir_ / run / "generations.jsonl"), std::regex("\"wall_s\":[0-9.e+-]+"), "");
+  }
+  std::string file(const std::string& path) { return slurp(dir_ / path); }
+};
+
+TEST_F(TrainCli, ARunWritesItsDirectoryAndItsChampionReplays) {
+  write("tiny.toml", kTinyKeepaway);
+  const Result r = run("train tiny.toml --out run");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("phase 2 gen 4 champion"), std::string::npos) << r.out;
+  for (const char* f : {"config.toml", "generations.jsonl", "checkpoint.json", "summary.json", "champion.json",
+                        "champions/phase1-gen0001.json", "champions/phase1-gen0003.json", "champions/phase1-gen0004.json",
+                        "champions/phase2-gen0004.json"})
+    EXPECT_TRUE(fs::exists(dir_ / "run" / f)) << f;
+  std::istringstream log(file("run/generations.jsonl"));
+  int lines = 0;
+  for (std::string line; std::getline(log, line); ++lines) {
+    const Json j = Json::parse(line);
+    for (const char* key : {"phase", "generation", "best", "mean", "median", "hosts", "symbionts", "mean_team_size",
+                            "mean_program_length", "games", "decisions", "sim_hours", "wall_s"})
+      EXPECT_TRUE(j.contains(key)) << key;
+    EXPECT_EQ(j["hosts"], 12);
+  }
+  EXPECT_EQ(lines, 8);
+  const Json summary = read_json_file(dir_ / "run/summary.json");
+  EXPECT_EQ(summary["status"], "finished");
+  EXPECT_TRUE(summary["provenance"].contains("git_commit"));
+  EXPECT_TRUE(summary["libraries"].contains("box2d"));
+  EXPECT_EQ(summary["final_champion"]["other_fields"][0]["field_m"], 15.0);
+  // The policy file holds no wall time, thread count or path.
+  const std::string champion = file("run/champion.json");
+  for (const char* word : {"wall", "thread", "run/"}) EXPECT_EQ(champion.find(word), std::string::npos) << word;
+  // testbed eval and keepaway eval --policy replay it on the same streams.
+  const Result e = run("eval run/champion.json --episodes 20 --json");
+  ASSERT_EQ(e.code, 0) << e.err;
+  const Result k = run("keepaway eval --policy run/champion.json --episodes 20 --json");
+  ASSERT_EQ(k.code, 0) << k.err;
+  EXPECT_EQ(Json::parse(e.out)["mean_s"], Json::parse(k.out)["mean_s"]);
+  const Result t = run("eval run/champion.json --trace");
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_NE(t.out.find("decision 0: state"), std::string::npos);
+  EXPECT_NE(t.out.find("level 1 host"), std::string::npos);
+  EXPECT_NE(t.out.find("level 0 host"), std::string::npos);
+}
+
+TEST_F(TrainCli, ResultsAreBitIdenticalForOneAndThreeThreads) {
+  write("tiny.toml", kTinyKeepaway);
+  ASSERT_EQ(run("train tiny.toml --out one --threads 1 --quiet").code, 0);
+  ASSERT_EQ(run("train tiny.toml --out three --threads 3 --quiet").code, 0);
+  for (const char* f : {"champion.json", "champions/phase1-gen0001.json", "champions/phase2-gen0004.json"})
+    EXPECT_EQ(file(std::string("one/") + f), file(std::string("three/") + f)) << f;
+  EXPECT_EQ(log_without_wall("one"), log_without_wall("three"));
+}
+
+TEST_F(TrainCli, AResumedRunEqualsAnUninterruptedOne) {
+  write("tiny.toml", kTinyKeepaway);
+  ASSERT_EQ(run("train tiny.toml --out whole --quiet").code, 0);
+  // Stop within phase 1, then across the phase boundary, then run to the end.
+  const Result first = run("train tiny.toml --out parts --stop-after 3");
+  EXPECT_EQ(first.code, 130) << first.err;
+  EXPECT_NE(first.out.find("testbed train --resume parts"), std::string::npos) << first.out;
+  EXPECT_EQ(read_json_file(dir_ / "parts/summary.json")["status"], "stopped");
+  EXPECT_EQ(run("train --resume parts --stop-after 2 --quiet").code, 130);
+  ASSERT_EQ(run("train --resume parts --threads 2 --quiet").code, 0);
+  for (const char* f : {"champion.json", "champions/phase1-gen0003.json", "champions/phase2-gen0004.json"})
+    EXPECT_EQ(file(std::string("whole/") + f), file(std::string("parts/") + f)) << f;
+  EXPECT_EQ(log_without_wall("whole"), log_without_wall("parts"));
+}
+
+TEST_F(TrainCli, SigintStopsAtAGenerationEndAndTheRunResumesExactly) {
+  write("tiny.toml", std::regex_replace(kTinyKeepaway, std::regex("generations = 4"), "generations = 12"));
+  ASSERT_EQ(run("train tiny.toml --out whole --quiet").code, 0);
+  // Interrupt as soon as the first generation is logged (the run takes ~20 generations'
+  // time longer), and wait for the process to stop.
+  write("interrupt.sh", "'" TESTBED_BINARY "' train tiny.toml --out parts --quiet & p=$!\n"
+                        "n=0; while [ ! -s parts/generations.jsonl ] && [ $n -lt 1000 ]; do sleep 0.01; n=$((n+1)); done\n"
+                        "kill -INT $p; wait $p; echo $? > rc\n");
+  ASSERT_EQ(std::system(("cd '" + dir_.string() + "' && sh interrupt.sh").c_str()), 0);
+  ASSERT_EQ(std::stoi(file("rc")), 130);
+  const Json summary = read_json_file(dir_ / "parts/summary.json");
+  EXPECT_EQ(summary["status"], "stopped");
+  EXPECT_LT(summary["generations_done"].get<int>(), 24);
+  ASSERT_EQ(run("train --resume parts --quiet").code, 0);
+  EXPECT_EQ(file("whole/champion.json"), file("parts/champion.json"));
+  EXPECT_EQ(log_without_wall("whole"), log_without_wall("parts"));
+}
+
+TEST_F(TrainCli, BadInputIsRejectedAndNothingWrittenIsLost) {
+  write("tiny.toml", kTinyKeepaway);
+  ASSERT_EQ(run("train tiny.toml --out run --quiet").code, 0);
+  const std::string champion = file("run/champion.json");
+  write("bad_gap.toml", std::regex_replace(kTinyKeepaway, std::regex("gap = 6"), "gap = 12"));
+  write("bad_key.toml", std::string(kTinyKeepaway) + "[sbb.extra]\nomega = 3\n");
+  write("bad_history.toml", std::regex_replace(kTinyKeepaway, std::regex("history = 9"), "history = 2"));
+  expect_bad_input({
+      {"train tiny.toml --out run", "run directory run already exists"},
+      {"train bad_gap.toml --out x", "sbb.gap = 12 must be smaller than sbb.hosts = 12"},
+      {"train bad_key.toml --out x", "sbb.extra.omega"},
+      {"train bad_history.toml --out x", "fitness.history = 2 must be at least fitness.games = 3"},
+      {"train tiny.toml --out x --set sbb.max_team_size=1", "sbb.max_team_size"},
+      {"train tiny.toml --out x --set train.levels=3", "train.levels"},
+      {"train --resume run", "the run has already finished"},
+      {"train --resume nowhere", "nowhere/config.toml: not found"},
+      {"train --resume run --set sbb.hosts=3", "takes no CONFIG, --out, --seed or --set"},
+      {"train", "give a CONFIG file, or --resume DIR"},
+      {"eval tiny.toml", "tiny.toml"},
+      {"eval run/champion.json --keepers 4", "the policy was trained for keepaway with 13 inputs and 3 actions"},
+      {"eval run/champion.json --task acrobot", "the policy was trained for keepaway"},
+      {"eval run/champion.json --task soccer", "unknown task 'soccer'"},
+  });
+  EXPECT_FALSE(fs::exists(dir_ / "x"));
+  EXPECT_EQ(file("run/champion.json"), champion);
+
+  // A corrupt checkpoint or policy file: exit 2 naming the file and the entry.
+  ASSERT_EQ(run("train tiny.toml --out stopped --stop-after 1 --quiet").code, 130);
+  std::string checkpoint = file("stopped/checkpoint.json");
+  write("stopped/checkpoint.json", std::regex_replace(checkpoint, std::regex("\"next_host_id\": [0-9]+"), "\"next_host_id\": 1"));
+  expect_bad_input({{"train --resume stopped", "checkpoint.json: 'next_host_id' is not above every host id"}});
+  write("stopped/checkpoint.json", checkpoint.substr(0, checkpoint.size() / 2));
+  expect_bad_input({{"train --resume stopped", "checkpoint.json"}});
+  write("broken.json", std::regex_replace(champion, std::regex("\"action\": [0-9]+"), "\"action\": 7", std::regex_constants::format_first_only));
+  expect_bad_input({{"eval broken.json", "broken.json: levels[0]: symbionts[0] action"}});
+}
+
+TEST_F(TrainCli, ATinyKeepawayRunBeatsTheRandomBaseline) {
+  // 2 phases x 12 generations of 20 hosts, 5 games each: about 5 s on one core.
+  write("learn.toml", std::regex_replace(
+                          std::regex_replace(std::regex_replace(kTinyKeepaway, std::regex("generations = 4"), "generations = 12"),
+                                             std::regex("hosts = 12\ngap = 6"), "hosts = 20\ngap = 10"),
+                          std::regex("games = 3\nhistory = 9"), "games = 5\nhistory = 25"));
+  ASSERT_EQ(run("train learn.toml --out run --threads 2 --quiet").code, 0);
+  const Result champion = run("keepaway eval --policy run/champion.json --episodes 400 --threads 2 --json");
+  const Result random = run("keepaway eval --policy random --episodes 400 --threads 2 --json");
+  ASSERT_EQ(champion.code, 0) << champion.err;
+  const Json c = Json::parse(champion.out), r = Json::parse(random.out);
+  // Better by more than three standard errors of the difference (400 episodes each).
+  const double se = std::hypot(c["stderr_s"].get<double>(), r["stderr_s"].get<double>());
+  EXPECT_GT(c["mean_s"].get<double>() - r["mean_s"].get<double>(), 3.0 * se)
+      << "champion " << c["mean_s"] << " s, random " << r["mean_s"] << " s";
+}
+
+TEST_F(TrainCli, AnAcrobotRunReportsBothLevelsAndItsChampionReplays) {
+  write("acrobot.toml", kTinyAcrobot);
+  const Result r = run("train acrobot.toml --out run --threads 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("level 0 champion"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("level 1 champion"), std::string::npos) << r.out;
+  const Json summary = read_json_file(dir_ / "run/summary.json");
+  ASSERT_EQ(summary["reports"].size(), 2u);
+  for (const Json& rep : summary["reports"])
+    for (const char* key : {"hanging_decisions", "generalisation_solved", "training_points_solved"}) EXPECT_TRUE(rep.contains(key));
+  EXPECT_GT(summary["decisions"].get<long>(), 0);
+  EXPECT_NE(file("run/config.toml").find("engine = 'rk4'"), std::string::npos);
+  // The champion replays on the task it was trained on (rk4, 300 decisions) by default.
+  const Result e = run("eval run/champion.json --json");
+  ASSERT_EQ(e.code, 0) << e.err;
+  const Json j = Json::parse(e.out);
+  EXPECT_EQ(j["engine"], "rk4");
+  EXPECT_EQ(j["hanging_decisions"], summary["final_champion"]["hanging_decisions"]);
+  EXPECT_EQ(j["generalisation_solved"], summary["final_champion"]["generalisation_solved"]);
+}
+
+}  // namespace
+}  // namespace testbed
