@@ -11,9 +11,11 @@ add_executable(testbed_tests
   core/rng_test.cpp
   evolve/lgp_program_test.cpp
   evolve/rollout_test.cpp
+  evolve/run_state_test.cpp
   evolve/sbb_team_test.cpp
   evolve/sbb_variation_test.cpp
   evolve/sharing_test.cpp
+  evolve/train_config_test.cpp
   sims/acrobot/crossval_test.cpp
   sims/acrobot/dynamics_test.cpp
   sims/acrobot/engine_test.cpp

@@ -7,6 +7,7 @@ add_library(testbed_cli
   keepaway_command.cpp
   keepaway_eval.cpp
   task_options.cpp
+  train_bench.cpp
   train_command.cpp)
 target_include_directories(testbed_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(testbed_cli PUBLIC testbed_evolve)

@@ -6,6 +6,7 @@
 
 #include "app/args.hpp"
 #include "app/commands.hpp"
+#include "app/train_bench.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "sims/acrobot/benchmark.hpp"
@@ -61,9 +62,10 @@ int bench_command(std::span<const std::string> args) {
                    "same run (the machines are shared; absolute times are noisy).\n"
                    "Benchmarks: acrobot (ns per decision, rk4 and ode, both cases, against raw\n"
                    "dWorldStep on the same model); keepaway (simulated seconds per wall second\n"
-                   "per core, against raw Box2D stepping of the same bodies).");
+                   "per core, against raw Box2D stepping of the same bodies); train (keepaway\n"
+                   "SBB training decisions per second against hand-coded keepaway eval).");
   std::string which;
-  parser.positional("BENCHMARK", "acrobot | keepaway", &which, true);
+  parser.positional("BENCHMARK", "acrobot | keepaway | train", &which, true);
   acrobot::BenchOptions options;
   parser.option("--repeats", "N", "timed chunks per configuration (default 15)",
                 [&](const std::string& v) { options.repeats = static_cast<int>(parse_integer("--repeats", v, 1, 1000)); });
@@ -75,8 +77,9 @@ int bench_command(std::span<const std::string> args) {
   parser.flag("--json", "print JSON instead of a table", &json);
   if (!parser.parse(args)) return 0;
   if (which == "keepaway") return keepaway_bench(options.repeats, json);
+  if (which == "train") return train_bench(std::min(options.repeats, 5), json);
   if (which != "acrobot") {
-    throw UsageError("testbed bench: unknown benchmark '" + which + "' (allowed: acrobot, keepaway)");
+    throw UsageError("testbed bench: unknown benchmark '" + which + "' (allowed: acrobot, keepaway, train)");
   }
 
   const acrobot::BenchReport report = acrobot::run_benchmark(options);

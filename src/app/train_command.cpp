@@ -9,6 +9,7 @@
 #include "app/task_options.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/json_file.hpp"
 #include "evolve/run/train_config.hpp"
 #include "evolve/run/trainer.hpp"
 
@@ -21,6 +22,35 @@ extern "C" void on_stop_signal(int) { g_interrupted.store(true); }
 
 // Exit code of a run stopped by a signal or --stop-after (128 + SIGINT, as shells report).
 constexpr int kStoppedExit = 130;
+
+// The run's outcome in one line: the final champion's test figures.
+void print_result(const std::filesystem::path& dir) {
+  const Json summary = read_json_file(dir / "summary.json");
+  const Json& c = summary["final_champion"];
+  if (c.contains("test")) {
+    const Json& t = c["test"];
+    std::printf("result: final champion (phase %d, generation %d) keeps the ball %.2f s +- %.2f s over %d test games "
+                "(out %.0f %%, taken %.0f %%)\n",
+                c["phase"].get<int>(), c["generation"].get<int>(), t["mean"].get<double>(), t["stderr"].get<double>(),
+                t["episodes"].get<int>(), 100 * t["out_fraction"].get<double>(), 100 * t["taken_fraction"].get<double>());
+  } else if (c.contains("hanging_decisions")) {
+    std::printf("result: final champion (level %d) %s from hanging in %lld decisions; %.0f %% of the generalisation starts solved\n",
+                c["phase"].get<int>() - 1, c["hanging_solved"].get<bool>() ? "reaches the goal" : "does not reach the goal",
+                static_cast<long long>(c["hanging_decisions"].get<std::int64_t>()), 100 * c["generalisation_solved"].get<double>());
+  }
+  std::printf("        %.1f simulated hours, %lld games in %.1f s wall; run directory %s (champion.json, summary.json)\n",
+              summary["sim_hours"].get<double>(), static_cast<long long>(summary["games"].get<std::int64_t>()),
+              summary["wall_s"].get<double>(), dir.string().c_str());
+}
+
+// runs/<config name>-seed<S>, or with -2, -3, ... when that exists already, so the same
+// command can be run again; an explicit --out that exists is an error instead.
+std::filesystem::path default_run_dir(const std::string& config_file, std::uint64_t seed) {
+  const std::string base = "runs/" + std::filesystem::path(config_file).stem().string() + "-seed" + std::to_string(seed);
+  std::filesystem::path dir = base;
+  for (int n = 2; std::filesystem::exists(dir); ++n) dir = base + "-" + std::to_string(n);
+  return dir;
+}
 
 }  // namespace
 
@@ -36,7 +66,7 @@ int train_command(std::span<const std::string> args) {
   TaskOptions task;
   std::string config_file, out, resume;
   parser.positional("CONFIG", "TOML experiment config (e.g. assets/experiments/quick.toml)", &config_file, false);
-  parser.option("--out", "DIR", "run directory to create (default runs/<config name>-seed<S>)",
+  parser.option("--out", "DIR", "run directory to create (default runs/<config name>-seed<S>, numbered if taken)",
                 [&](const std::string& v) { out = v; });
   parser.option("--resume", "DIR", "continue the run in DIR from its checkpoint", [&](const std::string& v) { resume = v; });
   task.alias(parser, "--seed", {"train.seed"}, "S", "run seed");
@@ -66,9 +96,7 @@ int train_command(std::span<const std::string> args) {
     ConfigReader reader(config);
     const run::TrainConfig train = run::read_train_config(reader);
     reader.finish();
-    options.dir = out.empty() ? std::filesystem::path("runs") / (std::filesystem::path(config_file).stem().string() +
-                                                                 "-seed" + std::to_string(train.seed))
-                              : std::filesystem::path(out);
+    options.dir = out.empty() ? default_run_dir(config_file, train.seed) : std::filesystem::path(out);
     if (!options.quiet)
       std::printf("train: %s, %d level%s x %d generations, %d hosts, seed %llu, %d thread%s -> %s\n",
                   std::string(run::task_name(train.task)).c_str(), train.levels, train.levels == 1 ? "" : "s",
@@ -77,8 +105,7 @@ int train_command(std::span<const std::string> args) {
     status = run::train_new(reader.resolved_toml(), options);
   }
   if (status == run::TrainStatus::stopped) return kStoppedExit;
-  if (!options.quiet) std::printf("run finished: champion %s, summary %s\n", (options.dir / "champion.json").string().c_str(),
-                                  (options.dir / "summary.json").string().c_str());
+  if (!options.quiet) print_result(options.dir);
   return 0;
 }
 

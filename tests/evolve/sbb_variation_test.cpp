@@ -123,6 +123,39 @@ TEST(SbbVariation, UniqueBidProfilesRejectBehaviourallyNeutralClones) {
   EXPECT_LT(breeder.stats().profile_give_ups, breeder.stats().clones / 10);
 }
 
+TEST(SbbVariation, OffspringDrawOnlyFromThePoolAsTheRoundBegan) {
+  // Pitfall 6: additions come from the symbionts that existed before this round, so no
+  // offspring holds a clone made for another offspring; survivors stay unchanged.
+  Params params = small_params();
+  params.pma = 1.0;  // add as much as room allows, to give any leak a chance
+  Population pop;
+  pop.num_actions = 3;
+  IdCounters ids;
+  ProfileArchive archive(1);
+  Breeder breeder(params, 2, ids, archive);
+  Rng rng(6);
+  breeder.initialise(pop, 1, rng);
+  std::map<Id, double> fitness;
+  for (const Host& h : pop.hosts) fitness[h.id] = rng.uniform01();
+  select(pop, fitness, params.gap);
+  pop.collect_garbage();
+  std::map<Id, std::vector<Id>> survivors;
+  for (const Host& h : pop.hosts) survivors[h.id] = h.members;
+  const Id before = ids.next_symbiont;
+  breeder.breed(pop, 2, rng);
+  std::map<Id, Id> made_for;  // new symbiont -> the offspring holding it
+  for (const Host& h : pop.hosts) {
+    if (survivors.contains(h.id)) {
+      EXPECT_EQ(h.members, survivors[h.id]) << "a survivor changed";
+      continue;
+    }
+    for (Id m : h.members) {
+      if (m < before) continue;
+      EXPECT_TRUE(made_for.emplace(m, h.id).second) << "symbiont " << m << " made for another offspring";
+    }
+  }
+}
+
 // One parent of five members (actions 0, 1, 2, 0, 1) and a spare symbiont in the pool.
 struct OneParent {
   Population pop;

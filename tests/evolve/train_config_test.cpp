@@ -1,0 +1,112 @@
+// The experiment configs hold the seeds' parameters, and impossible parameters are
+// rejected with the key named.
+#include "evolve/run/train_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/config.hpp"
+#include "core/error.hpp"
+
+namespace testbed::run {
+namespace {
+
+TrainConfig load(const std::string& name) {
+  const Config c = Config::load(std::string(TESTBED_SOURCE_DIR) + "/assets/experiments/" + name);
+  ConfigReader r(c);
+  TrainConfig t = read_train_config(r);
+  r.finish();
+  return t;
+}
+
+TEST(ExperimentConfigs, KeepawaySbbIsSeed000Table1) {
+  const TrainConfig t = load("keepaway-sbb.toml");
+  EXPECT_EQ(t.task, TaskKind::keepaway);
+  EXPECT_EQ(t.levels, 2);
+  EXPECT_EQ(t.generations, 250);
+  EXPECT_EQ(t.sbb.max_team_size, 15);
+  EXPECT_EQ(t.sbb.hosts, 80);
+  EXPECT_EQ(t.sbb.gap, 40);
+  EXPECT_EQ(t.keepaway_fitness.games, 10);
+  EXPECT_EQ(t.keepaway_fitness.history, 100);
+  EXPECT_TRUE(t.keepaway_fitness.sharing);
+  EXPECT_DOUBLE_EQ(t.sbb.pmd, 0.7);
+  EXPECT_DOUBLE_EQ(t.sbb.pma, 0.7);
+  EXPECT_DOUBLE_EQ(t.sbb.pmm, 0.2);
+  EXPECT_DOUBLE_EQ(t.sbb.pmn, 0.1);
+  EXPECT_DOUBLE_EQ(t.sbb.program.p_delete, 0.5);
+  EXPECT_DOUBLE_EQ(t.sbb.program.p_add, 0.5);
+  EXPECT_DOUBLE_EQ(t.sbb.program.p_mutate, 1.0);
+  EXPECT_DOUBLE_EQ(t.sbb.program.p_swap, 1.0);
+  EXPECT_EQ(t.sbb.registers, 8);
+  EXPECT_EQ(t.sbb.program.max_size, 48);
+  EXPECT_EQ(t.protocol.report_at, (std::vector<double>{1, 125, 250}));
+  EXPECT_EQ(t.protocol.host_games, 100);
+  EXPECT_EQ(t.protocol.test_games, 1000);
+  EXPECT_EQ(t.protocol.other_fields, (std::vector<double>{15, 25, 30}));
+  EXPECT_EQ(t.keepaway.keepers, 3);
+  EXPECT_EQ(t.keepaway.length, 20.0);
+}
+
+TEST(ExperimentConfigs, NoDiversityDiffersOnlyInSharing) {
+  const TrainConfig a = load("keepaway-sbb.toml"), b = load("keepaway-sbb-nodiversity.toml");
+  EXPECT_FALSE(b.keepaway_fitness.sharing);
+  EXPECT_EQ(a.sbb.hosts, b.sbb.hosts);
+  EXPECT_EQ(a.generations, b.generations);
+  EXPECT_EQ(a.keepaway_fitness.games, b.keepaway_fitness.games);
+}
+
+TEST(ExperimentConfigs, AcrobotConfigsAreSeed001TableIII) {
+  for (int c : {1, 2}) {
+    const TrainConfig t = load("acrobot-sbb-case" + std::to_string(c) + ".toml");
+    EXPECT_EQ(t.task, TaskKind::acrobot);
+    EXPECT_EQ(t.generations, 50);
+    EXPECT_EQ(t.levels, 2);
+    EXPECT_EQ(t.sbb.hosts, 120);
+    EXPECT_EQ(t.sbb.gap, 60);
+    EXPECT_EQ(t.sbb.max_team_size, 10);
+    EXPECT_EQ(t.acrobot_fitness.points, 60);
+    EXPECT_EQ(t.acrobot_fitness.point_gap, 10);
+    EXPECT_FALSE(t.acrobot_fitness.competitive);
+    EXPECT_EQ(t.decision_budget, 1000000000);
+    EXPECT_EQ(t.acrobot.case_id, c);
+    EXPECT_EQ(t.acrobot.engine, acrobot::EngineKind::ode);
+    EXPECT_EQ(t.acrobot.max_decisions, 1000);
+  }
+}
+
+TEST(ExperimentConfigs, QuickIsAKeepawayRun) {
+  const TrainConfig t = load("quick.toml");
+  EXPECT_EQ(t.task, TaskKind::keepaway);
+  EXPECT_EQ(t.levels, 2);
+}
+
+void expect_rejected(const std::string& text, const std::string& expect) {
+  const Config c = Config::parse(text, "test.toml");
+  ConfigReader r(c);
+  try {
+    read_train_config(r);
+    r.finish();
+    ADD_FAILURE() << "accepted: " << text;
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
+  }
+}
+
+TEST(TrainConfig, ImpossibleParametersNameTheirKey) {
+  expect_rejected("[sbb]\nhosts = 10\ngap = 10\n", "sbb.gap = 10 must be smaller than sbb.hosts = 10");
+  expect_rejected("[sbb]\nmax_team_size = 1\n", "sbb.max_team_size");
+  expect_rejected("[sbb]\nmax_team_size = 4\ninit_max_team_size = 5\n", "sbb.init_max_team_size = 5 must be at most");
+  expect_rejected("[sbb]\npmm = 0\n", "sbb.pmm must be in (0, 1]");
+  expect_rejected("[sbb]\np_mutate = 0\n", "sbb.p_mutate must be in (0, 1]");
+  expect_rejected("[sbb]\nregisters = 9\n", "sbb.registers");
+  expect_rejected("[fitness]\ngames = 0\n", "fitness.games");
+  expect_rejected("[fitness]\nhistory_mode = 'lifo'\n", "fitness.history_mode");
+  expect_rejected("[train]\ntask = 'acrobot'\n[fitness]\npoints = 5\npoint_gap = 6\n", "fitness.point_gap = 6");
+  expect_rejected("[train]\ntask = 'chess'\n", "train.task");
+  expect_rejected("[protocol]\nreport_at = [1.5]\n", "protocol.report_at");
+  expect_rejected("[protocol]\nother_fields = [3]\n", "protocol.other_fields");
+  expect_rejected("[train]\ntask = 'acrobot'\n[keepaway]\nkeepers = 3\n", "keepaway.keepers");
+}
+
+}  // namespace
+}  // namespace testbed::run
