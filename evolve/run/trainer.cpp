@@ -89,9 +89,8 @@ class Trainer {
   void save_champion(const RunState& s, sbb::Id host, const fs::path& file, int generation) const;
   void write_summary(const RunState& s, const std::string& status) const;
   long total_generations() const { return static_cast<long>(c_.levels) * c_.generations; }
-  long done_generations(const RunState& s) const {
-    return s.finished ? total_generations() : static_cast<long>(s.level) * c_.generations + s.generation;
-  }
+  // When the run finishes, level and generation stay at its last generation.
+  long done_generations(const RunState& s) const { return static_cast<long>(s.level) * c_.generations + s.generation; }
 
   TrainConfig c_;
   Json task_keys_;

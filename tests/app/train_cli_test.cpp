@@ -211,5 +211,22 @@ TEST_F(TrainCli, AnAcrobotRunReportsBothLevelsAndItsChampionReplays) {
   EXPECT_EQ(j["generalisation_solved"], summary["final_champion"]["generalisation_solved"]);
 }
 
+TEST_F(TrainCli, TheDecisionBudgetEndsTheRunWithAFinalChampion) {
+  write("acrobot.toml", kTinyAcrobot);
+  const Result r = run("train acrobot.toml --out run --set train.decision_budget=1000");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("decision budget of 1000 spent"), std::string::npos) << r.out;
+  const Json summary = read_json_file(dir_ / "run/summary.json");
+  EXPECT_EQ(summary["status"], "finished");
+  EXPECT_EQ(summary["generations_done"], 1);
+  EXPECT_GE(summary["decisions"].get<long>(), 1000);
+  EXPECT_EQ(summary["reports"].size(), 1u);  // level 0's champion, the final one
+  EXPECT_TRUE(fs::exists(dir_ / "run/champion.json"));
+  std::istringstream log(file("run/generations.jsonl"));
+  int lines = 0;
+  for (std::string line; std::getline(log, line);) ++lines;
+  EXPECT_EQ(lines, 1);  // the first generation alone spends 1000 decisions
+}
+
 }  // namespace
 }  // namespace testbed
