@@ -4,6 +4,12 @@ add_library(testbed_evolve
   policy_file.cpp
   rollout.cpp
   lgp/program.cpp
+  neat/crossover.cpp
+  neat/genome.cpp
+  neat/mutation.cpp
+  neat/network.cpp
+  neat/params.cpp
+  neat/population.cpp
   sbb/model.cpp
   sbb/params.cpp
   sbb/policy_model.cpp

@@ -10,6 +10,7 @@ add_executable(testbed_tests
   core/json_file_test.cpp
   core/rng_test.cpp
   evolve/lgp_program_test.cpp
+  evolve/neat_test.cpp
   evolve/rollout_test.cpp
   evolve/run_state_test.cpp
   evolve/sbb_team_test.cpp

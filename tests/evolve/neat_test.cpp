@@ -1,0 +1,165 @@
+// NEAT (specs/neat.md): operators on hand-built genomes, the activation schedule, and
+// the classic XOR benchmark.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "evolve/neat/crossover.hpp"
+#include "evolve/neat/mutation.hpp"
+#include "evolve/neat/network.hpp"
+#include "evolve/neat/population.hpp"
+
+namespace testbed::neat {
+namespace {
+
+double sigmoid(double x) { return 1.0 / (1.0 + std::exp(-kSigmoidSlope * x)); }
+
+TEST(NeatGenome, TheStartGenomeLinksEveryInputAndTheBiasToEveryOutput) {
+  Rng rng(1);
+  const Genome g = start_genome(2, 1, rng);
+  ASSERT_EQ(g.links.size(), 3u);
+  EXPECT_EQ(g.num_inputs(), 2);
+  EXPECT_EQ(g.num_outputs(), 1);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(g.links[k].innovation, static_cast<int>(k) + 1);
+    EXPECT_GE(g.links[k].weight, -1.0);
+    EXPECT_LE(g.links[k].weight, 1.0);
+  }
+}
+
+TEST(NeatInnovations, IdenticalMutationsInOneGenerationShareNumbersAndWeights) {
+  Innovations inn = start_innovations(2, 1);
+  const auto a = inn.link(1, 4, false, 0.3), b = inn.link(1, 4, false, -0.9);
+  EXPECT_EQ(a, b);  // same innovation and the first weight
+  const auto s1 = inn.split(1, 4, 1), s2 = inn.split(1, 4, 1);
+  EXPECT_EQ(s1.node, s2.node);
+  EXPECT_EQ(s1.in_innovation, s2.in_innovation);
+  inn.end_generation();
+  EXPECT_NE(inn.link(1, 4, false, 0.3).first, a.first);  // the counters go on
+}
+
+TEST(NeatMutation, AddNodeSplitsAnEnabledNonBiasLink) {
+  Rng rng(2);
+  Genome g = start_genome(2, 1, rng);
+  Innovations inn = start_innovations(2, 1);
+  ASSERT_TRUE(mutate_add_node(g, inn, rng));
+  int disabled = 0;
+  for (const LinkGene& l : g.links) disabled += !l.enabled;
+  EXPECT_EQ(disabled, 1);
+  EXPECT_EQ(g.links.size(), 5u);
+  const LinkGene* old = nullptr;
+  for (const LinkGene& l : g.links)
+    if (!l.enabled) old = &l;
+  EXPECT_NE(g.node(old->in)->kind, NodeKind::bias);
+  // in -> new has weight 1, new -> out keeps the old weight.
+  const LinkGene& in_new = g.links[3];
+  const LinkGene& new_out = g.links[4];
+  EXPECT_EQ(in_new.weight, 1.0);
+  EXPECT_EQ(new_out.weight, old->weight);
+  EXPECT_EQ(in_new.out, new_out.in);
+}
+
+TEST(NeatMutation, FeedForwardLinksNeverCloseACycle) {
+  Rng rng(3);
+  Params p;
+  p.p_recur_only = 0.0;
+  Genome g = start_genome(3, 2, rng);
+  Innovations inn = start_innovations(3, 2);
+  for (int i = 0; i < 200; ++i) {
+    if (rng.bernoulli(0.3)) mutate_add_node(g, inn, rng);
+    mutate_add_link(g, inn, p, rng);
+  }
+  for (const LinkGene& l : g.links) {
+    EXPECT_FALSE(l.recurrent);
+    // A path back from the link's target to its source would be a cycle.
+    Genome without = g;
+    std::erase_if(without.links, [&](const LinkGene& k) { return k.innovation == l.innovation; });
+    if (!l.enabled) continue;
+    EXPECT_FALSE(path_exists(without, l.out, l.in)) << l.in << "->" << l.out;
+  }
+}
+
+TEST(NeatCrossover, DisjointAndExcessGenesComeFromTheFitterParent) {
+  Rng rng(4);
+  Params p;
+  Genome a = start_genome(2, 1, rng);
+  Genome b = a;
+  Innovations inn = start_innovations(2, 1);
+  mutate_add_node(a, inn, rng);  // a gains two genes (4, 5)
+  const Genome child_a = crossover(a, 2.0, b, 1.0, false, p, rng);
+  EXPECT_EQ(child_a.links.size(), 5u);
+  const Genome child_b = crossover(a, 1.0, b, 2.0, false, p, rng);
+  EXPECT_EQ(child_b.links.size(), 3u);
+  // Equal fitness: the parent with fewer genes counts as fitter (C++).
+  EXPECT_EQ(crossover(a, 1.0, b, 1.0, false, p, rng).links.size(), 3u);
+}
+
+TEST(NeatCompatibility, CountsExcessDisjointAndMeanWeightDifference) {
+  Rng rng(5);
+  Params p;  // C++: N = 1
+  Genome a = start_genome(2, 1, rng);
+  Genome b = a;
+  b.links[0].mutation_num += 1.0;  // |dW| = 1 on one of 3 matching genes
+  EXPECT_NEAR(compatibility(a, b, p), 0.4 * (1.0 / 3.0), 1e-12);
+  Innovations inn = start_innovations(2, 1);
+  mutate_add_node(a, inn, rng);  // two excess genes in a
+  EXPECT_NEAR(compatibility(a, b, p), 1.0 * 2 + 0.4 * (1.0 / 3.0), 1e-12);
+}
+
+TEST(NeatNetwork, SignalsThroughHiddenNodesArriveOnePassPerHiddenLayerLate) {
+  // in(1) -> hidden(4) -> out(3); bias(2) unconnected. First call: passes until the
+  // output activates; later calls: one pass each, so the output lags the input.
+  Genome g;
+  g.nodes = {{1, NodeKind::input}, {2, NodeKind::bias}, {3, NodeKind::output}, {4, NodeKind::hidden}};
+  g.links = {{1, 4, 1.0, true, false, 1, 1.0}, {4, 3, 1.0, true, false, 2, 1.0}};
+  Network net(g);
+  ASSERT_TRUE(net.activate(std::vector<double>{1.0}));
+  EXPECT_DOUBLE_EQ(net.outputs()[0], sigmoid(sigmoid(1.0)));
+  ASSERT_TRUE(net.activate(std::vector<double>{-1.0}));
+  EXPECT_DOUBLE_EQ(net.outputs()[0], sigmoid(sigmoid(1.0)));  // still the old input
+  ASSERT_TRUE(net.activate(std::vector<double>{-1.0}));
+  EXPECT_DOUBLE_EQ(net.outputs()[0], sigmoid(sigmoid(-1.0)));
+  net.flush();
+  ASSERT_TRUE(net.activate(std::vector<double>{0.0}));
+  EXPECT_DOUBLE_EQ(net.outputs()[0], sigmoid(sigmoid(0.0)));
+}
+
+// XOR as Stanley's xor experiment scores it: fitness (4 - sum |error|)^2, solved when
+// every pattern is on the right side of 0.5. Each pattern: flush, then enough passes for
+// the signal to cross the network.
+bool xor_fitness(const Genome& g, double& fitness) {
+  Network net(g);
+  const double in[4][2] = {{0, 0}, {0, 1}, {1, 0}, {1, 1}};
+  const double want[4] = {0, 1, 1, 0};
+  double error = 0.0;
+  bool solved = true;
+  for (int k = 0; k < 4; ++k) {
+    net.flush();
+    for (int pass = 0; pass < 10; ++pass) net.activate(std::vector<double>{in[k][0], in[k][1]});
+    const double out = net.outputs()[0];
+    error += std::fabs(out - want[k]);
+    solved = solved && ((out >= 0.5) == (want[k] == 1));
+  }
+  fitness = (4.0 - error) * (4.0 - error);
+  return solved;
+}
+
+TEST(NeatXor, SolvedInAtLeast90PercentOf20RunsWithin100Generations) {
+  Params p;  // the seed's parameters, population 150
+  int solved_runs = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    Rng rng = Rng::stream(seed, {42});
+    Population pop(2, 1, p, rng);
+    bool solved = false;
+    for (int gen = 1; gen <= 100 && !solved; ++gen) {
+      for (Organism& o : pop.organisms()) solved = xor_fitness(o.genome, o.fitness) || solved;
+      if (!solved) pop.epoch(rng);
+    }
+    solved_runs += solved;
+  }
+  EXPECT_GE(solved_runs, 18) << solved_runs << " of 20 runs solved XOR";
+  RecordProperty("solved_runs", solved_runs);
+}
+
+}  // namespace
+}  // namespace testbed::neat
