@@ -6,6 +6,7 @@ add_library(testbed_evolve
   lgp/program.cpp
   neat/crossover.cpp
   neat/genome.cpp
+  neat/genome_json.cpp
   neat/mutation.cpp
   neat/network.cpp
   neat/params.cpp
@@ -23,9 +24,12 @@ add_library(testbed_evolve
   run/arena.cpp
   run/game_pool.cpp
   run/keepaway_arena.cpp
+  run/learner_factory.cpp
+  run/neat_learner.cpp
   run/progress.cpp
   run/protocol.cpp
   run/run_state.cpp
+  run/sbb_learner.cpp
   run/train_config.cpp
   run/trainer.cpp)
 target_include_directories(testbed_evolve PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,20 +1,39 @@
 #include "evolve/policy_file.hpp"
 
 #include "core/error.hpp"
+#include "evolve/neat/genome_json.hpp"
+#include "evolve/neat/neat_policy.hpp"
 
 namespace testbed {
 
-void write_policy_file(const std::filesystem::path& file, const sbb::PolicyModel& model, const std::string& task,
-                       int observation_size, int num_actions, const Json& training) {
+namespace {
+void write_file(const std::filesystem::path& file, const char* algorithm, Json policy, const std::string& task,
+                int observation_size, int num_actions, const Json& training) {
   write_json_file(file, Json{{"format", "testbed-policy"},
                              {"version", kPolicyFileVersion},
-                             {"algorithm", "sbb"},
+                             {"algorithm", algorithm},
                              {"task", task},
                              {"observation_size", observation_size},
                              {"num_actions", num_actions},
-                             {"policy", model.to_json()},
+                             {"policy", std::move(policy)},
                              {"training", training},
                              {"provenance", provenance()}});
+}
+}  // namespace
+
+std::unique_ptr<Policy> PolicyFile::make_policy() const {
+  if (sbb) return sbb->make_policy();
+  return std::make_unique<neat::NeatPolicy>(*neat);
+}
+
+void write_policy_file(const std::filesystem::path& file, const sbb::PolicyModel& model, const std::string& task,
+                       int observation_size, int num_actions, const Json& training) {
+  write_file(file, "sbb", model.to_json(), task, observation_size, num_actions, training);
+}
+
+void write_policy_file(const std::filesystem::path& file, const neat::Genome& genome, const std::string& task,
+                       int observation_size, int num_actions, const Json& training) {
+  write_file(file, "neat", neat::genome_to_json(genome), task, observation_size, num_actions, training);
 }
 
 PolicyFile read_policy_file(const std::filesystem::path& file) {
@@ -23,15 +42,18 @@ PolicyFile read_policy_file(const std::filesystem::path& file) {
   check_format(doc, "testbed-policy", kPolicyFileVersion, src);
   PolicyFile p;
   const Json& algorithm = json_field(doc, "algorithm", src);
-  if (algorithm != "sbb") json_error(src, "'algorithm' must be \"sbb\" (the only one this build reads)");
-  p.algorithm = "sbb";
+  if (algorithm != "sbb" && algorithm != "neat") json_error(src, "'algorithm' must be \"sbb\" or \"neat\"");
+  p.algorithm = algorithm.get<std::string>();
   const Json& task = json_field(doc, "task", src);
   if (task != "keepaway" && task != "acrobot") json_error(src, "'task' must be \"keepaway\" or \"acrobot\"");
   p.task = task.get<std::string>();
   p.observation_size = static_cast<int>(json_integer(json_field(doc, "observation_size", src), src, "observation_size", 1, 10000));
   p.num_actions = static_cast<int>(json_integer(json_field(doc, "num_actions", src), src, "num_actions", 2, 10000));
-  p.sbb = std::make_shared<const sbb::PolicyModel>(
-      sbb::PolicyModel::from_json(json_field(doc, "policy", src), p.observation_size, p.num_actions, src));
+  const Json& policy = json_field(doc, "policy", src);
+  if (p.algorithm == "sbb")
+    p.sbb = std::make_shared<const sbb::PolicyModel>(sbb::PolicyModel::from_json(policy, p.observation_size, p.num_actions, src));
+  else
+    p.neat = std::make_shared<const neat::Genome>(neat::genome_from_json(policy, p.observation_size, p.num_actions, src, "policy: "));
   if (doc.contains("training")) p.training = doc["training"];
   return p;
 }

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "evolve/neat/crossover.hpp"
+#include "evolve/neat/genome_json.hpp"
 #include "evolve/neat/mutation.hpp"
 
 namespace testbed::neat {
@@ -24,6 +26,11 @@ Population::Population(int inputs, int outputs, const Params& params, Rng& rng)
     organisms_.push_back(std::move(o));
   }
   for (std::size_t i = 0; i < organisms_.size(); ++i) speciate(i, species_);
+}
+
+Population::Population(const Params& params, const Json& doc, int inputs, int outputs, std::string_view source)
+    : params_(params), innovations_(1, 1) {
+  load_json(doc, inputs, outputs, source);
 }
 
 // First fit against each species' first member; otherwise a new (novel) species.
@@ -215,6 +222,71 @@ Genome Population::offspring_of(const Species& s, std::size_t index, Rng& rng, I
                          compatibility(mom->genome, dad->genome, params_) != 0.0;
   if (!mate_only) mutate(g, inn, params_, rng);
   return g;
+}
+
+const Organism* Population::find(std::uint64_t genome_id) const {
+  for (const Organism& o : organisms_)
+    if (o.genome.id == genome_id) return &o;
+  return nullptr;
+}
+
+Json Population::to_json() const {
+  Json organisms = Json::array(), species = Json::array();
+  for (const Organism& o : organisms_) organisms.push_back(genome_to_json(o.genome));
+  for (const Species& s : species_)
+    species.push_back({{"id", s.id}, {"age", s.age}, {"age_of_last_improvement", s.age_of_last_improvement},
+                       {"best_fitness_ever", s.best_fitness_ever}, {"novel", s.novel}, {"obliterate", s.obliterate},
+                       {"members", s.members}});
+  return Json{{"generation", generation_},
+              {"next_innovation", innovations_.next_innovation()},
+              {"next_node", innovations_.next_node()},
+              {"next_species", next_species_},
+              {"next_genome", next_genome_},
+              {"highest_fitness", highest_fitness_},
+              {"highest_last_changed", highest_last_changed_},
+              {"organisms", organisms},
+              {"species", species}};
+}
+
+void Population::load_json(const Json& doc, int inputs, int outputs, std::string_view src) {
+  constexpr long kMax = std::numeric_limits<int>::max();
+  const std::string w = "neat population: ";
+  auto integer = [&](const char* key, long lo, long hi) { return json_integer(json_field(doc, key, src, w), src, w + key, lo, hi); };
+  generation_ = static_cast<int>(integer("generation", 1, kMax));
+  innovations_ = Innovations(static_cast<int>(integer("next_innovation", 1, kMax)), static_cast<int>(integer("next_node", 1, kMax)));
+  next_species_ = static_cast<int>(integer("next_species", 1, kMax));
+  next_genome_ = static_cast<std::uint64_t>(integer("next_genome", 1, std::numeric_limits<long>::max()));
+  highest_fitness_ = json_number(json_field(doc, "highest_fitness", src, w), src, w + "highest_fitness", 0, 1e300);
+  highest_last_changed_ = static_cast<int>(integer("highest_last_changed", 0, kMax));
+  organisms_.clear();
+  const Json& orgs = json_field(doc, "organisms", src, w);
+  if (!orgs.is_array() || static_cast<int>(orgs.size()) != params_.population)
+    json_error(src, w + "'organisms' must hold neat.population = " + std::to_string(params_.population) + " genomes");
+  for (std::size_t k = 0; k < orgs.size(); ++k) {
+    Organism o;
+    o.genome = genome_from_json(orgs[k], inputs, outputs, src, w + "organisms[" + std::to_string(k) + "]: ");
+    if (o.genome.id >= next_genome_) json_error(src, w + "'next_genome' is not above every genome id");
+    organisms_.push_back(std::move(o));
+  }
+  species_.clear();
+  std::vector<char> placed(organisms_.size(), 0);
+  for (const Json& js : json_field(doc, "species", src, w)) {
+    Species s;
+    s.id = static_cast<int>(json_integer(json_field(js, "id", src, w), src, w + "species id", 1, kMax));
+    s.age = static_cast<int>(json_integer(json_field(js, "age", src, w), src, w + "species age", 0, kMax));
+    s.age_of_last_improvement = static_cast<int>(json_integer(json_field(js, "age_of_last_improvement", src, w), src, w + "age_of_last_improvement", 0, kMax));
+    s.best_fitness_ever = json_number(json_field(js, "best_fitness_ever", src, w), src, w + "best_fitness_ever", 0, 1e300);
+    s.novel = json_boolean(json_field(js, "novel", src, w), src, w + "novel");
+    s.obliterate = json_boolean(json_field(js, "obliterate", src, w), src, w + "obliterate");
+    for (const Json& m : json_field(js, "members", src, w)) {
+      const long i = json_integer(m, src, w + "species member", 0, static_cast<long>(organisms_.size()) - 1);
+      if (placed[static_cast<std::size_t>(i)]++) json_error(src, w + "an organism is in two species");
+      s.members.push_back(static_cast<int>(i));
+    }
+    if (s.members.empty()) json_error(src, w + "a species has no members");
+    species_.push_back(std::move(s));
+  }
+  if (std::find(placed.begin(), placed.end(), 0) != placed.end()) json_error(src, w + "an organism is in no species");
 }
 
 }  // namespace testbed::neat

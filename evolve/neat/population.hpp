@@ -8,6 +8,9 @@
 #include <cstdint>
 #include <vector>
 
+#include <string_view>
+
+#include "core/json_file.hpp"
 #include "core/rng.hpp"
 #include "evolve/neat/genome.hpp"
 #include "evolve/neat/params.hpp"
@@ -38,6 +41,8 @@ class Population {
  public:
   // N copies of the start genome with fresh weights, speciated.
   Population(int inputs, int outputs, const Params& params, Rng& rng);
+  // Restored from a checkpoint (to_json); errors name `source`.
+  Population(const Params& params, const Json& doc, int inputs, int outputs, std::string_view source);
 
   std::vector<Organism>& organisms() { return organisms_; }
   const std::vector<Organism>& organisms() const { return organisms_; }
@@ -46,9 +51,14 @@ class Population {
 
   // Replaces the evaluated population by the next generation (fitness must be set).
   void epoch(Rng& rng);
+  const Organism* find(std::uint64_t genome_id) const;
+
+  // Checkpoints: the whole state between generations (innovation lists are empty then).
+  Json to_json() const;
 
  private:
   void speciate(std::size_t organism, std::vector<Species>& into);
+  void load_json(const Json& doc, int inputs, int outputs, std::string_view source);
   Genome offspring_of(const Species& s, std::size_t index, Rng& rng, Innovations& inn);
 
   Params params_;

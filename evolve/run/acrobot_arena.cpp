@@ -19,29 +19,28 @@ AcrobotArena::AcrobotArena(const acrobot::Params& params, const AcrobotFitness& 
   for (int i = 0; i < fitness.points; ++i) point_ids_.push_back(next_point_id_++);
 }
 
-Evaluation AcrobotArena::evaluate(const sbb::Population& pop, std::span<const std::vector<sbb::Team>> libraries,
-                                  int level, int, GamePool& pool) {
-  const std::vector<sbb::Team> teams = sbb::compile(pop);
+Evaluation AcrobotArena::evaluate(const Contestants& who, int, int, GamePool& pool) {
   std::vector<GameJob> jobs;
   std::vector<std::uint64_t> job_point;
-  for (const sbb::Team& t : teams) {
-    const auto& seen = outcomes_[t.host_id];
+  for (std::size_t c = 0; c < who.size(); ++c) {
+    const Id id = who.id(c);
+    const auto& seen = outcomes_[id];
     auto add = [&](std::uint64_t point, const acrobot::State& s) {
       if (seen.contains(point)) return;
       const auto a = s.as_array();
       // The acrobot is deterministic; the stream is passed for the interface's sake.
-      jobs.push_back(GameJob{&t, level, {a.begin(), a.end()}, stream_key(seed_, {kTrainGameStream, t.host_id, point})});
+      jobs.push_back(GameJob{c, {a.begin(), a.end()}, stream_key(seed_, {kTrainGameStream, id, point})});
       job_point.push_back(point);
     };
     add(kHangingPoint, acrobot::hanging());
     for (std::size_t k = 0; k < point_ids_.size(); ++k) add(point_ids_[k], points_.points()[k]);
   }
-  const std::vector<GameResult> results = pool.play(jobs, libraries);
+  const std::vector<GameResult> results = pool.play(who, jobs);
   Evaluation e;
-  tally(jobs, results, e);
+  tally(who, jobs, results, e);
   for (std::size_t i = 0; i < jobs.size(); ++i)
-    outcomes_[jobs[i].team->host_id][job_point[i]] = static_cast<int>(results[i].outcome.decisions);
-  for (const sbb::Team& t : teams) e.score[t.host_id] = eq2(t.host_id);
+    outcomes_[who.id(jobs[i].contestant)][job_point[i]] = static_cast<int>(results[i].outcome.decisions);
+  for (std::size_t c = 0; c < who.size(); ++c) e.score[who.id(c)] = eq2(who.id(c));
   if (!fitness_.competitive) {
     e.selection = e.score;
     return e;
@@ -49,18 +48,18 @@ Evaluation AcrobotArena::evaluate(const sbb::Population& pop, std::span<const st
   // G in [0, 1]: 1 for a goal at once, 0 for never.
   const double m = task_.params().max_decisions;
   std::vector<std::vector<double>> g;
-  for (const sbb::Team& t : teams) {
-    const auto& o = outcomes_.at(t.host_id);
+  for (std::size_t c = 0; c < who.size(); ++c) {
+    const auto& o = outcomes_.at(who.id(c));
     std::vector<double> row{(m - o.at(kHangingPoint)) / m};
     for (std::uint64_t id : point_ids_) row.push_back((m - o.at(id)) / m);
     g.push_back(std::move(row));
   }
   const std::vector<double> shared = sbb::competitive_fitness(g, fitness_.alpha);
-  for (std::size_t i = 0; i < teams.size(); ++i) e.selection[teams[i].host_id] = shared[i];
+  for (std::size_t c = 0; c < who.size(); ++c) e.selection[who.id(c)] = shared[c];
   return e;
 }
 
-double AcrobotArena::eq2(sbb::Id host) const {
+double AcrobotArena::eq2(Id host) const {
   const auto& o = outcomes_.at(host);
   const double m = task_.params().max_decisions;
   double sum = 0.0;
@@ -68,7 +67,7 @@ double AcrobotArena::eq2(sbb::Id host) const {
   return (m - o.at(kHangingPoint)) + sum / static_cast<double>(point_ids_.size());
 }
 
-double AcrobotArena::solved_share(sbb::Id host) const {
+double AcrobotArena::solved_share(Id host) const {
   auto it = outcomes_.find(host);
   if (it == outcomes_.end()) return 0.0;
   const int m = task_.params().max_decisions;
@@ -80,8 +79,8 @@ double AcrobotArena::solved_share(sbb::Id host) const {
   return total > 0 ? static_cast<double>(solved) / total : 0.0;
 }
 
-void AcrobotArena::after_selection(const std::vector<sbb::Id>& removed, int level, int generation) {
-  for (sbb::Id id : removed) outcomes_.erase(id);
+void AcrobotArena::after_selection(const std::vector<Id>& removed, int level, int generation) {
+  for (Id id : removed) outcomes_.erase(id);
   Rng rng = Rng::stream(seed_, {kPointStream, static_cast<std::uint64_t>(level) + 1, static_cast<std::uint64_t>(generation)});
   for (int k : points_.replace(fitness_.point_gap, rng)) {
     const std::uint64_t old = point_ids_[static_cast<std::size_t>(k)];
@@ -125,7 +124,7 @@ void AcrobotArena::load(const Json& state, std::string_view source) {
       json_integer(json_field(state, "next_point_id", source, "arena: "), source, "next_point_id", 1, std::numeric_limits<long>::max()));
   outcomes_.clear();
   for (const Json& h : json_field(state, "outcomes", source, "arena: ")) {
-    auto& o = outcomes_[static_cast<sbb::Id>(json_integer(json_field(h, "host", source, "arena: "), source, "arena host", 1,
+    auto& o = outcomes_[static_cast<Id>(json_integer(json_field(h, "host", source, "arena: "), source, "arena host", 1,
                                                           std::numeric_limits<long>::max()))];
     for (const Json& entry : json_field(h, "outcomes", source, "arena: ")) {
       if (!entry.is_array() || entry.size() != 2) json_error(source, "arena: an outcome must be [point id, decisions]");

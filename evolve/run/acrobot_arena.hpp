@@ -19,18 +19,17 @@ class AcrobotArena final : public Arena {
  public:
   AcrobotArena(const acrobot::Params& params, const AcrobotFitness& fitness, std::uint64_t seed);
   const Task& task() const override { return task_; }
-  Evaluation evaluate(const sbb::Population& pop, std::span<const std::vector<sbb::Team>> libraries, int level,
-                      int generation, GamePool& pool) override;
-  void after_selection(const std::vector<sbb::Id>& removed, int level, int generation) override;
+  Evaluation evaluate(const Contestants& who, int level, int generation, GamePool& pool) override;
+  void after_selection(const std::vector<Id>& removed, int level, int generation) override;
   void start_level(int) override { outcomes_.clear(); }
   Json save() const override;
   void load(const Json& state, std::string_view source) override;
 
   // Share of the training points (hanging included) this host solved; 0 when unknown.
-  double solved_share(sbb::Id host) const;
+  double solved_share(Id host) const;
 
  private:
-  double eq2(sbb::Id host) const;
+  double eq2(Id host) const;
 
   acrobot::AcrobotTask task_;
   AcrobotFitness fitness_;
@@ -38,7 +37,7 @@ class AcrobotArena final : public Arena {
   acrobot::PointPopulation points_;
   std::vector<std::uint64_t> point_ids_;  // parallel to points_; the hanging start is id 0
   std::uint64_t next_point_id_ = 1;
-  std::map<sbb::Id, std::map<std::uint64_t, int>> outcomes_;  // host -> point id -> decisions
+  std::map<Id, std::map<std::uint64_t, int>> outcomes_;  // host -> point id -> decisions
 };
 
 }  // namespace testbed::run

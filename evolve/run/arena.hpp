@@ -13,8 +13,6 @@
 
 #include "core/json_file.hpp"
 #include "evolve/run/game_pool.hpp"
-#include "evolve/sbb/model.hpp"
-#include "evolve/sbb/team.hpp"
 
 namespace testbed::run {
 
@@ -30,10 +28,12 @@ enum StreamTag : std::uint64_t {
   kSeedStatesStream = 7,
 };
 
+using Id = std::uint64_t;
+
 struct Evaluation {
-  std::map<sbb::Id, double> selection;  // what selection ranks (shared or raw)
-  std::map<sbb::Id, double> score;      // what reports show (raw)
-  std::map<sbb::Id, std::set<sbb::Id>> winners;
+  std::map<Id, double> selection;  // what selection ranks (shared or raw)
+  std::map<Id, double> score;      // what reports show (raw)
+  std::map<Id, std::set<Id>> notes;  // per contestant, what its policies reported
   std::vector<std::vector<double>> states;  // one observation per game, in job order
   long games = 0;
   std::int64_t decisions = 0;
@@ -44,19 +44,18 @@ class Arena {
  public:
   virtual ~Arena() = default;
   virtual const Task& task() const = 0;
-  // Plays what `pop`'s hosts need at (level, generation) and scores every host.
-  virtual Evaluation evaluate(const sbb::Population& pop, std::span<const std::vector<sbb::Team>> libraries,
-                              int level, int generation, GamePool& pool) = 0;
+  // Plays what the contestants need at (level, generation) and scores every one.
+  virtual Evaluation evaluate(const Contestants& who, int level, int generation, GamePool& pool) = 0;
   // After selection removed `removed`: forget them; the acrobot also replaces points.
-  virtual void after_selection(const std::vector<sbb::Id>& removed, int level, int generation) = 0;
-  // A new level starts: nothing learned about the previous level's hosts carries over.
+  virtual void after_selection(const std::vector<Id>& removed, int level, int generation) = 0;
+  // A new level starts: nothing learned about the previous level's individuals carries over.
   virtual void start_level(int level) = 0;
   virtual Json save() const = 0;
   virtual void load(const Json& state, std::string_view source) = 0;
 };
 
 // Collects what every arena reports from a batch of game results: games, decisions,
-// simulated time, winners per host and the last observations.
-void tally(std::span<const GameJob> jobs, std::span<const GameResult> results, Evaluation& e);
+// simulated time, notes per contestant and the last observations.
+void tally(const Contestants& who, std::span<const GameJob> jobs, std::span<const GameResult> results, Evaluation& e);
 
 }  // namespace testbed::run

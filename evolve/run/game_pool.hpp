@@ -1,35 +1,33 @@
 #pragma once
-// Plays batches of training games of SBB teams in parallel. One episode object per
-// worker is reused across games; each game resets from its own stream key, and results
-// land at the job's index, so they do not depend on the thread count.
+// Plays batches of training games in parallel. One episode object per worker is reused
+// across games; each game resets from its own stream key, and results land at the job's
+// index, so they do not depend on the thread count.
 #include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
 
-#include "evolve/sbb/team.hpp"
+#include "evolve/run/contestants.hpp"
 #include "sims/task.hpp"
 
 namespace testbed::run {
 
 struct GameJob {
-  const sbb::Team* team = nullptr;
-  int level = 0;
+  std::size_t contestant = 0;
   std::vector<double> start;  // empty: the task's own start
   std::uint64_t stream_key = 0;
 };
 
 struct GameResult {
   Outcome outcome;
-  std::vector<sbb::Id> winners;           // root members that won a bid
+  std::vector<std::uint64_t> notes;       // what the policy reported, ascending, unique
   std::vector<double> last_observation;   // for the bid-profile archive
 };
 
 class GamePool {
  public:
   GamePool(const Task& task, int threads);
-  // `libraries[l]`: the compiled level-l library, for jobs above level 0.
-  std::vector<GameResult> play(std::span<const GameJob> jobs, std::span<const std::vector<sbb::Team>> libraries);
+  std::vector<GameResult> play(const Contestants& who, std::span<const GameJob> jobs);
   int threads() const { return threads_; }
 
  private:

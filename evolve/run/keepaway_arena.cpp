@@ -23,48 +23,46 @@ KeepawayArena::KeepawayArena(const keepaway::Params& params, const KeepawayFitne
                              int threads)
     : task_(params), fitness_(fitness), seed_(seed), threads_(threads) {}
 
-Evaluation KeepawayArena::evaluate(const sbb::Population& pop, std::span<const std::vector<sbb::Team>> libraries,
-                                   int level, int generation, GamePool& pool) {
-  const std::vector<sbb::Team> teams = sbb::compile(pop);
+Evaluation KeepawayArena::evaluate(const Contestants& who, int level, int generation, GamePool& pool) {
   std::vector<GameJob> jobs;
-  for (const sbb::Team& t : teams) {
-    const auto& history = histories_[t.host_id];
+  for (std::size_t c = 0; c < who.size(); ++c) {
+    const Id id = who.id(c);
+    const auto& history = histories_[id];
     const int n = fitness_.sliding ? fitness_.games
                                    : std::min(fitness_.games, fitness_.history - static_cast<int>(history.size()));
     for (int g = 0; g < n; ++g)
-      jobs.push_back(GameJob{&t, level, {},
+      jobs.push_back(GameJob{c, {},
                              stream_key(seed_, {kTrainGameStream, static_cast<std::uint64_t>(level),
-                                                static_cast<std::uint64_t>(generation), t.host_id,
-                                                static_cast<std::uint64_t>(g)})});
+                                                static_cast<std::uint64_t>(generation), id, static_cast<std::uint64_t>(g)})});
   }
-  const std::vector<GameResult> results = pool.play(jobs, libraries);
+  const std::vector<GameResult> results = pool.play(who, jobs);
   Evaluation e;
-  tally(jobs, results, e);
+  tally(who, jobs, results, e);
   for (std::size_t i = 0; i < jobs.size(); ++i) {
-    auto& history = histories_[jobs[i].team->host_id];
+    auto& history = histories_[who.id(jobs[i].contestant)];
     history.push_back(sbb::Game{results[i].outcome.reward,
                                 normalised_end_state(results[i].outcome.terminal_state, task_.params())});
     if (static_cast<int>(history.size()) > fitness_.history) history.erase(history.begin());
   }
   std::vector<std::span<const sbb::Game>> spans;
-  for (const sbb::Team& t : teams) {
-    const auto& h = histories_.at(t.host_id);
+  for (std::size_t c = 0; c < who.size(); ++c) {
+    const auto& h = histories_.at(who.id(c));
     double sum = 0.0;
     for (const sbb::Game& g : h) sum += g.reward;
-    e.score[t.host_id] = h.empty() ? 0.0 : sum / static_cast<double>(h.size());
+    e.score[who.id(c)] = h.empty() ? 0.0 : sum / static_cast<double>(h.size());
     spans.emplace_back(h);
   }
   if (fitness_.sharing && level == 0) {
     const std::vector<double> shared = sbb::shared_fitness(spans, fitness_.share, threads_);
-    for (std::size_t i = 0; i < teams.size(); ++i) e.selection[teams[i].host_id] = shared[i];
+    for (std::size_t c = 0; c < who.size(); ++c) e.selection[who.id(c)] = shared[c];
   } else {
     e.selection = e.score;
   }
   return e;
 }
 
-void KeepawayArena::after_selection(const std::vector<sbb::Id>& removed, int, int) {
-  for (sbb::Id id : removed) histories_.erase(id);
+void KeepawayArena::after_selection(const std::vector<Id>& removed, int, int) {
+  for (Id id : removed) histories_.erase(id);
 }
 
 Json KeepawayArena::save() const {
@@ -83,7 +81,7 @@ void KeepawayArena::load(const Json& state, std::string_view source) {
   if (!hosts.is_array()) json_error(source, "arena: 'histories' must be an array");
   const auto dims = static_cast<std::size_t>(task_.params().num_end_state_vars());
   for (const Json& h : hosts) {
-    const auto id = static_cast<sbb::Id>(json_integer(json_field(h, "host", source, "arena: "), source, "arena host", 1,
+    const auto id = static_cast<Id>(json_integer(json_field(h, "host", source, "arena: "), source, "arena host", 1,
                                                       std::numeric_limits<long>::max()));
     auto& history = histories_[id];
     for (const Json& g : json_field(h, "games", source, "arena: ")) {

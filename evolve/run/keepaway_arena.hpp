@@ -21,9 +21,8 @@ class KeepawayArena final : public Arena {
  public:
   KeepawayArena(const keepaway::Params& params, const KeepawayFitness& fitness, std::uint64_t seed, int threads);
   const Task& task() const override { return task_; }
-  Evaluation evaluate(const sbb::Population& pop, std::span<const std::vector<sbb::Team>> libraries, int level,
-                      int generation, GamePool& pool) override;
-  void after_selection(const std::vector<sbb::Id>& removed, int level, int generation) override;
+  Evaluation evaluate(const Contestants& who, int level, int generation, GamePool& pool) override;
+  void after_selection(const std::vector<Id>& removed, int level, int generation) override;
   void start_level(int) override { histories_.clear(); }
   Json save() const override;
   void load(const Json& state, std::string_view source) override;
@@ -33,7 +32,7 @@ class KeepawayArena final : public Arena {
   KeepawayFitness fitness_;
   std::uint64_t seed_;
   int threads_;
-  std::map<sbb::Id, std::vector<sbb::Game>> histories_;  // oldest first
+  std::map<Id, std::vector<sbb::Game>> histories_;  // oldest first
 };
 
 }  // namespace testbed::run

@@ -13,27 +13,26 @@
 
 #include "core/json_file.hpp"
 #include "evolve/run/acrobot_arena.hpp"
+#include "evolve/run/contestants.hpp"
 #include "evolve/run/game_pool.hpp"
 #include "evolve/run/train_config.hpp"
-#include "evolve/sbb/team.hpp"
 
 namespace testbed::run {
 
 struct Champion {
-  sbb::Id host = 0;
-  Json report;  // what the protocol measured
+  std::size_t index = 0;  // into the contestants
+  Json report;            // what the protocol measured
 };
 
-using Libraries = std::span<const std::vector<sbb::Team>>;
+Champion keepaway_champion(const Contestants& who, int level, int generation, std::uint64_t seed,
+                           const Protocol& protocol, GamePool& pool);
 
-Champion keepaway_champion(const std::vector<sbb::Team>& teams, Libraries libraries, int level, int generation,
-                           std::uint64_t seed, const Protocol& protocol, GamePool& pool);
-
-// The final champion on each of protocol.other_fields (square regions, in metres).
-Json keepaway_other_fields(const sbb::Team& champion, Libraries libraries, int level, std::uint64_t seed,
+// The final champion (contestant `index`) on each of protocol.other_fields (square
+// regions, in metres).
+Json keepaway_other_fields(const Contestants& who, std::size_t index, std::uint64_t seed,
                            const keepaway::Params& trained_on, const Protocol& protocol, int threads);
 
-Champion acrobot_champion(const std::vector<sbb::Team>& teams, Libraries libraries, int level,
-                          const AcrobotArena& arena, const std::map<sbb::Id, double>& score, GamePool& pool);
+Champion acrobot_champion(const Contestants& who, const AcrobotArena& arena, const std::map<std::uint64_t, double>& score,
+                          GamePool& pool);
 
 }  // namespace testbed::run

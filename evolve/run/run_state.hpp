@@ -1,16 +1,13 @@
 #pragma once
-// Everything a training run carries from one generation to the next, and its checkpoint
-// file. Random streams are derived from (seed, purpose, level, generation, ...) rather
-// than drawn from one carried generator, so this state plus the config is all a resumed
-// run needs to continue exactly as an uninterrupted one.
+// What a training run carries from one generation to the next, and its checkpoint file.
+// Random streams are derived from (seed, purpose, level, generation, ...) rather than
+// drawn from one carried generator, so this state plus the config is all a resumed run
+// needs to continue exactly as an uninterrupted one.
 #include <cstdint>
 #include <filesystem>
 #include <string>
-#include <vector>
 
 #include "core/json_file.hpp"
-#include "evolve/sbb/model.hpp"
-#include "evolve/sbb/profiles.hpp"
 
 namespace testbed::run {
 
@@ -25,21 +22,18 @@ struct RunState {
   int level = 0;       // the level being evolved
   int generation = 0;  // its last completed generation (0: not started)
   bool finished = false;
-  sbb::IdCounters ids;
-  std::vector<sbb::Population> libraries;  // frozen levels below `level`
-  sbb::Population population;              // the current level's hosts and symbionts
-  sbb::ProfileArchive archive{50};
   Counters counters;
-  Json arena = Json::object();     // the arena's own state (Arena::save)
-  Json reports = Json::array();    // champion protocol results so far
+  Json learner = Json::object();  // the algorithm's populations (Learner::save)
+  Json arena = Json::object();    // the arena's own state (Arena::save)
+  Json reports = Json::array();   // champion protocol results so far
 };
 
 inline constexpr int kCheckpointVersion = 1;
 
 // `config_hash` ties the checkpoint to its run's config.
 void save_checkpoint(const std::filesystem::path& file, const RunState& s, const std::string& config_hash);
-// Validates everything; errors name the file. `num_actions` is the task's.
-RunState load_checkpoint(const std::filesystem::path& file, const std::string& config_hash, int registers, int inputs,
-                         int num_actions, int profile_points);
+// Checks the format, the hash and the run's own fields; the learner and the arena
+// validate their parts when they load them. Errors name the file.
+RunState load_checkpoint(const std::filesystem::path& file, const std::string& config_hash);
 
 }  // namespace testbed::run

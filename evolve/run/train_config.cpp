@@ -9,17 +9,20 @@
 namespace testbed::run {
 
 std::string_view task_name(TaskKind t) { return t == TaskKind::keepaway ? "keepaway" : "acrobot"; }
+std::string_view algorithm_name(Algorithm a) { return a == Algorithm::sbb ? "sbb" : "neat"; }
 
 namespace {
 
-void read_keepaway_fitness(ConfigReader& c, KeepawayFitness& f) {
+// NEAT shares fitness within its species; the keepaway sharing keys are SBB's.
+void read_keepaway_fitness(ConfigReader& c, KeepawayFitness& f, bool sharing_keys) {
   f.games = static_cast<int>(c.integer("fitness.games", f.games, 1, 100000));
   f.history = static_cast<int>(c.integer("fitness.history", f.history, 1, 1000000));
   if (f.history < f.games)
     throw ConfigError("fitness.history = " + std::to_string(f.history) + " must be at least fitness.games = " +
                       std::to_string(f.games));
   f.sliding = c.choice("fitness.history_mode", "sliding", {"sliding", "fill"}) == "sliding";
-  f.sharing = c.boolean("fitness.sharing", f.sharing);
+  f.sharing = sharing_keys && c.boolean("fitness.sharing", f.sharing);
+  if (!sharing_keys) return;
   f.share.squared_distance = c.choice("fitness.sharing_distance", "rms", {"rms", "squared"}) == "squared";
   f.share.include_self = c.boolean("fitness.share_include_self", f.share.include_self);
   f.share.floor = c.real("fitness.share_floor_s", f.share.floor, 1e-9, 1e9);
@@ -41,14 +44,17 @@ TrainConfig read_train_config(ConfigReader& c) {
   TrainConfig t;
   t.task = c.choice("train.task", "keepaway", {"keepaway", "acrobot"}) == "keepaway" ? TaskKind::keepaway : TaskKind::acrobot;
   t.seed = static_cast<std::uint64_t>(c.integer("train.seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
-  t.levels = static_cast<int>(c.integer("train.levels", t.levels, 1, 2));
+  t.algorithm = c.choice("train.algorithm", "sbb", {"sbb", "neat"}) == "sbb" ? Algorithm::sbb : Algorithm::neat;
+  const bool sbb = t.algorithm == Algorithm::sbb;
+  t.levels = static_cast<int>(c.integer("train.levels", sbb ? 2 : 1, 1, sbb ? 2 : 1));
   t.generations = static_cast<int>(c.integer("train.generations", t.generations, 1, 1000000));
   t.checkpoint_every = static_cast<int>(c.integer("train.checkpoint_every", t.checkpoint_every, 1, 1000000));
   t.decision_budget = c.integer("train.decision_budget", t.decision_budget, 1, std::numeric_limits<std::int64_t>::max());
-  t.sbb = sbb::read_params(c);
+  if (sbb) t.sbb = sbb::read_params(c);
+  else t.neat = neat::read_params(c);
   if (t.task == TaskKind::keepaway) {
     t.keepaway = keepaway::read_params(c);
-    read_keepaway_fitness(c, t.keepaway_fitness);
+    read_keepaway_fitness(c, t.keepaway_fitness, sbb);
     t.protocol.report_at = c.reals("protocol.report_at", t.protocol.report_at, 1, 1000000, 0);
     for (double g : t.protocol.report_at)
       if (g != std::floor(g)) throw ConfigError("protocol.report_at: generations must be whole numbers");

@@ -1,12 +1,13 @@
 #pragma once
-// Everything a training run reads from its config: the task and its parameters, the SBB
-// parameters, the fitness scheme, the champion protocol and the run's length. Keys:
-// train.*, sbb.* (evolve/sbb/params.hpp), fitness.*, protocol.*, and the task's own
-// keepaway.* or acrobot.*.
+// Everything a training run reads from its config: the task and its parameters, the
+// algorithm and its parameters, the fitness scheme, the champion protocol and the run's
+// length. Keys: train.*, sbb.* (evolve/sbb/params.hpp) or neat.* (evolve/neat/params.hpp),
+// fitness.*, protocol.*, and the task's own keepaway.* or acrobot.*.
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "evolve/neat/params.hpp"
 #include "evolve/sbb/params.hpp"
 #include "evolve/sbb/sharing.hpp"
 #include "sims/acrobot/params.hpp"
@@ -19,6 +20,7 @@ class ConfigReader;
 namespace testbed::run {
 
 enum class TaskKind { keepaway, acrobot };
+enum class Algorithm { sbb, neat };
 
 struct KeepawayFitness {
   int games = 10;       // P: games per host per generation
@@ -44,12 +46,14 @@ struct Protocol {
 
 struct TrainConfig {
   TaskKind task = TaskKind::keepaway;
+  Algorithm algorithm = Algorithm::sbb;
   std::uint64_t seed = 1;
   int levels = 2;
   int generations = 250;  // per level
   int checkpoint_every = 1;
   std::int64_t decision_budget = 1000000000;  // seed 001: 10^9 decisions
   sbb::Params sbb;
+  neat::Params neat;
   keepaway::Params keepaway;
   acrobot::Params acrobot;
   KeepawayFitness keepaway_fitness;
@@ -58,6 +62,7 @@ struct TrainConfig {
 };
 
 std::string_view task_name(TaskKind t);
+std::string_view algorithm_name(Algorithm a);
 
 // Reads and validates every key (ConfigError names the key and what is allowed); the
 // caller calls finish() to reject unknown keys.

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
-#include <set>
 
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
@@ -13,17 +12,12 @@
 #include "core/hash.hpp"
 #include "core/json_file.hpp"
 #include "core/stats.hpp"
-#include "evolve/baseline_policies.hpp"
-#include "evolve/policy_file.hpp"
-#include "evolve/rollout.hpp"
 #include "evolve/run/acrobot_arena.hpp"
 #include "evolve/run/keepaway_arena.hpp"
+#include "evolve/run/learner_factory.hpp"
 #include "evolve/run/progress.hpp"
 #include "evolve/run/protocol.hpp"
 #include "evolve/run/run_state.hpp"
-#include "evolve/sbb/policy_model.hpp"
-#include "evolve/sbb/selection.hpp"
-#include "evolve/sbb/variation.hpp"
 #include "sims/library_versions.hpp"
 
 namespace testbed::run {
@@ -31,11 +25,6 @@ namespace testbed::run {
 namespace fs = std::filesystem;
 
 namespace {
-
-// States taken into the bid-profile archive from each generation's games.
-constexpr int kArchiveSamplesPerGeneration = 10;
-// Random-policy episodes whose states seed the archive (specs/sbb.md 2.8, our decision).
-constexpr int kArchiveSeedEpisodes = 5;
 
 struct ParsedConfig {
   TrainConfig train;
@@ -64,7 +53,7 @@ std::string champion_name(int level, int generation) {
   return buf;
 }
 
-class Trainer {
+class Trainer : public GenerationContext {
  public:
   Trainer(ParsedConfig config, std::string config_hash, const TrainOptions& options)
       : c_(std::move(config.train)),
@@ -73,24 +62,32 @@ class Trainer {
         opt_(options),
         arena_(make_arena(c_, options.threads)),
         pool_(arena_->task(), options.threads),
+        learner_(make_learner(c_, arena_->task())),
         progress_(stdout, options.quiet) {}
 
   TrainStatus run(RunState s, bool fresh);
-  int inputs() const { return arena_->task().observation_size(); }
-  int actions() const { return arena_->task().num_actions(); }
+
+  // GenerationContext
+  int level() const override { return s_->level; }
+  int generation() const override { return gen_; }
+  const Evaluation& evaluate(const Contestants& who) override;
+  bool last_of_level() const override { return gen_ == c_.generations || budget_spent(); }
+  bool final() const override { return last_of_level() && (s_->level + 1 == c_.levels || budget_spent()); }
+  void report(const Contestants& who) override;
+  void forget(const std::vector<Id>& removed) override { arena_->after_selection(removed, s_->level, gen_); }
+  Rng stream(std::uint64_t purpose) const override {
+    return Rng::stream(c_.seed, {purpose, static_cast<std::uint64_t>(s_->level), static_cast<std::uint64_t>(gen_)});
+  }
 
  private:
-  void seed_archive(RunState& s);
-  void compile_libraries(const RunState& s);
-  void sample_archive(RunState& s, const Evaluation& e, int generation);
-  bool reporting_point(int generation, bool last) const;
-  void report(RunState& s, int generation, const Evaluation& e, bool final);
-  void log_generation(const RunState& s, int generation, const Evaluation& e, const sbb::VariationStats& v, int pruned);
-  void save_champion(const RunState& s, sbb::Id host, const fs::path& file, int generation) const;
-  void write_summary(const RunState& s, const std::string& status) const;
+  bool budget_spent() const { return s_->counters.decisions >= c_.decision_budget; }
+  bool reporting_point() const;
+  void log_generation(const Json& learner_fields);
+  void write_summary(const std::string& status) const;
   long total_generations() const { return static_cast<long>(c_.levels) * c_.generations; }
   // When the run finishes, level and generation stay at its last generation.
-  long done_generations(const RunState& s) const { return static_cast<long>(s.level) * c_.generations + s.generation; }
+  long done_generations() const { return static_cast<long>(s_->level) * c_.generations + s_->generation; }
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
   TrainConfig c_;
   Json task_keys_;
@@ -98,78 +95,67 @@ class Trainer {
   TrainOptions opt_;
   std::unique_ptr<Arena> arena_;
   GamePool pool_;
+  std::unique_ptr<Learner> learner_;
   Progress progress_;
-  std::vector<std::vector<sbb::Team>> libraries_;  // compiled RunState::libraries
+  RunState* s_ = nullptr;
+  int gen_ = 0;
+  Evaluation evaluation_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   double wall_at_start_ = 0.0;
   long done_at_start_ = 0;
 };
 
-void Trainer::seed_archive(RunState& s) {
-  auto episode = arena_->task().make_episode();
-  for (int e = 0; e < kArchiveSeedEpisodes; ++e) {
-    UniformRandomPolicy policy(actions(), Rng::stream(c_.seed, {kSeedStatesStream, static_cast<std::uint64_t>(e), 1}));
-    rollout(*episode, policy, {}, Rng::stream(c_.seed, {kSeedStatesStream, static_cast<std::uint64_t>(e)}),
-            [&](const Episode& ep) { s.archive.add(ep.observation()); });
-  }
+const Evaluation& Trainer::evaluate(const Contestants& who) {
+  evaluation_ = arena_->evaluate(who, s_->level, gen_, pool_);
+  s_->counters.games += evaluation_.games;
+  s_->counters.decisions += evaluation_.decisions;
+  s_->counters.simulated_s += evaluation_.simulated_s;
+  return evaluation_;
 }
 
-void Trainer::compile_libraries(const RunState& s) {
-  libraries_.clear();
-  for (const sbb::Population& lib : s.libraries) libraries_.push_back(sbb::compile(lib));
-}
-
-void Trainer::sample_archive(RunState& s, const Evaluation& e, int generation) {
-  if (e.states.empty()) return;
-  Rng rng = Rng::stream(c_.seed, {kArchiveStream, static_cast<std::uint64_t>(s.level), static_cast<std::uint64_t>(generation)});
-  for (int k = 0; k < kArchiveSamplesPerGeneration; ++k) s.archive.add(e.states[rng.below(e.states.size())]);
-}
-
-bool Trainer::reporting_point(int generation, bool last) const {
-  if (last) return true;
+bool Trainer::reporting_point() const {
+  if (last_of_level()) return true;
   if (c_.task != TaskKind::keepaway) return false;
   for (double g : c_.protocol.report_at)
-    if (static_cast<int>(g) == generation) return true;
+    if (static_cast<int>(g) == gen_) return true;
   return false;
 }
 
-void Trainer::save_champion(const RunState& s, sbb::Id host, const fs::path& file, int generation) const {
-  const sbb::PolicyModel model = sbb::PolicyModel::extract(s.population, host, s.libraries);
-  // The task's keys let `testbed eval` replay the policy on the task it was trained on.
-  const Json training{{"seed", c_.seed}, {"config_hash", hash_}, {"phase", s.level + 1}, {"generation", generation},
-                      {"host", host}, {"task_config", task_keys_}};
-  write_policy_file(file, model, std::string(task_name(c_.task)), inputs(), actions(), training);
-}
-
-void Trainer::report(RunState& s, int generation, const Evaluation& e, bool final) {
-  const std::vector<sbb::Team> teams = sbb::compile(s.population);
+void Trainer::report(const Contestants& who) {
+  if (!reporting_point()) return;
+  const int level = s_->level;
   Champion champ = c_.task == TaskKind::keepaway
-                       ? keepaway_champion(teams, libraries_, s.level, generation, c_.seed, c_.protocol, pool_)
-                       : acrobot_champion(teams, libraries_, s.level, static_cast<const AcrobotArena&>(*arena_), e.score, pool_);
-  champ.report["generation"] = generation;
-  const std::string name = champion_name(s.level, generation);
+                       ? keepaway_champion(who, level, gen_, c_.seed, c_.protocol, pool_)
+                       : acrobot_champion(who, static_cast<const AcrobotArena&>(*arena_), evaluation_.score, pool_);
+  champ.report["phase"] = level + 1;
+  champ.report["generation"] = gen_;
+  const std::string name = champion_name(level, gen_);
   champ.report["file"] = "champions/" + name;
-  save_champion(s, champ.host, opt_.dir / "champions" / name, generation);
+  const Id id = who.id(champ.index);
+  // The task's keys let `testbed eval` replay the policy on the task it was trained on.
+  const Json training{{"seed", c_.seed}, {"config_hash", hash_}, {"phase", level + 1}, {"generation", gen_},
+                      {"host", id}, {"task_config", task_keys_}};
+  learner_->save_policy(id, opt_.dir / "champions" / name, training);
   char buf[256];
   if (c_.task == TaskKind::keepaway) {
     const Json& t = champ.report["test"];
     std::snprintf(buf, sizeof buf, "phase %d gen %d champion: host %llu, %d-game mean %.2f s; %d test games %.2f +- %.2f s",
-                  s.level + 1, generation, static_cast<unsigned long long>(champ.host), c_.protocol.host_games,
+                  level + 1, gen_, static_cast<unsigned long long>(id), c_.protocol.host_games,
                   champ.report["host_games_mean_s"].get<double>(), c_.protocol.test_games, t["mean"].get<double>(),
                   t["stderr"].get<double>());
   } else {
-    std::snprintf(buf, sizeof buf, "level %d champion: host %llu solves %.0f %% of training points; hanging %s in %lld decisions; %.0f %% of generalisation starts",
-                  s.level, static_cast<unsigned long long>(champ.host), 100 * champ.report["training_points_solved"].get<double>(),
+    std::snprintf(buf, sizeof buf,
+                  "level %d champion: host %llu solves %.0f %% of training points; hanging %s in %lld decisions; %.0f %% of "
+                  "generalisation starts",
+                  level, static_cast<unsigned long long>(id), 100 * champ.report["training_points_solved"].get<double>(),
                   champ.report["hanging_solved"].get<bool>() ? "solved" : "not solved",
                   static_cast<long long>(champ.report["hanging_decisions"].get<std::int64_t>()),
                   100 * champ.report["generalisation_solved"].get<double>());
   }
   progress_.line(buf);
-  if (final) {
+  if (final()) {
     if (c_.task == TaskKind::keepaway && !c_.protocol.other_fields.empty()) {
-      const sbb::Team& team = *std::find_if(teams.begin(), teams.end(), [&](const sbb::Team& t) { return t.host_id == champ.host; });
-      champ.report["other_fields"] =
-          keepaway_other_fields(team, libraries_, s.level, c_.seed, c_.keepaway, c_.protocol, opt_.threads);
+      champ.report["other_fields"] = keepaway_other_fields(who, champ.index, c_.seed, c_.keepaway, c_.protocol, opt_.threads);
       for (const Json& f : champ.report["other_fields"]) {
         std::snprintf(buf, sizeof buf, "  final champion on %g m field: %.2f +- %.2f s", f["field_m"].get<double>(),
                       f["mean"].get<double>(), f["stderr"].get<double>());
@@ -177,60 +163,43 @@ void Trainer::report(RunState& s, int generation, const Evaluation& e, bool fina
       }
     }
     champ.report["final"] = true;
-    save_champion(s, champ.host, opt_.dir / "champion.json", generation);
+    learner_->save_policy(id, opt_.dir / "champion.json", training);
   }
-  s.reports.push_back(champ.report);
+  s_->reports.push_back(champ.report);
 }
 
-void Trainer::log_generation(const RunState& s, int generation, const Evaluation& e, const sbb::VariationStats& v, int pruned) {
+void Trainer::log_generation(const Json& learner_fields) {
+  const Evaluation& e = evaluation_;
   std::vector<double> scores;
   for (const auto& [id, f] : e.score) scores.push_back(f);
   double best_sel = -std::numeric_limits<double>::infinity(), mean = 0.0;
   for (const auto& [id, f] : e.selection) best_sel = std::max(best_sel, f);
   for (double x : scores) mean += x / static_cast<double>(scores.size());
-  double team = 0.0, length = 0.0, effective = 0.0;
-  for (const sbb::Host& h : s.population.hosts) team += static_cast<double>(h.members.size());
-  for (const auto& [id, sym] : s.population.symbionts) {
-    length += static_cast<double>(sym.program.code().size());
-    effective += sym.program.effective_size();
-  }
-  const double hosts = static_cast<double>(s.population.hosts.size());
-  const double symbionts = static_cast<double>(s.population.symbionts.size());
   const double best = *std::max_element(scores.begin(), scores.end());
-  const Json line{{"phase", s.level + 1},
-                  {"generation", generation},
-                  {"best", best},
-                  {"mean", mean},
-                  {"median", median(scores)},
-                  {"best_selection_fitness", best_sel},
-                  {"hosts", e.score.size()},
-                  {"survivors", s.population.hosts.size()},
-                  {"symbionts", s.population.symbionts.size()},
-                  {"mean_team_size", team / hosts},
-                  {"mean_program_length", length / symbionts},
-                  {"mean_effective_length", effective / symbionts},
-                  {"games", s.counters.games},
-                  {"decisions", s.counters.decisions},
-                  {"sim_hours", s.counters.simulated_s / 3600.0},
-                  {"wall_s", s.counters.wall_s},
-                  {"clones", v.clones},
-                  {"profile_retries", v.profile_retries},
-                  {"profile_give_ups", v.profile_give_ups},
-                  {"action_guard_skips", v.action_guard_skips},
-                  {"pruned", pruned}};
+  Json line{{"phase", s_->level + 1},
+            {"generation", gen_},
+            {"best", best},
+            {"mean", mean},
+            {"median", median(scores)},
+            {"best_selection_fitness", best_sel},
+            {"hosts", e.score.size()},
+            {"games", s_->counters.games},
+            {"decisions", s_->counters.decisions},
+            {"sim_hours", s_->counters.simulated_s / 3600.0},
+            {"wall_s", s_->counters.wall_s}};
+  line.update(learner_fields);
   std::ofstream out(opt_.dir / "generations.jsonl", std::ios::app);
   out << line.dump() << "\n";
   if (!out) throw FileError((opt_.dir / "generations.jsonl").string() + ": cannot append");
   char buf[200];
   const char* unit = c_.task == TaskKind::keepaway ? " s" : "";
-  std::snprintf(buf, sizeof buf, "phase %d gen %d/%d: best %.2f%s, mean %.2f%s, %zu symbionts, %.1f sim h", s.level + 1,
-                generation, c_.generations, best, unit, mean, unit, s.population.symbionts.size(),
-                s.counters.simulated_s / 3600.0);
-  progress_.generation(buf, done_generations(s), total_generations(),
-                       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(), done_at_start_);
+  std::snprintf(buf, sizeof buf, "phase %d gen %d/%d: best %.2f%s, mean %.2f%s, %.1f sim h", s_->level + 1, gen_,
+                c_.generations, best, unit, mean, unit, s_->counters.simulated_s / 3600.0);
+  progress_.generation(buf, done_generations(), total_generations(), elapsed(), done_at_start_);
 }
 
-void Trainer::write_summary(const RunState& s, const std::string& status) const {
+void Trainer::write_summary(const std::string& status) const {
+  const RunState& s = *s_;
   const double wall = s.counters.wall_s;
   Json final_champion;
   for (const Json& r : s.reports)
@@ -240,11 +209,12 @@ void Trainer::write_summary(const RunState& s, const std::string& status) const 
                        {"version", 1},
                        {"status", status},
                        {"task", task_name(c_.task)},
+                       {"algorithm", algorithm_name(c_.algorithm)},
                        {"seed", c_.seed},
                        {"config_hash", hash_},
                        {"levels", c_.levels},
                        {"generations_per_level", c_.generations},
-                       {"generations_done", done_generations(s)},
+                       {"generations_done", done_generations()},
                        {"games", s.counters.games},
                        {"decisions", s.counters.decisions},
                        {"decision_budget", c_.decision_budget},
@@ -260,74 +230,50 @@ void Trainer::write_summary(const RunState& s, const std::string& status) const 
 }
 
 TrainStatus Trainer::run(RunState s, bool fresh) {
+  s_ = &s;
+  const std::string checkpoint = (opt_.dir / "checkpoint.json").string();
   if (fresh) {
     arena_->start_level(0);
-    s.archive = sbb::ProfileArchive(c_.sbb.profile_points);
-    seed_archive(s);
+    learner_->start();
   } else {
-    arena_->load(s.arena, (opt_.dir / "checkpoint.json").string());
+    arena_->load(s.arena, checkpoint);
+    learner_->load(s.learner, checkpoint);
   }
-  compile_libraries(s);
   wall_at_start_ = s.counters.wall_s;
-  done_at_start_ = done_generations(s);
+  done_at_start_ = done_generations();
   long this_invocation = 0;
   while (!s.finished) {
-    const int gen = s.generation + 1;
-    Rng rng = Rng::stream(c_.seed, {kBreedStream, static_cast<std::uint64_t>(s.level), static_cast<std::uint64_t>(gen)});
-    sbb::Breeder breeder(c_.sbb, inputs(), s.ids, s.archive);
-    if (gen == 1) {
-      s.population = sbb::Population{};
-      s.population.level = s.level;
-      s.population.num_actions = s.level == 0 ? actions() : static_cast<int>(s.libraries.back().hosts.size());
-      breeder.initialise(s.population, gen, rng);
-    } else {
-      breeder.breed(s.population, gen, rng);
-    }
-    const Evaluation e = arena_->evaluate(s.population, libraries_, s.level, gen, pool_);
-    for (sbb::Host& h : s.population.hosts)
-      if (auto it = e.winners.find(h.id); it != e.winners.end()) h.active.insert(it->second.begin(), it->second.end());
-    sample_archive(s, e, gen);
-    s.counters.games += e.games;
-    s.counters.decisions += e.decisions;
-    s.counters.simulated_s += e.simulated_s;
-    const std::vector<sbb::Id> removed = sbb::select(s.population, e.selection, c_.sbb.gap);
-    const bool budget_spent = s.counters.decisions >= c_.decision_budget;
-    const bool last_of_level = gen == c_.generations || budget_spent;
-    const bool final = last_of_level && (s.level + 1 == c_.levels || budget_spent);
-    if (reporting_point(gen, last_of_level)) report(s, gen, e, final);
-    arena_->after_selection(removed, s.level, gen);
-    const int pruned = c_.sbb.prune_inactive ? sbb::prune_inactive(s.population) : 0;
-    s.population.collect_garbage();
-    s.population.check_invariants();
-    s.generation = gen;
-    s.counters.wall_s = wall_at_start_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    log_generation(s, gen, e, breeder.stats(), pruned);
-    if (final) {
+    gen_ = s.generation + 1;
+    const Json fields = learner_->generation(*this);
+    const bool last = last_of_level(), end = final();
+    s.generation = gen_;
+    s.counters.wall_s = wall_at_start_ + elapsed();
+    log_generation(fields);
+    if (end) {
       s.finished = true;
-      if (budget_spent) progress_.line("decision budget of " + std::to_string(c_.decision_budget) + " spent");
-    } else if (last_of_level) {
-      s.libraries.push_back(std::move(s.population));
-      s.population = sbb::Population{};
+      if (budget_spent()) progress_.line("decision budget of " + std::to_string(c_.decision_budget) + " spent");
+    } else if (last) {
+      learner_->next_level();
       ++s.level;
       s.generation = 0;
       arena_->start_level(s.level);
-      compile_libraries(s);
     }
     ++this_invocation;
     const bool stop = !s.finished && ((opt_.interrupt && opt_.interrupt->load()) ||
                                       (opt_.stop_after > 0 && this_invocation >= opt_.stop_after));
     if (s.finished || stop || s.generation % c_.checkpoint_every == 0 || s.generation == 0) {
       s.arena = arena_->save();
-      save_checkpoint(opt_.dir / "checkpoint.json", s, hash_);
+      s.learner = learner_->save();
+      save_checkpoint(checkpoint, s, hash_);
     }
     if (stop) {
-      write_summary(s, "stopped");
+      write_summary("stopped");
       progress_.line("stopped after phase " + std::to_string(s.level + 1) + " generation " + std::to_string(s.generation) +
                      "; continue with: testbed train --resume " + opt_.dir.string());
       return TrainStatus::stopped;
     }
   }
-  write_summary(s, "finished");
+  write_summary("finished");
   return TrainStatus::finished;
 }
 
@@ -364,13 +310,11 @@ TrainStatus train_resume(const TrainOptions& options) {
   const std::string text = read_file(config_file);
   ParsedConfig config = parse_config(text, config_file.string());
   const std::string hash = content_hash(text);
-  const sbb::Params sbb = config.train.sbb;
   const long generations = config.train.generations;
-  Trainer trainer(std::move(config), hash, options);
-  RunState s = load_checkpoint(options.dir / "checkpoint.json", hash, sbb.registers, trainer.inputs(), trainer.actions(),
-                               sbb.profile_points);
+  RunState s = load_checkpoint(options.dir / "checkpoint.json", hash);
   if (s.finished) throw UserError(options.dir.string() + ": the run has already finished");
   trim_generation_log(options.dir, static_cast<long>(s.level) * generations + s.generation);
+  Trainer trainer(std::move(config), hash, options);
   return trainer.run(std::move(s), false);
 }
 

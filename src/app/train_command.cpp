@@ -56,8 +56,9 @@ std::filesystem::path default_run_dir(const std::string& config_file, std::uint6
 
 int train_command(std::span<const std::string> args) {
   ArgParser parser("testbed train",
-                   "Trains SBB policies (specs/sbb.md) on keepaway or the acrobot, as the config\n"
-                   "says, into a run directory (config, per-generation log, checkpoints,\n"
+                   "Trains SBB or NEAT policies (specs/sbb.md, specs/neat.md) on keepaway or the\n"
+                   "acrobot, as the config"
+                   " says, into a run directory (config, per-generation log, checkpoints,\n"
                    "champion policies, summary). Same config and seed give the same results\n"
                    "with any --threads. SIGINT/SIGTERM stop at the end of the generation with a\n"
                    "checkpoint; --resume DIR continues exactly where it stopped.\n\n"
@@ -98,10 +99,12 @@ int train_command(std::span<const std::string> args) {
     reader.finish();
     options.dir = out.empty() ? default_run_dir(config_file, train.seed) : std::filesystem::path(out);
     if (!options.quiet)
-      std::printf("train: %s, %d level%s x %d generations, %d hosts, seed %llu, %d thread%s -> %s\n",
-                  std::string(run::task_name(train.task)).c_str(), train.levels, train.levels == 1 ? "" : "s",
-                  train.generations, train.sbb.hosts, static_cast<unsigned long long>(train.seed), options.threads,
-                  options.threads == 1 ? "" : "s", options.dir.string().c_str());
+      std::printf("train: %s on %s, %d level%s x %d generations, %d %s, seed %llu, %d thread%s -> %s\n",
+                  std::string(run::algorithm_name(train.algorithm)).c_str(), std::string(run::task_name(train.task)).c_str(),
+                  train.levels, train.levels == 1 ? "" : "s", train.generations,
+                  train.algorithm == run::Algorithm::sbb ? train.sbb.hosts : train.neat.population,
+                  train.algorithm == run::Algorithm::sbb ? "hosts" : "genomes", static_cast<unsigned long long>(train.seed),
+                  options.threads, options.threads == 1 ? "" : "s", options.dir.string().c_str());
     status = run::train_new(reader.resolved_toml(), options);
   }
   if (status == run::TrainStatus::stopped) return kStoppedExit;

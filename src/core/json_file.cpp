@@ -67,6 +67,11 @@ long json_integer(const Json& v, std::string_view source, const std::string& wha
   return v.get<long>();
 }
 
+bool json_boolean(const Json& v, std::string_view source, const std::string& what) {
+  if (!v.is_boolean()) json_error(source, what + " must be true or false");
+  return v.get<bool>();
+}
+
 Json provenance() {
   return Json{{"testbed_version", std::string(version())},
               {"git_commit", std::string(git_commit())},

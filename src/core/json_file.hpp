@@ -36,6 +36,9 @@ double json_number(const Json& v, std::string_view source, const std::string& wh
 long json_integer(const Json& v, std::string_view source, const std::string& what, long lo,
                   long hi);
 
+// true or false.
+bool json_boolean(const Json& v, std::string_view source, const std::string& what);
+
 // Provenance block for result files: version, git commit, build type. Holds nothing that
 // varies between equivalent runs (no time, host, path or thread count).
 Json provenance();

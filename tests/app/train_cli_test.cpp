@@ -44,6 +44,23 @@ engine = "rk4"
 max_decisions = 300
 )";
 
+// NEAT on keepaway: 5 generations of 16 genomes, 3 games each.
+const char* kTinyNeat = R"([train]
+task = "keepaway"
+algorithm = "neat"
+generations = 5
+[neat]
+population = 16
+[fitness]
+games = 3
+history = 3
+[protocol]
+report_at = [2]
+host_games = 3
+test_games = 20
+other_fields = []
+)";
+
 class TrainCli : public Cli {
  protected:
   void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
@@ -226,6 +243,66 @@ TEST_F(TrainCli, TheDecisionBudgetEndsTheRunWithAFinalChampion) {
   int lines = 0;
   for (std::string line; std::getline(log, line);) ++lines;
   EXPECT_EQ(lines, 1);  // the first generation alone spends 1000 decisions
+}
+
+TEST_F(TrainCli, NeatRunsUnderTheSameHarnessDeterministicallyAndResumes) {
+  write("neat.toml", kTinyNeat);
+  const Result r = run("train neat.toml --out one");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("train: neat on keepaway"), std::string::npos) << r.out;
+  ASSERT_EQ(run("train neat.toml --out three --threads 3 --quiet").code, 0);
+  EXPECT_EQ(run("train neat.toml --out parts --stop-after 2 --quiet").code, 130);
+  ASSERT_EQ(run("train --resume parts --quiet").code, 0);
+  for (const char* run_dir : {"three", "parts"}) {
+    EXPECT_EQ(file("one/champion.json"), file(std::string(run_dir) + "/champion.json")) << run_dir;
+    EXPECT_EQ(log_without_wall("one"), log_without_wall(run_dir)) << run_dir;
+  }
+  const Json policy = read_json_file(dir_ / "one/champion.json");
+  EXPECT_EQ(policy["algorithm"], "neat");
+  const Json line = Json::parse(file("one/generations.jsonl").substr(0, file("one/generations.jsonl").find('\n')));
+  for (const char* key : {"species", "mean_nodes", "mean_enabled_links", "games", "decisions", "sim_hours"})
+    EXPECT_TRUE(line.contains(key)) << key;
+  const Result e = run("eval one/champion.json --episodes 10 --json");
+  ASSERT_EQ(e.code, 0) << e.err;
+  const Result t = run("eval one/champion.json --trace");
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_NE(t.out.find("outputs:"), std::string::npos);
+  write("bad.toml", std::string(kTinyNeat) + "[sbb]\nhosts = 10\n");
+  expect_bad_input({{"train bad.toml --out x", "unknown key 'sbb.hosts'"},
+                    {"train neat.toml --out x --set train.levels=2", "train.levels"},
+                    {"train neat.toml --out x --set neat.survival_threshold=0", "neat.survival_threshold"},
+                    {"train neat.toml --out x --set neat.population=1", "neat.population"},
+                    {"train neat.toml --out x --set fitness.sharing=true", "unknown key 'fitness.sharing'"}});
+  std::string broken = file("one/champion.json");
+  broken = std::regex_replace(broken, std::regex("\"out\": [0-9]+"), "\"out\": 1", std::regex_constants::format_first_only);
+  write("broken.json", broken);
+  expect_bad_input({{"eval broken.json", "broken.json: policy: links[0] ends at a sensor"}});
+}
+
+TEST_F(TrainCli, ATinyNeatKeepawayRunBeatsTheRandomBaseline) {
+  write("learn.toml", std::regex_replace(std::regex_replace(kTinyNeat, std::regex("generations = 5"), "generations = 15"),
+                                         std::regex("population = 16"), "population = 30"));
+  ASSERT_EQ(run("train learn.toml --out run --threads 2 --quiet").code, 0);
+  const Result champion = run("keepaway eval --policy run/champion.json --episodes 400 --threads 2 --json");
+  const Result random = run("keepaway eval --policy random --episodes 400 --threads 2 --json");
+  ASSERT_EQ(champion.code, 0) << champion.err;
+  const Json c = Json::parse(champion.out), r = Json::parse(random.out);
+  const double se = std::hypot(c["stderr_s"].get<double>(), r["stderr_s"].get<double>());
+  EXPECT_GT(c["mean_s"].get<double>() - r["mean_s"].get<double>(), 3.0 * se)
+      << "champion " << c["mean_s"] << " s, random " << r["mean_s"] << " s";
+}
+
+TEST_F(TrainCli, NeatTrainsOnTheAcrobotToo) {
+  write("acrobot.toml", std::regex_replace(
+                            std::regex_replace(kTinyAcrobot, std::regex("\\[sbb\\][^\\[]*"), "[neat]\npopulation = 12\n"),
+                            std::regex("task = \"acrobot\""), "task = \"acrobot\"\nalgorithm = \"neat\""));
+  write("acrobot.toml", std::regex_replace(file("acrobot.toml"), std::regex("levels = 2\n"), ""));
+  const Result r = run("train acrobot.toml --out run");
+  ASSERT_EQ(r.code, 0) << r.err << file("acrobot.toml");
+  EXPECT_NE(r.out.find("level 0 champion"), std::string::npos) << r.out;
+  const Result e = run("eval run/champion.json --json");
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_EQ(Json::parse(e.out)["hanging_decisions"], read_json_file(dir_ / "run/summary.json")["final_champion"]["hanging_decisions"]);
 }
 
 }  // namespace
