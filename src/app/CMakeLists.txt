@@ -4,6 +4,7 @@ add_library(testbed_cli
   bench_command.cpp
   crossval_command.cpp
   eval_command.cpp
+  inspect_command.cpp
   keepaway_command.cpp
   keepaway_eval.cpp
   task_options.cpp

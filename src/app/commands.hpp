@@ -12,5 +12,6 @@ int bench_command(std::span<const std::string> args);
 int keepaway_command(std::span<const std::string> args);
 int train_command(std::span<const std::string> args);
 int eval_command(std::span<const std::string> args);
+int inspect_command(std::span<const std::string> args);
 
 }  // namespace testbed::cli

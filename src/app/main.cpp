@@ -17,6 +17,7 @@ const char* kUsage =
     "  acrobot run         run one acrobot episode (engine ode|rk4, case 1|2)\n"
     "  train               train SBB policies on keepaway or the acrobot (run directory)\n"
     "  eval                evaluate a saved policy file on its task\n"
+    "  inspect             summarise a policy file, or draw it as a Graphviz graph (--dot)\n"
     "  keepaway eval       play keepaway episodes with a baseline or saved policy\n"
     "  crossval acrobot    cross-validate the ODE acrobot against the RK4 reference\n"
     "  bench acrobot       measure engine costs per decision\n\n"
@@ -42,10 +43,11 @@ int dispatch(const std::vector<std::string>& args) {
   if (cmd == "keepaway") return testbed::cli::keepaway_command(rest);
   if (cmd == "train") return testbed::cli::train_command(rest);
   if (cmd == "eval") return testbed::cli::eval_command(rest);
+  if (cmd == "inspect") return testbed::cli::inspect_command(rest);
   if (cmd == "crossval") return testbed::cli::crossval_command(rest);
   if (cmd == "bench") return testbed::cli::bench_command(rest);
   throw testbed::UsageError("unknown command '" + cmd +
-                            "' (allowed: train, eval, acrobot, keepaway, crossval, bench; see 'testbed --help')");
+                            "' (allowed: train, eval, inspect, acrobot, keepaway, crossval, bench; see 'testbed --help')");
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ TEST_F(Cli, VersionNamesTheCommit) {
 
 TEST_F(Cli, EveryCommandHasHelp) {
   for (const char* cmd : {"--help", "acrobot --help", "acrobot run --help", "keepaway --help", "keepaway eval --help",
-                          "crossval --help", "bench --help", "train --help", "eval --help"}) {
+                          "crossval --help", "bench --help", "train --help", "eval --help", "inspect --help"}) {
     const Result r = run(cmd);
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("usage: testbed"), std::string::npos) << cmd;

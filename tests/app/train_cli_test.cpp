@@ -104,6 +104,14 @@ TEST_F(TrainCli, ARunWritesItsDirectoryAndItsChampionReplays) {
   const Result k = run("keepaway eval --policy run/champion.json --episodes 20 --json");
   ASSERT_EQ(k.code, 0) << k.err;
   EXPECT_EQ(Json::parse(e.out)["mean_s"], Json::parse(k.out)["mean_s"]);
+  const Result i = run("inspect run/champion.json");
+  ASSERT_EQ(i.code, 0) << i.err;
+  EXPECT_NE(i.out.find("sbb policy for keepaway, 13 inputs, 3 actions"), std::string::npos) << i.out;
+  EXPECT_NE(i.out.find("level 1: 1 host"), std::string::npos) << i.out;
+  const Result d = run("inspect run/champion.json --dot");
+  ASSERT_EQ(d.code, 0) << d.err;
+  EXPECT_EQ(d.out.rfind("digraph policy {", 0), 0u) << d.out;
+  EXPECT_EQ(std::count(d.out.begin(), d.out.end(), '{'), std::count(d.out.begin(), d.out.end(), '}'));
   const Result t = run("eval run/champion.json --trace");
   ASSERT_EQ(t.code, 0) << t.err;
   EXPECT_NE(t.out.find("decision 0: state"), std::string::npos);
@@ -267,6 +275,10 @@ TEST_F(TrainCli, NeatRunsUnderTheSameHarnessDeterministicallyAndResumes) {
   const Result t = run("eval one/champion.json --trace");
   ASSERT_EQ(t.code, 0) << t.err;
   EXPECT_NE(t.out.find("outputs:"), std::string::npos);
+  const Result i = run("inspect one/champion.json --dot");
+  ASSERT_EQ(i.code, 0) << i.err;
+  EXPECT_EQ(i.out.rfind("digraph genome {", 0), 0u) << i.out;
+  EXPECT_NE(run("inspect one/champion.json").out.find("neat policy for keepaway"), std::string::npos);
   write("bad.toml", std::string(kTinyNeat) + "[sbb]\nhosts = 10\n");
   expect_bad_input({{"train bad.toml --out x", "unknown key 'sbb.hosts'"},
                     {"train neat.toml --out x --set train.levels=2", "train.levels"},
