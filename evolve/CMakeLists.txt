@@ -11,6 +11,8 @@ add_library(testbed_evolve
   neat/network.cpp
   neat/params.cpp
   neat/population.cpp
+  sarsa/linear_sarsa.cpp
+  sarsa/sarsa_model.cpp
   sbb/model.cpp
   sbb/params.cpp
   sbb/policy_model.cpp
@@ -29,6 +31,7 @@ add_library(testbed_evolve
   run/progress.cpp
   run/protocol.cpp
   run/run_state.cpp
+  run/sarsa_learner.cpp
   run/sbb_learner.cpp
   run/train_config.cpp
   run/trainer.cpp)

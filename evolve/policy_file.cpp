@@ -23,12 +23,18 @@ void write_file(const std::filesystem::path& file, const char* algorithm, Json p
 
 std::unique_ptr<Policy> PolicyFile::make_policy() const {
   if (sbb) return sbb->make_policy();
+  if (sarsa) return sarsa::frozen_policy(*sarsa);
   return std::make_unique<neat::NeatPolicy>(*neat);
 }
 
 void write_policy_file(const std::filesystem::path& file, const sbb::PolicyModel& model, const std::string& task,
                        int observation_size, int num_actions, const Json& training) {
   write_file(file, "sbb", model.to_json(), task, observation_size, num_actions, training);
+}
+
+void write_policy_file(const std::filesystem::path& file, const sarsa::Model& model, const std::string& task,
+                       int observation_size, int num_actions, const Json& training) {
+  write_file(file, "sarsa", sarsa::model_to_json(model), task, observation_size, num_actions, training);
 }
 
 void write_policy_file(const std::filesystem::path& file, const neat::Genome& genome, const std::string& task,
@@ -42,7 +48,8 @@ PolicyFile read_policy_file(const std::filesystem::path& file) {
   check_format(doc, "testbed-policy", kPolicyFileVersion, src);
   PolicyFile p;
   const Json& algorithm = json_field(doc, "algorithm", src);
-  if (algorithm != "sbb" && algorithm != "neat") json_error(src, "'algorithm' must be \"sbb\" or \"neat\"");
+  if (algorithm != "sbb" && algorithm != "neat" && algorithm != "sarsa")
+    json_error(src, "'algorithm' must be \"sbb\", \"neat\" or \"sarsa\"");
   p.algorithm = algorithm.get<std::string>();
   const Json& task = json_field(doc, "task", src);
   if (task != "keepaway" && task != "acrobot") json_error(src, "'task' must be \"keepaway\" or \"acrobot\"");
@@ -52,8 +59,10 @@ PolicyFile read_policy_file(const std::filesystem::path& file) {
   const Json& policy = json_field(doc, "policy", src);
   if (p.algorithm == "sbb")
     p.sbb = std::make_shared<const sbb::PolicyModel>(sbb::PolicyModel::from_json(policy, p.observation_size, p.num_actions, src));
-  else
+  else if (p.algorithm == "neat")
     p.neat = std::make_shared<const neat::Genome>(neat::genome_from_json(policy, p.observation_size, p.num_actions, src, "policy: "));
+  else
+    p.sarsa = std::make_shared<const sarsa::Model>(sarsa::model_from_json(policy, p.observation_size, p.num_actions, src, "policy: "));
   if (doc.contains("training")) p.training = doc["training"];
   return p;
 }

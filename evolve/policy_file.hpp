@@ -12,6 +12,7 @@
 #include "core/json_file.hpp"
 #include "evolve/policy.hpp"
 #include "evolve/neat/genome.hpp"
+#include "evolve/sarsa/sarsa_model.hpp"
 #include "evolve/sbb/policy_model.hpp"
 
 namespace testbed {
@@ -20,12 +21,13 @@ inline constexpr int kPolicyFileVersion = 1;
 
 struct PolicyFile {
   std::string task;       // "keepaway" | "acrobot"
-  std::string algorithm;  // "sbb" | "neat"
+  std::string algorithm;  // "sbb" | "neat" | "sarsa"
   int observation_size = 0;
   int num_actions = 0;
   Json training;          // seed, config hash, phase, generation, task keys
-  std::shared_ptr<const sbb::PolicyModel> sbb;  // one of these two is set
+  std::shared_ptr<const sbb::PolicyModel> sbb;  // one of these three is set
   std::shared_ptr<const neat::Genome> neat;
+  std::shared_ptr<const sarsa::Model> sarsa;  // the value function, frozen
 
   std::unique_ptr<Policy> make_policy() const;
 };
@@ -33,6 +35,8 @@ struct PolicyFile {
 void write_policy_file(const std::filesystem::path& file, const sbb::PolicyModel& model, const std::string& task,
                        int observation_size, int num_actions, const Json& training);
 void write_policy_file(const std::filesystem::path& file, const neat::Genome& genome, const std::string& task,
+                       int observation_size, int num_actions, const Json& training);
+void write_policy_file(const std::filesystem::path& file, const sarsa::Model& model, const std::string& task,
                        int observation_size, int num_actions, const Json& training);
 
 // Validates the whole file (errors name it and the bad entry).

@@ -9,6 +9,7 @@ Outcome rollout(Episode& episode, Policy& policy, std::span<const double> start,
                 const DecisionObserver& observer) {
   episode.reset(start, rng);
   while (!episode.done()) {
+    policy.begin_decision(episode.agent(), episode.reward_clock());
     const int action = policy.act(episode.observation());
     if (action < 0 || action >= episode.num_actions()) {
       throw std::out_of_range("policy '" + policy.name() + "' chose action " +
@@ -18,6 +19,7 @@ Outcome rollout(Episode& episode, Policy& policy, std::span<const double> start,
     episode.step(action);
     if (observer) observer(episode);
   }
+  policy.end_episode(episode.reward_clock());
   return episode.outcome();
 }
 

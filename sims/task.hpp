@@ -37,6 +37,12 @@ class Episode {
   virtual void step(int action) = 0;
   virtual bool done() const = 0;
   virtual Outcome outcome() const = 0;
+  // For value-function learners: which agent makes the pending decision (keepaway: the
+  // keeper with the ball; 0 for single-agent tasks), and the reinforcement-learning reward
+  // accumulated so far, so the reward between two decisions of an agent is the
+  // difference of the clock (keepaway: cycles elapsed; acrobot: -1 per decision).
+  virtual int agent() const { return 0; }
+  virtual double reward_clock() const = 0;
 };
 
 class Task {

@@ -13,6 +13,7 @@ add_executable(testbed_tests
   evolve/neat_test.cpp
   evolve/rollout_test.cpp
   evolve/run_state_test.cpp
+  evolve/sarsa_test.cpp
   evolve/sbb_team_test.cpp
   evolve/sbb_variation_test.cpp
   evolve/sharing_test.cpp

@@ -21,6 +21,9 @@ class GenerationContext {
   virtual int generation() const = 0;
   // Plays and scores the contestants (counted in the run's games, decisions, time).
   virtual const Evaluation& evaluate(const Contestants& who) = 0;
+  // Games the learner played itself (online learners): counted likewise, and scored as
+  // contestant `id` with their mean reward.
+  virtual const Evaluation& played(Id id, const std::vector<Outcome>& outcomes) = 0;
   // Whether this generation ends its level, or the run (the budget counts after evaluate).
   virtual bool last_of_level() const = 0;
   virtual bool final() const = 0;

@@ -9,7 +9,9 @@
 namespace testbed::run {
 
 std::string_view task_name(TaskKind t) { return t == TaskKind::keepaway ? "keepaway" : "acrobot"; }
-std::string_view algorithm_name(Algorithm a) { return a == Algorithm::sbb ? "sbb" : "neat"; }
+std::string_view algorithm_name(Algorithm a) {
+  return a == Algorithm::sbb ? "sbb" : a == Algorithm::neat ? "neat" : "sarsa";
+}
 
 namespace {
 
@@ -38,23 +40,40 @@ void read_acrobot_fitness(ConfigReader& c, AcrobotFitness& f) {
   f.alpha = c.real("fitness.alpha", f.alpha, 0.0, 100.0);
 }
 
+// The framework learner's defaults ([FW] LinearSarsaAgent.cc; specs/keepaway.md 7).
+void read_sarsa(ConfigReader& c, TrainConfig& t) {
+  sarsa::Params& p = t.sarsa;
+  p.alpha = c.real("sarsa.alpha", p.alpha, 1e-9, 100.0);
+  p.gamma = c.real("sarsa.gamma", p.gamma, 0.0, 1.0);
+  p.lambda = c.real("sarsa.lambda", p.lambda, 0.0, 1.0);
+  p.epsilon = c.real("sarsa.epsilon", p.epsilon, 0.0, 1.0);
+  p.tilings = static_cast<int>(c.integer("sarsa.tilings", p.tilings, 1, 4096));
+  p.memory_bits = static_cast<int>(c.integer("sarsa.memory_bits", p.memory_bits, 4, 26));
+  p.shared = c.boolean("sarsa.shared", p.shared);
+  t.sarsa_episodes = static_cast<int>(c.integer("sarsa.episodes_per_generation", t.sarsa_episodes, 1, 100000000));
+}
+
 }  // namespace
 
 TrainConfig read_train_config(ConfigReader& c) {
   TrainConfig t;
   t.task = c.choice("train.task", "keepaway", {"keepaway", "acrobot"}) == "keepaway" ? TaskKind::keepaway : TaskKind::acrobot;
   t.seed = static_cast<std::uint64_t>(c.integer("train.seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
-  t.algorithm = c.choice("train.algorithm", "sbb", {"sbb", "neat"}) == "sbb" ? Algorithm::sbb : Algorithm::neat;
+  const std::string algorithm = c.choice("train.algorithm", "sbb", {"sbb", "neat", "sarsa"});
+  t.algorithm = algorithm == "sbb" ? Algorithm::sbb : algorithm == "neat" ? Algorithm::neat : Algorithm::sarsa;
+  if (t.algorithm == Algorithm::sarsa && t.task != TaskKind::keepaway)
+    throw ConfigError("train.algorithm = \"sarsa\" is built for train.task = \"keepaway\" only (the acrobot learner is not built yet)");
   const bool sbb = t.algorithm == Algorithm::sbb;
   t.levels = static_cast<int>(c.integer("train.levels", sbb ? 2 : 1, 1, sbb ? 2 : 1));
   t.generations = static_cast<int>(c.integer("train.generations", t.generations, 1, 1000000));
   t.checkpoint_every = static_cast<int>(c.integer("train.checkpoint_every", t.checkpoint_every, 1, 1000000));
   t.decision_budget = c.integer("train.decision_budget", t.decision_budget, 1, std::numeric_limits<std::int64_t>::max());
   if (sbb) t.sbb = sbb::read_params(c);
-  else t.neat = neat::read_params(c);
+  else if (t.algorithm == Algorithm::neat) t.neat = neat::read_params(c);
+  else read_sarsa(c, t);
   if (t.task == TaskKind::keepaway) {
     t.keepaway = keepaway::read_params(c);
-    read_keepaway_fitness(c, t.keepaway_fitness, sbb);
+    if (t.algorithm != Algorithm::sarsa) read_keepaway_fitness(c, t.keepaway_fitness, sbb);
     t.protocol.report_at = c.reals("protocol.report_at", t.protocol.report_at, 1, 1000000, 0);
     for (double g : t.protocol.report_at)
       if (g != std::floor(g)) throw ConfigError("protocol.report_at: generations must be whole numbers");

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "evolve/neat/params.hpp"
+#include "evolve/sarsa/linear_sarsa.hpp"
 #include "evolve/sbb/params.hpp"
 #include "evolve/sbb/sharing.hpp"
 #include "sims/acrobot/params.hpp"
@@ -20,7 +21,7 @@ class ConfigReader;
 namespace testbed::run {
 
 enum class TaskKind { keepaway, acrobot };
-enum class Algorithm { sbb, neat };
+enum class Algorithm { sbb, neat, sarsa };
 
 struct KeepawayFitness {
   int games = 10;       // P: games per host per generation
@@ -54,6 +55,8 @@ struct TrainConfig {
   std::int64_t decision_budget = 1000000000;  // seed 001: 10^9 decisions
   sbb::Params sbb;
   neat::Params neat;
+  sarsa::Params sarsa;
+  int sarsa_episodes = 100;  // learning episodes per generation
   keepaway::Params keepaway;
   acrobot::Params acrobot;
   KeepawayFitness keepaway_fitness;

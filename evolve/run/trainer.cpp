@@ -71,6 +71,7 @@ class Trainer : public GenerationContext {
   int level() const override { return s_->level; }
   int generation() const override { return gen_; }
   const Evaluation& evaluate(const Contestants& who) override;
+  const Evaluation& played(Id id, const std::vector<Outcome>& outcomes) override;
   bool last_of_level() const override { return gen_ == c_.generations || budget_spent(); }
   bool final() const override { return last_of_level() && (s_->level + 1 == c_.levels || budget_spent()); }
   void report(const Contestants& who) override;
@@ -81,6 +82,7 @@ class Trainer : public GenerationContext {
 
  private:
   bool budget_spent() const { return s_->counters.decisions >= c_.decision_budget; }
+  void count();  // adds evaluation_ to the run's counters
   bool reporting_point() const;
   void log_generation(const Json& learner_fields);
   void write_summary(const std::string& status) const;
@@ -107,9 +109,27 @@ class Trainer : public GenerationContext {
 
 const Evaluation& Trainer::evaluate(const Contestants& who) {
   evaluation_ = arena_->evaluate(who, s_->level, gen_, pool_);
+  count();
+  return evaluation_;
+}
+
+void Trainer::count() {
   s_->counters.games += evaluation_.games;
   s_->counters.decisions += evaluation_.decisions;
   s_->counters.simulated_s += evaluation_.simulated_s;
+}
+
+const Evaluation& Trainer::played(Id id, const std::vector<Outcome>& outcomes) {
+  evaluation_ = Evaluation{};
+  double sum = 0.0;
+  for (const Outcome& o : outcomes) {
+    ++evaluation_.games;
+    evaluation_.decisions += o.decisions;
+    evaluation_.simulated_s += o.simulated_s;
+    sum += o.reward;
+  }
+  evaluation_.score[id] = evaluation_.selection[id] = outcomes.empty() ? 0.0 : sum / static_cast<double>(outcomes.size());
+  count();
   return evaluation_;
 }
 

@@ -28,6 +28,8 @@ class AcrobotEpisode final : public Episode {
   void step(int action) override;
   bool done() const override { return reached_ || decisions_ >= params_.max_decisions; }
   Outcome outcome() const override;
+  // Sutton & Barto's reward: -1 per decision until the goal.
+  double reward_clock() const override { return -static_cast<double>(decisions_); }
 
   const Params& params() const { return params_; }
   const State& state() const { return state_; }

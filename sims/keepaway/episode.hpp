@@ -34,6 +34,9 @@ class KeepawayEpisode final : public Episode {
   void step(int action) override;
   bool done() const override { return end_ != EndCause::none; }
   Outcome outcome() const override;
+  int agent() const override { return decider_ < 0 ? 0 : decider_; }
+  // The framework's SMDP reward: cycles since the keeper's previous decision.
+  double reward_clock() const override { return static_cast<double>(cycle_); }
 
   const Params& params() const { return params_; }
   const World& world() const { return world_; }

@@ -4,6 +4,7 @@
 // the K - 1 angles in radians (the framework's degrees converted once, per the SI rule).
 #include <array>
 #include <span>
+#include <vector>
 
 #include "sims/keepaway/params.hpp"
 #include "sims/keepaway/perception.hpp"
@@ -30,6 +31,12 @@ struct StateLayout {
   int teammate_min_taker_angle;  // K - 1 (radians)
   explicit StateLayout(const Params& p);
 };
+
+// The framework learner's tile widths per state variable ([FW] WorldModel::
+// keeperStateRangesAndResolutions, spec section 5), with its integer divisions (2 or 3 m)
+// and the angle width of 10 degrees in radians. The framework requires K >= 3, T >= 2;
+// for fewer, the divisions by K - 2 and T - 1 are taken as 0.
+std::vector<double> tile_widths(const Params& p);
 
 // The keeper-only end state of specs/sbb.md section 9.4 (2K - 1 values) from keeper
 // `origin`: dist(K, C), dist(K, Ki) for the others sorted by distance, dist(Ki, C).

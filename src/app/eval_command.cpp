@@ -59,6 +59,8 @@ void print_trace(const PolicyFile& file, Episode& episode, std::span<const doubl
                   level == 0 ? "action" : "library host", w.action);
     });
     policy = std::move(sbb);
+  } else if (file.sarsa) {
+    policy = file.make_policy();  // greedy on its learned Q; the state is what it sees
   } else {
     auto net = std::make_unique<neat::NeatPolicy>(*file.neat);
     const neat::NeatPolicy* view = net.get();

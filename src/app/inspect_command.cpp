@@ -5,6 +5,7 @@
 
 #include "app/args.hpp"
 #include "app/commands.hpp"
+#include "core/error.hpp"
 #include "evolve/policy_file.hpp"
 
 namespace testbed::cli {
@@ -26,6 +27,13 @@ void print_summary(const PolicyFile& f, const std::string& path) {
       std::printf("  level %d: %zu host%s, %zu symbionts, %ld instructions (%ld effective)\n", p.level, p.hosts.size(),
                   p.hosts.size() == 1 ? "" : "s", p.symbionts.size(), instructions, effective);
     }
+  } else if (f.sarsa) {
+    long nonzero = 0;
+    for (const auto& w : f.sarsa->values.weights)
+      for (double x : w) nonzero += x != 0.0;
+    std::printf("  linear Sarsa value function: %zu weight set%s of 2^%d, %ld nonzero; %d tilings per variable\n",
+                f.sarsa->values.weights.size(), f.sarsa->values.weights.size() == 1 ? "" : "s", f.sarsa->params.memory_bits,
+                nonzero, f.sarsa->params.tilings);
   } else {
     long enabled = 0, recurrent = 0, hidden = 0;
     for (const auto& l : f.neat->links) {
@@ -95,7 +103,8 @@ int inspect_command(std::span<const std::string> args) {
   const PolicyFile f = read_policy_file(path);
   if (!dot) print_summary(f, path);
   else if (f.sbb) print_sbb_dot(*f.sbb);
-  else print_neat_dot(*f.neat);
+  else if (f.neat) print_neat_dot(*f.neat);
+  else throw UsageError("testbed inspect --dot: a Sarsa value function has no graph to draw (" + path + ")");
   return 0;
 }
 

@@ -23,6 +23,14 @@ extern "C" void on_stop_signal(int) { g_interrupted.store(true); }
 // Exit code of a run stopped by a signal or --stop-after (128 + SIGINT, as shells report).
 constexpr int kStoppedExit = 130;
 
+std::string population(const run::TrainConfig& t) {
+  switch (t.algorithm) {
+    case run::Algorithm::sbb: return std::to_string(t.sbb.hosts) + " hosts";
+    case run::Algorithm::neat: return std::to_string(t.neat.population) + " genomes";
+    default: return std::to_string(t.sarsa_episodes) + " learning episodes";
+  }
+}
+
 // The run's outcome in one line: the final champion's test figures.
 void print_result(const std::filesystem::path& dir) {
   const Json summary = read_json_file(dir / "summary.json");
@@ -57,10 +65,10 @@ std::filesystem::path default_run_dir(const std::string& config_file, std::uint6
 int train_command(std::span<const std::string> args) {
   ArgParser parser("testbed train",
                    "Trains SBB or NEAT policies (specs/sbb.md, specs/neat.md) on keepaway or the\n"
-                   "acrobot, as the config"
-                   " says, into a run directory (config, per-generation log, checkpoints,\n"
-                   "champion policies, summary). Same config and seed give the same results\n"
-                   "with any --threads. SIGINT/SIGTERM stop at the end of the generation with a\n"
+                   "acrobot, or linear Sarsa on keepaway, as the config says, into a run\n"
+                   "directory (config, per-generation log, checkpoints, champion policies,\n"
+                   "summary). Same config and seed give the same results with any --threads.\n"
+                   "SIGINT/SIGTERM stop at the end of the generation with a\n"
                    "checkpoint; --resume DIR continues exactly where it stopped.\n\n"
                    "  testbed train CONFIG [--out DIR] [--seed S] [--threads N] [--set key=value ...]\n"
                    "  testbed train --resume DIR [--threads N]");
@@ -99,12 +107,11 @@ int train_command(std::span<const std::string> args) {
     reader.finish();
     options.dir = out.empty() ? default_run_dir(config_file, train.seed) : std::filesystem::path(out);
     if (!options.quiet)
-      std::printf("train: %s on %s, %d level%s x %d generations, %d %s, seed %llu, %d thread%s -> %s\n",
+      std::printf("train: %s on %s, %d level%s x %d generations of %s, seed %llu, %d thread%s -> %s\n",
                   std::string(run::algorithm_name(train.algorithm)).c_str(), std::string(run::task_name(train.task)).c_str(),
-                  train.levels, train.levels == 1 ? "" : "s", train.generations,
-                  train.algorithm == run::Algorithm::sbb ? train.sbb.hosts : train.neat.population,
-                  train.algorithm == run::Algorithm::sbb ? "hosts" : "genomes", static_cast<unsigned long long>(train.seed),
-                  options.threads, options.threads == 1 ? "" : "s", options.dir.string().c_str());
+                  train.levels, train.levels == 1 ? "" : "s", train.generations, population(train).c_str(),
+                  static_cast<unsigned long long>(train.seed), options.threads, options.threads == 1 ? "" : "s",
+                  options.dir.string().c_str());
     status = run::train_new(reader.resolved_toml(), options);
   }
   if (status == run::TrainStatus::stopped) return kStoppedExit;

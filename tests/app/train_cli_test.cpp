@@ -61,6 +61,20 @@ test_games = 20
 other_fields = []
 )";
 
+// Sarsa on keepaway: 8 generations of 60 learning episodes (about 1.5 simulated hours).
+const char* kTinySarsa = R"([train]
+task = "keepaway"
+algorithm = "sarsa"
+generations = 8
+[sarsa]
+episodes_per_generation = 60
+[protocol]
+report_at = [4]
+host_games = 1
+test_games = 400
+other_fields = []
+)";
+
 class TrainCli : public Cli {
  protected:
   void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
@@ -69,6 +83,17 @@ class TrainCli : public Cli {
     return std::regex_replace(slurp(dir_ / run / "generations.jsonl"), std::regex("\"wall_s\":[0-9.e+-]+"), "");
   }
   std::string file(const std::string& path) { return slurp(dir_ / path); }
+  // The policy beats Random by more than three standard errors of the difference, over
+  // 400 episodes each on the same streams.
+  void expect_beats_random(const std::string& policy) {
+    const Result champion = run("keepaway eval --policy " + policy + " --episodes 400 --threads 2 --json");
+    const Result random = run("keepaway eval --policy random --episodes 400 --threads 2 --json");
+    ASSERT_EQ(champion.code, 0) << champion.err;
+    const Json c = Json::parse(champion.out), r = Json::parse(random.out);
+    const double se = std::hypot(c["stderr_s"].get<double>(), r["stderr_s"].get<double>());
+    EXPECT_GT(c["mean_s"].get<double>() - r["mean_s"].get<double>(), 3.0 * se)
+        << policy << ": " << c["mean_s"] << " s, random " << r["mean_s"] << " s";
+  }
 };
 
 TEST_F(TrainCli, ARunWritesItsDirectoryAndItsChampionReplays) {
@@ -205,14 +230,7 @@ TEST_F(TrainCli, ATinyKeepawayRunBeatsTheRandomBaseline) {
                                              std::regex("hosts = 12\ngap = 6"), "hosts = 20\ngap = 10"),
                           std::regex("games = 3\nhistory = 9"), "games = 5\nhistory = 25"));
   ASSERT_EQ(run("train learn.toml --out run --threads 2 --quiet").code, 0);
-  const Result champion = run("keepaway eval --policy run/champion.json --episodes 400 --threads 2 --json");
-  const Result random = run("keepaway eval --policy random --episodes 400 --threads 2 --json");
-  ASSERT_EQ(champion.code, 0) << champion.err;
-  const Json c = Json::parse(champion.out), r = Json::parse(random.out);
-  // Better by more than three standard errors of the difference (400 episodes each).
-  const double se = std::hypot(c["stderr_s"].get<double>(), r["stderr_s"].get<double>());
-  EXPECT_GT(c["mean_s"].get<double>() - r["mean_s"].get<double>(), 3.0 * se)
-      << "champion " << c["mean_s"] << " s, random " << r["mean_s"] << " s";
+  expect_beats_random("run/champion.json");
 }
 
 TEST_F(TrainCli, AnAcrobotRunReportsBothLevelsAndItsChampionReplays) {
@@ -295,13 +313,26 @@ TEST_F(TrainCli, ATinyNeatKeepawayRunBeatsTheRandomBaseline) {
   write("learn.toml", std::regex_replace(std::regex_replace(kTinyNeat, std::regex("generations = 5"), "generations = 15"),
                                          std::regex("population = 16"), "population = 30"));
   ASSERT_EQ(run("train learn.toml --out run --threads 2 --quiet").code, 0);
-  const Result champion = run("keepaway eval --policy run/champion.json --episodes 400 --threads 2 --json");
-  const Result random = run("keepaway eval --policy random --episodes 400 --threads 2 --json");
-  ASSERT_EQ(champion.code, 0) << champion.err;
-  const Json c = Json::parse(champion.out), r = Json::parse(random.out);
-  const double se = std::hypot(c["stderr_s"].get<double>(), r["stderr_s"].get<double>());
-  EXPECT_GT(c["mean_s"].get<double>() - r["mean_s"].get<double>(), 3.0 * se)
-      << "champion " << c["mean_s"] << " s, random " << r["mean_s"] << " s";
+  expect_beats_random("run/champion.json");
+}
+
+TEST_F(TrainCli, SarsaLearnsKeepawayWellPastRandomAndResumesExactly) {
+  write("sarsa.toml", kTinySarsa);
+  const Result r = run("train sarsa.toml --out one --threads 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(run("train sarsa.toml --out parts --stop-after 3 --quiet").code, 130);
+  ASSERT_EQ(run("train --resume parts --quiet").code, 0);
+  EXPECT_EQ(file("one/champion.json"), file("parts/champion.json"));
+  EXPECT_EQ(log_without_wall("one"), log_without_wall("parts"));
+  EXPECT_EQ(read_json_file(dir_ / "one/champion.json")["algorithm"], "sarsa");
+  expect_beats_random("one/champion.json");  // the frozen, greedy value function
+  EXPECT_LT(read_json_file(dir_ / "one/summary.json")["sim_hours"].get<double>(), 3.0);
+  EXPECT_NE(run("inspect one/champion.json").out.find("linear Sarsa value function"), std::string::npos);
+  write("acrobot.toml", "[train]\ntask = \"acrobot\"\nalgorithm = \"sarsa\"\n");
+  expect_bad_input({{"train acrobot.toml --out x", "built for train.task = \"keepaway\" only"},
+                    {"train sarsa.toml --out x --set sarsa.lambda=2", "sarsa.lambda"},
+                    {"train sarsa.toml --out x --set fitness.games=3", "unknown key 'fitness.games'"},
+                    {"inspect one/champion.json --dot", "has no graph to draw"}});
 }
 
 TEST_F(TrainCli, NeatTrainsOnTheAcrobotToo) {

@@ -34,6 +34,7 @@ class FakeContext final : public GenerationContext {
     }
     return e_;
   }
+  const Evaluation& played(Id, const std::vector<Outcome>&) override { return e_; }
   bool last_of_level() const override { return false; }
   bool final() const override { return false; }
   void report(const Contestants&) override {}

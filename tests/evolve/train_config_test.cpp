@@ -74,6 +74,38 @@ TEST(ExperimentConfigs, AcrobotConfigsAreSeed001TableIII) {
   }
 }
 
+TEST(ExperimentConfigs, NeatConfigsAreSeed001TableIIAndTheKeepawayBudget) {
+  for (int c : {1, 2}) {
+    const TrainConfig t = load("acrobot-neat-case" + std::to_string(c) + ".toml");
+    EXPECT_EQ(t.algorithm, Algorithm::neat);
+    EXPECT_EQ(t.generations, 94);
+    EXPECT_EQ(t.neat.population, 150);
+    EXPECT_DOUBLE_EQ(t.neat.c1, 1.0);
+    EXPECT_DOUBLE_EQ(t.neat.c2, 1.0);
+    EXPECT_DOUBLE_EQ(t.neat.c3, 0.4);
+    EXPECT_DOUBLE_EQ(t.neat.compat_threshold, 3.0);
+    EXPECT_EQ(t.acrobot.case_id, c);
+    EXPECT_EQ(t.acrobot_fitness.points, 60);
+  }
+  const TrainConfig k = load("keepaway-neat.toml");
+  // 150 genomes x 40 games x 55 generations = 330 000 episodes (seed 000's account of NEAT).
+  EXPECT_EQ(k.neat.population * k.keepaway_fitness.games * k.generations, 330000);
+}
+
+TEST(ExperimentConfigs, SarsaConfigsAreTheFrameworkLearner) {
+  for (const char* name : {"keepaway-sarsa.toml", "quick-sarsa.toml"}) {
+    const TrainConfig t = load(name);
+    EXPECT_EQ(t.algorithm, Algorithm::sarsa);
+    EXPECT_DOUBLE_EQ(t.sarsa.alpha, 0.125);
+    EXPECT_DOUBLE_EQ(t.sarsa.gamma, 1.0);
+    EXPECT_DOUBLE_EQ(t.sarsa.lambda, 0.0);
+    EXPECT_DOUBLE_EQ(t.sarsa.epsilon, 0.01);
+    EXPECT_EQ(t.sarsa.tilings, 32);
+    EXPECT_EQ(t.sarsa.memory_bits, 20);
+    EXPECT_FALSE(t.sarsa.shared);
+  }
+}
+
 TEST(ExperimentConfigs, QuickIsAKeepawayRun) {
   const TrainConfig t = load("quick.toml");
   EXPECT_EQ(t.task, TaskKind::keepaway);

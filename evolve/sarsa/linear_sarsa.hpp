@@ -1,0 +1,93 @@
+#pragma once
+// Linear Sarsa(lambda) over hashed one-dimensional tile codings: the keepaway framework's
+// learner ([FW] LinearSarsaAgent.cc, specs/keepaway.md section 7). Each state variable v
+// gets `tilings` tilings of width widths[v], offset by width / tilings from each other;
+// every (variable, tiling, tile, action) is hashed into 2^memory_bits weights; Q(s, a) is
+// the sum of the active weights; updates step alpha / (number of active tiles);
+// replacing traces, cut below 0.01; epsilon-greedy with random tie-breaking. Several
+// agents (the keepers) learn independently, each with its own weights, or share one set.
+// An agent's reward is the change of the task's reward clock between its decisions.
+#include <cstdint>
+#include <span>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/rng.hpp"
+#include "evolve/policy.hpp"
+
+namespace testbed::sarsa {
+
+struct Params {
+  double alpha = 0.125;
+  double gamma = 1.0;
+  double lambda = 0.0;
+  double epsilon = 0.01;
+  int tilings = 32;
+  int memory_bits = 20;
+  bool shared = false;  // one weight set for every agent ("hive mind")
+};
+
+inline constexpr double kMinimumTrace = 0.01;
+
+class TileCoder {
+ public:
+  TileCoder(std::vector<double> widths, int tilings, int memory_bits);
+  // The weight indices active for (state, action): widths.size() * tilings of them.
+  void tiles(std::span<const double> state, int action, std::uint32_t* out) const;
+  std::size_t tiles_per_action() const { return widths_.size() * static_cast<std::size_t>(tilings_); }
+  const std::vector<double>& widths() const { return widths_; }
+  int tilings() const { return tilings_; }
+  int memory_bits() const { return memory_bits_; }
+
+ private:
+  std::vector<double> widths_;
+  int tilings_;
+  int memory_bits_;
+  std::uint64_t mask_;
+};
+
+// Weights of every agent group, kept sparse-savable.
+struct ValueFunction {
+  std::vector<std::vector<double>> weights;  // [group][index]
+};
+
+class SarsaAgents final : public Policy {
+ public:
+  // `learning` false: a frozen, greedy (epsilon 0) policy reading `values`.
+  SarsaAgents(const Params& params, const TileCoder& coder, int num_actions, int num_agents, ValueFunction& values,
+              bool learning);
+  std::string name() const override { return learning_ ? "sarsa (learning)" : "sarsa (frozen)"; }
+  // The exploration and tie-breaking stream of the next episode.
+  void set_stream(Rng rng) { rng_ = rng; }
+  void begin_decision(int agent, double clock) override;
+  int act(std::span<const double> observation) override;
+  void end_episode(double clock) override;
+
+ private:
+  struct Agent {
+    bool active = false;  // has acted in this episode
+    int last_action = -1;
+    double last_clock = 0.0;
+    double last_q = 0.0;
+    std::unordered_map<std::uint32_t, double> traces;
+  };
+  std::vector<double>& weights_of(int agent);
+  double q(const std::vector<double>& w, int action) const;
+  int select(std::span<const double> q);
+  void update(Agent& a, std::vector<double>& w, double delta);
+
+  Params params_;
+  const TileCoder& coder_;
+  int num_actions_;
+  ValueFunction& values_;
+  bool learning_;
+  std::vector<Agent> agents_;
+  std::vector<std::uint32_t> tiles_;  // [action][tile] for the current state
+  std::vector<double> q_;
+  int current_ = 0;
+  double clock_ = 0.0;
+  Rng rng_{0};
+};
+
+}  // namespace testbed::sarsa

@@ -1,0 +1,78 @@
+#include "evolve/sarsa/sarsa_model.hpp"
+
+#include <limits>
+
+namespace testbed::sarsa {
+
+namespace {
+
+// The frozen policy keeps its own copy of nothing but a reference to the weights.
+class Frozen final : public Policy {
+ public:
+  explicit Frozen(const Model& m)
+      : values_(const_cast<ValueFunction&>(m.values)), agents_(m.params, *m.coder, m.num_actions, m.num_agents, values_, false) {}
+  std::string name() const override { return agents_.name(); }
+  void begin_decision(int agent, double clock) override { agents_.begin_decision(agent, clock); }
+  int act(std::span<const double> obs) override { return agents_.act(obs); }
+  void end_episode(double clock) override { agents_.end_episode(clock); }
+
+ private:
+  ValueFunction& values_;  // never written: learning is off
+  SarsaAgents agents_;
+};
+
+}  // namespace
+
+std::unique_ptr<Policy> frozen_policy(const Model& m) { return std::make_unique<Frozen>(m); }
+
+Json model_to_json(const Model& m) {
+  Json groups = Json::array();
+  for (const auto& w : m.values.weights) {
+    Json pairs = Json::array();
+    for (std::size_t i = 0; i < w.size(); ++i)
+      if (w[i] != 0.0) pairs.push_back({i, w[i]});
+    groups.push_back(std::move(pairs));
+  }
+  return Json{{"alpha", m.params.alpha},       {"gamma", m.params.gamma},        {"lambda", m.params.lambda},
+              {"epsilon", m.params.epsilon},   {"tilings", m.params.tilings},    {"memory_bits", m.params.memory_bits},
+              {"shared", m.params.shared},     {"agents", m.num_agents},         {"widths", m.coder->widths()},
+              {"weights", groups}};
+}
+
+Model model_from_json(const Json& doc, int inputs, int num_actions, std::string_view src, const std::string& w) {
+  Model m;
+  m.num_actions = num_actions;
+  auto number = [&](const char* key, double lo, double hi) { return json_number(json_field(doc, key, src, w), src, w + key, lo, hi); };
+  m.params.alpha = number("alpha", 0, 1e6);
+  m.params.gamma = number("gamma", 0, 1);
+  m.params.lambda = number("lambda", 0, 1);
+  m.params.epsilon = number("epsilon", 0, 1);
+  m.params.tilings = static_cast<int>(json_integer(json_field(doc, "tilings", src, w), src, w + "tilings", 1, 4096));
+  m.params.memory_bits = static_cast<int>(json_integer(json_field(doc, "memory_bits", src, w), src, w + "memory_bits", 4, 26));
+  m.params.shared = json_boolean(json_field(doc, "shared", src, w), src, w + "shared");
+  m.num_agents = static_cast<int>(json_integer(json_field(doc, "agents", src, w), src, w + "agents", 1, 64));
+  const Json& widths = json_field(doc, "widths", src, w);
+  if (!widths.is_array() || static_cast<int>(widths.size()) != inputs)
+    json_error(src, w + "'widths' must hold " + std::to_string(inputs) + " tile widths");
+  std::vector<double> ws;
+  for (const Json& x : widths) ws.push_back(json_number(x, src, w + "tile width", 1e-9, 1e9));
+  m.coder = std::make_shared<const TileCoder>(std::move(ws), m.params.tilings, m.params.memory_bits);
+  const Json& groups = json_field(doc, "weights", src, w);
+  const std::size_t expected = m.params.shared ? 1 : static_cast<std::size_t>(m.num_agents);
+  if (!groups.is_array() || groups.size() != expected)
+    json_error(src, w + "'weights' must hold " + std::to_string(expected) + " weight set(s)");
+  const long size = 1L << m.params.memory_bits;
+  for (const Json& g : groups) {
+    std::vector<double> table(static_cast<std::size_t>(size), 0.0);
+    if (!g.is_array()) json_error(src, w + "a weight set must be an array of [index, weight]");
+    for (const Json& p : g) {
+      if (!p.is_array() || p.size() != 2) json_error(src, w + "a weight must be [index, weight]");
+      const long i = json_integer(p[0], src, w + "weight index", 0, size - 1);
+      table[static_cast<std::size_t>(i)] = json_number(p[1], src, w + "weight", -1e300, 1e300);
+    }
+    m.values.weights.push_back(std::move(table));
+  }
+  return m;
+}
+
+}  // namespace testbed::sarsa
