@@ -27,6 +27,8 @@ class AcrobotArena final : public Arena {
 
   // Share of the training points (hanging included) this host solved; 0 when unknown.
   double solved_share(Id host) const;
+  // Whether this individual played the training points (Sarsa learns from hanging only).
+  bool played_points(Id host) const { return outcomes_.contains(host); }
 
  private:
   double eq2(Id host) const;

@@ -27,6 +27,8 @@ class GenerationContext {
   // Whether this generation ends its level, or the run (the budget counts after evaluate).
   virtual bool last_of_level() const = 0;
   virtual bool final() const = 0;
+  // The learner is done (Sarsa converged): this generation ends the run.
+  virtual void finish_run() = 0;
   // Runs the champion protocol if this generation is a reporting point.
   virtual void report(const Contestants& who) = 0;
   // The arena forgets these individuals (and, for the acrobot, replaces points).

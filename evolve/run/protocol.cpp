@@ -83,11 +83,11 @@ Champion acrobot_champion(const Contestants& who, const AcrobotArena& arena, con
   const Id id = who.id(best);
   const Outcome& hanging = results.front().outcome;
   c.report = Json{{"host", id},
-                  {"training_points_solved", arena.solved_share(id)},
                   {"fitness", score.at(id)},
                   {"hanging_decisions", hanging.decisions},
                   {"hanging_solved", hanging.success},
                   {"generalisation_solved", static_cast<double>(solved) / static_cast<double>(results.size() - 1)}};
+  if (arena.played_points(id)) c.report["training_points_solved"] = arena.solved_share(id);
   return c;
 }
 

@@ -1,5 +1,7 @@
 #include "evolve/run/sarsa_learner.hpp"
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "evolve/policy_file.hpp"
@@ -24,32 +26,42 @@ class FrozenValueFunction final : public Contestants {
 
 }  // namespace
 
-SarsaLearner::SarsaLearner(const sarsa::Params& params, std::vector<double> widths, int agents, int episodes_per_generation,
-                           const Task& task, std::uint64_t)
-    : episodes_(episodes_per_generation), task_(task), episode_(task.make_episode()) {
+SarsaLearner::SarsaLearner(const sarsa::Params& params, sarsa::TileCoder coder, int agents, int episodes_per_generation,
+                           Convergence convergence, const Task& task, std::uint64_t)
+    : episodes_(episodes_per_generation), convergence_(convergence), task_(task), episode_(task.make_episode()) {
   model_.params = params;
   model_.num_actions = task.num_actions();
   model_.num_agents = agents;
-  model_.coder = std::make_shared<const sarsa::TileCoder>(std::move(widths), params.tilings, params.memory_bits);
+  model_.coder = std::make_shared<const sarsa::TileCoder>(std::move(coder));
 }
 
 Json SarsaLearner::generation(GenerationContext& ctx) {
   sarsa::SarsaAgents learners(model_.params, *model_.coder, model_.num_actions, model_.num_agents, model_.values, true);
   std::vector<Outcome> outcomes;
-  for (int e = 0; e < episodes_; ++e) {
-    Rng stream = ctx.stream(kTrainGameStream);
-    const std::uint64_t key = stream_key(stream.next(), {static_cast<std::uint64_t>(e)});
+  const std::uint64_t base = ctx.stream(kTrainGameStream).next();
+  for (int e = 0; e < episodes_ && converged_after_ == 0; ++e) {
+    const std::uint64_t key = stream_key(base, {static_cast<std::uint64_t>(e)});
     learners.set_stream(Rng::stream(key, {1}));
     outcomes.push_back(rollout(*episode_, learners, {}, Rng(key)));
+    ++episodes_done_;
+    if (convergence_.episodes == 0) continue;
+    streak_ = std::abs(learners.episode_expected() - learners.episode_received()) < convergence_.tolerance ? streak_ + 1 : 0;
+    if (streak_ >= convergence_.episodes) converged_after_ = episodes_done_;
   }
-  const Evaluation& eval = ctx.played(kLearnerId, outcomes);
-  (void)eval;
+  ctx.played(kLearnerId, outcomes);
+  if (converged_after_ > 0) ctx.finish_run();
   ctx.report(FrozenValueFunction(model_));
   ctx.forget({});
   long nonzero = 0;
   for (const auto& w : model_.values.weights)
     for (double x : w) nonzero += x != 0.0;
-  return Json{{"episodes", episodes_}, {"nonzero_weights", nonzero}};
+  Json fields{{"episodes", outcomes.size()}, {"nonzero_weights", nonzero}};
+  if (convergence_.episodes > 0) {
+    fields["converged"] = converged_after_ > 0;
+    fields["episodes_to_convergence"] = converged_after_;
+    fields["streak"] = streak_;
+  }
+  return fields;
 }
 
 void SarsaLearner::next_level() { throw std::logic_error("Sarsa has one level"); }
@@ -58,11 +70,20 @@ void SarsaLearner::save_policy(Id, const std::filesystem::path& file, const Json
   write_policy_file(file, model_, task_.name(), task_.observation_size(), task_.num_actions(), training);
 }
 
-Json SarsaLearner::save() const { return Json{{"model", sarsa::model_to_json(model_)}}; }
+Json SarsaLearner::save() const {
+  return Json{{"model", sarsa::model_to_json(model_)},
+              {"streak", streak_},
+              {"episodes_done", episodes_done_},
+              {"converged_after", converged_after_}};
+}
 
 void SarsaLearner::load(const Json& state, std::string_view source) {
   model_ = sarsa::model_from_json(json_field(state, "model", source, "learner: "), task_.observation_size(),
                                   task_.num_actions(), source, "learner model: ");
+  constexpr long kMax = std::numeric_limits<long>::max();
+  streak_ = json_integer(json_field(state, "streak", source, "learner: "), source, "learner streak", 0, kMax);
+  episodes_done_ = json_integer(json_field(state, "episodes_done", source, "learner: "), source, "learner episodes_done", 0, kMax);
+  converged_after_ = json_integer(json_field(state, "converged_after", source, "learner: "), source, "learner converged_after", 0, kMax);
 }
 
 }  // namespace testbed::run

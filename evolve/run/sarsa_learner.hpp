@@ -1,8 +1,10 @@
 #pragma once
 // Sarsa under the training loop: a "generation" is a block of learning episodes played
-// one after another by the same learning keepers (online learning cannot be spread over
-// threads without changing its result); then the champion protocol plays the value
-// function frozen and greedy. Keepaway only; one level.
+// one after another by the same learners (online learning cannot be spread over threads
+// without changing its result); then the champion protocol plays the value function
+// frozen and greedy. One level. With a convergence test (the acrobot, seed 001) the run
+// ends once the expected return (Q of the first action) and the received return differ
+// by less than the tolerance for that many consecutive episodes.
 #include <memory>
 
 #include "evolve/run/learner.hpp"
@@ -13,9 +15,13 @@ namespace testbed::run {
 
 class SarsaLearner final : public Learner {
  public:
-  // `widths`: the tile width of each state variable; `agents`: the keepers.
-  SarsaLearner(const sarsa::Params& params, std::vector<double> widths, int agents, int episodes_per_generation,
-               const Task& task, std::uint64_t seed);
+  struct Convergence {
+    double tolerance = 0.1;
+    int episodes = 0;  // 0: no test
+  };
+  // `agents`: the keepers (1 for the acrobot).
+  SarsaLearner(const sarsa::Params& params, sarsa::TileCoder coder, int agents, int episodes_per_generation,
+               Convergence convergence, const Task& task, std::uint64_t seed);
   void start() override {}
   Json generation(GenerationContext& ctx) override;
   void next_level() override;
@@ -26,6 +32,10 @@ class SarsaLearner final : public Learner {
  private:
   sarsa::Model model_;
   int episodes_;
+  Convergence convergence_;
+  long streak_ = 0;          // consecutive episodes within the tolerance
+  long episodes_done_ = 0;
+  long converged_after_ = 0;  // episodes to convergence, 0 while not converged
   const Task& task_;
   std::unique_ptr<Episode> episode_;
 };

@@ -51,6 +51,10 @@ void read_sarsa(ConfigReader& c, TrainConfig& t) {
   p.memory_bits = static_cast<int>(c.integer("sarsa.memory_bits", p.memory_bits, 4, 26));
   p.shared = c.boolean("sarsa.shared", p.shared);
   t.sarsa_episodes = static_cast<int>(c.integer("sarsa.episodes_per_generation", t.sarsa_episodes, 1, 100000000));
+  if (t.task == TaskKind::acrobot) {
+    t.sarsa_converge_tolerance = c.real("sarsa.converge_tolerance", t.sarsa_converge_tolerance, 0.0, 1e9);
+    t.sarsa_converge_episodes = static_cast<int>(c.integer("sarsa.converge_episodes", t.sarsa_converge_episodes, 1, 100000000));
+  }
 }
 
 }  // namespace
@@ -61,8 +65,7 @@ TrainConfig read_train_config(ConfigReader& c) {
   t.seed = static_cast<std::uint64_t>(c.integer("train.seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
   const std::string algorithm = c.choice("train.algorithm", "sbb", {"sbb", "neat", "sarsa"});
   t.algorithm = algorithm == "sbb" ? Algorithm::sbb : algorithm == "neat" ? Algorithm::neat : Algorithm::sarsa;
-  if (t.algorithm == Algorithm::sarsa && t.task != TaskKind::keepaway)
-    throw ConfigError("train.algorithm = \"sarsa\" is built for train.task = \"keepaway\" only (the acrobot learner is not built yet)");
+
   const bool sbb = t.algorithm == Algorithm::sbb;
   t.levels = static_cast<int>(c.integer("train.levels", sbb ? 2 : 1, 1, sbb ? 2 : 1));
   t.generations = static_cast<int>(c.integer("train.generations", t.generations, 1, 1000000));
@@ -82,7 +85,8 @@ TrainConfig read_train_config(ConfigReader& c) {
     t.protocol.other_fields = c.reals("protocol.other_fields", t.protocol.other_fields, 5, 100, 0);
   } else {
     t.acrobot = acrobot::read_params(c);
-    read_acrobot_fitness(c, t.acrobot_fitness);
+    // Sarsa learns from hanging alone (S&B); the point population is for the evolvers.
+    if (t.algorithm != Algorithm::sarsa) read_acrobot_fitness(c, t.acrobot_fitness);
   }
   return t;
 }

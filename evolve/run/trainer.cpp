@@ -72,8 +72,9 @@ class Trainer : public GenerationContext {
   int generation() const override { return gen_; }
   const Evaluation& evaluate(const Contestants& who) override;
   const Evaluation& played(Id id, const std::vector<Outcome>& outcomes) override;
-  bool last_of_level() const override { return gen_ == c_.generations || budget_spent(); }
-  bool final() const override { return last_of_level() && (s_->level + 1 == c_.levels || budget_spent()); }
+  bool last_of_level() const override { return gen_ == c_.generations || budget_spent() || learner_done_; }
+  bool final() const override { return last_of_level() && (s_->level + 1 == c_.levels || budget_spent() || learner_done_); }
+  void finish_run() override { learner_done_ = true; }
   void report(const Contestants& who) override;
   void forget(const std::vector<Id>& removed) override { arena_->after_selection(removed, s_->level, gen_); }
   Rng stream(std::uint64_t purpose) const override {
@@ -102,6 +103,7 @@ class Trainer : public GenerationContext {
   RunState* s_ = nullptr;
   int gen_ = 0;
   Evaluation evaluation_;
+  bool learner_done_ = false;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   double wall_at_start_ = 0.0;
   long done_at_start_ = 0;
@@ -164,10 +166,12 @@ void Trainer::report(const Contestants& who) {
                   champ.report["host_games_mean_s"].get<double>(), c_.protocol.test_games, t["mean"].get<double>(),
                   t["stderr"].get<double>());
   } else {
-    std::snprintf(buf, sizeof buf,
-                  "level %d champion: host %llu solves %.0f %% of training points; hanging %s in %lld decisions; %.0f %% of "
-                  "generalisation starts",
-                  level, static_cast<unsigned long long>(id), 100 * champ.report["training_points_solved"].get<double>(),
+    const std::string points = champ.report.contains("training_points_solved")
+                                   ? "solves " + std::to_string(static_cast<int>(std::lround(100 * champ.report["training_points_solved"].get<double>()))) +
+                                         " % of training points; "
+                                   : "";
+    std::snprintf(buf, sizeof buf, "level %d champion: host %llu %shanging %s in %lld decisions; %.0f %% of generalisation starts",
+                  level, static_cast<unsigned long long>(id), points.c_str(),
                   champ.report["hanging_solved"].get<bool>() ? "solved" : "not solved",
                   static_cast<long long>(champ.report["hanging_decisions"].get<std::int64_t>()),
                   100 * champ.report["generalisation_solved"].get<double>());

@@ -1,28 +1,54 @@
 #include "evolve/sarsa/linear_sarsa.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace testbed::sarsa {
 
-TileCoder::TileCoder(std::vector<double> widths, int tilings, int memory_bits)
-    : widths_(std::move(widths)), tilings_(tilings), memory_bits_(memory_bits), mask_((1ull << memory_bits) - 1) {
-  for (double w : widths_)
-    if (!(w > 0.0)) throw std::invalid_argument("TileCoder: tile widths must be positive");
+TileCoder::TileCoder(std::vector<TilingGroup> groups, int memory_bits)
+    : groups_(std::move(groups)), memory_bits_(memory_bits), mask_((1ull << memory_bits) - 1) {
+  for (const TilingGroup& g : groups_) {
+    if (g.vars.empty() || g.vars.size() > 8 || g.vars.size() != g.widths.size() || g.tilings < 1)
+      throw std::invalid_argument("TileCoder: a group needs 1 to 8 variables, one width each, and tilings");
+    for (double w : g.widths)
+      if (!(w > 0.0)) throw std::invalid_argument("TileCoder: tile widths must be positive");
+    per_action_ += static_cast<std::size_t>(g.tilings);
+  }
+}
+
+TileCoder TileCoder::one_dimensional(const std::vector<double>& widths, int tilings, int memory_bits) {
+  std::vector<TilingGroup> groups;
+  for (std::size_t v = 0; v < widths.size(); ++v) groups.push_back(TilingGroup{{static_cast<int>(v)}, tilings, {widths[v]}});
+  return TileCoder(std::move(groups), memory_bits);
+}
+
+int TileCoder::inputs() const {
+  int n = 0;
+  for (const TilingGroup& g : groups_)
+    for (int v : g.vars) n = std::max(n, v + 1);
+  return n;
 }
 
 void TileCoder::tiles(std::span<const double> state, int action, std::uint32_t* out) const {
-  const auto n = static_cast<std::int64_t>(tilings_);
-  for (std::size_t v = 0; v < widths_.size(); ++v) {
-    // The tile index in the finest grid; tiling j groups it with the n - 1 cells before
-    // it, counting from cell j, so the tilings are offset by one cell each.
-    const auto cell = static_cast<std::int64_t>(std::floor(state[v] / widths_[v] * static_cast<double>(n)));
+  std::int64_t cells[8], tile[8];
+  for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
+    const TilingGroup& g = groups_[gi];
+    const auto n = static_cast<std::int64_t>(g.tilings);
+    const std::size_t dims = std::min<std::size_t>(g.vars.size(), 8);
+    // Cell indices in the grid n times finer than a tile.
+    for (std::size_t d = 0; d < dims; ++d)
+      cells[d] = static_cast<std::int64_t>(std::floor(state[static_cast<std::size_t>(g.vars[d])] / g.widths[d] * static_cast<double>(n)));
     for (std::int64_t j = 0; j < n; ++j) {
-      const std::int64_t offset = ((cell - j) % n + n) % n;
-      const std::int64_t tile = cell - offset;
-      const std::uint64_t key = stream_key(static_cast<std::uint64_t>(tile),
-                                           {static_cast<std::uint64_t>(v), static_cast<std::uint64_t>(j),
-                                            static_cast<std::uint64_t>(action)});
+      for (std::size_t d = 0; d < dims; ++d) {
+        // The tile of tiling j: the cells grouped n at a time, starting from the cell
+        // displaced by j (1 + 2d).
+        const std::int64_t base = j * static_cast<std::int64_t>(1 + 2 * d);
+        tile[d] = cells[d] - (((cells[d] - base) % n) + n) % n;
+      }
+      std::uint64_t key = stream_key(static_cast<std::uint64_t>(tile[0]),
+                                     {static_cast<std::uint64_t>(gi), static_cast<std::uint64_t>(j), static_cast<std::uint64_t>(action)});
+      for (std::size_t d = 1; d < dims; ++d) key = stream_key(key, {static_cast<std::uint64_t>(tile[d])});
       *out++ = static_cast<std::uint32_t>(key & mask_);
     }
   }
@@ -104,6 +130,11 @@ int SarsaAgents::act(std::span<const double> obs) {
     }
     for (std::size_t i = 0; i < n; ++i) a.traces[tiles_[static_cast<std::size_t>(chosen) * n + i]] = 1.0;
   }
+  if (first_) {
+    first_ = false;
+    start_clock_ = clock_;
+    expected_ = q_[static_cast<std::size_t>(chosen)];
+  }
   a.active = true;
   a.last_action = chosen;
   a.last_clock = clock_;
@@ -112,6 +143,8 @@ int SarsaAgents::act(std::span<const double> obs) {
 }
 
 void SarsaAgents::end_episode(double clock) {
+  received_ = clock - start_clock_;
+  first_ = true;
   for (std::size_t k = 0; k < agents_.size(); ++k) {
     Agent& a = agents_[k];
     if (learning_ && a.active) update(a, weights_of(static_cast<int>(k)), (clock - a.last_clock) - a.last_q);

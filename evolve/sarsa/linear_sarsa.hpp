@@ -1,8 +1,7 @@
 #pragma once
-// Linear Sarsa(lambda) over hashed one-dimensional tile codings: the keepaway framework's
-// learner ([FW] LinearSarsaAgent.cc, specs/keepaway.md section 7). Each state variable v
-// gets `tilings` tilings of width widths[v], offset by width / tilings from each other;
-// every (variable, tiling, tile, action) is hashed into 2^memory_bits weights; Q(s, a) is
+// Linear Sarsa(lambda) over hashed tile codings: the keepaway framework's learner ([FW]
+// LinearSarsaAgent.cc, specs/keepaway.md section 7) with one-dimensional tilings, and
+// Sutton & Barto's acrobot learner with tilings over groups of variables. Q(s, a) is
 // the sum of the active weights; updates step alpha / (number of active tiles);
 // replacing traces, cut below 0.01; epsilon-greedy with random tie-breaking. Several
 // agents (the keepers) learn independently, each with its own weights, or share one set.
@@ -23,28 +22,41 @@ struct Params {
   double gamma = 1.0;
   double lambda = 0.0;
   double epsilon = 0.01;
-  int tilings = 32;
+  int tilings = 32;       // per variable, for the one-dimensional (keepaway) coder
   int memory_bits = 20;
   bool shared = false;  // one weight set for every agent ("hive mind")
 };
 
 inline constexpr double kMinimumTrace = 0.01;
 
+// Tilings over groups of state variables: group g covers `vars` with `tilings` tilings
+// of the given tile widths; tiling j is displaced by j (1 + 2d) / tilings of a tile in
+// its d-th dimension (Sutton's tile coder). Every (group, tiling, tile, action) is
+// hashed into the 2^memory_bits weights.
+struct TilingGroup {
+  std::vector<int> vars;
+  int tilings = 1;
+  std::vector<double> widths;  // one per var
+};
+
 class TileCoder {
  public:
-  TileCoder(std::vector<double> widths, int tilings, int memory_bits);
-  // The weight indices active for (state, action): widths.size() * tilings of them.
+  TileCoder(std::vector<TilingGroup> groups, int memory_bits);
+  // One group per variable, each with `tilings` tilings (the keepaway framework).
+  static TileCoder one_dimensional(const std::vector<double>& widths, int tilings, int memory_bits);
+  // The weight indices active for (state, action): tiles_per_action() of them.
   void tiles(std::span<const double> state, int action, std::uint32_t* out) const;
-  std::size_t tiles_per_action() const { return widths_.size() * static_cast<std::size_t>(tilings_); }
-  const std::vector<double>& widths() const { return widths_; }
-  int tilings() const { return tilings_; }
+  std::size_t tiles_per_action() const { return per_action_; }
+  const std::vector<TilingGroup>& groups() const { return groups_; }
   int memory_bits() const { return memory_bits_; }
+  // The largest variable index any group reads, plus one.
+  int inputs() const;
 
  private:
-  std::vector<double> widths_;
-  int tilings_;
+  std::vector<TilingGroup> groups_;
   int memory_bits_;
   std::uint64_t mask_;
+  std::size_t per_action_ = 0;
 };
 
 // Weights of every agent group, kept sparse-savable.
@@ -63,6 +75,10 @@ class SarsaAgents final : public Policy {
   void begin_decision(int agent, double clock) override;
   int act(std::span<const double> observation) override;
   void end_episode(double clock) override;
+  // Q of the first action of the episode that just ended, and its return (final clock
+  // minus the clock at that decision), for the acrobot's convergence test.
+  double episode_expected() const { return expected_; }
+  double episode_received() const { return received_; }
 
  private:
   struct Agent {
@@ -87,6 +103,8 @@ class SarsaAgents final : public Policy {
   std::vector<double> q_;
   int current_ = 0;
   double clock_ = 0.0;
+  bool first_ = true;
+  double start_clock_ = 0.0, expected_ = 0.0, received_ = 0.0;
   Rng rng_{0};
 };
 

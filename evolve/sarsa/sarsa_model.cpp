@@ -25,6 +25,14 @@ class Frozen final : public Policy {
 
 std::unique_ptr<Policy> frozen_policy(const Model& m) { return std::make_unique<Frozen>(m); }
 
+namespace {
+Json tilings(const TileCoder& c) {
+  Json out = Json::array();
+  for (const TilingGroup& g : c.groups()) out.push_back({{"vars", g.vars}, {"tilings", g.tilings}, {"widths", g.widths}});
+  return out;
+}
+}  // namespace
+
 Json model_to_json(const Model& m) {
   Json groups = Json::array();
   for (const auto& w : m.values.weights) {
@@ -35,7 +43,7 @@ Json model_to_json(const Model& m) {
   }
   return Json{{"alpha", m.params.alpha},       {"gamma", m.params.gamma},        {"lambda", m.params.lambda},
               {"epsilon", m.params.epsilon},   {"tilings", m.params.tilings},    {"memory_bits", m.params.memory_bits},
-              {"shared", m.params.shared},     {"agents", m.num_agents},         {"widths", m.coder->widths()},
+              {"shared", m.params.shared},     {"agents", m.num_agents},         {"tile_groups", tilings(*m.coder)},
               {"weights", groups}};
 }
 
@@ -51,12 +59,21 @@ Model model_from_json(const Json& doc, int inputs, int num_actions, std::string_
   m.params.memory_bits = static_cast<int>(json_integer(json_field(doc, "memory_bits", src, w), src, w + "memory_bits", 4, 26));
   m.params.shared = json_boolean(json_field(doc, "shared", src, w), src, w + "shared");
   m.num_agents = static_cast<int>(json_integer(json_field(doc, "agents", src, w), src, w + "agents", 1, 64));
-  const Json& widths = json_field(doc, "widths", src, w);
-  if (!widths.is_array() || static_cast<int>(widths.size()) != inputs)
-    json_error(src, w + "'widths' must hold " + std::to_string(inputs) + " tile widths");
-  std::vector<double> ws;
-  for (const Json& x : widths) ws.push_back(json_number(x, src, w + "tile width", 1e-9, 1e9));
-  m.coder = std::make_shared<const TileCoder>(std::move(ws), m.params.tilings, m.params.memory_bits);
+  const Json& jg = json_field(doc, "tile_groups", src, w);
+  if (!jg.is_array() || jg.empty()) json_error(src, w + "'tile_groups' must be a non-empty array");
+  std::vector<TilingGroup> tg;
+  for (const Json& g : jg) {
+    TilingGroup t;
+    t.tilings = static_cast<int>(json_integer(json_field(g, "tilings", src, w), src, w + "tile group tilings", 1, 4096));
+    const Json& vars = json_field(g, "vars", src, w);
+    const Json& widths = json_field(g, "widths", src, w);
+    if (!vars.is_array() || !widths.is_array() || vars.empty() || vars.size() > 8 || vars.size() != widths.size())
+      json_error(src, w + "a tile group needs 1 to 8 'vars' and as many 'widths'");
+    for (const Json& v : vars) t.vars.push_back(static_cast<int>(json_integer(v, src, w + "tile group variable", 0, inputs - 1)));
+    for (const Json& x : widths) t.widths.push_back(json_number(x, src, w + "tile width", 1e-9, 1e9));
+    tg.push_back(std::move(t));
+  }
+  m.coder = std::make_shared<const TileCoder>(std::move(tg), m.params.memory_bits);
   const Json& groups = json_field(doc, "weights", src, w);
   const std::size_t expected = m.params.shared ? 1 : static_cast<std::size_t>(m.num_agents);
   if (!groups.is_array() || groups.size() != expected)

@@ -328,11 +328,46 @@ TEST_F(TrainCli, SarsaLearnsKeepawayWellPastRandomAndResumesExactly) {
   expect_beats_random("one/champion.json");  // the frozen, greedy value function
   EXPECT_LT(read_json_file(dir_ / "one/summary.json")["sim_hours"].get<double>(), 3.0);
   EXPECT_NE(run("inspect one/champion.json").out.find("linear Sarsa value function"), std::string::npos);
-  write("acrobot.toml", "[train]\ntask = \"acrobot\"\nalgorithm = \"sarsa\"\n");
-  expect_bad_input({{"train acrobot.toml --out x", "built for train.task = \"keepaway\" only"},
+  expect_bad_input({{"train sarsa.toml --out x --set sarsa.converge_episodes=5", "unknown key 'sarsa.converge_episodes'"},
                     {"train sarsa.toml --out x --set sarsa.lambda=2", "sarsa.lambda"},
                     {"train sarsa.toml --out x --set fitness.games=3", "unknown key 'fitness.games'"},
                     {"inspect one/champion.json --dot", "has no graph to draw"}});
+}
+
+TEST_F(TrainCli, AcrobotSarsaLearnsFromHangingAndStopsWhenConverged) {
+  // Case 1 in RK4, Sutton & Barto's parameters: 10 blocks of 30 episodes.
+  const std::string config = R"([train]
+task = "acrobot"
+algorithm = "sarsa"
+generations = 10
+[sarsa]
+episodes_per_generation = 30
+alpha = 0.004166666666666667
+lambda = 0.9
+epsilon = 0.0
+memory_bits = 16
+[acrobot]
+engine = "rk4"
+)";
+  write("sarsa.toml", config);
+  ASSERT_EQ(run("train sarsa.toml --out run --quiet").code, 0);
+  std::vector<Json> log;
+  std::istringstream lines(file("run/generations.jsonl"));
+  for (std::string line; std::getline(lines, line);) log.push_back(Json::parse(line));
+  ASSERT_EQ(log.size(), 10u);
+  // Decisions per episode from hanging, first block against last (1000 = never reached);
+  // S&B Fig. 11.5 shows a few hundred episodes taking it from ~1000 to ~100-200.
+  EXPECT_LT(log.back()["mean"].get<double>(), 0.5 * log.front()["mean"].get<double>());
+  EXPECT_FALSE(log.back()["converged"].get<bool>());
+  const Json summary = read_json_file(dir_ / "run/summary.json");
+  EXPECT_TRUE(summary["final_champion"]["hanging_solved"].get<bool>());
+  // A loose tolerance converges at once: the run ends after 5 episodes of the first block.
+  ASSERT_EQ(run("train sarsa.toml --out loose --quiet --set sarsa.converge_tolerance=1e6 --set sarsa.converge_episodes=5").code, 0);
+  const Json loose = read_json_file(dir_ / "loose/summary.json");
+  EXPECT_EQ(loose["generations_done"], 1);
+  EXPECT_EQ(loose["games"], 5);
+  EXPECT_NE(file("loose/generations.jsonl").find("\"episodes_to_convergence\":5"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir_ / "loose/champion.json"));
 }
 
 TEST_F(TrainCli, NeatTrainsOnTheAcrobotToo) {

@@ -38,6 +38,7 @@ class FakeContext final : public GenerationContext {
   bool last_of_level() const override { return false; }
   bool final() const override { return false; }
   void report(const Contestants&) override {}
+  void finish_run() override {}
   void forget(const std::vector<Id>&) override {}
   Rng stream(std::uint64_t purpose) const override { return Rng::stream(1, {purpose, 0, static_cast<std::uint64_t>(gen)}); }
 

@@ -26,7 +26,7 @@ int differing(const std::vector<std::uint32_t>& a, const std::vector<std::uint32
 }
 
 TEST(TileCoder, TilingsAreOffsetByOneThirtySecondOfAWidth) {
-  const TileCoder c({2.0}, 32, 20);
+  const TileCoder c = TileCoder::one_dimensional({2.0}, 32, 20);
   // One fine cell (2 m / 32) further moves exactly one tiling to its next tile; a whole
   // width moves all of them; inside a fine cell nothing changes.
   EXPECT_EQ(differing(tiles_of(c, 1.0), tiles_of(c, 1.0 + 2.0 / 32)), 1);
@@ -54,7 +54,7 @@ TEST(LinearSarsa, TheSmdpUpdateUsesTheClockBetweenAnAgentsDecisions) {
   p.tilings = 1;
   p.memory_bits = 10;
   p.epsilon = 0.0;
-  const TileCoder coder({1.0}, 1, 10);
+  const TileCoder coder = TileCoder::one_dimensional({1.0}, 1, 10);
   ValueFunction v;
   SarsaAgents agents(p, coder, 2, 1, v, true);
   const std::uint32_t hold = tiles_of(coder, 0.5, 0)[0], pass = tiles_of(coder, 0.5, 1)[0];
@@ -76,7 +76,7 @@ TEST(LinearSarsa, IndependentAgentsLearnInTheirOwnWeightsUnlessShared) {
   Params p;
   p.tilings = 4;
   p.memory_bits = 12;
-  const TileCoder coder({1.0}, 4, 12);
+  const TileCoder coder = TileCoder::one_dimensional({1.0}, 4, 12);
   for (bool shared : {false, true}) {
     p.shared = shared;
     ValueFunction v;
@@ -98,7 +98,7 @@ TEST(SarsaModel, JsonRoundTripKeepsEveryWeightAndRejectsBadIndices) {
   m.params.memory_bits = 8;
   m.num_actions = 3;
   m.num_agents = 2;
-  m.coder = std::make_shared<const TileCoder>(std::vector<double>{2.0, 3.0}, m.params.tilings, 8);
+  m.coder = std::make_shared<const TileCoder>(TileCoder::one_dimensional({2.0, 3.0}, m.params.tilings, 8));
   m.values.weights.assign(2, std::vector<double>(256, 0.0));
   m.values.weights[1][17] = 0.1 + 0.2;
   const Json j = model_to_json(m);
@@ -108,7 +108,7 @@ TEST(SarsaModel, JsonRoundTripKeepsEveryWeightAndRejectsBadIndices) {
   Json bad = j;
   bad["weights"][1][0][0] = 256;
   EXPECT_THROW(model_from_json(bad, 2, 3, "test", ""), std::exception);
-  EXPECT_THROW(model_from_json(j, 3, 3, "test", ""), std::exception);  // widths for 2 inputs
+  EXPECT_THROW(model_from_json(j, 1, 3, "test", ""), std::exception);  // tiles read input 1 of 1
 }
 
 }  // namespace

@@ -106,6 +106,19 @@ TEST(ExperimentConfigs, SarsaConfigsAreTheFrameworkLearner) {
   }
 }
 
+TEST(ExperimentConfigs, AcrobotSarsaConfigsAreSuttonAndBartos) {
+  for (int c : {1, 2}) {
+    const TrainConfig t = load("acrobot-sarsa-case" + std::to_string(c) + ".toml");
+    EXPECT_EQ(t.algorithm, Algorithm::sarsa);
+    EXPECT_DOUBLE_EQ(t.sarsa.alpha * 48, 0.2);
+    EXPECT_DOUBLE_EQ(t.sarsa.lambda, 0.9);
+    EXPECT_DOUBLE_EQ(t.sarsa.epsilon, 0.0);
+    EXPECT_DOUBLE_EQ(t.sarsa_converge_tolerance, 0.1);
+    EXPECT_EQ(t.sarsa_converge_episodes, 50);
+    EXPECT_EQ(t.acrobot.case_id, c);
+  }
+}
+
 TEST(ExperimentConfigs, QuickIsAKeepawayRun) {
   const TrainConfig t = load("quick.toml");
   EXPECT_EQ(t.task, TaskKind::keepaway);
