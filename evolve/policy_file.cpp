@@ -24,7 +24,7 @@ void write_file(const std::filesystem::path& file, const char* algorithm, Json p
 std::unique_ptr<Policy> PolicyFile::make_policy() const {
   if (sbb) return sbb->make_policy();
   if (sarsa) return sarsa::frozen_policy(*sarsa);
-  return std::make_unique<neat::NeatPolicy>(*neat);
+  return std::make_unique<neat::NeatPolicy>(*neat, neat_encoding);
 }
 
 void write_policy_file(const std::filesystem::path& file, const sbb::PolicyModel& model, const std::string& task,
@@ -37,9 +37,11 @@ void write_policy_file(const std::filesystem::path& file, const sarsa::Model& mo
   write_file(file, "sarsa", sarsa::model_to_json(model), task, observation_size, num_actions, training);
 }
 
-void write_policy_file(const std::filesystem::path& file, const neat::Genome& genome, const std::string& task,
-                       int observation_size, int num_actions, const Json& training) {
-  write_file(file, "neat", neat::genome_to_json(genome), task, observation_size, num_actions, training);
+void write_policy_file(const std::filesystem::path& file, const neat::Genome& genome, neat::Encoding encoding,
+                       const std::string& task, int observation_size, int num_actions, const Json& training) {
+  Json policy = neat::genome_to_json(genome);
+  policy["input_encoding"] = neat::encoding_name(encoding);
+  write_file(file, "neat", std::move(policy), task, observation_size, num_actions, training);
 }
 
 PolicyFile read_policy_file(const std::filesystem::path& file) {
@@ -59,8 +61,14 @@ PolicyFile read_policy_file(const std::filesystem::path& file) {
   const Json& policy = json_field(doc, "policy", src);
   if (p.algorithm == "sbb")
     p.sbb = std::make_shared<const sbb::PolicyModel>(sbb::PolicyModel::from_json(policy, p.observation_size, p.num_actions, src));
-  else if (p.algorithm == "neat")
-    p.neat = std::make_shared<const neat::Genome>(neat::genome_from_json(policy, p.observation_size, p.num_actions, src, "policy: "));
+  else if (p.algorithm == "neat") {
+    const Json& e = json_field(policy, "input_encoding", src, "policy: ");
+    if (e != "raw" && !(e == "sincos" && p.observation_size == 4))
+      json_error(src, "policy: 'input_encoding' must be \"raw\", or \"sincos\" for a 4-input (acrobot) policy");
+    p.neat_encoding = e == "raw" ? neat::Encoding::raw : neat::Encoding::sincos;
+    p.neat = std::make_shared<const neat::Genome>(neat::genome_from_json(
+        policy, neat::encoded_size(p.neat_encoding, p.observation_size), p.num_actions, src, "policy: "));
+  }
   else
     p.sarsa = std::make_shared<const sarsa::Model>(sarsa::model_from_json(policy, p.observation_size, p.num_actions, src, "policy: "));
   if (doc.contains("training")) p.training = doc["training"];

@@ -12,6 +12,7 @@
 #include "core/json_file.hpp"
 #include "evolve/policy.hpp"
 #include "evolve/neat/genome.hpp"
+#include "evolve/neat/neat_policy.hpp"
 #include "evolve/sarsa/sarsa_model.hpp"
 #include "evolve/sbb/policy_model.hpp"
 
@@ -27,6 +28,7 @@ struct PolicyFile {
   Json training;          // seed, config hash, phase, generation, task keys
   std::shared_ptr<const sbb::PolicyModel> sbb;  // one of these three is set
   std::shared_ptr<const neat::Genome> neat;
+  neat::Encoding neat_encoding = neat::Encoding::raw;
   std::shared_ptr<const sarsa::Model> sarsa;  // the value function, frozen
 
   std::unique_ptr<Policy> make_policy() const;
@@ -34,8 +36,8 @@ struct PolicyFile {
 
 void write_policy_file(const std::filesystem::path& file, const sbb::PolicyModel& model, const std::string& task,
                        int observation_size, int num_actions, const Json& training);
-void write_policy_file(const std::filesystem::path& file, const neat::Genome& genome, const std::string& task,
-                       int observation_size, int num_actions, const Json& training);
+void write_policy_file(const std::filesystem::path& file, const neat::Genome& genome, neat::Encoding encoding,
+                       const std::string& task, int observation_size, int num_actions, const Json& training);
 void write_policy_file(const std::filesystem::path& file, const sarsa::Model& model, const std::string& task,
                        int observation_size, int num_actions, const Json& training);
 

@@ -27,6 +27,7 @@ Params read_params(ConfigReader& c) {
   p.p_mate_multipoint = c.real("neat.p_mate_multipoint", p.p_mate_multipoint, 0.0, 1.0);
   p.canonical_paper = c.boolean("neat.canonical_paper", p.canonical_paper);
   p.obliterate_every_30 = c.boolean("neat.obliterate_every_30", !p.canonical_paper);
+  p.sincos_inputs = c.choice("neat.inputs", "raw", {"raw", "sincos"}) == "sincos";
   return p;
 }
 

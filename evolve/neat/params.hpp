@@ -28,6 +28,7 @@ struct Params {
   double p_mate_multipoint = 0.6;  // else multipoint average
   bool obliterate_every_30 = true;
   bool canonical_paper = false;
+  bool sincos_inputs = false;  // acrobot: angles as sine and cosine (neat_policy.hpp)
 };
 
 // Reads neat.*; ConfigError names the key and what is allowed.

@@ -12,34 +12,39 @@ namespace {
 
 class Genomes final : public Contestants {
  public:
-  explicit Genomes(const std::vector<neat::Organism>& o) : organisms_(o) {}
+  Genomes(const std::vector<neat::Organism>& o, neat::Encoding e) : organisms_(o), encoding_(e) {}
   std::size_t size() const override { return organisms_.size(); }
   std::uint64_t id(std::size_t i) const override { return organisms_[i].genome.id; }
   std::unique_ptr<Policy> policy(std::size_t i, std::vector<std::uint64_t>*) const override {
-    return std::make_unique<neat::NeatPolicy>(organisms_[i].genome);
+    return std::make_unique<neat::NeatPolicy>(organisms_[i].genome, encoding_);
   }
 
  private:
   const std::vector<neat::Organism>& organisms_;
+  neat::Encoding encoding_;
 };
+
+neat::Encoding encoding(const neat::Params& p) { return p.sincos_inputs ? neat::Encoding::sincos : neat::Encoding::raw; }
 
 }  // namespace
 
 NeatLearner::NeatLearner(const neat::Params& params, const Task& task, std::uint64_t seed)
     : params_(params), task_(task), seed_(seed) {}
 
+int NeatLearner::inputs() const { return neat::encoded_size(encoding(params_), task_.observation_size()); }
+
 void NeatLearner::start() {
   Rng rng = Rng::stream(seed_, {kBreedStream, 0, 0});
-  population_ = std::make_unique<neat::Population>(task_.observation_size(), task_.num_actions(), params_, rng);
+  population_ = std::make_unique<neat::Population>(inputs(), task_.num_actions(), params_, rng);
 }
 
 Json NeatLearner::generation(GenerationContext& ctx) {
   std::vector<neat::Organism>& organisms = population_->organisms();
-  const Evaluation& e = ctx.evaluate(Genomes(organisms));
+  const Evaluation& e = ctx.evaluate(Genomes(organisms, encoding(params_)));
   // NEAT needs fitness >= 0 (spec pitfall 1): keepaway durations and Eq. 2 are.
   for (neat::Organism& o : organisms) o.fitness = std::max(0.0, e.selection.at(o.genome.id));
   evaluated_ = organisms;
-  ctx.report(Genomes(evaluated_));
+  ctx.report(Genomes(evaluated_, encoding(params_)));
   double nodes = 0, links = 0;
   std::vector<Id> removed;
   for (const neat::Organism& o : evaluated_) {
@@ -59,15 +64,17 @@ void NeatLearner::next_level() { throw std::logic_error("NEAT has one level"); }
 
 void NeatLearner::save_policy(Id id, const std::filesystem::path& file, const Json& training) const {
   for (const neat::Organism& o : evaluated_)
-    if (o.genome.id == id) return write_policy_file(file, o.genome, task_.name(), task_.observation_size(), task_.num_actions(), training);
+    if (o.genome.id == id)
+      return write_policy_file(file, o.genome, encoding(params_), task_.name(), task_.observation_size(), task_.num_actions(),
+                               training);
   throw std::logic_error("NeatLearner::save_policy: no evaluated genome " + std::to_string(id));
 }
 
 Json NeatLearner::save() const { return Json{{"population", population_->to_json()}}; }
 
 void NeatLearner::load(const Json& state, std::string_view source) {
-  population_ = std::make_unique<neat::Population>(params_, json_field(state, "population", source, "learner: "),
-                                                   task_.observation_size(), task_.num_actions(), source);
+  population_ = std::make_unique<neat::Population>(params_, json_field(state, "population", source, "learner: "), inputs(),
+                                                   task_.num_actions(), source);
 }
 
 }  // namespace testbed::run

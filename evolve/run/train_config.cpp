@@ -73,6 +73,8 @@ TrainConfig read_train_config(ConfigReader& c) {
   t.decision_budget = c.integer("train.decision_budget", t.decision_budget, 1, std::numeric_limits<std::int64_t>::max());
   if (sbb) t.sbb = sbb::read_params(c);
   else if (t.algorithm == Algorithm::neat) t.neat = neat::read_params(c);
+  if (t.neat.sincos_inputs && t.task != TaskKind::acrobot)
+    throw ConfigError("neat.inputs = \"sincos\" is for train.task = \"acrobot\" (it encodes the two joint angles)");
   else read_sarsa(c, t);
   if (t.task == TaskKind::keepaway) {
     t.keepaway = keepaway::read_params(c);

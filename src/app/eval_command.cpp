@@ -62,7 +62,7 @@ void print_trace(const PolicyFile& file, Episode& episode, std::span<const doubl
   } else if (file.sarsa) {
     policy = file.make_policy();  // greedy on its learned Q; the state is what it sees
   } else {
-    auto net = std::make_unique<neat::NeatPolicy>(*file.neat);
+    auto net = std::make_unique<neat::NeatPolicy>(*file.neat, file.neat_encoding);
     const neat::NeatPolicy* view = net.get();
     after = [view] {
       std::printf("  outputs:");

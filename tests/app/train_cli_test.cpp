@@ -381,6 +381,17 @@ TEST_F(TrainCli, NeatTrainsOnTheAcrobotToo) {
   const Result e = run("eval run/champion.json --json");
   ASSERT_EQ(e.code, 0) << e.err;
   EXPECT_EQ(Json::parse(e.out)["hanging_decisions"], read_json_file(dir_ / "run/summary.json")["final_champion"]["hanging_decisions"]);
+  // The sin/cos encoding: six network inputs for the four state variables.
+  ASSERT_EQ(run("train acrobot.toml --out sincos --quiet --set neat.inputs=sincos").code, 0);
+  const Json policy = read_json_file(dir_ / "sincos/champion.json");
+  EXPECT_EQ(policy["policy"]["input_encoding"], "sincos");
+  EXPECT_EQ(policy["observation_size"], 4);
+  const Result s = run("eval sincos/champion.json --json");
+  ASSERT_EQ(s.code, 0) << s.err;
+  EXPECT_EQ(Json::parse(s.out)["hanging_decisions"],
+            read_json_file(dir_ / "sincos/summary.json")["final_champion"]["hanging_decisions"]);
+  write("neat.toml", kTinyNeat);
+  expect_bad_input({{"train neat.toml --out x --set neat.inputs=sincos", "neat.inputs = \"sincos\" is for train.task = \"acrobot\""}});
 }
 
 }  // namespace
