@@ -42,11 +42,11 @@ std::unique_ptr<Learner> make_learner(const TrainConfig& c, const Task& task) {
   if (c.algorithm == Algorithm::sarsa && c.task == TaskKind::acrobot)
     return std::make_unique<SarsaLearner>(c.sarsa, acrobot_tile_coder(c.acrobot, c.sarsa.memory_bits), 1, c.sarsa_episodes,
                                           SarsaLearner::Convergence{c.sarsa_converge_tolerance, c.sarsa_converge_episodes},
-                                          task, c.seed);
+                                          SarsaLearner::Limits{c.sarsa_max_hours}, task, c.seed);
   if (c.algorithm == Algorithm::sarsa)
     return std::make_unique<SarsaLearner>(
         c.sarsa, sarsa::TileCoder::one_dimensional(keepaway::tile_widths(c.keepaway), c.sarsa.tilings, c.sarsa.memory_bits),
-        c.keepaway.keepers, c.sarsa_episodes, SarsaLearner::Convergence{}, task, c.seed);
+        c.keepaway.keepers, c.sarsa_episodes, SarsaLearner::Convergence{}, SarsaLearner::Limits{c.sarsa_max_hours}, task, c.seed);
   return std::make_unique<SbbLearner>(c.sbb, task, c.seed);
 }
 

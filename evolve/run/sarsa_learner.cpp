@@ -27,8 +27,9 @@ class FrozenValueFunction final : public Contestants {
 }  // namespace
 
 SarsaLearner::SarsaLearner(const sarsa::Params& params, sarsa::TileCoder coder, int agents, int episodes_per_generation,
-                           Convergence convergence, const Task& task, std::uint64_t)
-    : episodes_(episodes_per_generation), convergence_(convergence), task_(task), episode_(task.make_episode()) {
+                           Convergence convergence, Limits limits, const Task& task, std::uint64_t)
+    : episodes_(episodes_per_generation), convergence_(convergence), limits_(limits), task_(task),
+      episode_(task.make_episode()) {
   model_.params = params;
   model_.num_actions = task.num_actions();
   model_.num_agents = agents;
@@ -39,17 +40,19 @@ Json SarsaLearner::generation(GenerationContext& ctx) {
   sarsa::SarsaAgents learners(model_.params, *model_.coder, model_.num_actions, model_.num_agents, model_.values, true);
   std::vector<Outcome> outcomes;
   const std::uint64_t base = ctx.stream(kTrainGameStream).next();
-  for (int e = 0; e < episodes_ && converged_after_ == 0; ++e) {
+  const auto out_of_time = [&] { return limits_.max_hours > 0.0 && simulated_s_ >= 3600.0 * limits_.max_hours; };
+  for (int e = 0; e < episodes_ && converged_after_ == 0 && !out_of_time(); ++e) {
     const std::uint64_t key = stream_key(base, {static_cast<std::uint64_t>(e)});
     learners.set_stream(Rng::stream(key, {1}));
     outcomes.push_back(rollout(*episode_, learners, {}, Rng(key)));
+    simulated_s_ += outcomes.back().simulated_s;
     ++episodes_done_;
     if (convergence_.episodes == 0) continue;
     streak_ = std::abs(learners.episode_expected() - learners.episode_received()) < convergence_.tolerance ? streak_ + 1 : 0;
     if (streak_ >= convergence_.episodes) converged_after_ = episodes_done_;
   }
   ctx.played(kLearnerId, outcomes);
-  if (converged_after_ > 0) ctx.finish_run();
+  if (converged_after_ > 0 || out_of_time()) ctx.finish_run();
   ctx.report(FrozenValueFunction(model_));
   ctx.forget({});
   long nonzero = 0;
@@ -74,7 +77,8 @@ Json SarsaLearner::save() const {
   return Json{{"model", sarsa::model_to_json(model_)},
               {"streak", streak_},
               {"episodes_done", episodes_done_},
-              {"converged_after", converged_after_}};
+              {"converged_after", converged_after_},
+              {"simulated_s", simulated_s_}};
 }
 
 void SarsaLearner::load(const Json& state, std::string_view source) {
@@ -84,6 +88,7 @@ void SarsaLearner::load(const Json& state, std::string_view source) {
   streak_ = json_integer(json_field(state, "streak", source, "learner: "), source, "learner streak", 0, kMax);
   episodes_done_ = json_integer(json_field(state, "episodes_done", source, "learner: "), source, "learner episodes_done", 0, kMax);
   converged_after_ = json_integer(json_field(state, "converged_after", source, "learner: "), source, "learner converged_after", 0, kMax);
+  simulated_s_ = json_number(json_field(state, "simulated_s", source, "learner: "), source, "learner simulated_s", 0, 1e300);
 }
 
 }  // namespace testbed::run

@@ -19,9 +19,13 @@ class SarsaLearner final : public Learner {
     double tolerance = 0.1;
     int episodes = 0;  // 0: no test
   };
+  // The run also ends once the learning episodes add up to this many simulated hours.
+  struct Limits {
+    double max_hours = 0.0;  // 0: no limit
+  };
   // `agents`: the keepers (1 for the acrobot).
   SarsaLearner(const sarsa::Params& params, sarsa::TileCoder coder, int agents, int episodes_per_generation,
-               Convergence convergence, const Task& task, std::uint64_t seed);
+               Convergence convergence, Limits limits, const Task& task, std::uint64_t seed);
   void start() override {}
   Json generation(GenerationContext& ctx) override;
   void next_level() override;
@@ -36,6 +40,8 @@ class SarsaLearner final : public Learner {
   long streak_ = 0;          // consecutive episodes within the tolerance
   long episodes_done_ = 0;
   long converged_after_ = 0;  // episodes to convergence, 0 while not converged
+  Limits limits_;
+  double simulated_s_ = 0.0;  // of all learning episodes so far
   const Task& task_;
   std::unique_ptr<Episode> episode_;
 };

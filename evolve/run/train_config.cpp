@@ -51,6 +51,7 @@ void read_sarsa(ConfigReader& c, TrainConfig& t) {
   p.memory_bits = static_cast<int>(c.integer("sarsa.memory_bits", p.memory_bits, 4, 26));
   p.shared = c.boolean("sarsa.shared", p.shared);
   t.sarsa_episodes = static_cast<int>(c.integer("sarsa.episodes_per_generation", t.sarsa_episodes, 1, 100000000));
+  t.sarsa_max_hours = c.real("sarsa.max_simulated_hours", t.sarsa_max_hours, 0.0, 1e9);
   if (t.task == TaskKind::acrobot) {
     t.sarsa_converge_tolerance = c.real("sarsa.converge_tolerance", t.sarsa_converge_tolerance, 0.0, 1e9);
     t.sarsa_converge_episodes = static_cast<int>(c.integer("sarsa.converge_episodes", t.sarsa_converge_episodes, 1, 100000000));

@@ -57,6 +57,7 @@ struct TrainConfig {
   neat::Params neat;
   sarsa::Params sarsa;
   int sarsa_episodes = 100;  // learning episodes per generation
+  double sarsa_max_hours = 0.0;  // stop after this much simulated learning time (0: no limit)
   double sarsa_converge_tolerance = 0.1;  // acrobot (seed 001): |expected - received return|
   int sarsa_converge_episodes = 50;       // ... for this many consecutive episodes
   keepaway::Params keepaway;

@@ -328,6 +328,12 @@ TEST_F(TrainCli, SarsaLearnsKeepawayWellPastRandomAndResumesExactly) {
   expect_beats_random("one/champion.json");  // the frozen, greedy value function
   EXPECT_LT(read_json_file(dir_ / "one/summary.json")["sim_hours"].get<double>(), 3.0);
   EXPECT_NE(run("inspect one/champion.json").out.find("linear Sarsa value function"), std::string::npos);
+  // A budget in simulated hours ends the run within the block that reaches it.
+  ASSERT_EQ(run("train sarsa.toml --out hours --quiet --set sarsa.max_simulated_hours=0.5").code, 0);
+  const Json hours = read_json_file(dir_ / "hours/summary.json");
+  EXPECT_GE(hours["sim_hours"].get<double>(), 0.5);
+  EXPECT_LT(hours["sim_hours"].get<double>(), 0.5 + 0.1);  // one episode past the limit at most
+  EXPECT_EQ(hours["status"], "finished");
   expect_bad_input({{"train sarsa.toml --out x --set sarsa.converge_episodes=5", "unknown key 'sarsa.converge_episodes'"},
                     {"train sarsa.toml --out x --set sarsa.lambda=2", "sarsa.lambda"},
                     {"train sarsa.toml --out x --set fitness.games=3", "unknown key 'fitness.games'"},

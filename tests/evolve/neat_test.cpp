@@ -2,6 +2,7 @@
 // the classic XOR benchmark.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "evolve/neat/crossover.hpp"
@@ -122,6 +123,74 @@ TEST(NeatNetwork, SignalsThroughHiddenNodesArriveOnePassPerHiddenLayerLate) {
   net.flush();
   ASSERT_TRUE(net.activate(std::vector<double>{0.0}));
   EXPECT_DOUBLE_EQ(net.outputs()[0], sigmoid(sigmoid(0.0)));
+}
+
+TEST(NeatMutation, WeightNoiseIsUniformWithinThePowerAndClampedAtEight) {
+  // Pitfall 3: uniform, not Gaussian. Perturbations of 0 stay inside [-2.5, 2.5] and
+  // spread over it evenly; repeated perturbation never leaves [-8, 8].
+  Rng rng(6);
+  Params p;
+  Genome g = start_genome(20, 1, rng);
+  int low = 0, high = 0, total = 0;
+  for (int round = 0; round < 200; ++round) {
+    for (LinkGene& l : g.links) l.weight = 0.0;
+    mutate_weights(g, p, rng);
+    for (const LinkGene& l : g.links) {
+      if (l.weight == 0.0) continue;  // left unchanged
+      ASSERT_LE(std::fabs(l.weight), p.weight_power);
+      low += std::fabs(l.weight) < 1.25;
+      high += std::fabs(l.weight) >= 1.25;
+      ++total;
+    }
+  }
+  // Uniform: half the magnitudes below power / 2 (a Gaussian of that spread would put far
+  // more there); about 4 000 draws give a standard error of 0.008 on the share.
+  EXPECT_NEAR(static_cast<double>(low) / total, 0.5, 0.04);
+  for (int k = 0; k < 500; ++k) mutate_weights(g, p, rng);
+  for (const LinkGene& l : g.links) EXPECT_LE(std::fabs(l.weight), kMaxWeight);
+}
+
+TEST(NeatMutation, StructuralMutationsExcludeEveryOtherChange) {
+  // Pitfall 4: an offspring that gets a new node gets nothing else.
+  Rng rng(8);
+  Params p;
+  p.p_add_node = 1.0;
+  p.p_link_weights = p.p_toggle_enable = p.p_reenable = 1.0;
+  Genome g = start_genome(3, 1, rng);
+  const Genome before = g;
+  Innovations inn = start_innovations(3, 1);
+  mutate(g, inn, p, rng);
+  ASSERT_EQ(g.links.size(), before.links.size() + 2);
+  int changed_weights = 0;
+  for (std::size_t i = 0; i < before.links.size(); ++i) changed_weights += g.links[i].weight != before.links[i].weight;
+  EXPECT_EQ(changed_weights, 0);
+}
+
+TEST(NeatPopulation, ASpeciesWithMoreThanFiveOffspringKeepsItsChampionUnchanged) {
+  // Pitfall 5: the champion clone. All start genomes share one species, which gets all
+  // 30 offspring, so the best genome must reappear with identical genes.
+  Params p;
+  p.population = 30;
+  Rng rng(9);
+  Population pop(2, 1, p, rng);
+  ASSERT_EQ(pop.species().size(), 1u);
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < pop.organisms().size(); ++i) {
+    pop.organisms()[i].fitness = static_cast<double>(i % 7) + 0.001 * static_cast<double>(i);
+    if (pop.organisms()[i].fitness > pop.organisms()[best].fitness) best = i;
+  }
+  const Genome champion = pop.organisms()[best].genome;
+  pop.epoch(rng);
+  ASSERT_EQ(pop.organisms().size(), 30u);
+  const bool cloned = std::any_of(pop.organisms().begin(), pop.organisms().end(), [&](const Organism& o) {
+    if (o.genome.links.size() != champion.links.size()) return false;
+    for (std::size_t k = 0; k < champion.links.size(); ++k)
+      if (o.genome.links[k].weight != champion.links[k].weight || o.genome.links[k].innovation != champion.links[k].innovation)
+        return false;
+    return true;
+  });
+  EXPECT_TRUE(cloned);
+  for (const Organism& o : pop.organisms()) EXPECT_NE(o.genome.id, champion.id);  // a new individual, new id
 }
 
 // XOR as Stanley's xor experiment scores it: fitness (4 - sum |error|)^2, solved when
