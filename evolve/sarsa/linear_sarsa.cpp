@@ -78,7 +78,8 @@ double SarsaAgents::q(const std::vector<double>& w, int action) const {
 }
 
 int SarsaAgents::select(std::span<const double> q) {
-  if (learning_ && rng_.bernoulli(params_.epsilon)) return static_cast<int>(rng_.below(static_cast<std::uint64_t>(num_actions_)));
+  const double epsilon = learning_ ? params_.epsilon : params_.frozen_epsilon;
+  if (epsilon > 0.0 && rng_.bernoulli(epsilon)) return static_cast<int>(rng_.below(static_cast<std::uint64_t>(num_actions_)));
   int best = 0, ties = 0;
   for (int a = 1; a < num_actions_; ++a) {
     if (q[static_cast<std::size_t>(a)] > q[static_cast<std::size_t>(best)]) {

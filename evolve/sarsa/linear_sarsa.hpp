@@ -22,6 +22,7 @@ struct Params {
   double gamma = 1.0;
   double lambda = 0.0;
   double epsilon = 0.01;
+  double frozen_epsilon = 0.0;  // exploration of a frozen (evaluated) value function: greedy
   int tilings = 32;       // per variable, for the one-dimensional (keepaway) coder
   int memory_bits = 20;
   bool shared = false;  // one weight set for every agent ("hive mind")
@@ -66,7 +67,8 @@ struct ValueFunction {
 
 class SarsaAgents final : public Policy {
  public:
-  // `learning` false: a frozen, greedy (epsilon 0) policy reading `values`.
+  // `learning` false: a frozen policy reading `values`, epsilon-greedy with
+  // frozen_epsilon (0: greedy).
   SarsaAgents(const Params& params, const TileCoder& coder, int num_actions, int num_agents, ValueFunction& values,
               bool learning);
   std::string name() const override { return learning_ ? "sarsa (learning)" : "sarsa (frozen)"; }

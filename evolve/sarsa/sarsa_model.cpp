@@ -42,7 +42,8 @@ Json model_to_json(const Model& m) {
     groups.push_back(std::move(pairs));
   }
   return Json{{"alpha", m.params.alpha},       {"gamma", m.params.gamma},        {"lambda", m.params.lambda},
-              {"epsilon", m.params.epsilon},   {"tilings", m.params.tilings},    {"memory_bits", m.params.memory_bits},
+              {"epsilon", m.params.epsilon},   {"frozen_epsilon", m.params.frozen_epsilon},
+              {"tilings", m.params.tilings},    {"memory_bits", m.params.memory_bits},
               {"shared", m.params.shared},     {"agents", m.num_agents},         {"tile_groups", tilings(*m.coder)},
               {"weights", groups}};
 }
@@ -55,6 +56,7 @@ Model model_from_json(const Json& doc, int inputs, int num_actions, std::string_
   m.params.gamma = number("gamma", 0, 1);
   m.params.lambda = number("lambda", 0, 1);
   m.params.epsilon = number("epsilon", 0, 1);
+  m.params.frozen_epsilon = number("frozen_epsilon", 0, 1);
   m.params.tilings = static_cast<int>(json_integer(json_field(doc, "tilings", src, w), src, w + "tilings", 1, 4096));
   m.params.memory_bits = static_cast<int>(json_integer(json_field(doc, "memory_bits", src, w), src, w + "memory_bits", 4, 26));
   m.params.shared = json_boolean(json_field(doc, "shared", src, w), src, w + "shared");
