@@ -1,6 +1,7 @@
 #pragma once
-// Where hosts are scored: the task-specific half of the generation loop. An arena
-// decides which games each host plays in a generation, keeps what fitness needs between
+// Where individuals (SBB hosts, NEAT genomes, a frozen Sarsa value function) are scored:
+// the task-specific half of the generation loop. An arena decides which games each one
+// plays in a generation, keeps what fitness needs between
 // generations (keepaway game histories, the acrobot point population and its cached
 // outcomes), computes the fitness selection uses and the score reports use, and saves
 // and restores that state in checkpoints.

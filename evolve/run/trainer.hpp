@@ -1,6 +1,6 @@
 #pragma once
-// `testbed train`: the SBB generation loop over one or two levels (specs/sbb.md 5, 10),
-// with its run directory:
+// `testbed train`: the generation loop of any learner (SBB over one or two levels, NEAT,
+// Sarsa; learner.hpp), with its run directory:
 //   config.toml          the resolved config (every key the run read)
 //   generations.jsonl    one line per generation
 //   checkpoint.json      the whole run state after the last checkpointed generation
