@@ -10,7 +10,8 @@ namespace testbed {
 // Every action equally likely, whatever the observation.
 class UniformRandomPolicy final : public Policy {
  public:
-  UniformRandomPolicy(int num_actions, Rng rng) : n_(static_cast<std::uint64_t>(num_actions)), rng_(rng) {}
+  UniformRandomPolicy(int num_actions, Rng rng)
+      : n_(static_cast<std::uint64_t>(num_actions)), rng_(rng) {}
   std::string name() const override { return "uniform-random"; }
   int act(std::span<const double>) override { return static_cast<int>(rng_.below(n_)); }
 
@@ -24,7 +25,8 @@ class AcrobotBaselinePolicy final : public Policy {
   AcrobotBaselinePolicy(acrobot::Baseline b, Rng rng) : baseline_(b), rng_(rng) {}
   std::string name() const override { return std::string(acrobot::baseline_name(baseline_)); }
   int act(std::span<const double> obs) override {
-    return acrobot::baseline_action(baseline_, acrobot::State{obs[0], obs[1], obs[2], obs[3]}, rng_);
+    return acrobot::baseline_action(baseline_, acrobot::State{obs[0], obs[1], obs[2], obs[3]},
+                                    rng_);
   }
 
  private:

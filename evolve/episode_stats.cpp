@@ -31,9 +31,14 @@ EpisodeStats summarise(const std::vector<Outcome>& outcomes) {
 }
 
 Json to_json(const EpisodeStats& s) {
-  return Json{{"episodes", s.episodes},        {"mean", s.mean},         {"stderr", s.se},
-              {"std", s.sd},                   {"out_fraction", s.out},  {"taken_fraction", s.taken},
-              {"limit_fraction", s.limit},     {"sim_hours", s.simulated_s / 3600.0}};
+  return Json{{"episodes", s.episodes},
+              {"mean", s.mean},
+              {"stderr", s.se},
+              {"std", s.sd},
+              {"out_fraction", s.out},
+              {"taken_fraction", s.taken},
+              {"limit_fraction", s.limit},
+              {"sim_hours", s.simulated_s / 3600.0}};
 }
 
 }  // namespace testbed

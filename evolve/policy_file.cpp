@@ -7,8 +7,9 @@
 namespace testbed {
 
 namespace {
-void write_file(const std::filesystem::path& file, const char* algorithm, Json policy, const std::string& task,
-                int observation_size, int num_actions, const Json& training) {
+void write_file(const std::filesystem::path& file, const char* algorithm, Json policy,
+                const std::string& task, int observation_size, int num_actions,
+                const Json& training) {
   write_json_file(file, Json{{"format", "testbed-policy"},
                              {"version", kPolicyFileVersion},
                              {"algorithm", algorithm},
@@ -27,18 +28,22 @@ std::unique_ptr<Policy> PolicyFile::make_policy() const {
   return std::make_unique<neat::NeatPolicy>(*neat, neat_encoding);
 }
 
-void write_policy_file(const std::filesystem::path& file, const sbb::PolicyModel& model, const std::string& task,
-                       int observation_size, int num_actions, const Json& training) {
+void write_policy_file(const std::filesystem::path& file, const sbb::PolicyModel& model,
+                       const std::string& task, int observation_size, int num_actions,
+                       const Json& training) {
   write_file(file, "sbb", model.to_json(), task, observation_size, num_actions, training);
 }
 
-void write_policy_file(const std::filesystem::path& file, const sarsa::Model& model, const std::string& task,
-                       int observation_size, int num_actions, const Json& training) {
-  write_file(file, "sarsa", sarsa::model_to_json(model), task, observation_size, num_actions, training);
+void write_policy_file(const std::filesystem::path& file, const sarsa::Model& model,
+                       const std::string& task, int observation_size, int num_actions,
+                       const Json& training) {
+  write_file(file, "sarsa", sarsa::model_to_json(model), task, observation_size, num_actions,
+             training);
 }
 
-void write_policy_file(const std::filesystem::path& file, const neat::Genome& genome, neat::Encoding encoding,
-                       const std::string& task, int observation_size, int num_actions, const Json& training) {
+void write_policy_file(const std::filesystem::path& file, const neat::Genome& genome,
+                       neat::Encoding encoding, const std::string& task, int observation_size,
+                       int num_actions, const Json& training) {
   Json policy = neat::genome_to_json(genome);
   policy["input_encoding"] = neat::encoding_name(encoding);
   write_file(file, "neat", std::move(policy), task, observation_size, num_actions, training);
@@ -54,42 +59,52 @@ PolicyFile read_policy_file(const std::filesystem::path& file) {
     json_error(src, "'algorithm' must be \"sbb\", \"neat\" or \"sarsa\"");
   p.algorithm = algorithm.get<std::string>();
   const Json& task = json_field(doc, "task", src);
-  if (task != "keepaway" && task != "acrobot") json_error(src, "'task' must be \"keepaway\" or \"acrobot\"");
+  if (task != "keepaway" && task != "acrobot")
+    json_error(src, "'task' must be \"keepaway\" or \"acrobot\"");
   p.task = task.get<std::string>();
-  p.observation_size = static_cast<int>(json_integer(json_field(doc, "observation_size", src), src, "observation_size", 1, 10000));
-  p.num_actions = static_cast<int>(json_integer(json_field(doc, "num_actions", src), src, "num_actions", 2, 10000));
+  p.observation_size = static_cast<int>(
+      json_integer(json_field(doc, "observation_size", src), src, "observation_size", 1, 10000));
+  p.num_actions = static_cast<int>(
+      json_integer(json_field(doc, "num_actions", src), src, "num_actions", 2, 10000));
   const Json& policy = json_field(doc, "policy", src);
   if (p.algorithm == "sbb")
-    p.sbb = std::make_shared<const sbb::PolicyModel>(sbb::PolicyModel::from_json(policy, p.observation_size, p.num_actions, src));
+    p.sbb = std::make_shared<const sbb::PolicyModel>(
+        sbb::PolicyModel::from_json(policy, p.observation_size, p.num_actions, src));
   else if (p.algorithm == "neat") {
     const Json& e = json_field(policy, "input_encoding", src, "policy: ");
     if (e != "raw" && !(e == "sincos" && p.observation_size == 4))
-      json_error(src, "policy: 'input_encoding' must be \"raw\", or \"sincos\" for a 4-input (acrobot) policy");
+      json_error(
+          src,
+          "policy: 'input_encoding' must be \"raw\", or \"sincos\" for a 4-input (acrobot) policy");
     p.neat_encoding = e == "raw" ? neat::Encoding::raw : neat::Encoding::sincos;
-    p.neat = std::make_shared<const neat::Genome>(neat::genome_from_json(
-        policy, neat::encoded_size(p.neat_encoding, p.observation_size), p.num_actions, src, "policy: "));
-  }
-  else
-    p.sarsa = std::make_shared<const sarsa::Model>(sarsa::model_from_json(policy, p.observation_size, p.num_actions, src, "policy: "));
+    p.neat = std::make_shared<const neat::Genome>(
+        neat::genome_from_json(policy, neat::encoded_size(p.neat_encoding, p.observation_size),
+                               p.num_actions, src, "policy: "));
+  } else
+    p.sarsa = std::make_shared<const sarsa::Model>(
+        sarsa::model_from_json(policy, p.observation_size, p.num_actions, src, "policy: "));
   if (doc.contains("training")) p.training = doc["training"];
   return p;
 }
 
-std::vector<std::pair<std::string, std::string>> training_task_keys(const PolicyFile& p, const std::string& source) {
+std::vector<std::pair<std::string, std::string>> training_task_keys(const PolicyFile& p,
+                                                                    const std::string& source) {
   std::vector<std::pair<std::string, std::string>> keys;
-  if (p.training.is_object() && p.training.contains("task_config") && p.training["task_config"].is_object())
+  if (p.training.is_object() && p.training.contains("task_config") &&
+      p.training["task_config"].is_object())
     for (const auto& [key, value] : p.training["task_config"].items())
       keys.emplace_back(key + "=" + value.dump(), source + ": training.task_config." + key);
   return keys;
 }
 
-void check_policy_fits(const PolicyFile& p, const std::string& source, const std::string& task, int observation_size,
-                       int num_actions) {
+void check_policy_fits(const PolicyFile& p, const std::string& source, const std::string& task,
+                       int observation_size, int num_actions) {
   if (p.task != task || p.observation_size != observation_size || p.num_actions != num_actions)
-    throw UserError(source + ": the policy was trained for " + p.task + " with " + std::to_string(p.observation_size) +
-                    " inputs and " + std::to_string(p.num_actions) + " actions; this " + task + " task has " +
-                    std::to_string(observation_size) + " inputs and " + std::to_string(num_actions) +
-                    " actions (set --keepers/--takers to match)");
+    throw UserError(source + ": the policy was trained for " + p.task + " with " +
+                    std::to_string(p.observation_size) + " inputs and " +
+                    std::to_string(p.num_actions) + " actions; this " + task + " task has " +
+                    std::to_string(observation_size) + " inputs and " +
+                    std::to_string(num_actions) + " actions (set --keepers/--takers to match)");
 }
 
 }  // namespace testbed

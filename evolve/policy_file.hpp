@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "core/json_file.hpp"
-#include "evolve/policy.hpp"
 #include "evolve/neat/genome.hpp"
 #include "evolve/neat/neat_policy.hpp"
+#include "evolve/policy.hpp"
 #include "evolve/sarsa/sarsa_model.hpp"
 #include "evolve/sbb/policy_model.hpp"
 
@@ -25,7 +25,7 @@ struct PolicyFile {
   std::string algorithm;  // "sbb" | "neat" | "sarsa"
   int observation_size = 0;
   int num_actions = 0;
-  Json training;          // seed, config hash, phase, generation, task keys
+  Json training;                                // seed, config hash, phase, generation, task keys
   std::shared_ptr<const sbb::PolicyModel> sbb;  // one of these three is set
   std::shared_ptr<const neat::Genome> neat;
   neat::Encoding neat_encoding = neat::Encoding::raw;
@@ -34,22 +34,26 @@ struct PolicyFile {
   std::unique_ptr<Policy> make_policy() const;
 };
 
-void write_policy_file(const std::filesystem::path& file, const sbb::PolicyModel& model, const std::string& task,
-                       int observation_size, int num_actions, const Json& training);
-void write_policy_file(const std::filesystem::path& file, const neat::Genome& genome, neat::Encoding encoding,
-                       const std::string& task, int observation_size, int num_actions, const Json& training);
-void write_policy_file(const std::filesystem::path& file, const sarsa::Model& model, const std::string& task,
-                       int observation_size, int num_actions, const Json& training);
+void write_policy_file(const std::filesystem::path& file, const sbb::PolicyModel& model,
+                       const std::string& task, int observation_size, int num_actions,
+                       const Json& training);
+void write_policy_file(const std::filesystem::path& file, const neat::Genome& genome,
+                       neat::Encoding encoding, const std::string& task, int observation_size,
+                       int num_actions, const Json& training);
+void write_policy_file(const std::filesystem::path& file, const sarsa::Model& model,
+                       const std::string& task, int observation_size, int num_actions,
+                       const Json& training);
 
 // Validates the whole file (errors name it and the bad entry).
 PolicyFile read_policy_file(const std::filesystem::path& file);
 
 // The task keys the policy was trained with, as ("key=value", source) pairs, so an
 // evaluation can set the task up as in training (empty for files without them).
-std::vector<std::pair<std::string, std::string>> training_task_keys(const PolicyFile& p, const std::string& source);
+std::vector<std::pair<std::string, std::string>> training_task_keys(const PolicyFile& p,
+                                                                    const std::string& source);
 
 // Throws UserError unless the file was trained for a task of this name and these sizes.
-void check_policy_fits(const PolicyFile& p, const std::string& source, const std::string& task, int observation_size,
-                       int num_actions);
+void check_policy_fits(const PolicyFile& p, const std::string& source, const std::string& task,
+                       int observation_size, int num_actions);
 
 }  // namespace testbed

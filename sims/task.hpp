@@ -19,8 +19,8 @@ struct Outcome {
   double reward = 0.0;
   std::int64_t decisions = 0;
   double simulated_s = 0.0;
-  bool success = false;     // acrobot: goal reached
-  std::string end_cause;    // "goal", "limit", "out", "taken", ...
+  bool success = false;   // acrobot: goal reached
+  std::string end_cause;  // "goal", "limit", "out", "taken", ...
   // The terminal state vector used by fitness sharing and reports.
   std::vector<double> terminal_state;
 };

@@ -7,7 +7,8 @@ namespace testbed::lgp {
 
 Program::Program(std::vector<Instruction> code, int registers, int inputs)
     : code_(std::move(code)), registers_(registers), inputs_(inputs) {
-  if (registers < 1 || registers > kMaxRegisters) throw std::invalid_argument("lgp::Program: registers not in [1, 8]");
+  if (registers < 1 || registers > kMaxRegisters)
+    throw std::invalid_argument("lgp::Program: registers not in [1, 8]");
   if (inputs < 1) throw std::invalid_argument("lgp::Program: inputs < 1");
   for (Instruction& i : code_) i &= kInstructionMask;
   mark_effective();
@@ -43,24 +44,43 @@ void Program::mark_effective() {
 double Program::run(std::span<const double> input) const {
   std::array<double, kMaxRegisters> r{};
   for (const Step& s : effective_) {
-    const double x = s.from_input ? input[static_cast<std::size_t>(s.src)] : r[static_cast<std::size_t>(s.src)];
+    const double x =
+        s.from_input ? input[static_cast<std::size_t>(s.src)] : r[static_cast<std::size_t>(s.src)];
     double& d = r[static_cast<std::size_t>(s.dst)];
     switch (s.op) {
-      case add: d = d + x; break;
-      case sub: d = d - x; break;
-      case mul: d = d * x; break;
-      case div: d = d / x; break;
-      case cos: d = std::cos(x); break;
-      case ln: d = std::log(std::fabs(x)); break;
-      case exp: d = std::exp(x); break;
-      default: if (d < x) d = -d; break;  // cond
+      case add:
+        d = d + x;
+        break;
+      case sub:
+        d = d - x;
+        break;
+      case mul:
+        d = d * x;
+        break;
+      case div:
+        d = d / x;
+        break;
+      case cos:
+        d = std::cos(x);
+        break;
+      case ln:
+        d = std::log(std::fabs(x));
+        break;
+      case exp:
+        d = std::exp(x);
+        break;
+      default:
+        if (d < x) d = -d;
+        break;  // cond
     }
     if (!std::isfinite(d)) d = 0.0;
   }
   return r[0];
 }
 
-Instruction random_instruction(Rng& rng) { return static_cast<Instruction>(rng.next()) & kInstructionMask; }
+Instruction random_instruction(Rng& rng) {
+  return static_cast<Instruction>(rng.next()) & kInstructionMask;
+}
 
 Program random_program(int max_size, int registers, int inputs, Rng& rng) {
   const std::size_t n = 1 + rng.below(static_cast<std::uint64_t>(max_size));

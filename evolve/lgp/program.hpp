@@ -32,8 +32,8 @@ inline Decoded decode(Instruction i) {
                  static_cast<int>((i >> 7) & 0xFFFFu)};
 }
 inline Instruction encode(bool from_input, int op, int dst, int src) {
-  return (from_input ? 1u : 0u) | (static_cast<Instruction>(op) << 1) | (static_cast<Instruction>(dst) << 4) |
-         (static_cast<Instruction>(src) << 7);
+  return (from_input ? 1u : 0u) | (static_cast<Instruction>(op) << 1) |
+         (static_cast<Instruction>(dst) << 4) | (static_cast<Instruction>(src) << 7);
 }
 inline bool is_unary(int op) { return op == cos || op == ln || op == exp; }
 

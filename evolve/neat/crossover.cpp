@@ -10,7 +10,8 @@ namespace {
 bool child_has_link(const Genome& child, const LinkGene& g) {
   return std::any_of(child.links.begin(), child.links.end(), [&](const LinkGene& l) {
     if (l.in == g.in && l.out == g.out && l.recurrent == g.recurrent) return true;
-    return !l.recurrent && !g.recurrent && l.in == g.out && l.out == g.in;  // the reverse of a feed-forward link
+    return !l.recurrent && !g.recurrent && l.in == g.out &&
+           l.out == g.in;  // the reverse of a feed-forward link
   });
 }
 
@@ -22,10 +23,10 @@ void take(Genome& child, const Genome& from, LinkGene gene) {
 
 }  // namespace
 
-Genome crossover(const Genome& mom, double mom_fitness, const Genome& dad, double dad_fitness, bool average,
-                 const Params& p, Rng& rng) {
+Genome crossover(const Genome& mom, double mom_fitness, const Genome& dad, double dad_fitness,
+                 bool average, const Params& p, Rng& rng) {
   const bool mom_better = mom_fitness > dad_fitness ||
-                    (mom_fitness == dad_fitness && mom.links.size() < dad.links.size());
+                          (mom_fitness == dad_fitness && mom.links.size() < dad.links.size());
   const bool tie = mom_fitness == dad_fitness && p.canonical_paper;
   Genome child;
   // Every sensor and output of the parents (they share them) is in the child.
@@ -65,10 +66,12 @@ double compatibility(const Genome& a, const Genome& b, const Params& p) {
   const int a_max = a.links.empty() ? 0 : a.links.back().innovation;
   const int b_max = b.links.empty() ? 0 : b.links.back().innovation;
   while (i < a.links.size() || j < b.links.size()) {
-    if (i < a.links.size() && j < b.links.size() && a.links[i].innovation == b.links[j].innovation) {
+    if (i < a.links.size() && j < b.links.size() &&
+        a.links[i].innovation == b.links[j].innovation) {
       weight_diff += std::fabs(a.links[i].mutation_num - b.links[j].mutation_num);
       ++matching, ++i, ++j;
-    } else if (j >= b.links.size() || (i < a.links.size() && a.links[i].innovation < b.links[j].innovation)) {
+    } else if (j >= b.links.size() ||
+               (i < a.links.size() && a.links[i].innovation < b.links[j].innovation)) {
       (a.links[i].innovation > b_max ? excess : disjoint) += 1;
       ++i;
     } else {

@@ -11,8 +11,8 @@ namespace testbed::neat {
 // one with fewer genes; canonical mode: from both at random); a gene disabled in either
 // parent is disabled in the child with probability 0.75; a gene whose link the child
 // already has is skipped.
-Genome crossover(const Genome& mom, double mom_fitness, const Genome& dad, double dad_fitness, bool average,
-                 const Params& p, Rng& rng);
+Genome crossover(const Genome& mom, double mom_fitness, const Genome& dad, double dad_fitness,
+                 bool average, const Params& p, Rng& rng);
 
 // delta = c1 E / N + c2 D / N + c3 W, W the mean |difference| of the matching genes'
 // mutation numbers; N = 1 (C++) or, canonically, the larger gene count (1 below 20).

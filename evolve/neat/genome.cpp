@@ -5,19 +5,23 @@
 namespace testbed::neat {
 
 int Genome::num_inputs() const {
-  return static_cast<int>(std::count_if(nodes.begin(), nodes.end(), [](const NodeGene& n) { return n.kind == NodeKind::input; }));
+  return static_cast<int>(std::count_if(
+      nodes.begin(), nodes.end(), [](const NodeGene& n) { return n.kind == NodeKind::input; }));
 }
 int Genome::num_outputs() const {
-  return static_cast<int>(std::count_if(nodes.begin(), nodes.end(), [](const NodeGene& n) { return n.kind == NodeKind::output; }));
+  return static_cast<int>(std::count_if(
+      nodes.begin(), nodes.end(), [](const NodeGene& n) { return n.kind == NodeKind::output; }));
 }
 
 const NodeGene* Genome::node(int id) const {
-  auto it = std::lower_bound(nodes.begin(), nodes.end(), id, [](const NodeGene& n, int v) { return n.id < v; });
+  auto it = std::lower_bound(nodes.begin(), nodes.end(), id,
+                             [](const NodeGene& n, int v) { return n.id < v; });
   return it != nodes.end() && it->id == id ? &*it : nullptr;
 }
 
 void Genome::add_node(NodeGene n) {
-  auto it = std::lower_bound(nodes.begin(), nodes.end(), n.id, [](const NodeGene& a, int v) { return a.id < v; });
+  auto it = std::lower_bound(nodes.begin(), nodes.end(), n.id,
+                             [](const NodeGene& a, int v) { return a.id < v; });
   if (it != nodes.end() && it->id == n.id) return;
   nodes.insert(it, n);
 }
@@ -35,7 +39,8 @@ std::pair<int, double> Innovations::link(int in, int out, bool recurrent, double
 }
 
 Innovations::Split Innovations::split(int in, int out, int split_innovation) {
-  auto [it, fresh] = splits_.try_emplace({in, out, split_innovation}, Split{next_node_, next_innovation_, next_innovation_ + 1});
+  auto [it, fresh] = splits_.try_emplace({in, out, split_innovation},
+                                         Split{next_node_, next_innovation_, next_innovation_ + 1});
   if (fresh) {
     ++next_node_;
     next_innovation_ += 2;

@@ -33,7 +33,7 @@ struct Genome {
   std::vector<NodeGene> nodes;  // ascending id
   std::vector<LinkGene> links;  // ascending innovation
 
-  int num_inputs() const;   // input sensors (the bias excluded)
+  int num_inputs() const;  // input sensors (the bias excluded)
   int num_outputs() const;
   const NodeGene* node(int id) const;
   void add_node(NodeGene n);
@@ -44,7 +44,8 @@ struct Genome {
 // mutations in one generation share innovation numbers (and an add-link its weight).
 class Innovations {
  public:
-  Innovations(int next_innovation, int next_node) : next_innovation_(next_innovation), next_node_(next_node) {}
+  Innovations(int next_innovation, int next_node)
+      : next_innovation_(next_innovation), next_node_(next_node) {}
   // (innovation, weight) for a new link; `weight` is used only when it is new.
   std::pair<int, double> link(int in, int out, bool recurrent, double weight);
   struct Split {

@@ -11,6 +11,7 @@ namespace testbed::neat {
 
 Json genome_to_json(const Genome& g);
 // `inputs`/`outputs` must match the genome's sensors and outputs.
-Genome genome_from_json(const Json& doc, int inputs, int outputs, std::string_view source, const std::string& where);
+Genome genome_from_json(const Json& doc, int inputs, int outputs, std::string_view source,
+                        const std::string& where);
 
 }  // namespace testbed::neat

@@ -36,8 +36,10 @@ void mutate_weights(Genome& g, const Params& p, Rng& rng) {
     }
     const double amount = signed_uniform(rng) * power;
     const double choice = rng.uniform01();
-    if (choice < perturb) l.weight += amount;
-    else if (choice < replace) l.weight = amount;
+    if (choice < perturb)
+      l.weight += amount;
+    else if (choice < replace)
+      l.weight = amount;
     l.weight = std::clamp(l.weight, -kMaxWeight, kMaxWeight);
     l.mutation_num = l.weight;
   }
@@ -54,7 +56,8 @@ bool mutate_add_node(Genome& g, Innovations& inn, Rng& rng) {
     const Innovations::Split s = inn.split(split.in, split.out, split.innovation);
     g.add_node({s.node, NodeKind::hidden});
     g.add_link(LinkGene{split.in, s.node, 1.0, true, split.recurrent, s.in_innovation, 1.0});
-    g.add_link(LinkGene{s.node, split.out, split.weight, true, false, s.out_innovation, split.weight});
+    g.add_link(
+        LinkGene{s.node, split.out, split.weight, true, false, s.out_innovation, split.weight});
     return true;
   }
   return false;
@@ -71,7 +74,8 @@ bool path_exists(const Genome& g, int from, int to) {
     stack.pop_back();
     if (n == from) return true;
     for (const LinkGene& l : g.links)
-      if (l.out == n && l.enabled && !l.recurrent && std::find(seen.begin(), seen.end(), l.in) == seen.end()) {
+      if (l.out == n && l.enabled && !l.recurrent &&
+          std::find(seen.begin(), seen.end(), l.in) == seen.end()) {
         seen.push_back(l.in);
         stack.push_back(l.in);
       }
@@ -86,8 +90,9 @@ bool mutate_add_link(Genome& g, Innovations& inn, const Params& p, Rng& rng) {
     if (!n.sensor()) targets.push_back(n.id);
   if (targets.empty()) return false;
   auto exists = [&](int in, int out, bool recurrent) {
-    return std::any_of(g.links.begin(), g.links.end(),
-                       [&](const LinkGene& l) { return l.in == in && l.out == out && l.recurrent == recurrent; });
+    return std::any_of(g.links.begin(), g.links.end(), [&](const LinkGene& l) {
+      return l.in == in && l.out == out && l.recurrent == recurrent;
+    });
   };
   for (int tries = 0; tries < p.newlink_tries; ++tries) {
     int in, out;
@@ -116,8 +121,9 @@ void mutate_toggle_enable(Genome& g, Rng& rng) {
     return;
   }
   // Disable only if its source keeps another enabled outlet.
-  const bool other = std::any_of(g.links.begin(), g.links.end(),
-                                 [&](const LinkGene& k) { return &k != &l && k.in == l.in && k.enabled; });
+  const bool other = std::any_of(g.links.begin(), g.links.end(), [&](const LinkGene& k) {
+    return &k != &l && k.in == l.in && k.enabled;
+  });
   if (other) l.enabled = false;
 }
 

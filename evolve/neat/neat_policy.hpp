@@ -23,13 +23,15 @@ inline int encoded_size(Encoding e, int n) { return e == Encoding::sincos ? n + 
 
 class NeatPolicy final : public Policy {
  public:
-  explicit NeatPolicy(const Genome& g, Encoding e = Encoding::raw) : network_(g), id_(g.id), encoding_(e) {}
+  explicit NeatPolicy(const Genome& g, Encoding e = Encoding::raw)
+      : network_(g), id_(g.id), encoding_(e) {}
   std::string name() const override { return "neat genome " + std::to_string(id_); }
   int act(std::span<const double> observation) override {
     bool ok;
     if (encoding_ == Encoding::sincos) {
-      const std::array<double, 6> in{std::sin(observation[0]), std::cos(observation[0]), std::sin(observation[1]),
-                                     std::cos(observation[1]), observation[2], observation[3]};
+      const std::array<double, 6> in{std::sin(observation[0]), std::cos(observation[0]),
+                                     std::sin(observation[1]), std::cos(observation[1]),
+                                     observation[2],           observation[3]};
       ok = network_.activate(in);
     } else {
       ok = network_.activate(observation);

@@ -19,7 +19,8 @@ Network::Network(const Genome& g) {
   inputs_ = static_cast<int>(sensor_index_.size());
   for (const LinkGene& l : g.links)
     if (l.enabled) links_.push_back(Link{index.at(l.in), index.at(l.out), l.weight});
-  std::stable_sort(links_.begin(), links_.end(), [](const Link& a, const Link& b) { return a.to < b.to; });
+  std::stable_sort(links_.begin(), links_.end(),
+                   [](const Link& a, const Link& b) { return a.to < b.to; });
   const std::size_t n = index.size();
   value_.assign(n, 0.0);
   sum_.assign(n, 0.0);
@@ -36,7 +37,8 @@ void Network::flush() {
 
 bool Network::activate(std::span<const double> inputs) {
   for (int i = 0; i < inputs_; ++i) {
-    value_[static_cast<std::size_t>(sensor_index_[static_cast<std::size_t>(i)])] = inputs[static_cast<std::size_t>(i)];
+    value_[static_cast<std::size_t>(sensor_index_[static_cast<std::size_t>(i)])] =
+        inputs[static_cast<std::size_t>(i)];
     count_[static_cast<std::size_t>(sensor_index_[static_cast<std::size_t>(i)])] = 1;
   }
   if (bias_ >= 0) {
@@ -44,7 +46,8 @@ bool Network::activate(std::span<const double> inputs) {
     count_[static_cast<std::size_t>(bias_)] = 1;
   }
   auto outputs_off = [&] {
-    return std::any_of(output_index_.begin(), output_index_.end(), [&](int o) { return count_[static_cast<std::size_t>(o)] == 0; });
+    return std::any_of(output_index_.begin(), output_index_.end(),
+                       [&](int o) { return count_[static_cast<std::size_t>(o)] == 0; });
   };
   int passes = 0;
   do {
@@ -65,7 +68,8 @@ bool Network::activate(std::span<const double> inputs) {
     }
   } while (!warmed_up_ && outputs_off());
   warmed_up_ = true;
-  for (std::size_t o = 0; o < output_index_.size(); ++o) outputs_[o] = value_[static_cast<std::size_t>(output_index_[o])];
+  for (std::size_t o = 0; o < output_index_.size(); ++o)
+    outputs_[o] = value_[static_cast<std::size_t>(output_index_[o])];
   return true;
 }
 

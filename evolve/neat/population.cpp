@@ -28,7 +28,8 @@ Population::Population(int inputs, int outputs, const Params& params, Rng& rng)
   for (std::size_t i = 0; i < organisms_.size(); ++i) speciate(i, species_);
 }
 
-Population::Population(const Params& params, const Json& doc, int inputs, int outputs, std::string_view source)
+Population::Population(const Params& params, const Json& doc, int inputs, int outputs,
+                       std::string_view source)
     : params_(params), innovations_(1, 1) {
   load_json(doc, inputs, outputs, source);
 }
@@ -37,7 +38,8 @@ Population::Population(const Params& params, const Json& doc, int inputs, int ou
 void Population::speciate(std::size_t organism, std::vector<Species>& into) {
   const Genome& g = organisms_[organism].genome;
   for (Species& s : into) {
-    if (compatibility(g, organisms_[static_cast<std::size_t>(s.members.front())].genome, params_) < params_.compat_threshold) {
+    if (compatibility(g, organisms_[static_cast<std::size_t>(s.members.front())].genome, params_) <
+        params_.compat_threshold) {
       s.members.push_back(static_cast<int>(organism));
       return;
     }
@@ -54,7 +56,8 @@ void Population::epoch(Rng& rng) {
   // Adjust fitness per species (section 7, steps 1-7).
   for (Species& s : species_) {
     std::stable_sort(s.members.begin(), s.members.end(), [&](int a, int b) {
-      return organisms_[static_cast<std::size_t>(a)].fitness > organisms_[static_cast<std::size_t>(b)].fitness;
+      return organisms_[static_cast<std::size_t>(a)].fitness >
+             organisms_[static_cast<std::size_t>(b)].fitness;
     });
     const bool stagnant = s.age - s.age_of_last_improvement + 1 >= params_.dropoff_age;
     const double size = static_cast<double>(s.members.size());
@@ -70,8 +73,10 @@ void Population::epoch(Rng& rng) {
       s.best_fitness_ever = best;
       s.age_of_last_improvement = s.age;
     }
-    const auto survivors = static_cast<std::size_t>(std::floor(params_.survival_threshold * size + 1.0));
-    for (std::size_t k = 0; k < s.members.size(); ++k) organisms_[static_cast<std::size_t>(s.members[k])].eliminate = k >= survivors;
+    const auto survivors =
+        static_cast<std::size_t>(std::floor(params_.survival_threshold * size + 1.0));
+    for (std::size_t k = 0; k < s.members.size(); ++k)
+      organisms_[static_cast<std::size_t>(s.members[k])].eliminate = k >= survivors;
   }
   // Offspring allocation, with the fractional remainder carried across species.
   double total = 0.0;
@@ -82,7 +87,8 @@ void Population::epoch(Rng& rng) {
   for (Species& s : species_) {
     double whole = 0.0, frac = 0.0;
     for (int m : s.members) {
-      const double e = average > 0 ? organisms_[static_cast<std::size_t>(m)].adjusted / average : 0.0;
+      const double e =
+          average > 0 ? organisms_[static_cast<std::size_t>(m)].adjusted / average : 0.0;
       whole += std::floor(e);
       frac += e - std::floor(e);
       if (frac > 1.0) {
@@ -117,7 +123,8 @@ void Population::epoch(Rng& rng) {
     return organisms_[static_cast<std::size_t>(a->members.front())].fitness >
            organisms_[static_cast<std::size_t>(b->members.front())].fitness;
   });
-  const double best_now = organisms_[static_cast<std::size_t>(ranked.front()->members.front())].fitness;
+  const double best_now =
+      organisms_[static_cast<std::size_t>(ranked.front()->members.front())].fitness;
   organisms_[static_cast<std::size_t>(ranked.front()->members.front())].champion = true;
   if (best_now > highest_fitness_) {
     highest_fitness_ = best_now;
@@ -159,17 +166,21 @@ void Population::epoch(Rng& rng) {
     }
   }
   // Drop the parents: renumber children to 0.., remove representatives and empty species.
-  std::vector<Organism> children(std::make_move_iterator(organisms_.begin() + static_cast<std::ptrdiff_t>(old_count)),
-                                 std::make_move_iterator(organisms_.end()));
+  std::vector<Organism> children(
+      std::make_move_iterator(organisms_.begin() + static_cast<std::ptrdiff_t>(old_count)),
+      std::make_move_iterator(organisms_.end()));
   std::vector<Species> survivors;
   for (Species& s : next_species) {
     std::vector<int> members;
     for (int m : s.members)
-      if (static_cast<std::size_t>(m) >= old_count) members.push_back(m - static_cast<int>(old_count));
+      if (static_cast<std::size_t>(m) >= old_count)
+        members.push_back(m - static_cast<int>(old_count));
     if (members.empty()) continue;
     s.members = std::move(members);
-    if (s.novel) s.novel = false;
-    else ++s.age;
+    if (s.novel)
+      s.novel = false;
+    else
+      ++s.age;
     survivors.push_back(std::move(s));
   }
   organisms_ = std::move(children);
@@ -181,14 +192,17 @@ void Population::epoch(Rng& rng) {
 Genome Population::offspring_of(const Species& s, std::size_t index, Rng& rng, Innovations& inn) {
   std::vector<const Organism*> pool;
   for (int m : s.members)
-    if (!organisms_[static_cast<std::size_t>(m)].eliminate) pool.push_back(&organisms_[static_cast<std::size_t>(m)]);
+    if (!organisms_[static_cast<std::size_t>(m)].eliminate)
+      pool.push_back(&organisms_[static_cast<std::size_t>(m)]);
   const Organism& champ = organisms_[static_cast<std::size_t>(s.members.front())];
   const int super_left = s.super_champ_offspring - static_cast<int>(index);
   if (super_left > 0) {  // delta coding: all from the champion, the last one unchanged
     Genome g = champ.genome;
     if (super_left > 1) {
-      if (rng.bernoulli(0.8) || params_.p_add_link == 0.0) mutate_weights(g, params_, rng);
-      else mutate_add_link(g, inn, params_, rng);
+      if (rng.bernoulli(0.8) || params_.p_add_link == 0.0)
+        mutate_weights(g, params_, rng);
+      else
+        mutate_add_link(g, inn, params_, rng);
     }
     return g;
   }
@@ -209,7 +223,8 @@ Genome Population::offspring_of(const Species& s, std::size_t index, Rng& rng, I
     });
     for (int tries = 0; tries < 5; ++tries) {
       const double z = std::min(rng.normal() / 4.0, 1.0);
-      const auto k = static_cast<std::size_t>(std::lround(std::max(z, 0.0) * static_cast<double>(ranked.size() - 1)));
+      const auto k = static_cast<std::size_t>(
+          std::lround(std::max(z, 0.0) * static_cast<double>(ranked.size() - 1)));
       if (ranked[k] != &s) {
         dad = &organisms_[static_cast<std::size_t>(ranked[k]->members.front())];
         break;
@@ -234,8 +249,12 @@ Json Population::to_json() const {
   Json organisms = Json::array(), species = Json::array();
   for (const Organism& o : organisms_) organisms.push_back(genome_to_json(o.genome));
   for (const Species& s : species_)
-    species.push_back({{"id", s.id}, {"age", s.age}, {"age_of_last_improvement", s.age_of_last_improvement},
-                       {"best_fitness_ever", s.best_fitness_ever}, {"novel", s.novel}, {"obliterate", s.obliterate},
+    species.push_back({{"id", s.id},
+                       {"age", s.age},
+                       {"age_of_last_improvement", s.age_of_last_improvement},
+                       {"best_fitness_ever", s.best_fitness_ever},
+                       {"novel", s.novel},
+                       {"obliterate", s.obliterate},
                        {"members", s.members}});
   return Json{{"generation", generation_},
               {"next_innovation", innovations_.next_innovation()},
@@ -251,42 +270,58 @@ Json Population::to_json() const {
 void Population::load_json(const Json& doc, int inputs, int outputs, std::string_view src) {
   constexpr long kMax = std::numeric_limits<int>::max();
   const std::string w = "neat population: ";
-  auto integer = [&](const char* key, long lo, long hi) { return json_integer(json_field(doc, key, src, w), src, w + key, lo, hi); };
+  auto integer = [&](const char* key, long lo, long hi) {
+    return json_integer(json_field(doc, key, src, w), src, w + key, lo, hi);
+  };
   generation_ = static_cast<int>(integer("generation", 1, kMax));
-  innovations_ = Innovations(static_cast<int>(integer("next_innovation", 1, kMax)), static_cast<int>(integer("next_node", 1, kMax)));
+  innovations_ = Innovations(static_cast<int>(integer("next_innovation", 1, kMax)),
+                             static_cast<int>(integer("next_node", 1, kMax)));
   next_species_ = static_cast<int>(integer("next_species", 1, kMax));
-  next_genome_ = static_cast<std::uint64_t>(integer("next_genome", 1, std::numeric_limits<long>::max()));
-  highest_fitness_ = json_number(json_field(doc, "highest_fitness", src, w), src, w + "highest_fitness", 0, 1e300);
+  next_genome_ =
+      static_cast<std::uint64_t>(integer("next_genome", 1, std::numeric_limits<long>::max()));
+  highest_fitness_ =
+      json_number(json_field(doc, "highest_fitness", src, w), src, w + "highest_fitness", 0, 1e300);
   highest_last_changed_ = static_cast<int>(integer("highest_last_changed", 0, kMax));
   organisms_.clear();
   const Json& orgs = json_field(doc, "organisms", src, w);
   if (!orgs.is_array() || static_cast<int>(orgs.size()) != params_.population)
-    json_error(src, w + "'organisms' must hold neat.population = " + std::to_string(params_.population) + " genomes");
+    json_error(src, w + "'organisms' must hold neat.population = " +
+                        std::to_string(params_.population) + " genomes");
   for (std::size_t k = 0; k < orgs.size(); ++k) {
     Organism o;
-    o.genome = genome_from_json(orgs[k], inputs, outputs, src, w + "organisms[" + std::to_string(k) + "]: ");
-    if (o.genome.id >= next_genome_) json_error(src, w + "'next_genome' is not above every genome id");
+    o.genome = genome_from_json(orgs[k], inputs, outputs, src,
+                                w + "organisms[" + std::to_string(k) + "]: ");
+    if (o.genome.id >= next_genome_)
+      json_error(src, w + "'next_genome' is not above every genome id");
     organisms_.push_back(std::move(o));
   }
   species_.clear();
   std::vector<char> placed(organisms_.size(), 0);
   for (const Json& js : json_field(doc, "species", src, w)) {
     Species s;
-    s.id = static_cast<int>(json_integer(json_field(js, "id", src, w), src, w + "species id", 1, kMax));
-    s.age = static_cast<int>(json_integer(json_field(js, "age", src, w), src, w + "species age", 0, kMax));
-    s.age_of_last_improvement = static_cast<int>(json_integer(json_field(js, "age_of_last_improvement", src, w), src, w + "age_of_last_improvement", 0, kMax));
-    s.best_fitness_ever = json_number(json_field(js, "best_fitness_ever", src, w), src, w + "best_fitness_ever", 0, 1e300);
+    s.id = static_cast<int>(
+        json_integer(json_field(js, "id", src, w), src, w + "species id", 1, kMax));
+    s.age = static_cast<int>(
+        json_integer(json_field(js, "age", src, w), src, w + "species age", 0, kMax));
+    s.age_of_last_improvement =
+        static_cast<int>(json_integer(json_field(js, "age_of_last_improvement", src, w), src,
+                                      w + "age_of_last_improvement", 0, kMax));
+    s.best_fitness_ever = json_number(json_field(js, "best_fitness_ever", src, w), src,
+                                      w + "best_fitness_ever", 0, 1e300);
     s.novel = json_boolean(json_field(js, "novel", src, w), src, w + "novel");
     s.obliterate = json_boolean(json_field(js, "obliterate", src, w), src, w + "obliterate");
     for (const Json& m : json_field(js, "members", src, w)) {
-      const long i = json_integer(m, src, w + "species member", 0, static_cast<long>(organisms_.size()) - 1);
-      if (placed[static_cast<std::size_t>(i)]++) json_error(src, w + "an organism is in two species");
+      const long i =
+          json_integer(m, src, w + "species member", 0, static_cast<long>(organisms_.size()) - 1);
+      if (placed[static_cast<std::size_t>(i)]++)
+        json_error(src, w + "an organism is in two species");
       s.members.push_back(static_cast<int>(i));
     }
     if (s.members.empty()) json_error(src, w + "a species has no members");
     species_.push_back(std::move(s));
   }
-  if (std::find(placed.begin(), placed.end(), 0) != placed.end()) json_error(src, w + "an organism is in no species");
+  if (std::find(placed.begin(), placed.end(), 0) != placed.end())
+    json_error(src, w + "an organism is in no species");
 }
 
 }  // namespace testbed::neat

@@ -6,9 +6,8 @@
 // coding, the every-30-generations obliteration (a switch), champion clones for species
 // with more than five offspring, offspring speciated at birth.
 #include <cstdint>
-#include <vector>
-
 #include <string_view>
+#include <vector>
 
 #include "core/json_file.hpp"
 #include "core/rng.hpp"
@@ -42,7 +41,8 @@ class Population {
   // N copies of the start genome with fresh weights, speciated.
   Population(int inputs, int outputs, const Params& params, Rng& rng);
   // Restored from a checkpoint (to_json); errors name `source`.
-  Population(const Params& params, const Json& doc, int inputs, int outputs, std::string_view source);
+  Population(const Params& params, const Json& doc, int inputs, int outputs,
+             std::string_view source);
 
   std::vector<Organism>& organisms() { return organisms_; }
   const std::vector<Organism>& organisms() const { return organisms_; }

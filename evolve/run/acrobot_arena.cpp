@@ -14,7 +14,8 @@ acrobot::PointPopulation initial_points(int size, std::uint64_t seed) {
 constexpr std::uint64_t kHangingPoint = 0;
 }  // namespace
 
-AcrobotArena::AcrobotArena(const acrobot::Params& params, const AcrobotFitness& fitness, std::uint64_t seed)
+AcrobotArena::AcrobotArena(const acrobot::Params& params, const AcrobotFitness& fitness,
+                           std::uint64_t seed)
     : task_(params), fitness_(fitness), seed_(seed), points_(initial_points(fitness.points, seed)) {
   for (int i = 0; i < fitness.points; ++i) point_ids_.push_back(next_point_id_++);
 }
@@ -29,7 +30,8 @@ Evaluation AcrobotArena::evaluate(const Contestants& who, int, int, GamePool& po
       if (seen.contains(point)) return;
       const auto a = s.as_array();
       // The acrobot is deterministic; the stream is passed for the interface's sake.
-      jobs.push_back(GameJob{c, {a.begin(), a.end()}, stream_key(seed_, {kTrainGameStream, id, point})});
+      jobs.push_back(
+          GameJob{c, {a.begin(), a.end()}, stream_key(seed_, {kTrainGameStream, id, point})});
       job_point.push_back(point);
     };
     add(kHangingPoint, acrobot::hanging());
@@ -39,7 +41,8 @@ Evaluation AcrobotArena::evaluate(const Contestants& who, int, int, GamePool& po
   Evaluation e;
   tally(who, jobs, results, e);
   for (std::size_t i = 0; i < jobs.size(); ++i)
-    outcomes_[who.id(jobs[i].contestant)][job_point[i]] = static_cast<int>(results[i].outcome.decisions);
+    outcomes_[who.id(jobs[i].contestant)][job_point[i]] =
+        static_cast<int>(results[i].outcome.decisions);
   for (std::size_t c = 0; c < who.size(); ++c) e.score[who.id(c)] = eq2(who.id(c));
   if (!fitness_.competitive) {
     e.selection = e.score;
@@ -81,7 +84,8 @@ double AcrobotArena::solved_share(Id host) const {
 
 void AcrobotArena::after_selection(const std::vector<Id>& removed, int level, int generation) {
   for (Id id : removed) outcomes_.erase(id);
-  Rng rng = Rng::stream(seed_, {kPointStream, static_cast<std::uint64_t>(level) + 1, static_cast<std::uint64_t>(generation)});
+  Rng rng = Rng::stream(seed_, {kPointStream, static_cast<std::uint64_t>(level) + 1,
+                                static_cast<std::uint64_t>(generation)});
   for (int k : points_.replace(fitness_.point_gap, rng)) {
     const std::uint64_t old = point_ids_[static_cast<std::size_t>(k)];
     for (auto& [host, o] : outcomes_) o.erase(old);
@@ -107,29 +111,38 @@ Json AcrobotArena::save() const {
 void AcrobotArena::load(const Json& state, std::string_view source) {
   const Json& points = json_field(state, "points", source, "arena: ");
   if (!points.is_array() || static_cast<int>(points.size()) != fitness_.points)
-    json_error(source, "arena: 'points' must hold fitness.points = " + std::to_string(fitness_.points) + " points");
+    json_error(source, "arena: 'points' must hold fitness.points = " +
+                           std::to_string(fitness_.points) + " points");
   std::vector<acrobot::State> states;
   point_ids_.clear();
   for (const Json& p : points) {
-    point_ids_.push_back(static_cast<std::uint64_t>(json_integer(json_field(p, "id", source, "arena point: "), source,
-                                                                 "arena point id", 1, std::numeric_limits<long>::max())));
+    point_ids_.push_back(static_cast<std::uint64_t>(
+        json_integer(json_field(p, "id", source, "arena point: "), source, "arena point id", 1,
+                     std::numeric_limits<long>::max())));
     const Json& s = json_field(p, "state", source, "arena point: ");
-    if (!s.is_array() || s.size() != 4) json_error(source, "arena point: 'state' must hold 4 numbers");
+    if (!s.is_array() || s.size() != 4)
+      json_error(source, "arena point: 'state' must hold 4 numbers");
     std::array<double, 4> a{};
-    for (std::size_t i = 0; i < 4; ++i) a[i] = json_number(s[i], source, "arena point state", -1e6, 1e6);
+    for (std::size_t i = 0; i < 4; ++i)
+      a[i] = json_number(s[i], source, "arena point state", -1e6, 1e6);
     states.push_back(acrobot::State::from_array(a));
   }
   points_ = acrobot::PointPopulation(std::move(states));
   next_point_id_ = static_cast<std::uint64_t>(
-      json_integer(json_field(state, "next_point_id", source, "arena: "), source, "next_point_id", 1, std::numeric_limits<long>::max()));
+      json_integer(json_field(state, "next_point_id", source, "arena: "), source, "next_point_id",
+                   1, std::numeric_limits<long>::max()));
   outcomes_.clear();
   for (const Json& h : json_field(state, "outcomes", source, "arena: ")) {
-    auto& o = outcomes_[static_cast<Id>(json_integer(json_field(h, "host", source, "arena: "), source, "arena host", 1,
-                                                          std::numeric_limits<long>::max()))];
+    auto& o =
+        outcomes_[static_cast<Id>(json_integer(json_field(h, "host", source, "arena: "), source,
+                                               "arena host", 1, std::numeric_limits<long>::max()))];
     for (const Json& entry : json_field(h, "outcomes", source, "arena: ")) {
-      if (!entry.is_array() || entry.size() != 2) json_error(source, "arena: an outcome must be [point id, decisions]");
-      o[static_cast<std::uint64_t>(json_integer(entry[0], source, "arena outcome point", 0, std::numeric_limits<long>::max()))] =
-          static_cast<int>(json_integer(entry[1], source, "arena outcome decisions", 0, task_.params().max_decisions));
+      if (!entry.is_array() || entry.size() != 2)
+        json_error(source, "arena: an outcome must be [point id, decisions]");
+      o[static_cast<std::uint64_t>(json_integer(entry[0], source, "arena outcome point", 0,
+                                                std::numeric_limits<long>::max()))] =
+          static_cast<int>(json_integer(entry[1], source, "arena outcome decisions", 0,
+                                        task_.params().max_decisions));
     }
   }
 }

@@ -2,7 +2,8 @@
 
 namespace testbed::run {
 
-void tally(const Contestants& who, std::span<const GameJob> jobs, std::span<const GameResult> results, Evaluation& e) {
+void tally(const Contestants& who, std::span<const GameJob> jobs,
+           std::span<const GameResult> results, Evaluation& e) {
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     const GameResult& r = results[i];
     ++e.games;

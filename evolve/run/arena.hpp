@@ -32,9 +32,9 @@ enum StreamTag : std::uint64_t {
 using Id = std::uint64_t;
 
 struct Evaluation {
-  std::map<Id, double> selection;  // what selection ranks (shared or raw)
-  std::map<Id, double> score;      // what reports show (raw)
-  std::map<Id, std::set<Id>> notes;  // per contestant, what its policies reported
+  std::map<Id, double> selection;           // what selection ranks (shared or raw)
+  std::map<Id, double> score;               // what reports show (raw)
+  std::map<Id, std::set<Id>> notes;         // per contestant, what its policies reported
   std::vector<std::vector<double>> states;  // one observation per game, in job order
   long games = 0;
   std::int64_t decisions = 0;
@@ -46,7 +46,8 @@ class Arena {
   virtual ~Arena() = default;
   virtual const Task& task() const = 0;
   // Plays what the contestants need at (level, generation) and scores every one.
-  virtual Evaluation evaluate(const Contestants& who, int level, int generation, GamePool& pool) = 0;
+  virtual Evaluation evaluate(const Contestants& who, int level, int generation,
+                              GamePool& pool) = 0;
   // After selection removed `removed`: forget them; the acrobot also replaces points.
   virtual void after_selection(const std::vector<Id>& removed, int level, int generation) = 0;
   // A new level starts: nothing learned about the previous level's individuals carries over.
@@ -57,6 +58,7 @@ class Arena {
 
 // Collects what every arena reports from a batch of game results: games, decisions,
 // simulated time, notes per contestant and the last observations.
-void tally(const Contestants& who, std::span<const GameJob> jobs, std::span<const GameResult> results, Evaluation& e);
+void tally(const Contestants& who, std::span<const GameJob> jobs,
+           std::span<const GameResult> results, Evaluation& e);
 
 }  // namespace testbed::run

@@ -17,7 +17,8 @@ class Contestants {
   virtual std::uint64_t id(std::size_t i) const = 0;
   // A policy for one game of contestant i. `notes`, when not null, receives what the
   // policy reports while it plays (SBB: the members that won a bid).
-  virtual std::unique_ptr<Policy> policy(std::size_t i, std::vector<std::uint64_t>* notes) const = 0;
+  virtual std::unique_ptr<Policy> policy(std::size_t i,
+                                         std::vector<std::uint64_t>* notes) const = 0;
 };
 
 }  // namespace testbed::run

@@ -20,8 +20,8 @@ struct GameJob {
 
 struct GameResult {
   Outcome outcome;
-  std::vector<std::uint64_t> notes;       // what the policy reported, ascending, unique
-  std::vector<double> last_observation;   // for the bid-profile archive
+  std::vector<std::uint64_t> notes;      // what the policy reported, ascending, unique
+  std::vector<double> last_observation;  // for the bid-profile archive
 };
 
 class GamePool {

@@ -19,29 +19,34 @@ std::vector<double> normalised_end_state(std::span<const double> e, const keepaw
   return out;
 }
 
-KeepawayArena::KeepawayArena(const keepaway::Params& params, const KeepawayFitness& fitness, std::uint64_t seed,
-                             int threads)
+KeepawayArena::KeepawayArena(const keepaway::Params& params, const KeepawayFitness& fitness,
+                             std::uint64_t seed, int threads)
     : task_(params), fitness_(fitness), seed_(seed), threads_(threads) {}
 
-Evaluation KeepawayArena::evaluate(const Contestants& who, int level, int generation, GamePool& pool) {
+Evaluation KeepawayArena::evaluate(const Contestants& who, int level, int generation,
+                                   GamePool& pool) {
   std::vector<GameJob> jobs;
   for (std::size_t c = 0; c < who.size(); ++c) {
     const Id id = who.id(c);
     const auto& history = histories_[id];
     const int n = fitness_.sliding ? fitness_.games
-                                   : std::min(fitness_.games, fitness_.history - static_cast<int>(history.size()));
+                                   : std::min(fitness_.games,
+                                              fitness_.history - static_cast<int>(history.size()));
     for (int g = 0; g < n; ++g)
-      jobs.push_back(GameJob{c, {},
+      jobs.push_back(GameJob{c,
+                             {},
                              stream_key(seed_, {kTrainGameStream, static_cast<std::uint64_t>(level),
-                                                static_cast<std::uint64_t>(generation), id, static_cast<std::uint64_t>(g)})});
+                                                static_cast<std::uint64_t>(generation), id,
+                                                static_cast<std::uint64_t>(g)})});
   }
   const std::vector<GameResult> results = pool.play(who, jobs);
   Evaluation e;
   tally(who, jobs, results, e);
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     auto& history = histories_[who.id(jobs[i].contestant)];
-    history.push_back(sbb::Game{results[i].outcome.reward,
-                                normalised_end_state(results[i].outcome.terminal_state, task_.params())});
+    history.push_back(
+        sbb::Game{results[i].outcome.reward,
+                  normalised_end_state(results[i].outcome.terminal_state, task_.params())});
     if (static_cast<int>(history.size()) > fitness_.history) history.erase(history.begin());
   }
   std::vector<std::span<const sbb::Game>> spans;
@@ -69,7 +74,8 @@ Json KeepawayArena::save() const {
   Json hosts = Json::array();
   for (const auto& [id, history] : histories_) {
     Json games = Json::array();
-    for (const sbb::Game& g : history) games.push_back({{"reward", g.reward}, {"end_state", g.end_state}});
+    for (const sbb::Game& g : history)
+      games.push_back({{"reward", g.reward}, {"end_state", g.end_state}});
     hosts.push_back({{"host", id}, {"games", games}});
   }
   return Json{{"histories", hosts}};
@@ -81,18 +87,23 @@ void KeepawayArena::load(const Json& state, std::string_view source) {
   if (!hosts.is_array()) json_error(source, "arena: 'histories' must be an array");
   const auto dims = static_cast<std::size_t>(task_.params().num_end_state_vars());
   for (const Json& h : hosts) {
-    const auto id = static_cast<Id>(json_integer(json_field(h, "host", source, "arena: "), source, "arena host", 1,
-                                                      std::numeric_limits<long>::max()));
+    const auto id =
+        static_cast<Id>(json_integer(json_field(h, "host", source, "arena: "), source, "arena host",
+                                     1, std::numeric_limits<long>::max()));
     auto& history = histories_[id];
     for (const Json& g : json_field(h, "games", source, "arena: ")) {
       sbb::Game game;
-      game.reward = json_number(json_field(g, "reward", source, "arena game: "), source, "arena game reward", 0, 1e12);
+      game.reward = json_number(json_field(g, "reward", source, "arena game: "), source,
+                                "arena game reward", 0, 1e12);
       const Json& es = json_field(g, "end_state", source, "arena game: ");
-      if (!es.is_array() || es.size() != dims) json_error(source, "arena game: 'end_state' must hold " + std::to_string(dims) + " values");
-      for (const Json& v : es) game.end_state.push_back(json_number(v, source, "arena game end_state", 0, 1));
+      if (!es.is_array() || es.size() != dims)
+        json_error(source, "arena game: 'end_state' must hold " + std::to_string(dims) + " values");
+      for (const Json& v : es)
+        game.end_state.push_back(json_number(v, source, "arena game end_state", 0, 1));
       history.push_back(std::move(game));
     }
-    if (static_cast<int>(history.size()) > fitness_.history) json_error(source, "arena: a history is longer than fitness.history");
+    if (static_cast<int>(history.size()) > fitness_.history)
+      json_error(source, "arena: a history is longer than fitness.history");
   }
 }
 

@@ -15,11 +15,13 @@ namespace testbed::run {
 
 // The end state scaled to [0, 1]: distances to the centre by the half-diagonal, between
 // keepers by the diagonal (spec 9.4), clamped (players can end just outside).
-std::vector<double> normalised_end_state(std::span<const double> end_state, const keepaway::Params& p);
+std::vector<double> normalised_end_state(std::span<const double> end_state,
+                                         const keepaway::Params& p);
 
 class KeepawayArena final : public Arena {
  public:
-  KeepawayArena(const keepaway::Params& params, const KeepawayFitness& fitness, std::uint64_t seed, int threads);
+  KeepawayArena(const keepaway::Params& params, const KeepawayFitness& fitness, std::uint64_t seed,
+                int threads);
   const Task& task() const override { return task_; }
   Evaluation evaluate(const Contestants& who, int level, int generation, GamePool& pool) override;
   void after_selection(const std::vector<Id>& removed, int level, int generation) override;

@@ -47,7 +47,8 @@ class Learner {
   // The level just finished; the next one starts (SBB freezes its library).
   virtual void next_level() = 0;
   // Writes individual `id` of the current population as a standalone policy file.
-  virtual void save_policy(Id id, const std::filesystem::path& file, const Json& training) const = 0;
+  virtual void save_policy(Id id, const std::filesystem::path& file,
+                           const Json& training) const = 0;
   virtual Json save() const = 0;
   virtual void load(const Json& state, std::string_view source) = 0;
 };

@@ -1,9 +1,9 @@
 #include "evolve/run/learner_factory.hpp"
 
+#include "core/math.hpp"
 #include "evolve/run/neat_learner.hpp"
 #include "evolve/run/sarsa_learner.hpp"
 #include "evolve/run/sbb_learner.hpp"
-#include "core/math.hpp"
 #include "sims/keepaway/state_vars.hpp"
 
 namespace testbed::run {
@@ -15,7 +15,8 @@ namespace {
 // rates 8 pi and 18 pi, the velocity limits): 12 tilings of all four variables, 3 of
 // each triple, 2 of each pair, 3 of each single variable.
 sarsa::TileCoder acrobot_tile_coder(const acrobot::Params& p, int memory_bits) {
-  const double width[4] = {2 * kPi / 6, 2 * kPi / 6, 2 * p.model.max_dtheta1 / 6, 2 * p.model.max_dtheta2 / 6};
+  const double width[4] = {2 * kPi / 6, 2 * kPi / 6, 2 * p.model.max_dtheta1 / 6,
+                           2 * p.model.max_dtheta2 / 6};
   std::vector<sarsa::TilingGroup> groups;
   auto add = [&](std::vector<int> vars, int tilings) {
     std::vector<double> w;
@@ -40,13 +41,17 @@ sarsa::TileCoder acrobot_tile_coder(const acrobot::Params& p, int memory_bits) {
 std::unique_ptr<Learner> make_learner(const TrainConfig& c, const Task& task) {
   if (c.algorithm == Algorithm::neat) return std::make_unique<NeatLearner>(c.neat, task, c.seed);
   if (c.algorithm == Algorithm::sarsa && c.task == TaskKind::acrobot)
-    return std::make_unique<SarsaLearner>(c.sarsa, acrobot_tile_coder(c.acrobot, c.sarsa.memory_bits), 1, c.sarsa_episodes,
-                                          SarsaLearner::Convergence{c.sarsa_converge_tolerance, c.sarsa_converge_episodes},
-                                          SarsaLearner::Limits{c.sarsa_max_hours}, task, c.seed);
+    return std::make_unique<SarsaLearner>(
+        c.sarsa, acrobot_tile_coder(c.acrobot, c.sarsa.memory_bits), 1, c.sarsa_episodes,
+        SarsaLearner::Convergence{c.sarsa_converge_tolerance, c.sarsa_converge_episodes},
+        SarsaLearner::Limits{c.sarsa_max_hours}, task, c.seed);
   if (c.algorithm == Algorithm::sarsa)
     return std::make_unique<SarsaLearner>(
-        c.sarsa, sarsa::TileCoder::one_dimensional(keepaway::tile_widths(c.keepaway), c.sarsa.tilings, c.sarsa.memory_bits),
-        c.keepaway.keepers, c.sarsa_episodes, SarsaLearner::Convergence{}, SarsaLearner::Limits{c.sarsa_max_hours}, task, c.seed);
+        c.sarsa,
+        sarsa::TileCoder::one_dimensional(keepaway::tile_widths(c.keepaway), c.sarsa.tilings,
+                                          c.sarsa.memory_bits),
+        c.keepaway.keepers, c.sarsa_episodes, SarsaLearner::Convergence{},
+        SarsaLearner::Limits{c.sarsa_max_hours}, task, c.seed);
   return std::make_unique<SbbLearner>(c.sbb, task, c.seed);
 }
 

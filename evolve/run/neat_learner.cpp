@@ -24,14 +24,18 @@ class Genomes final : public Contestants {
   neat::Encoding encoding_;
 };
 
-neat::Encoding encoding(const neat::Params& p) { return p.sincos_inputs ? neat::Encoding::sincos : neat::Encoding::raw; }
+neat::Encoding encoding(const neat::Params& p) {
+  return p.sincos_inputs ? neat::Encoding::sincos : neat::Encoding::raw;
+}
 
 }  // namespace
 
 NeatLearner::NeatLearner(const neat::Params& params, const Task& task, std::uint64_t seed)
     : params_(params), task_(task), seed_(seed) {}
 
-int NeatLearner::inputs() const { return neat::encoded_size(encoding(params_), task_.observation_size()); }
+int NeatLearner::inputs() const {
+  return neat::encoded_size(encoding(params_), task_.observation_size());
+}
 
 void NeatLearner::start() {
   Rng rng = Rng::stream(seed_, {kBreedStream, 0, 0});
@@ -49,7 +53,8 @@ Json NeatLearner::generation(GenerationContext& ctx) {
   std::vector<Id> removed;
   for (const neat::Organism& o : evaluated_) {
     nodes += static_cast<double>(o.genome.nodes.size());
-    links += static_cast<double>(std::count_if(o.genome.links.begin(), o.genome.links.end(), [](const neat::LinkGene& l) { return l.enabled; }));
+    links += static_cast<double>(std::count_if(o.genome.links.begin(), o.genome.links.end(),
+                                               [](const neat::LinkGene& l) { return l.enabled; }));
     removed.push_back(o.genome.id);
   }
   const std::size_t species = population_->species().size();
@@ -62,19 +67,21 @@ Json NeatLearner::generation(GenerationContext& ctx) {
 
 void NeatLearner::next_level() { throw std::logic_error("NEAT has one level"); }
 
-void NeatLearner::save_policy(Id id, const std::filesystem::path& file, const Json& training) const {
+void NeatLearner::save_policy(Id id, const std::filesystem::path& file,
+                              const Json& training) const {
   for (const neat::Organism& o : evaluated_)
     if (o.genome.id == id)
-      return write_policy_file(file, o.genome, encoding(params_), task_.name(), task_.observation_size(), task_.num_actions(),
-                               training);
+      return write_policy_file(file, o.genome, encoding(params_), task_.name(),
+                               task_.observation_size(), task_.num_actions(), training);
   throw std::logic_error("NeatLearner::save_policy: no evaluated genome " + std::to_string(id));
 }
 
 Json NeatLearner::save() const { return Json{{"population", population_->to_json()}}; }
 
 void NeatLearner::load(const Json& state, std::string_view source) {
-  population_ = std::make_unique<neat::Population>(params_, json_field(state, "population", source, "learner: "), inputs(),
-                                                   task_.num_actions(), source);
+  population_ = std::make_unique<neat::Population>(
+      params_, json_field(state, "population", source, "learner: "), inputs(), task_.num_actions(),
+      source);
 }
 
 }  // namespace testbed::run

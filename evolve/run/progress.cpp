@@ -4,22 +4,28 @@
 
 namespace testbed::run {
 
-Progress::Progress(std::FILE* out, bool quiet) : out_(out), tty_(isatty(fileno(out)) != 0), quiet_(quiet) {}
+Progress::Progress(std::FILE* out, bool quiet)
+    : out_(out), tty_(isatty(fileno(out)) != 0), quiet_(quiet) {}
 
 namespace {
 std::string clock(double s) {
   char buf[32];
   const long t = static_cast<long>(s + 0.5);
-  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
-  else std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  if (t >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
   return buf;
 }
 }  // namespace
 
-void Progress::generation(const std::string& status, long done, long total, double elapsed_s, long done_at_start) {
+void Progress::generation(const std::string& status, long done, long total, double elapsed_s,
+                          long done_at_start) {
   if (quiet_) return;
   const long here = done - done_at_start;
-  const std::string eta = here > 0 ? clock(elapsed_s / static_cast<double>(here) * static_cast<double>(total - done)) : "?";
+  const std::string eta =
+      here > 0 ? clock(elapsed_s / static_cast<double>(here) * static_cast<double>(total - done))
+               : "?";
   if (tty_) {
     const int width = 24;
     const int filled = total > 0 ? static_cast<int>(width * done / total) : width;

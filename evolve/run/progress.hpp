@@ -11,7 +11,8 @@ class Progress {
   explicit Progress(std::FILE* out, bool quiet = false);
   // `done` and `total` generations over the whole run; `elapsed_s` wall time so far in
   // this invocation, for the ETA.
-  void generation(const std::string& status, long done, long total, double elapsed_s, long done_at_start);
+  void generation(const std::string& status, long done, long total, double elapsed_s,
+                  long done_at_start);
   // A line of its own (clears a status line first).
   void line(const std::string& text);
 

@@ -11,9 +11,11 @@ namespace testbed::run {
 namespace {
 
 // Contestant `index` plays game g on the stream (base, g).
-std::vector<Outcome> play(const Contestants& who, std::size_t index, int games, std::uint64_t base, GamePool& pool) {
+std::vector<Outcome> play(const Contestants& who, std::size_t index, int games, std::uint64_t base,
+                          GamePool& pool) {
   std::vector<GameJob> jobs;
-  for (int g = 0; g < games; ++g) jobs.push_back(GameJob{index, {}, stream_key(base, {static_cast<std::uint64_t>(g)})});
+  for (int g = 0; g < games; ++g)
+    jobs.push_back(GameJob{index, {}, stream_key(base, {static_cast<std::uint64_t>(g)})});
   std::vector<Outcome> outcomes;
   for (GameResult& r : pool.play(who, jobs)) outcomes.push_back(std::move(r.outcome));
   return outcomes;
@@ -23,8 +25,9 @@ std::vector<Outcome> play(const Contestants& who, std::size_t index, int games, 
 
 Champion keepaway_champion(const Contestants& who, int level, int generation, std::uint64_t seed,
                            const Protocol& protocol, GamePool& pool) {
-  const std::uint64_t protocol_key =
-      stream_key(seed, {kProtocolStream, static_cast<std::uint64_t>(level), static_cast<std::uint64_t>(generation)});
+  const std::uint64_t protocol_key = stream_key(
+      seed,
+      {kProtocolStream, static_cast<std::uint64_t>(level), static_cast<std::uint64_t>(generation)});
   Champion best;
   double best_mean = -1.0;
   for (std::size_t c = 0; c < who.size(); ++c) {
@@ -34,7 +37,8 @@ Champion keepaway_champion(const Contestants& who, int level, int generation, st
       best.index = c;
     }
   }
-  const EpisodeStats test = summarise(play(who, best.index, protocol.test_games, stream_key(seed, {kTestStream}), pool));
+  const EpisodeStats test =
+      summarise(play(who, best.index, protocol.test_games, stream_key(seed, {kTestStream}), pool));
   best.report = Json{{"phase", level + 1},
                      {"generation", generation},
                      {"host", who.id(best.index)},
@@ -45,24 +49,28 @@ Champion keepaway_champion(const Contestants& who, int level, int generation, st
 }
 
 Json keepaway_other_fields(const Contestants& who, std::size_t index, std::uint64_t seed,
-                           const keepaway::Params& trained_on, const Protocol& protocol, int threads) {
+                           const keepaway::Params& trained_on, const Protocol& protocol,
+                           int threads) {
   Json out = Json::array();
   for (double side : protocol.other_fields) {
     keepaway::Params p = trained_on;
     p.length = p.width = side;
     const keepaway::KeepawayTask task(p);
     GamePool pool(task, threads);
-    Json j = to_json(summarise(play(who, index, protocol.test_games, stream_key(seed, {kTestStream}), pool)));
+    Json j = to_json(
+        summarise(play(who, index, protocol.test_games, stream_key(seed, {kTestStream}), pool)));
     j["field_m"] = side;
     out.push_back(std::move(j));
   }
   return out;
 }
 
-Champion acrobot_champion(const Contestants& who, const AcrobotArena& arena, const std::map<std::uint64_t, double>& score,
-                          GamePool& pool) {
+Champion acrobot_champion(const Contestants& who, const AcrobotArena& arena,
+                          const std::map<std::uint64_t, double>& score, GamePool& pool) {
   std::size_t best = 0;
-  auto key = [&](std::size_t c) { return std::make_tuple(arena.solved_share(who.id(c)), score.at(who.id(c))); };
+  auto key = [&](std::size_t c) {
+    return std::make_tuple(arena.solved_share(who.id(c)), score.at(who.id(c)));
+  };
   for (std::size_t c = 1; c < who.size(); ++c)
     if (key(c) > key(best)) best = c;
   const acrobot::Params& params = static_cast<const acrobot::AcrobotTask&>(arena.task()).params();
@@ -86,7 +94,8 @@ Champion acrobot_champion(const Contestants& who, const AcrobotArena& arena, con
                   {"fitness", score.at(id)},
                   {"hanging_decisions", hanging.decisions},
                   {"hanging_solved", hanging.success},
-                  {"generalisation_solved", static_cast<double>(solved) / static_cast<double>(results.size() - 1)}};
+                  {"generalisation_solved",
+                   static_cast<double>(solved) / static_cast<double>(results.size() - 1)}};
   if (arena.played_points(id)) c.report["training_points_solved"] = arena.solved_share(id);
   return c;
 }

@@ -30,9 +30,10 @@ Champion keepaway_champion(const Contestants& who, int level, int generation, st
 // The final champion (contestant `index`) on each of protocol.other_fields (square
 // regions, in metres).
 Json keepaway_other_fields(const Contestants& who, std::size_t index, std::uint64_t seed,
-                           const keepaway::Params& trained_on, const Protocol& protocol, int threads);
+                           const keepaway::Params& trained_on, const Protocol& protocol,
+                           int threads);
 
-Champion acrobot_champion(const Contestants& who, const AcrobotArena& arena, const std::map<std::uint64_t, double>& score,
-                          GamePool& pool);
+Champion acrobot_champion(const Contestants& who, const AcrobotArena& arena,
+                          const std::map<std::uint64_t, double>& score, GamePool& pool);
 
 }  // namespace testbed::run

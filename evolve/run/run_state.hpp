@@ -31,7 +31,8 @@ struct RunState {
 inline constexpr int kCheckpointVersion = 1;
 
 // `config_hash` ties the checkpoint to its run's config.
-void save_checkpoint(const std::filesystem::path& file, const RunState& s, const std::string& config_hash);
+void save_checkpoint(const std::filesystem::path& file, const RunState& s,
+                     const std::string& config_hash);
 // Checks the format, the hash and the run's own fields; the learner and the arena
 // validate their parts when they load them. Errors name the file.
 RunState load_checkpoint(const std::filesystem::path& file, const std::string& config_hash);

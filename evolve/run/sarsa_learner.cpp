@@ -18,7 +18,9 @@ class FrozenValueFunction final : public Contestants {
   explicit FrozenValueFunction(const sarsa::Model& m) : model_(m) {}
   std::size_t size() const override { return 1; }
   std::uint64_t id(std::size_t) const override { return kLearnerId; }
-  std::unique_ptr<Policy> policy(std::size_t, std::vector<std::uint64_t>*) const override { return sarsa::frozen_policy(model_); }
+  std::unique_ptr<Policy> policy(std::size_t, std::vector<std::uint64_t>*) const override {
+    return sarsa::frozen_policy(model_);
+  }
 
  private:
   const sarsa::Model& model_;
@@ -26,9 +28,13 @@ class FrozenValueFunction final : public Contestants {
 
 }  // namespace
 
-SarsaLearner::SarsaLearner(const sarsa::Params& params, sarsa::TileCoder coder, int agents, int episodes_per_generation,
-                           Convergence convergence, Limits limits, const Task& task, std::uint64_t)
-    : episodes_(episodes_per_generation), convergence_(convergence), limits_(limits), task_(task),
+SarsaLearner::SarsaLearner(const sarsa::Params& params, sarsa::TileCoder coder, int agents,
+                           int episodes_per_generation, Convergence convergence, Limits limits,
+                           const Task& task, std::uint64_t)
+    : episodes_(episodes_per_generation),
+      convergence_(convergence),
+      limits_(limits),
+      task_(task),
       episode_(task.make_episode()) {
   model_.params = params;
   model_.num_actions = task.num_actions();
@@ -37,10 +43,13 @@ SarsaLearner::SarsaLearner(const sarsa::Params& params, sarsa::TileCoder coder, 
 }
 
 Json SarsaLearner::generation(GenerationContext& ctx) {
-  sarsa::SarsaAgents learners(model_.params, *model_.coder, model_.num_actions, model_.num_agents, model_.values, true);
+  sarsa::SarsaAgents learners(model_.params, *model_.coder, model_.num_actions, model_.num_agents,
+                              model_.values, true);
   std::vector<Outcome> outcomes;
   const std::uint64_t base = ctx.stream(kTrainGameStream).next();
-  const auto out_of_time = [&] { return limits_.max_hours > 0.0 && simulated_s_ >= 3600.0 * limits_.max_hours; };
+  const auto out_of_time = [&] {
+    return limits_.max_hours > 0.0 && simulated_s_ >= 3600.0 * limits_.max_hours;
+  };
   for (int e = 0; e < episodes_ && converged_after_ == 0 && !out_of_time(); ++e) {
     const std::uint64_t key = stream_key(base, {static_cast<std::uint64_t>(e)});
     learners.set_stream(Rng::stream(key, {1}));
@@ -48,7 +57,10 @@ Json SarsaLearner::generation(GenerationContext& ctx) {
     simulated_s_ += outcomes.back().simulated_s;
     ++episodes_done_;
     if (convergence_.episodes == 0) continue;
-    streak_ = std::abs(learners.episode_expected() - learners.episode_received()) < convergence_.tolerance ? streak_ + 1 : 0;
+    streak_ =
+        std::abs(learners.episode_expected() - learners.episode_received()) < convergence_.tolerance
+            ? streak_ + 1
+            : 0;
     if (streak_ >= convergence_.episodes) converged_after_ = episodes_done_;
   }
   ctx.played(kLearnerId, outcomes);
@@ -70,7 +82,8 @@ Json SarsaLearner::generation(GenerationContext& ctx) {
 void SarsaLearner::next_level() { throw std::logic_error("Sarsa has one level"); }
 
 void SarsaLearner::save_policy(Id, const std::filesystem::path& file, const Json& training) const {
-  write_policy_file(file, model_, task_.name(), task_.observation_size(), task_.num_actions(), training);
+  write_policy_file(file, model_, task_.name(), task_.observation_size(), task_.num_actions(),
+                    training);
 }
 
 Json SarsaLearner::save() const {
@@ -82,13 +95,18 @@ Json SarsaLearner::save() const {
 }
 
 void SarsaLearner::load(const Json& state, std::string_view source) {
-  model_ = sarsa::model_from_json(json_field(state, "model", source, "learner: "), task_.observation_size(),
-                                  task_.num_actions(), source, "learner model: ");
+  model_ = sarsa::model_from_json(json_field(state, "model", source, "learner: "),
+                                  task_.observation_size(), task_.num_actions(), source,
+                                  "learner model: ");
   constexpr long kMax = std::numeric_limits<long>::max();
-  streak_ = json_integer(json_field(state, "streak", source, "learner: "), source, "learner streak", 0, kMax);
-  episodes_done_ = json_integer(json_field(state, "episodes_done", source, "learner: "), source, "learner episodes_done", 0, kMax);
-  converged_after_ = json_integer(json_field(state, "converged_after", source, "learner: "), source, "learner converged_after", 0, kMax);
-  simulated_s_ = json_number(json_field(state, "simulated_s", source, "learner: "), source, "learner simulated_s", 0, 1e300);
+  streak_ = json_integer(json_field(state, "streak", source, "learner: "), source, "learner streak",
+                         0, kMax);
+  episodes_done_ = json_integer(json_field(state, "episodes_done", source, "learner: "), source,
+                                "learner episodes_done", 0, kMax);
+  converged_after_ = json_integer(json_field(state, "converged_after", source, "learner: "), source,
+                                  "learner converged_after", 0, kMax);
+  simulated_s_ = json_number(json_field(state, "simulated_s", source, "learner: "), source,
+                             "learner simulated_s", 0, 1e300);
 }
 
 }  // namespace testbed::run

@@ -24,8 +24,9 @@ class SarsaLearner final : public Learner {
     double max_hours = 0.0;  // 0: no limit
   };
   // `agents`: the keepers (1 for the acrobot).
-  SarsaLearner(const sarsa::Params& params, sarsa::TileCoder coder, int agents, int episodes_per_generation,
-               Convergence convergence, Limits limits, const Task& task, std::uint64_t seed);
+  SarsaLearner(const sarsa::Params& params, sarsa::TileCoder coder, int agents,
+               int episodes_per_generation, Convergence convergence, Limits limits,
+               const Task& task, std::uint64_t seed);
   void start() override {}
   Json generation(GenerationContext& ctx) override;
   void next_level() override;
@@ -37,7 +38,7 @@ class SarsaLearner final : public Learner {
   sarsa::Model model_;
   int episodes_;
   Convergence convergence_;
-  long streak_ = 0;          // consecutive episodes within the tolerance
+  long streak_ = 0;  // consecutive episodes within the tolerance
   long episodes_done_ = 0;
   long converged_after_ = 0;  // episodes to convergence, 0 while not converged
   Limits limits_;

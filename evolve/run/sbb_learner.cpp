@@ -24,7 +24,9 @@ constexpr long kMaxId = std::numeric_limits<long>::max();
 class Teams final : public Contestants {
  public:
   Teams(const sbb::Population& pop, int level, std::span<const std::vector<sbb::Team>> libraries)
-      : teams_(sbb::compile(pop)), level_(level), libraries_(libraries.first(static_cast<std::size_t>(level))) {}
+      : teams_(sbb::compile(pop)),
+        level_(level),
+        libraries_(libraries.first(static_cast<std::size_t>(level))) {}
   std::size_t size() const override { return teams_.size(); }
   std::uint64_t id(std::size_t i) const override { return teams_[i].host_id; }
   std::unique_ptr<Policy> policy(std::size_t i, std::vector<std::uint64_t>* notes) const override {
@@ -47,8 +49,11 @@ SbbLearner::SbbLearner(const sbb::Params& params, const Task& task, std::uint64_
 void SbbLearner::start() {
   auto episode = task_.make_episode();
   for (int e = 0; e < kArchiveSeedEpisodes; ++e) {
-    UniformRandomPolicy policy(task_.num_actions(), Rng::stream(seed_, {kSeedStatesStream, static_cast<std::uint64_t>(e), 1}));
-    rollout(*episode, policy, {}, Rng::stream(seed_, {kSeedStatesStream, static_cast<std::uint64_t>(e)}),
+    UniformRandomPolicy policy(
+        task_.num_actions(),
+        Rng::stream(seed_, {kSeedStatesStream, static_cast<std::uint64_t>(e), 1}));
+    rollout(*episode, policy, {},
+            Rng::stream(seed_, {kSeedStatesStream, static_cast<std::uint64_t>(e)}),
             [&](const Episode& ep) { archive_.add(ep.observation()); });
   }
 }
@@ -61,7 +66,8 @@ void SbbLearner::compile_libraries() {
 void SbbLearner::sample_archive(const Evaluation& e, const GenerationContext& ctx) {
   if (e.states.empty()) return;
   Rng rng = ctx.stream(kArchiveStream);
-  for (int k = 0; k < kArchiveSamplesPerGeneration; ++k) archive_.add(e.states[rng.below(e.states.size())]);
+  for (int k = 0; k < kArchiveSamplesPerGeneration; ++k)
+    archive_.add(e.states[rng.below(e.states.size())]);
 }
 
 Json SbbLearner::generation(GenerationContext& ctx) {
@@ -71,14 +77,16 @@ Json SbbLearner::generation(GenerationContext& ctx) {
   if (gen == 1) {
     population_ = sbb::Population{};
     population_.level = level_;
-    population_.num_actions = level_ == 0 ? task_.num_actions() : static_cast<int>(libraries_.back().hosts.size());
+    population_.num_actions =
+        level_ == 0 ? task_.num_actions() : static_cast<int>(libraries_.back().hosts.size());
     breeder.initialise(population_, gen, rng);
   } else {
     breeder.breed(population_, gen, rng);
   }
   const Evaluation& e = ctx.evaluate(Teams(population_, level_, compiled_));
   for (sbb::Host& h : population_.hosts)
-    if (auto it = e.notes.find(h.id); it != e.notes.end()) h.active.insert(it->second.begin(), it->second.end());
+    if (auto it = e.notes.find(h.id); it != e.notes.end())
+      h.active.insert(it->second.begin(), it->second.end());
   sample_archive(e, ctx);
   const std::vector<sbb::Id> removed = sbb::select(population_, e.selection, params_.gap);
   ctx.report(Teams(population_, level_, compiled_));
@@ -116,12 +124,14 @@ void SbbLearner::next_level() {
 
 void SbbLearner::save_policy(Id id, const std::filesystem::path& file, const Json& training) const {
   const sbb::PolicyModel model = sbb::PolicyModel::extract(population_, id, libraries_);
-  write_policy_file(file, model, task_.name(), task_.observation_size(), task_.num_actions(), training);
+  write_policy_file(file, model, task_.name(), task_.observation_size(), task_.num_actions(),
+                    training);
 }
 
 Json SbbLearner::save() const {
   Json libraries = Json::array();
-  for (const sbb::Population& p : libraries_) libraries.push_back(sbb::population_to_json(p, false));
+  for (const sbb::Population& p : libraries_)
+    libraries.push_back(sbb::population_to_json(p, false));
   Json archive = Json::array();
   for (const auto& point : archive_.points()) archive.push_back(point);
   return Json{{"level", level_},
@@ -135,10 +145,12 @@ Json SbbLearner::save() const {
 void SbbLearner::load(const Json& doc, std::string_view source) {
   const std::string src(source);
   const std::string w = "learner: ";
-  level_ = static_cast<int>(json_integer(json_field(doc, "level", src, w), src, "learner level", 0, 1));
-  ids_.next_host = static_cast<sbb::Id>(json_integer(json_field(doc, "next_host_id", src, w), src, "next_host_id", 1, kMaxId));
-  ids_.next_symbiont =
-      static_cast<sbb::Id>(json_integer(json_field(doc, "next_symbiont_id", src, w), src, "next_symbiont_id", 1, kMaxId));
+  level_ =
+      static_cast<int>(json_integer(json_field(doc, "level", src, w), src, "learner level", 0, 1));
+  ids_.next_host = static_cast<sbb::Id>(
+      json_integer(json_field(doc, "next_host_id", src, w), src, "next_host_id", 1, kMaxId));
+  ids_.next_symbiont = static_cast<sbb::Id>(json_integer(
+      json_field(doc, "next_symbiont_id", src, w), src, "next_symbiont_id", 1, kMaxId));
   const Json& libs = json_field(doc, "libraries", src, w);
   if (!libs.is_array() || static_cast<int>(libs.size()) != level_)
     json_error(src, "learner: 'libraries' must hold one frozen level per level below 'level'");
@@ -146,25 +158,30 @@ void SbbLearner::load(const Json& doc, std::string_view source) {
   int actions = task_.num_actions();
   const int inputs = task_.observation_size();
   for (std::size_t l = 0; l < libs.size(); ++l) {
-    libraries_.push_back(sbb::population_from_json(libs[l], static_cast<int>(l), actions, params_.registers, inputs, src,
+    libraries_.push_back(sbb::population_from_json(libs[l], static_cast<int>(l), actions,
+                                                   params_.registers, inputs, src,
                                                    "libraries[" + std::to_string(l) + "]: "));
     actions = static_cast<int>(libraries_.back().hosts.size());
-    if (actions < 2) json_error(src, "libraries[" + std::to_string(l) + "]: a library needs at least 2 hosts");
+    if (actions < 2)
+      json_error(src, "libraries[" + std::to_string(l) + "]: a library needs at least 2 hosts");
   }
-  population_ = sbb::population_from_json(json_field(doc, "population", src, w), level_, actions, params_.registers, inputs,
-                                          src, "population: ");
+  population_ = sbb::population_from_json(json_field(doc, "population", src, w), level_, actions,
+                                          params_.registers, inputs, src, "population: ");
   for (const sbb::Host& h : population_.hosts)
     if (h.id >= ids_.next_host) json_error(src, "'next_host_id' is not above every host id");
   for (const auto& [id, sym] : population_.symbionts)
-    if (id >= ids_.next_symbiont) json_error(src, "'next_symbiont_id' is not above every symbiont id");
+    if (id >= ids_.next_symbiont)
+      json_error(src, "'next_symbiont_id' is not above every symbiont id");
   archive_ = sbb::ProfileArchive(params_.profile_points);
   const Json& archive = json_field(doc, "profile_archive", src, w);
   if (!archive.is_array()) json_error(src, "'profile_archive' must be an array of states");
   for (const Json& point : archive) {
     if (!point.is_array() || static_cast<int>(point.size()) != inputs)
-      json_error(src, "profile_archive: every state must hold " + std::to_string(inputs) + " numbers");
+      json_error(src,
+                 "profile_archive: every state must hold " + std::to_string(inputs) + " numbers");
     std::vector<double> v;
-    for (const Json& x : point) v.push_back(json_number(x, src, "profile_archive value", -1e300, 1e300));
+    for (const Json& x : point)
+      v.push_back(json_number(x, src, "profile_archive value", -1e300, 1e300));
     archive_.add(v);
   }
   compile_libraries();

@@ -32,16 +32,16 @@ struct KeepawayFitness {
 };
 
 struct AcrobotFitness {
-  int points = 60;      // P, besides the fixed hanging start
-  int point_gap = 10;   // Pgap, replaced per generation with uniform probability
+  int points = 60;           // P, besides the fixed hanging start
+  int point_gap = 10;        // Pgap, replaced per generation with uniform probability
   bool competitive = false;  // false: seed 001 Eq. 2; true: SBB competitive sharing
   double alpha = 1.0;
 };
 
 struct Protocol {
-  std::vector<double> report_at{1, 125, 250};  // generations of each phase
-  int host_games = 100;   // every host, at a reporting point
-  int test_games = 1000;  // the best of them
+  std::vector<double> report_at{1, 125, 250};    // generations of each phase
+  int host_games = 100;                          // every host, at a reporting point
+  int test_games = 1000;                         // the best of them
   std::vector<double> other_fields{15, 25, 30};  // final champion, no retraining
 };
 
@@ -56,7 +56,7 @@ struct TrainConfig {
   sbb::Params sbb;
   neat::Params neat;
   sarsa::Params sarsa;
-  int sarsa_episodes = 100;  // learning episodes per generation
+  int sarsa_episodes = 100;      // learning episodes per generation
   double sarsa_max_hours = 0.0;  // stop after this much simulated learning time (0: no limit)
   double sarsa_converge_tolerance = 0.1;  // acrobot (seed 001): |expected - received return|
   int sarsa_converge_episodes = 50;       // ... for this many consecutive episodes

@@ -43,7 +43,8 @@ ParsedConfig parse_config(const std::string& text, const std::string& source) {
 }
 
 std::unique_ptr<Arena> make_arena(const TrainConfig& c, int threads) {
-  if (c.task == TaskKind::keepaway) return std::make_unique<KeepawayArena>(c.keepaway, c.keepaway_fitness, c.seed, threads);
+  if (c.task == TaskKind::keepaway)
+    return std::make_unique<KeepawayArena>(c.keepaway, c.keepaway_fitness, c.seed, threads);
   return std::make_unique<AcrobotArena>(c.acrobot, c.acrobot_fitness, c.seed);
 }
 
@@ -72,13 +73,20 @@ class Trainer : public GenerationContext {
   int generation() const override { return gen_; }
   const Evaluation& evaluate(const Contestants& who) override;
   const Evaluation& played(Id id, const std::vector<Outcome>& outcomes) override;
-  bool last_of_level() const override { return gen_ == c_.generations || budget_spent() || learner_done_; }
-  bool final() const override { return last_of_level() && (s_->level + 1 == c_.levels || budget_spent() || learner_done_); }
+  bool last_of_level() const override {
+    return gen_ == c_.generations || budget_spent() || learner_done_;
+  }
+  bool final() const override {
+    return last_of_level() && (s_->level + 1 == c_.levels || budget_spent() || learner_done_);
+  }
   void finish_run() override { learner_done_ = true; }
   void report(const Contestants& who) override;
-  void forget(const std::vector<Id>& removed) override { arena_->after_selection(removed, s_->level, gen_); }
+  void forget(const std::vector<Id>& removed) override {
+    arena_->after_selection(removed, s_->level, gen_);
+  }
   Rng stream(std::uint64_t purpose) const override {
-    return Rng::stream(c_.seed, {purpose, static_cast<std::uint64_t>(s_->level), static_cast<std::uint64_t>(gen_)});
+    return Rng::stream(c_.seed, {purpose, static_cast<std::uint64_t>(s_->level),
+                                 static_cast<std::uint64_t>(gen_)});
   }
 
  private:
@@ -89,8 +97,12 @@ class Trainer : public GenerationContext {
   void write_summary(const std::string& status) const;
   long total_generations() const { return static_cast<long>(c_.levels) * c_.generations; }
   // When the run finishes, level and generation stay at its last generation.
-  long done_generations() const { return static_cast<long>(s_->level) * c_.generations + s_->generation; }
-  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  long done_generations() const {
+    return static_cast<long>(s_->level) * c_.generations + s_->generation;
+  }
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
 
   TrainConfig c_;
   Json task_keys_;
@@ -130,7 +142,8 @@ const Evaluation& Trainer::played(Id id, const std::vector<Outcome>& outcomes) {
     evaluation_.simulated_s += o.simulated_s;
     sum += o.reward;
   }
-  evaluation_.score[id] = evaluation_.selection[id] = outcomes.empty() ? 0.0 : sum / static_cast<double>(outcomes.size());
+  evaluation_.score[id] = evaluation_.selection[id] =
+      outcomes.empty() ? 0.0 : sum / static_cast<double>(outcomes.size());
   count();
   return evaluation_;
 }
@@ -148,29 +161,37 @@ void Trainer::report(const Contestants& who) {
   const int level = s_->level;
   Champion champ = c_.task == TaskKind::keepaway
                        ? keepaway_champion(who, level, gen_, c_.seed, c_.protocol, pool_)
-                       : acrobot_champion(who, static_cast<const AcrobotArena&>(*arena_), evaluation_.score, pool_);
+                       : acrobot_champion(who, static_cast<const AcrobotArena&>(*arena_),
+                                          evaluation_.score, pool_);
   champ.report["phase"] = level + 1;
   champ.report["generation"] = gen_;
   const std::string name = champion_name(level, gen_);
   champ.report["file"] = "champions/" + name;
   const Id id = who.id(champ.index);
   // The task's keys let `testbed eval` replay the policy on the task it was trained on.
-  const Json training{{"seed", c_.seed}, {"config_hash", hash_}, {"phase", level + 1}, {"generation", gen_},
-                      {"host", id}, {"task_config", task_keys_}};
+  const Json training{{"seed", c_.seed},    {"config_hash", hash_}, {"phase", level + 1},
+                      {"generation", gen_}, {"host", id},           {"task_config", task_keys_}};
   learner_->save_policy(id, opt_.dir / "champions" / name, training);
   char buf[256];
   if (c_.task == TaskKind::keepaway) {
     const Json& t = champ.report["test"];
-    std::snprintf(buf, sizeof buf, "phase %d gen %d champion: host %llu, %d-game mean %.2f s; %d test games %.2f +- %.2f s",
-                  level + 1, gen_, static_cast<unsigned long long>(id), c_.protocol.host_games,
-                  champ.report["host_games_mean_s"].get<double>(), c_.protocol.test_games, t["mean"].get<double>(),
-                  t["stderr"].get<double>());
+    std::snprintf(
+        buf, sizeof buf,
+        "phase %d gen %d champion: host %llu, %d-game mean %.2f s; %d test games %.2f +- %.2f s",
+        level + 1, gen_, static_cast<unsigned long long>(id), c_.protocol.host_games,
+        champ.report["host_games_mean_s"].get<double>(), c_.protocol.test_games,
+        t["mean"].get<double>(), t["stderr"].get<double>());
   } else {
-    const std::string points = champ.report.contains("training_points_solved")
-                                   ? "solves " + std::to_string(static_cast<int>(std::lround(100 * champ.report["training_points_solved"].get<double>()))) +
-                                         " % of training points; "
-                                   : "";
-    std::snprintf(buf, sizeof buf, "level %d champion: host %llu %shanging %s in %lld decisions; %.0f %% of generalisation starts",
+    const std::string points =
+        champ.report.contains("training_points_solved")
+            ? "solves " +
+                  std::to_string(static_cast<int>(
+                      std::lround(100 * champ.report["training_points_solved"].get<double>()))) +
+                  " % of training points; "
+            : "";
+    std::snprintf(buf, sizeof buf,
+                  "level %d champion: host %llu %shanging %s in %lld decisions; %.0f %% of "
+                  "generalisation starts",
                   level, static_cast<unsigned long long>(id), points.c_str(),
                   champ.report["hanging_solved"].get<bool>() ? "solved" : "not solved",
                   static_cast<long long>(champ.report["hanging_decisions"].get<std::int64_t>()),
@@ -179,10 +200,12 @@ void Trainer::report(const Contestants& who) {
   progress_.line(buf);
   if (final()) {
     if (c_.task == TaskKind::keepaway && !c_.protocol.other_fields.empty()) {
-      champ.report["other_fields"] = keepaway_other_fields(who, champ.index, c_.seed, c_.keepaway, c_.protocol, opt_.threads);
+      champ.report["other_fields"] =
+          keepaway_other_fields(who, champ.index, c_.seed, c_.keepaway, c_.protocol, opt_.threads);
       for (const Json& f : champ.report["other_fields"]) {
-        std::snprintf(buf, sizeof buf, "  final champion on %g m field: %.2f +- %.2f s", f["field_m"].get<double>(),
-                      f["mean"].get<double>(), f["stderr"].get<double>());
+        std::snprintf(buf, sizeof buf, "  final champion on %g m field: %.2f +- %.2f s",
+                      f["field_m"].get<double>(), f["mean"].get<double>(),
+                      f["stderr"].get<double>());
         progress_.line(buf);
       }
     }
@@ -217,8 +240,9 @@ void Trainer::log_generation(const Json& learner_fields) {
   if (!out) throw FileError((opt_.dir / "generations.jsonl").string() + ": cannot append");
   char buf[200];
   const char* unit = c_.task == TaskKind::keepaway ? " s" : "";
-  std::snprintf(buf, sizeof buf, "phase %d gen %d/%d: best %.2f%s, mean %.2f%s, %.1f sim h", s_->level + 1, gen_,
-                c_.generations, best, unit, mean, unit, s_->counters.simulated_s / 3600.0);
+  std::snprintf(buf, sizeof buf, "phase %d gen %d/%d: best %.2f%s, mean %.2f%s, %.1f sim h",
+                s_->level + 1, gen_, c_.generations, best, unit, mean, unit,
+                s_->counters.simulated_s / 3600.0);
   progress_.generation(buf, done_generations(), total_generations(), elapsed(), done_at_start_);
 }
 
@@ -228,29 +252,30 @@ void Trainer::write_summary(const std::string& status) const {
   Json final_champion;
   for (const Json& r : s.reports)
     if (r.contains("final")) final_champion = r;
-  write_json_file(opt_.dir / "summary.json",
-                  Json{{"format", "testbed-run-summary"},
-                       {"version", 1},
-                       {"status", status},
-                       {"task", task_name(c_.task)},
-                       {"algorithm", algorithm_name(c_.algorithm)},
-                       {"seed", c_.seed},
-                       {"config_hash", hash_},
-                       {"levels", c_.levels},
-                       {"generations_per_level", c_.generations},
-                       {"generations_done", done_generations()},
-                       {"games", s.counters.games},
-                       {"decisions", s.counters.decisions},
-                       {"decision_budget", c_.decision_budget},
-                       {"sim_hours", s.counters.simulated_s / 3600.0},
-                       {"wall_s", wall},
-                       {"games_per_s", wall > 0 ? static_cast<double>(s.counters.games) / wall : 0.0},
-                       {"x_realtime", wall > 0 ? s.counters.simulated_s / wall : 0.0},
-                       {"threads", opt_.threads},
-                       {"reports", s.reports},
-                       {"final_champion", final_champion},
-                       {"provenance", provenance()},
-                       {"libraries", library_versions()}});
+  write_json_file(
+      opt_.dir / "summary.json",
+      Json{{"format", "testbed-run-summary"},
+           {"version", 1},
+           {"status", status},
+           {"task", task_name(c_.task)},
+           {"algorithm", algorithm_name(c_.algorithm)},
+           {"seed", c_.seed},
+           {"config_hash", hash_},
+           {"levels", c_.levels},
+           {"generations_per_level", c_.generations},
+           {"generations_done", done_generations()},
+           {"games", s.counters.games},
+           {"decisions", s.counters.decisions},
+           {"decision_budget", c_.decision_budget},
+           {"sim_hours", s.counters.simulated_s / 3600.0},
+           {"wall_s", wall},
+           {"games_per_s", wall > 0 ? static_cast<double>(s.counters.games) / wall : 0.0},
+           {"x_realtime", wall > 0 ? s.counters.simulated_s / wall : 0.0},
+           {"threads", opt_.threads},
+           {"reports", s.reports},
+           {"final_champion", final_champion},
+           {"provenance", provenance()},
+           {"libraries", library_versions()}});
 }
 
 TrainStatus Trainer::run(RunState s, bool fresh) {
@@ -275,7 +300,8 @@ TrainStatus Trainer::run(RunState s, bool fresh) {
     log_generation(fields);
     if (end) {
       s.finished = true;
-      if (budget_spent()) progress_.line("decision budget of " + std::to_string(c_.decision_budget) + " spent");
+      if (budget_spent())
+        progress_.line("decision budget of " + std::to_string(c_.decision_budget) + " spent");
     } else if (last) {
       learner_->next_level();
       ++s.level;
@@ -292,8 +318,9 @@ TrainStatus Trainer::run(RunState s, bool fresh) {
     }
     if (stop) {
       write_summary("stopped");
-      progress_.line("stopped after phase " + std::to_string(s.level + 1) + " generation " + std::to_string(s.generation) +
-                     "; continue with: testbed train --resume " + opt_.dir.string());
+      progress_.line("stopped after phase " + std::to_string(s.level + 1) + " generation " +
+                     std::to_string(s.generation) + "; continue with: testbed train --resume " +
+                     opt_.dir.string());
       return TrainStatus::stopped;
     }
   }
@@ -316,13 +343,16 @@ void trim_generation_log(const fs::path& dir, long keep) {
 
 TrainStatus train_new(const std::string& config_toml, const TrainOptions& options) {
   if (fs::exists(options.dir))
-    throw UserError("run directory " + options.dir.string() +
-                    " already exists; choose another --out, or continue it with: testbed train --resume " + options.dir.string());
+    throw UserError(
+        "run directory " + options.dir.string() +
+        " already exists; choose another --out, or continue it with: testbed train --resume " +
+        options.dir.string());
   const fs::path config_file = options.dir / "config.toml";
   ParsedConfig config = parse_config(config_toml, config_file.string());
   std::error_code ec;
   fs::create_directories(options.dir / "champions", ec);
-  if (ec) throw FileError(options.dir.string() + ": cannot create the run directory: " + ec.message());
+  if (ec)
+    throw FileError(options.dir.string() + ": cannot create the run directory: " + ec.message());
   write_file_atomic(config_file, config_toml);
   Trainer trainer(std::move(config), content_hash(config_toml), options);
   return trainer.run(RunState{}, true);
@@ -330,7 +360,9 @@ TrainStatus train_new(const std::string& config_toml, const TrainOptions& option
 
 TrainStatus train_resume(const TrainOptions& options) {
   const fs::path config_file = options.dir / "config.toml";
-  if (!fs::exists(config_file)) throw FileError(config_file.string() + ": not found; is " + options.dir.string() + " a run directory?");
+  if (!fs::exists(config_file))
+    throw FileError(config_file.string() + ": not found; is " + options.dir.string() +
+                    " a run directory?");
   const std::string text = read_file(config_file);
   ParsedConfig config = parse_config(text, config_file.string());
   const std::string hash = content_hash(text);

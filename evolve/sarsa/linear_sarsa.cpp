@@ -10,16 +10,19 @@ TileCoder::TileCoder(std::vector<TilingGroup> groups, int memory_bits)
     : groups_(std::move(groups)), memory_bits_(memory_bits), mask_((1ull << memory_bits) - 1) {
   for (const TilingGroup& g : groups_) {
     if (g.vars.empty() || g.vars.size() > 8 || g.vars.size() != g.widths.size() || g.tilings < 1)
-      throw std::invalid_argument("TileCoder: a group needs 1 to 8 variables, one width each, and tilings");
+      throw std::invalid_argument(
+          "TileCoder: a group needs 1 to 8 variables, one width each, and tilings");
     for (double w : g.widths)
       if (!(w > 0.0)) throw std::invalid_argument("TileCoder: tile widths must be positive");
     per_action_ += static_cast<std::size_t>(g.tilings);
   }
 }
 
-TileCoder TileCoder::one_dimensional(const std::vector<double>& widths, int tilings, int memory_bits) {
+TileCoder TileCoder::one_dimensional(const std::vector<double>& widths, int tilings,
+                                     int memory_bits) {
   std::vector<TilingGroup> groups;
-  for (std::size_t v = 0; v < widths.size(); ++v) groups.push_back(TilingGroup{{static_cast<int>(v)}, tilings, {widths[v]}});
+  for (std::size_t v = 0; v < widths.size(); ++v)
+    groups.push_back(TilingGroup{{static_cast<int>(v)}, tilings, {widths[v]}});
   return TileCoder(std::move(groups), memory_bits);
 }
 
@@ -38,7 +41,8 @@ void TileCoder::tiles(std::span<const double> state, int action, std::uint32_t* 
     const std::size_t dims = std::min<std::size_t>(g.vars.size(), 8);
     // Cell indices in the grid n times finer than a tile.
     for (std::size_t d = 0; d < dims; ++d)
-      cells[d] = static_cast<std::int64_t>(std::floor(state[static_cast<std::size_t>(g.vars[d])] / g.widths[d] * static_cast<double>(n)));
+      cells[d] = static_cast<std::int64_t>(std::floor(state[static_cast<std::size_t>(g.vars[d])] /
+                                                      g.widths[d] * static_cast<double>(n)));
     for (std::int64_t j = 0; j < n; ++j) {
       for (std::size_t d = 0; d < dims; ++d) {
         // The tile of tiling j: the cells grouped n at a time, starting from the cell
@@ -47,22 +51,30 @@ void TileCoder::tiles(std::span<const double> state, int action, std::uint32_t* 
         tile[d] = cells[d] - (((cells[d] - base) % n) + n) % n;
       }
       std::uint64_t key = stream_key(static_cast<std::uint64_t>(tile[0]),
-                                     {static_cast<std::uint64_t>(gi), static_cast<std::uint64_t>(j), static_cast<std::uint64_t>(action)});
-      for (std::size_t d = 1; d < dims; ++d) key = stream_key(key, {static_cast<std::uint64_t>(tile[d])});
+                                     {static_cast<std::uint64_t>(gi), static_cast<std::uint64_t>(j),
+                                      static_cast<std::uint64_t>(action)});
+      for (std::size_t d = 1; d < dims; ++d)
+        key = stream_key(key, {static_cast<std::uint64_t>(tile[d])});
       *out++ = static_cast<std::uint32_t>(key & mask_);
     }
   }
 }
 
-SarsaAgents::SarsaAgents(const Params& params, const TileCoder& coder, int num_actions, int num_agents, ValueFunction& values,
-                         bool learning)
-    : params_(params), coder_(coder), num_actions_(num_actions), values_(values), learning_(learning),
+SarsaAgents::SarsaAgents(const Params& params, const TileCoder& coder, int num_actions,
+                         int num_agents, ValueFunction& values, bool learning)
+    : params_(params),
+      coder_(coder),
+      num_actions_(num_actions),
+      values_(values),
+      learning_(learning),
       agents_(static_cast<std::size_t>(num_agents)),
       tiles_(static_cast<std::size_t>(num_actions) * coder.tiles_per_action()),
       q_(static_cast<std::size_t>(num_actions)) {
   const std::size_t groups = params.shared ? 1 : static_cast<std::size_t>(num_agents);
-  if (values_.weights.empty()) values_.weights.assign(groups, std::vector<double>(std::size_t{1} << params.memory_bits, 0.0));
-  if (values_.weights.size() != groups) throw std::invalid_argument("SarsaAgents: weight sets do not match the agents");
+  if (values_.weights.empty())
+    values_.weights.assign(groups, std::vector<double>(std::size_t{1} << params.memory_bits, 0.0));
+  if (values_.weights.size() != groups)
+    throw std::invalid_argument("SarsaAgents: weight sets do not match the agents");
 }
 
 std::vector<double>& SarsaAgents::weights_of(int agent) {
@@ -79,7 +91,8 @@ double SarsaAgents::q(const std::vector<double>& w, int action) const {
 
 int SarsaAgents::select(std::span<const double> q) {
   const double epsilon = learning_ ? params_.epsilon : params_.frozen_epsilon;
-  if (epsilon > 0.0 && rng_.bernoulli(epsilon)) return static_cast<int>(rng_.below(static_cast<std::uint64_t>(num_actions_)));
+  if (epsilon > 0.0 && rng_.bernoulli(epsilon))
+    return static_cast<int>(rng_.below(static_cast<std::uint64_t>(num_actions_)));
   int best = 0, ties = 0;
   for (int a = 1; a < num_actions_; ++a) {
     if (q[static_cast<std::size_t>(a)] > q[static_cast<std::size_t>(best)]) {
@@ -99,7 +112,8 @@ void SarsaAgents::update(Agent& a, std::vector<double>& w, double delta) {
 }
 
 void SarsaAgents::begin_decision(int agent, double clock) {
-  if (agent < 0 || agent >= static_cast<int>(agents_.size())) throw std::out_of_range("SarsaAgents: no agent " + std::to_string(agent));
+  if (agent < 0 || agent >= static_cast<int>(agents_.size()))
+    throw std::out_of_range("SarsaAgents: no agent " + std::to_string(agent));
   current_ = agent;
   clock_ = clock;
 }
@@ -108,13 +122,15 @@ int SarsaAgents::act(std::span<const double> obs) {
   Agent& a = agents_[static_cast<std::size_t>(current_)];
   std::vector<double>& w = weights_of(current_);
   const std::size_t n = coder_.tiles_per_action();
-  for (int act = 0; act < num_actions_; ++act) coder_.tiles(obs, act, &tiles_[static_cast<std::size_t>(act) * n]);
+  for (int act = 0; act < num_actions_; ++act)
+    coder_.tiles(obs, act, &tiles_[static_cast<std::size_t>(act) * n]);
   for (int act = 0; act < num_actions_; ++act) q_[static_cast<std::size_t>(act)] = q(w, act);
   const int chosen = select(q_);
   if (learning_) {
     if (a.active) {
       // The SMDP step of this agent: reward = clock since its last decision.
-      const double delta = (clock_ - a.last_clock) + params_.gamma * q_[static_cast<std::size_t>(chosen)] - a.last_q;
+      const double delta =
+          (clock_ - a.last_clock) + params_.gamma * q_[static_cast<std::size_t>(chosen)] - a.last_q;
       update(a, w, delta);
       q_[static_cast<std::size_t>(chosen)] = q(w, chosen);
       const double decay = params_.gamma * params_.lambda;
@@ -125,11 +141,13 @@ int SarsaAgents::act(std::span<const double> obs) {
       // Replacing traces: the other actions' tiles of this state are cleared.
       for (int other = 0; other < num_actions_; ++other)
         if (other != chosen)
-          for (std::size_t i = 0; i < n; ++i) a.traces.erase(tiles_[static_cast<std::size_t>(other) * n + i]);
+          for (std::size_t i = 0; i < n; ++i)
+            a.traces.erase(tiles_[static_cast<std::size_t>(other) * n + i]);
     } else {
       a.traces.clear();
     }
-    for (std::size_t i = 0; i < n; ++i) a.traces[tiles_[static_cast<std::size_t>(chosen) * n + i]] = 1.0;
+    for (std::size_t i = 0; i < n; ++i)
+      a.traces[tiles_[static_cast<std::size_t>(chosen) * n + i]] = 1.0;
   }
   if (first_) {
     first_ = false;
@@ -148,7 +166,8 @@ void SarsaAgents::end_episode(double clock) {
   first_ = true;
   for (std::size_t k = 0; k < agents_.size(); ++k) {
     Agent& a = agents_[k];
-    if (learning_ && a.active) update(a, weights_of(static_cast<int>(k)), (clock - a.last_clock) - a.last_q);
+    if (learning_ && a.active)
+      update(a, weights_of(static_cast<int>(k)), (clock - a.last_clock) - a.last_q);
     a = Agent{};
   }
 }

@@ -23,7 +23,7 @@ struct Params {
   double lambda = 0.0;
   double epsilon = 0.01;
   double frozen_epsilon = 0.0;  // exploration of a frozen (evaluated) value function: greedy
-  int tilings = 32;       // per variable, for the one-dimensional (keepaway) coder
+  int tilings = 32;             // per variable, for the one-dimensional (keepaway) coder
   int memory_bits = 20;
   bool shared = false;  // one weight set for every agent ("hive mind")
 };
@@ -69,8 +69,8 @@ class SarsaAgents final : public Policy {
  public:
   // `learning` false: a frozen policy reading `values`, epsilon-greedy with
   // frozen_epsilon (0: greedy).
-  SarsaAgents(const Params& params, const TileCoder& coder, int num_actions, int num_agents, ValueFunction& values,
-              bool learning);
+  SarsaAgents(const Params& params, const TileCoder& coder, int num_actions, int num_agents,
+              ValueFunction& values, bool learning);
   std::string name() const override { return learning_ ? "sarsa (learning)" : "sarsa (frozen)"; }
   // The exploration and tie-breaking stream of the next episode.
   void set_stream(Rng rng) { rng_ = rng; }

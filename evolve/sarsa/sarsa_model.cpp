@@ -10,7 +10,8 @@ namespace {
 class Frozen final : public Policy {
  public:
   explicit Frozen(const Model& m)
-      : values_(const_cast<ValueFunction&>(m.values)), agents_(m.params, *m.coder, m.num_actions, m.num_agents, values_, false) {}
+      : values_(const_cast<ValueFunction&>(m.values)),
+        agents_(m.params, *m.coder, m.num_actions, m.num_agents, values_, false) {}
   std::string name() const override { return agents_.name(); }
   void begin_decision(int agent, double clock) override { agents_.begin_decision(agent, clock); }
   int act(std::span<const double> obs) override { return agents_.act(obs); }
@@ -28,7 +29,8 @@ std::unique_ptr<Policy> frozen_policy(const Model& m) { return std::make_unique<
 namespace {
 Json tilings(const TileCoder& c) {
   Json out = Json::array();
-  for (const TilingGroup& g : c.groups()) out.push_back({{"vars", g.vars}, {"tilings", g.tilings}, {"widths", g.widths}});
+  for (const TilingGroup& g : c.groups())
+    out.push_back({{"vars", g.vars}, {"tilings", g.tilings}, {"widths", g.widths}});
   return out;
 }
 }  // namespace
@@ -41,38 +43,55 @@ Json model_to_json(const Model& m) {
       if (w[i] != 0.0) pairs.push_back({i, w[i]});
     groups.push_back(std::move(pairs));
   }
-  return Json{{"alpha", m.params.alpha},       {"gamma", m.params.gamma},        {"lambda", m.params.lambda},
-              {"epsilon", m.params.epsilon},   {"frozen_epsilon", m.params.frozen_epsilon},
-              {"tilings", m.params.tilings},    {"memory_bits", m.params.memory_bits},
-              {"shared", m.params.shared},     {"agents", m.num_agents},         {"tile_groups", tilings(*m.coder)},
+  return Json{{"alpha", m.params.alpha},
+              {"gamma", m.params.gamma},
+              {"lambda", m.params.lambda},
+              {"epsilon", m.params.epsilon},
+              {"frozen_epsilon", m.params.frozen_epsilon},
+              {"tilings", m.params.tilings},
+              {"memory_bits", m.params.memory_bits},
+              {"shared", m.params.shared},
+              {"agents", m.num_agents},
+              {"tile_groups", tilings(*m.coder)},
               {"weights", groups}};
 }
 
-Model model_from_json(const Json& doc, int inputs, int num_actions, std::string_view src, const std::string& w) {
+Model model_from_json(const Json& doc, int inputs, int num_actions, std::string_view src,
+                      const std::string& w) {
   Model m;
   m.num_actions = num_actions;
-  auto number = [&](const char* key, double lo, double hi) { return json_number(json_field(doc, key, src, w), src, w + key, lo, hi); };
+  auto number = [&](const char* key, double lo, double hi) {
+    return json_number(json_field(doc, key, src, w), src, w + key, lo, hi);
+  };
   m.params.alpha = number("alpha", 0, 1e6);
   m.params.gamma = number("gamma", 0, 1);
   m.params.lambda = number("lambda", 0, 1);
   m.params.epsilon = number("epsilon", 0, 1);
   m.params.frozen_epsilon = number("frozen_epsilon", 0, 1);
-  m.params.tilings = static_cast<int>(json_integer(json_field(doc, "tilings", src, w), src, w + "tilings", 1, 4096));
-  m.params.memory_bits = static_cast<int>(json_integer(json_field(doc, "memory_bits", src, w), src, w + "memory_bits", 4, 26));
+  m.params.tilings = static_cast<int>(
+      json_integer(json_field(doc, "tilings", src, w), src, w + "tilings", 1, 4096));
+  m.params.memory_bits = static_cast<int>(
+      json_integer(json_field(doc, "memory_bits", src, w), src, w + "memory_bits", 4, 26));
   m.params.shared = json_boolean(json_field(doc, "shared", src, w), src, w + "shared");
-  m.num_agents = static_cast<int>(json_integer(json_field(doc, "agents", src, w), src, w + "agents", 1, 64));
+  m.num_agents =
+      static_cast<int>(json_integer(json_field(doc, "agents", src, w), src, w + "agents", 1, 64));
   const Json& jg = json_field(doc, "tile_groups", src, w);
   if (!jg.is_array() || jg.empty()) json_error(src, w + "'tile_groups' must be a non-empty array");
   std::vector<TilingGroup> tg;
   for (const Json& g : jg) {
     TilingGroup t;
-    t.tilings = static_cast<int>(json_integer(json_field(g, "tilings", src, w), src, w + "tile group tilings", 1, 4096));
+    t.tilings = static_cast<int>(
+        json_integer(json_field(g, "tilings", src, w), src, w + "tile group tilings", 1, 4096));
     const Json& vars = json_field(g, "vars", src, w);
     const Json& widths = json_field(g, "widths", src, w);
-    if (!vars.is_array() || !widths.is_array() || vars.empty() || vars.size() > 8 || vars.size() != widths.size())
+    if (!vars.is_array() || !widths.is_array() || vars.empty() || vars.size() > 8 ||
+        vars.size() != widths.size())
       json_error(src, w + "a tile group needs 1 to 8 'vars' and as many 'widths'");
-    for (const Json& v : vars) t.vars.push_back(static_cast<int>(json_integer(v, src, w + "tile group variable", 0, inputs - 1)));
-    for (const Json& x : widths) t.widths.push_back(json_number(x, src, w + "tile width", 1e-9, 1e9));
+    for (const Json& v : vars)
+      t.vars.push_back(
+          static_cast<int>(json_integer(v, src, w + "tile group variable", 0, inputs - 1)));
+    for (const Json& x : widths)
+      t.widths.push_back(json_number(x, src, w + "tile width", 1e-9, 1e9));
     tg.push_back(std::move(t));
   }
   m.coder = std::make_shared<const TileCoder>(std::move(tg), m.params.memory_bits);

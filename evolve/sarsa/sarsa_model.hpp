@@ -22,7 +22,8 @@ struct Model {
 
 Json model_to_json(const Model& m);
 // Validates sizes, indices and values; errors name `source`.
-Model model_from_json(const Json& doc, int inputs, int num_actions, std::string_view source, const std::string& where);
+Model model_from_json(const Json& doc, int inputs, int num_actions, std::string_view source,
+                      const std::string& where);
 
 // A greedy policy reading the model (which must outlive it).
 std::unique_ptr<Policy> frozen_policy(const Model& m);

@@ -16,7 +16,7 @@ using Id = std::uint64_t;
 struct Symbiont {
   Id id = 0;
   lgp::Program program;
-  int action = 0;     // atomic action, or (level >= 1) index of a library host
+  int action = 0;  // atomic action, or (level >= 1) index of a library host
   int birth_gen = 0;
   int ref_count = 0;  // hosts of this level holding it
 };

@@ -18,10 +18,10 @@ struct Params {
   double pmd = 0.7, pma = 0.7;  // decay of the remove / add loops (sections 6.1, 6.2)
   double pmm = 0.2, pmn = 0.1;  // clone-and-mutate a member; give the clone a new action
   int registers = 8;
-  lgp::Variation program;       // p_delete, p_add, p_mutate, p_swap, max_size (48)
-  bool unique_bid_profiles = true;   // section 2.8
+  lgp::Variation program;           // p_delete, p_add, p_mutate, p_swap, max_size (48)
+  bool unique_bid_profiles = true;  // section 2.8
   int profile_points = 50;
-  bool prune_inactive = true;        // section 8
+  bool prune_inactive = true;  // section 8
   // Section 6.3: false draws a new action among the others; true is the literal draw
   // that may return the old action.
   bool literal_action_mutation = false;

@@ -35,7 +35,8 @@ class PolicyModel {
   // The policy part of a policy file (no format header or provenance).
   Json to_json() const;
   // Validates every size, index, instruction and action; errors name `source`.
-  static PolicyModel from_json(const Json& doc, int inputs, int num_actions, std::string_view source);
+  static PolicyModel from_json(const Json& doc, int inputs, int num_actions,
+                               std::string_view source);
 
  private:
   std::vector<Population> levels_;

@@ -13,7 +13,7 @@ namespace testbed::sbb {
 Json population_to_json(const Population& p, bool training_state);
 
 // `where` prefixes messages ("levels[1]: "); actions must lie in [0, p.num_actions).
-Population population_from_json(const Json& doc, int level, int num_actions, int registers, int inputs,
-                                std::string_view source, const std::string& where);
+Population population_from_json(const Json& doc, int level, int num_actions, int registers,
+                                int inputs, std::string_view source, const std::string& where);
 
 }  // namespace testbed::sbb

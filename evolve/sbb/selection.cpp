@@ -11,14 +11,17 @@ namespace testbed::sbb {
 std::vector<Id> select(Population& pop, const std::map<Id, double>& fitness, int gap) {
   std::vector<const Host*> order;
   for (const Host& h : pop.hosts) {
-    if (!fitness.contains(h.id)) throw std::logic_error("sbb::select: host " + std::to_string(h.id) + " has no fitness");
+    if (!fitness.contains(h.id))
+      throw std::logic_error("sbb::select: host " + std::to_string(h.id) + " has no fitness");
     order.push_back(&h);
   }
   std::sort(order.begin(), order.end(), [&](const Host* a, const Host* b) {
-    return std::make_tuple(fitness.at(a->id), a->birth_gen, a->id) < std::make_tuple(fitness.at(b->id), b->birth_gen, b->id);
+    return std::make_tuple(fitness.at(a->id), a->birth_gen, a->id) <
+           std::make_tuple(fitness.at(b->id), b->birth_gen, b->id);
   });
   std::vector<Id> removed;
-  for (int i = 0; i < gap && i < static_cast<int>(order.size()); ++i) removed.push_back(order[static_cast<std::size_t>(i)]->id);
+  for (int i = 0; i < gap && i < static_cast<int>(order.size()); ++i)
+    removed.push_back(order[static_cast<std::size_t>(i)]->id);
   std::sort(removed.begin(), removed.end());
   for (Id id : removed) pop.remove_host(id);
   return removed;

@@ -21,8 +21,8 @@ struct Nearest {
 // either direction, as a plain scan would. `Dims` > 0 fixes the state size at compile
 // time (the common team sizes), 0 reads it from `dims`.
 template <std::size_t Dims>
-void nearest_kernel(const std::vector<double>& a, const std::vector<double>& b, std::size_t dims, std::vector<Nearest>& row,
-                    std::vector<Nearest>& col) {
+void nearest_kernel(const std::vector<double>& a, const std::vector<double>& b, std::size_t dims,
+                    std::vector<Nearest>& row, std::vector<Nearest>& col) {
   const std::size_t n = Dims > 0 ? Dims : dims;
   const double* sa = a.data();
   const double* sb = b.data();
@@ -41,21 +41,26 @@ void nearest_kernel(const std::vector<double>& a, const std::vector<double>& b, 
   }
 }
 
-void nearest_pair(const std::vector<double>& a, const std::vector<double>& b, std::size_t dims, std::vector<Nearest>& row,
-                  std::vector<Nearest>& col) {
+void nearest_pair(const std::vector<double>& a, const std::vector<double>& b, std::size_t dims,
+                  std::vector<Nearest>& row, std::vector<Nearest>& col) {
   switch (dims) {  // 2K - 1 for 2 to 5 keepers
-    case 3: return nearest_kernel<3>(a, b, dims, row, col);
-    case 5: return nearest_kernel<5>(a, b, dims, row, col);
-    case 7: return nearest_kernel<7>(a, b, dims, row, col);
-    case 9: return nearest_kernel<9>(a, b, dims, row, col);
-    default: return nearest_kernel<0>(a, b, dims, row, col);
+    case 3:
+      return nearest_kernel<3>(a, b, dims, row, col);
+    case 5:
+      return nearest_kernel<5>(a, b, dims, row, col);
+    case 7:
+      return nearest_kernel<7>(a, b, dims, row, col);
+    case 9:
+      return nearest_kernel<9>(a, b, dims, row, col);
+    default:
+      return nearest_kernel<0>(a, b, dims, row, col);
   }
 }
 
 }  // namespace
 
-std::vector<double> shared_fitness(const std::vector<std::span<const Game>>& histories, const SharingOptions& options,
-                                   int threads) {
+std::vector<double> shared_fitness(const std::vector<std::span<const Game>>& histories,
+                                   const SharingOptions& options, int threads) {
   const std::size_t hosts = histories.size();
   std::size_t dims = 0;
   for (const auto& h : histories)
@@ -64,7 +69,8 @@ std::vector<double> shared_fitness(const std::vector<std::span<const Game>>& his
   std::vector<std::vector<double>> states(hosts), rewards(hosts);
   for (std::size_t j = 0; j < hosts; ++j)
     for (const Game& g : histories[j]) {
-      if (g.end_state.size() != dims) throw std::invalid_argument("shared_fitness: end states of different sizes");
+      if (g.end_state.size() != dims)
+        throw std::invalid_argument("shared_fitness: end states of different sizes");
       states[j].insert(states[j].end(), g.end_state.begin(), g.end_state.end());
       rewards[j].push_back(g.reward);
     }
@@ -73,7 +79,8 @@ std::vector<double> shared_fitness(const std::vector<std::span<const Game>>& his
   // host i and where it is. A pair (i, j) is computed once, filling both directions
   // (the squared distances are the same either way, so this halves the work without
   // changing a bit); pairs are spread over the threads, each writing only its own slots.
-  std::vector<std::vector<std::vector<Nearest>>> nearest(hosts, std::vector<std::vector<Nearest>>(hosts));
+  std::vector<std::vector<std::vector<Nearest>>> nearest(hosts,
+                                                         std::vector<std::vector<Nearest>>(hosts));
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   for (std::size_t i = 0; i < hosts; ++i)
     for (std::size_t j = i + 1; j < hosts; ++j)
@@ -97,7 +104,8 @@ std::vector<double> shared_fitness(const std::vector<std::span<const Game>>& his
         if (j == i || rewards[j].empty()) continue;
         const Nearest& n = nearest[i][j][g];
         const double mean_sq = n.ss * inv_dims;
-        const double dist = std::clamp(options.squared_distance ? mean_sq : std::sqrt(mean_sq), 0.0, 1.0);
+        const double dist =
+            std::clamp(options.squared_distance ? mean_sq : std::sqrt(mean_sq), 0.0, 1.0);
         denominator += (1.0 - dist) * rewards[j][n.game];
       }
       sum += rewards[i][g] / std::max(options.floor, denominator);
@@ -107,12 +115,14 @@ std::vector<double> shared_fitness(const std::vector<std::span<const Game>>& his
   return shared;
 }
 
-std::vector<double> competitive_fitness(const std::vector<std::vector<double>>& rewards, double alpha) {
+std::vector<double> competitive_fitness(const std::vector<std::vector<double>>& rewards,
+                                        double alpha) {
   const std::size_t hosts = rewards.size();
   const std::size_t points = hosts > 0 ? rewards.front().size() : 0;
   std::vector<double> total(points, 0.0), fitness(hosts, 0.0);
   for (const auto& r : rewards) {
-    if (r.size() != points) throw std::invalid_argument("competitive_fitness: hosts scored on different points");
+    if (r.size() != points)
+      throw std::invalid_argument("competitive_fitness: hosts scored on different points");
     for (std::size_t k = 0; k < points; ++k) total[k] += r[k];
   }
   for (std::size_t i = 0; i < hosts; ++i)

@@ -30,11 +30,12 @@ struct SharingOptions {
 // D_i(g) = sum_{j != i, H_j non-empty} (1 - dist(e(g), e(g*_j))) r(g*_j), g*_j the game of
 // H_j nearest to g. Hosts with an empty history get 0. Each host is computed on its
 // own, in parallel over `threads`, so the result does not depend on the thread count.
-std::vector<double> shared_fitness(const std::vector<std::span<const Game>>& histories, const SharingOptions& options,
-                                   int threads);
+std::vector<double> shared_fitness(const std::vector<std::span<const Game>>& histories,
+                                   const SharingOptions& options, int threads);
 
 // s_i = sum_k (G_ik / sum_j G_jk)^alpha over points k, G in [0, 1]; a point with zero
 // denominator adds 0. `rewards[i][k]` is host i's scaled reward on point k.
-std::vector<double> competitive_fitness(const std::vector<std::vector<double>>& rewards, double alpha);
+std::vector<double> competitive_fitness(const std::vector<std::vector<double>>& rewards,
+                                        double alpha);
 
 }  // namespace testbed::sbb

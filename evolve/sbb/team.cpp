@@ -12,8 +12,9 @@ Team compile_host(const Population& pop, const Host& host) {
   std::vector<const Symbiont*> members;
   for (Id m : host.members) members.push_back(&pop.symbionts.at(m));
   std::sort(members.begin(), members.end(), [](const Symbiont* a, const Symbiont* b) {
-    return std::make_tuple(a->program.effective_size(), a->program.inputs_read(), -a->birth_gen, a->id) <
-           std::make_tuple(b->program.effective_size(), b->program.inputs_read(), -b->birth_gen, b->id);
+    return std::make_tuple(a->program.effective_size(), a->program.inputs_read(), -a->birth_gen,
+                           a->id) < std::make_tuple(b->program.effective_size(),
+                                                    b->program.inputs_read(), -b->birth_gen, b->id);
   });
   for (const Symbiont* s : members) t.bidders.push_back(Bidder{&s->program, s->action, s->id});
   return t;
@@ -29,7 +30,8 @@ std::vector<Team> compile(const Population& pop) {
 SbbPolicy::SbbPolicy(const Team& root, int level, std::span<const std::vector<Team>> libraries)
     : root_(&root), level_(level), libraries_(libraries) {
   if (level < 0 || static_cast<std::size_t>(level) > libraries.size())
-    throw std::invalid_argument("SbbPolicy: level " + std::to_string(level) + " without its libraries");
+    throw std::invalid_argument("SbbPolicy: level " + std::to_string(level) +
+                                " without its libraries");
 }
 
 int SbbPolicy::winner(const Team& t, std::span<const double> obs) {

@@ -33,7 +33,8 @@ Team compile_host(const Population& pop, const Host& host);
 std::vector<Team> compile(const Population& pop);
 
 // Called for each level a decision passes through, top level first.
-using BidTracer = std::function<void(int level, const Team& team, std::span<const double> bids, int winner)>;
+using BidTracer =
+    std::function<void(int level, const Team& team, std::span<const double> bids, int winner)>;
 
 class SbbPolicy final : public Policy {
  public:

@@ -68,8 +68,9 @@ void Breeder::initialise(Population& pop, int generation, Rng& rng) {
     const int a = static_cast<int>(rng.below(static_cast<std::uint64_t>(pop.num_actions)));
     const int b = other_action(a, pop.num_actions, rng);
     for (int action : {a, b}) {
-      Symbiont s = new_symbiont(lgp::random_program(params_.program.max_size, params_.registers, inputs_, rng),
-                                action, generation, rng);
+      Symbiont s = new_symbiont(
+          lgp::random_program(params_.program.max_size, params_.registers, inputs_, rng), action,
+          generation, rng);
       team.push_back(s.id);
       refs[s.id] = 1;
       made.push_back(s.id);
@@ -79,7 +80,8 @@ void Breeder::initialise(Population& pop, int generation, Rng& rng) {
   // Grow towards a random size from the symbionts just made: a 10-round tournament
   // among random non-members prefers an action the host lacks, then fewer references.
   for (auto& team : teams) {
-    const auto target = static_cast<std::size_t>(rng.below(static_cast<std::uint64_t>(params_.init_max_team_size) + 1));
+    const auto target = static_cast<std::size_t>(
+        rng.below(static_cast<std::uint64_t>(params_.init_max_team_size) + 1));
     while (team.size() < target && team.size() < made.size()) {
       auto non_member = [&] {
         for (;;) {
@@ -90,7 +92,8 @@ void Breeder::initialise(Population& pop, int generation, Rng& rng) {
       std::set<int> actions;
       for (Id m : team) actions.insert(pop.symbionts.at(m).action);
       auto better = [&](Id x, Id y) {
-        const bool nx = !actions.contains(pop.symbionts.at(x).action), ny = !actions.contains(pop.symbionts.at(y).action);
+        const bool nx = !actions.contains(pop.symbionts.at(x).action),
+                   ny = !actions.contains(pop.symbionts.at(y).action);
         if (nx != ny) return nx;
         return refs[x] < refs[y];
       };
@@ -121,13 +124,14 @@ void Breeder::breed(Population& pop, int generation, Rng& rng) {
   std::vector<Id> parents, pool;
   for (const Host& h : pop.hosts) parents.push_back(h.id);
   for (const auto& [id, s] : pop.symbionts) pool.push_back(id);
-  while (static_cast<int>(pop.hosts.size()) < params_.hosts) pop.add_host(offspring(pop, parents, pool, generation, rng));
+  while (static_cast<int>(pop.hosts.size()) < params_.hosts)
+    pop.add_host(offspring(pop, parents, pool, generation, rng));
 }
 
 // New clones go into the population's symbiont map at once, unheld until the host is
 // added; nothing else of the population changes here.
-Host Breeder::offspring(Population& pop, const std::vector<Id>& parents, const std::vector<Id>& pool, int generation,
-                        Rng& rng) {
+Host Breeder::offspring(Population& pop, const std::vector<Id>& parents,
+                        const std::vector<Id>& pool, int generation, Rng& rng) {
   const Host& parent = *pop.find_host(pick(parents, rng));
   std::vector<Id> members = parent.members;
   const auto omega = static_cast<std::size_t>(params_.max_team_size);
@@ -144,7 +148,9 @@ Host Breeder::offspring(Population& pop, const std::vector<Id>& parents, const s
     members.erase(members.begin() + static_cast<std::ptrdiff_t>(pick(removable, rng)));
   }
   // 6.2: additions from the pool as it was when this round began.
-  for (double b = 1.0; rng.uniform01() < b && members.size() < omega && members.size() < pool.size(); b *= params_.pma) {
+  for (double b = 1.0;
+       rng.uniform01() < b && members.size() < omega && members.size() < pool.size();
+       b *= params_.pma) {
     for (;;) {
       const Id c = pick(pool, rng);
       if (std::find(members.begin(), members.end(), c) == members.end()) {
@@ -169,9 +175,10 @@ Host Breeder::offspring(Population& pop, const std::vector<Id>& parents, const s
         // A draw that would leave one distinct action is redrawn, a few times at most.
         bool changed = false;
         for (int attempt = 0; attempt < kActionRedraws && !changed; ++attempt) {
-          const int drawn = params_.literal_action_mutation
-                                ? static_cast<int>(rng.below(static_cast<std::uint64_t>(pop.num_actions)))
-                                : other_action(action, pop.num_actions, rng);
+          const int drawn =
+              params_.literal_action_mutation
+                  ? static_cast<int>(rng.below(static_cast<std::uint64_t>(pop.num_actions)))
+                  : other_action(action, pop.num_actions, rng);
           if (others.size() >= 2 || (others.size() == 1 && !others.contains(drawn))) {
             action = drawn;
             changed = true;

@@ -15,9 +15,9 @@ namespace testbed::sbb {
 // How often the guards fired (logged per generation).
 struct VariationStats {
   long clones = 0;
-  long profile_retries = 0;      // extra program variations to reach a unique profile
-  long profile_give_ups = 0;     // clones kept after kProfileRetries without a unique profile
-  long action_guard_skips = 0;   // action changes skipped to keep two distinct actions
+  long profile_retries = 0;     // extra program variations to reach a unique profile
+  long profile_give_ups = 0;    // clones kept after kProfileRetries without a unique profile
+  long action_guard_skips = 0;  // action changes skipped to keep two distinct actions
 };
 
 inline constexpr int kProfileRetries = 100;

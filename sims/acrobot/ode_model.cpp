@@ -45,7 +45,8 @@ OdeAcrobot::OdeAcrobot(const Model& model) : model_(model) {
   // every world, and two worlds stepping in two threads trip its single-threaded sync
   // (ODE INTERNAL ERROR in WaitWakeup).
   threading_ = dThreadingAllocateSelfThreadedImplementation();
-  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_),
+                                       threading_);
   dWorldSetGravity(world_, 0, 0, -model.g);
   // Auto-disable stays off (ODE's default): a hanging acrobot at rest must not freeze.
   dWorldSetAutoDisableFlag(world_, 0);

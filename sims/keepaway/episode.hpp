@@ -76,7 +76,7 @@ class KeepawayEpisode final : public Episode {
   long decisions_ = 0;
   EndCause end_ = EndCause::none;
   bool perceived_ = false;
-  int scan_ = 0;            // next player to choose a command this cycle
+  int scan_ = 0;  // next player to choose a command this cycle
   int decider_ = -1;
   int pending_action_ = -1;
 

@@ -60,7 +60,8 @@ void keeper_state(const View& v, const Params& p, std::span<double> out) {
   }
   for (int k = 0; k < K - 1; ++k) {
     double best = 1e300;
-    for (int t = 0; t < T; ++t) best = std::min(best, angle_at(v.pos, pos(mates[k]), pos(takers[t])));
+    for (int t = 0; t < T; ++t)
+      best = std::min(best, angle_at(v.pos, pos(mates[k]), pos(takers[t])));
     out[i++] = best;
   }
 }
@@ -79,13 +80,13 @@ std::vector<double> tile_widths(const Params& p) {
   // C++ integer division, truncating toward zero as the framework's does.
   auto div = [](int a, int b) { return b == 0 ? 0 : a / b; };
   std::vector<double> w;
-  w.push_back(2.0);                                                      // dist(K1, C)
-  for (int i = 1; i < k; ++i) w.push_back(2.0 + div(i - 1, k - 2));      // dist(K1, Ki)
-  for (int i = 0; i < t; ++i) w.push_back(3.0 + div(i - 1, t - 1));      // dist(K1, Tj)
-  for (int i = 1; i < k; ++i) w.push_back(2.0 + div(i - 1, k - 2));      // dist(Ki, C)
-  for (int i = 0; i < t; ++i) w.push_back(3.0);                          // dist(Tj, C)
-  for (int i = 1; i < k; ++i) w.push_back(4.0);                          // min dist(Ki, Tj)
-  for (int i = 1; i < k; ++i) w.push_back(10.0 * kPi / 180.0);           // min angle, radians
+  w.push_back(2.0);                                                  // dist(K1, C)
+  for (int i = 1; i < k; ++i) w.push_back(2.0 + div(i - 1, k - 2));  // dist(K1, Ki)
+  for (int i = 0; i < t; ++i) w.push_back(3.0 + div(i - 1, t - 1));  // dist(K1, Tj)
+  for (int i = 1; i < k; ++i) w.push_back(2.0 + div(i - 1, k - 2));  // dist(Ki, C)
+  for (int i = 0; i < t; ++i) w.push_back(3.0);                      // dist(Tj, C)
+  for (int i = 1; i < k; ++i) w.push_back(4.0);                      // min dist(Ki, Tj)
+  for (int i = 1; i < k; ++i) w.push_back(10.0 * kPi / 180.0);       // min angle, radians
   return w;
 }
 

@@ -33,12 +33,18 @@ int keepaway_bench(int repeats, bool json) {
   const double ratio_best = r.cycle_best_ns / r.raw_best_ns;
   const double ratio_median = r.cycle_median_ns / r.raw_median_ns;
   if (json) {
-    std::printf("%s\n", Json{{"benchmark", "keepaway"}, {"cpu", cpu_model()}, {"repeats", repeats},
+    std::printf("%s\n", Json{{"benchmark", "keepaway"},
+                             {"cpu", cpu_model()},
+                             {"repeats", repeats},
                              {"cycles_per_chunk", options.cycles_per_chunk},
-                             {"cycle_best_ns", r.cycle_best_ns}, {"cycle_median_ns", r.cycle_median_ns},
-                             {"box2d_raw_best_ns", r.raw_best_ns}, {"box2d_raw_median_ns", r.raw_median_ns},
-                             {"cycle_over_raw_best", ratio_best}, {"cycle_over_raw_median", ratio_median},
-                             {"x_realtime_per_core", r.x_realtime_best}, {"provenance", provenance()}}
+                             {"cycle_best_ns", r.cycle_best_ns},
+                             {"cycle_median_ns", r.cycle_median_ns},
+                             {"box2d_raw_best_ns", r.raw_best_ns},
+                             {"box2d_raw_median_ns", r.raw_median_ns},
+                             {"cycle_over_raw_best", ratio_best},
+                             {"cycle_over_raw_median", ratio_median},
+                             {"x_realtime_per_core", r.x_realtime_best},
+                             {"provenance", provenance()}}
                             .dump(2)
                             .c_str());
     return 0;
@@ -49,8 +55,10 @@ int keepaway_bench(int repeats, bool json) {
               options.cycles_per_chunk);
   std::printf("  whole cycle      best %8.0f ns  median %8.0f ns  -> %.0fx real time per core\n",
               r.cycle_best_ns, r.cycle_median_ns, r.x_realtime_best);
-  std::printf("  Box2D substeps   best %8.0f ns  median %8.0f ns\n", r.raw_best_ns, r.raw_median_ns);
-  std::printf("  cycle / raw Box2D: best %.2f, median %.2f (target <= 2)\n", ratio_best, ratio_median);
+  std::printf("  Box2D substeps   best %8.0f ns  median %8.0f ns\n", r.raw_best_ns,
+              r.raw_median_ns);
+  std::printf("  cycle / raw Box2D: best %.2f, median %.2f (target <= 2)\n", ratio_best,
+              ratio_median);
   return 0;
 }
 
@@ -68,10 +76,13 @@ int bench_command(std::span<const std::string> args) {
   parser.positional("BENCHMARK", "acrobot | keepaway | train", &which, true);
   acrobot::BenchOptions options;
   parser.option("--repeats", "N", "timed chunks per configuration (default 15)",
-                [&](const std::string& v) { options.repeats = static_cast<int>(parse_integer("--repeats", v, 1, 1000)); });
+                [&](const std::string& v) {
+                  options.repeats = static_cast<int>(parse_integer("--repeats", v, 1, 1000));
+                });
   parser.option("--decisions", "N", "decisions per chunk (default 2000)",
                 [&](const std::string& v) {
-                  options.decisions_per_chunk = static_cast<int>(parse_integer("--decisions", v, 10, 10000000));
+                  options.decisions_per_chunk =
+                      static_cast<int>(parse_integer("--decisions", v, 10, 10000000));
                 });
   bool json = false;
   parser.flag("--json", "print JSON instead of a table", &json);
@@ -79,7 +90,8 @@ int bench_command(std::span<const std::string> args) {
   if (which == "keepaway") return keepaway_bench(options.repeats, json);
   if (which == "train") return train_bench(std::min(options.repeats, 5), json);
   if (which != "acrobot") {
-    throw UsageError("testbed bench: unknown benchmark '" + which + "' (allowed: acrobot, keepaway, train)");
+    throw UsageError("testbed bench: unknown benchmark '" + which +
+                     "' (allowed: acrobot, keepaway, train)");
   }
 
   const acrobot::BenchReport report = acrobot::run_benchmark(options);
@@ -88,16 +100,28 @@ int bench_command(std::span<const std::string> args) {
   if (json) {
     Json rows = Json::array(), ratios = Json::array();
     for (const auto& r : report.rows) {
-      rows.push_back({{"name", r.name}, {"world_steps_per_decision", r.world_steps},
-                      {"best_ns_per_decision", r.best_ns}, {"median_ns_per_decision", r.median_ns}});
+      rows.push_back({{"name", r.name},
+                      {"world_steps_per_decision", r.world_steps},
+                      {"best_ns_per_decision", r.best_ns},
+                      {"median_ns_per_decision", r.median_ns}});
     }
     for (const auto& r : report.ratios) {
-      ratios.push_back({{"name", r.name}, {"best", r.best}, {"median", r.median},
-                        {"target", r.target}, {"meets_target", r.meets_target}});
+      ratios.push_back({{"name", r.name},
+                        {"best", r.best},
+                        {"median", r.median},
+                        {"target", r.target},
+                        {"meets_target", r.meets_target}});
     }
-    std::printf("%s\n", Json{{"benchmark", "acrobot"}, {"cpu", cpu}, {"cores", cores},
-                             {"repeats", options.repeats}, {"decisions_per_chunk", options.decisions_per_chunk},
-                             {"rows", rows}, {"ratios", ratios}, {"provenance", provenance()}}.dump(2).c_str());
+    std::printf("%s\n", Json{{"benchmark", "acrobot"},
+                             {"cpu", cpu},
+                             {"cores", cores},
+                             {"repeats", options.repeats},
+                             {"decisions_per_chunk", options.decisions_per_chunk},
+                             {"rows", rows},
+                             {"ratios", ratios},
+                             {"provenance", provenance()}}
+                            .dump(2)
+                            .c_str());
     return 0;
   }
   std::printf("acrobot benchmark on %s (%u cores), %d chunks x %d decisions per configuration\n",

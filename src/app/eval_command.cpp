@@ -99,37 +99,48 @@ int eval_acrobot(const PolicyFile& file, const acrobot::Params& params, bool jso
   const double share = solved / 100.0;
   const Outcome& h = outcomes.front();
   if (json) {
-    std::printf("%s\n", Json{{"hanging_solved", h.success}, {"hanging_decisions", h.decisions},
-                             {"hanging_time_s", h.simulated_s}, {"generalisation_solved", share},
+    std::printf("%s\n", Json{{"hanging_solved", h.success},
+                             {"hanging_decisions", h.decisions},
+                             {"hanging_time_s", h.simulated_s},
+                             {"generalisation_solved", share},
                              {"generalisation_reached", reached / 100.0},
                              {"generalisation_mean_time_s", reached > 0 ? time / reached : 0.0},
-                             {"engine", acrobot::engine_name(params.engine)}, {"case", params.case_id},
+                             {"engine", acrobot::engine_name(params.engine)},
+                             {"case", params.case_id},
                              {"provenance", provenance()}}
                             .dump(2)
                             .c_str());
     return 0;
   }
-  std::printf("acrobot eval: engine %s, case %d\n", std::string(acrobot::engine_name(params.engine)).c_str(), params.case_id);
-  std::printf("result: from hanging %s in %lld decisions (%.2f s)\n", h.success ? "goal reached" : "goal not reached",
-              static_cast<long long>(h.decisions), h.simulated_s);
-  std::printf("        generalisation starts solved within %.0f s: %d of 100 (%d reached at all, mean time %.2f s)\n",
-              acrobot::kGeneralisationLimitS, solved, reached, reached > 0 ? time / reached : 0.0);
+  std::printf("acrobot eval: engine %s, case %d\n",
+              std::string(acrobot::engine_name(params.engine)).c_str(), params.case_id);
+  std::printf("result: from hanging %s in %lld decisions (%.2f s)\n",
+              h.success ? "goal reached" : "goal not reached", static_cast<long long>(h.decisions),
+              h.simulated_s);
+  std::printf(
+      "        generalisation starts solved within %.0f s: %d of 100 (%d reached at all, mean time "
+      "%.2f s)\n",
+      acrobot::kGeneralisationLimitS, solved, reached, reached > 0 ? time / reached : 0.0);
   return 0;
 }
 
 }  // namespace
 
 int eval_command(std::span<const std::string> args) {
-  ArgParser parser("testbed eval", "Evaluates a saved policy (from testbed train) on its task.\n\n"
-                                   "  testbed eval POLICY.json [--task keepaway|acrobot] [task flags] [--episodes N] [--json] [--trace]");
+  ArgParser parser("testbed eval",
+                   "Evaluates a saved policy (from testbed train) on its task.\n\n"
+                   "  testbed eval POLICY.json [--task keepaway|acrobot] [task flags] [--episodes "
+                   "N] [--json] [--trace]");
   TaskOptions task;
   std::string policy_path, task_name;
   parser.positional("POLICY", "policy file (JSON, format testbed-policy)", &policy_path, true);
-  parser.option("--task", "keepaway|acrobot", "task to evaluate on (default: the one the policy was trained for)",
+  parser.option("--task", "keepaway|acrobot",
+                "task to evaluate on (default: the one the policy was trained for)",
                 [&](const std::string& v) { task_name = v; });
   KeepawayEvalOptions keepaway_options;
   keepaway_options.add_to(parser, task);
-  task.alias(parser, "--engine", {"acrobot.engine"}, "ode|rk4", "acrobot physics engine (default ode)");
+  task.alias(parser, "--engine", {"acrobot.engine"}, "ode|rk4",
+             "acrobot physics engine (default ode)");
   task.alias(parser, "--case", {"acrobot.case"}, "1|2", "acrobot update case (default 1)");
   bool trace = false;
   parser.flag("--trace", "print every decision of one episode: state, bids, winners", &trace);
@@ -141,8 +152,9 @@ int eval_command(std::span<const std::string> args) {
   if (task_name != "keepaway" && task_name != "acrobot")
     throw UsageError("--task: unknown task '" + task_name + "' (allowed: keepaway, acrobot)");
   // By default the task is set up as in training (the policy file's task_config).
-  const Config config = task.build(task_name == file.task ? training_task_keys(file, policy_path)
-                                                          : std::vector<std::pair<std::string, std::string>>{});
+  const Config config =
+      task.build(task_name == file.task ? training_task_keys(file, policy_path)
+                                        : std::vector<std::pair<std::string, std::string>>{});
   ConfigReader reader(config);
   if (task_name == "keepaway") {
     const keepaway::Params params = keepaway::read_params(reader);
@@ -153,7 +165,8 @@ int eval_command(std::span<const std::string> args) {
       print_trace(file, episode, {}, Rng::stream(keepaway_options.seed, {0}));
       return 0;
     }
-    return run_keepaway_eval(params, policy_path, [&](std::size_t) { return file.make_policy(); }, keepaway_options);
+    return run_keepaway_eval(
+        params, policy_path, [&](std::size_t) { return file.make_policy(); }, keepaway_options);
   }
   const acrobot::Params params = acrobot::read_params(reader);
   reader.finish();

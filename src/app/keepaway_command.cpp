@@ -18,7 +18,9 @@ namespace {
 
 using namespace testbed::keepaway;
 
-bool is_baseline_name(const std::string& s) { return s == "random" || s == "always-hold" || s == "hand-coded"; }
+bool is_baseline_name(const std::string& s) {
+  return s == "random" || s == "always-hold" || s == "hand-coded";
+}
 
 int eval(std::span<const std::string> args) {
   ArgParser parser("testbed keepaway eval",
@@ -28,24 +30,28 @@ int eval(std::span<const std::string> args) {
                    "on --threads.");
   TaskOptions task;
   std::string policy_name = "hand-coded";
-  parser.option("--policy", "random|always-hold|hand-coded|FILE.json",
-                "keeper policy: a baseline, or a policy file from testbed train (default hand-coded)",
-                [&](const std::string& v) { policy_name = v; });
+  parser.option(
+      "--policy", "random|always-hold|hand-coded|FILE.json",
+      "keeper policy: a baseline, or a policy file from testbed train (default hand-coded)",
+      [&](const std::string& v) { policy_name = v; });
   KeepawayEvalOptions options;
   options.add_to(parser, task);
   task.add_to(parser);
   if (!parser.parse(args)) return 0;
 
-  if (!is_baseline_name(policy_name) && (policy_name.ends_with(".json") || std::filesystem::exists(policy_name))) {
+  if (!is_baseline_name(policy_name) &&
+      (policy_name.ends_with(".json") || std::filesystem::exists(policy_name))) {
     // A saved policy: the task is set up as in its training unless flags say otherwise.
     const PolicyFile file = read_policy_file(policy_name);
-    const Config config = task.build(file.task == "keepaway" ? training_task_keys(file, policy_name)
-                                                             : std::vector<std::pair<std::string, std::string>>{});
+    const Config config =
+        task.build(file.task == "keepaway" ? training_task_keys(file, policy_name)
+                                           : std::vector<std::pair<std::string, std::string>>{});
     ConfigReader reader(config);
     const Params params = read_params(reader);
     reader.finish();
     check_policy_fits(file, policy_name, "keepaway", params.num_state_vars(), params.keepers);
-    return run_keepaway_eval(params, policy_name, [&](std::size_t) { return file.make_policy(); }, options);
+    return run_keepaway_eval(
+        params, policy_name, [&](std::size_t) { return file.make_policy(); }, options);
   }
   const Config config = task.build();
   ConfigReader reader(config);
@@ -58,7 +64,8 @@ int eval(std::span<const std::string> args) {
   return run_keepaway_eval(
       params, policy_name,
       [&](std::size_t i) -> std::unique_ptr<Policy> {
-        return std::make_unique<KeepawayBaselinePolicy>(baseline, params, Rng::stream(options.seed, {i, 1}));
+        return std::make_unique<KeepawayBaselinePolicy>(baseline, params,
+                                                        Rng::stream(options.seed, {i, 1}));
       },
       options);
 }
@@ -67,7 +74,8 @@ int eval(std::span<const std::string> args) {
 
 int keepaway_command(std::span<const std::string> args) {
   return run_subcommand("testbed keepaway",
-                        {{"eval", "play keepaway episodes with a baseline or saved policy", eval}}, args);
+                        {{"eval", "play keepaway episodes with a baseline or saved policy", eval}},
+                        args);
 }
 
 }  // namespace testbed::cli

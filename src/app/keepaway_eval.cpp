@@ -15,17 +15,23 @@ namespace testbed::cli {
 using namespace testbed::keepaway;
 
 void KeepawayEvalOptions::add_to(ArgParser& parser, TaskOptions& task) {
-  parser.option("--episodes", "N", "episodes to play (default 500)",
-                [this](const std::string& v) { episodes = parse_integer("--episodes", v, 1, 100000000); });
-  task.alias(parser, "--field", {"keepaway.length", "keepaway.width"}, "M", "square region side, 5 to 100 m (default 20)");
+  parser.option("--episodes", "N", "episodes to play (default 500)", [this](const std::string& v) {
+    episodes = parse_integer("--episodes", v, 1, 100000000);
+  });
+  task.alias(parser, "--field", {"keepaway.length", "keepaway.width"}, "M",
+             "square region side, 5 to 100 m (default 20)");
   task.alias(parser, "--keepers", {"keepaway.keepers"}, "K", "keepers, 2 to 11 (default 3)");
   task.alias(parser, "--takers", {"keepaway.takers"}, "T", "takers, 1 to 11 (default 2)");
-  task.alias(parser, "--profile", {"keepaway.profile"}, "v19|classic", "server profile (default v19)");
+  task.alias(parser, "--profile", {"keepaway.profile"}, "v19|classic",
+             "server profile (default v19)");
   task.alias(parser, "--noise", {"keepaway.noise"}, "on|off", "all noise sources (default on)");
-  parser.option("--seed", "S", "run seed (default 1)", [this](const std::string& v) { seed = parse_seed("--seed", v); });
-  parser.option("--threads", "N", "worker threads (default 1)",
-                [this](const std::string& v) { threads = static_cast<int>(parse_integer("--threads", v, 1, 256)); });
-  parser.option("--episodes-out", "FILE", "write one JSON line per episode (index, duration, end cause, end state)",
+  parser.option("--seed", "S", "run seed (default 1)",
+                [this](const std::string& v) { seed = parse_seed("--seed", v); });
+  parser.option("--threads", "N", "worker threads (default 1)", [this](const std::string& v) {
+    threads = static_cast<int>(parse_integer("--threads", v, 1, 256));
+  });
+  parser.option("--episodes-out", "FILE",
+                "write one JSON line per episode (index, duration, end cause, end state)",
                 [this](const std::string& v) { episodes_out = v; });
   parser.option("--record", "FILE", "write the first episode's trajectory (JSON, versioned)",
                 [this](const std::string& v) { record = v; });
@@ -36,9 +42,10 @@ namespace {
 
 std::string describe(const Params& p) {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%dv%d on %g x %g m, profile %s, %s", p.keepers, p.takers, p.length,
-                p.width, std::string(profile_name(p.profile)).c_str(),
-                p.noise.perception == Perception::noisy ? "noisy perception" : "full-state perception");
+  std::snprintf(
+      buf, sizeof buf, "%dv%d on %g x %g m, profile %s, %s", p.keepers, p.takers, p.length, p.width,
+      std::string(profile_name(p.profile)).c_str(),
+      p.noise.perception == Perception::noisy ? "noisy perception" : "full-state perception");
   std::string s = buf;
   if (p.noise.movement == 0 && p.noise.kick == 0 && p.noise.turn == 0) s += ", no actuator noise";
   return s;
@@ -46,17 +53,18 @@ std::string describe(const Params& p) {
 
 }  // namespace
 
-int run_keepaway_eval(const Params& params, const std::string& policy_name, const EpisodePolicyFactory& make_policy,
-                      const KeepawayEvalOptions& o) {
+int run_keepaway_eval(const Params& params, const std::string& policy_name,
+                      const EpisodePolicyFactory& make_policy, const KeepawayEvalOptions& o) {
   const KeepawayTask keepaway(params);
   if (!o.json) {
-    std::printf("keepaway eval: %s, policy %s, %ld episodes, seed %llu, %d thread%s\n", describe(params).c_str(),
-                policy_name.c_str(), o.episodes, static_cast<unsigned long long>(o.seed), o.threads, o.threads == 1 ? "" : "s");
+    std::printf("keepaway eval: %s, policy %s, %ld episodes, seed %llu, %d thread%s\n",
+                describe(params).c_str(), policy_name.c_str(), o.episodes,
+                static_cast<unsigned long long>(o.seed), o.threads, o.threads == 1 ? "" : "s");
     std::fflush(stdout);
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<Outcome> outcomes =
-      evaluate_episodes(keepaway, make_policy, static_cast<std::size_t>(o.episodes), o.seed, o.threads);
+  const std::vector<Outcome> outcomes = evaluate_episodes(
+      keepaway, make_policy, static_cast<std::size_t>(o.episodes), o.seed, o.threads);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const EpisodeStats s = summarise(outcomes);
 
@@ -64,8 +72,13 @@ int run_keepaway_eval(const Params& params, const std::string& policy_name, cons
     std::string lines;
     for (std::size_t i = 0; i < outcomes.size(); ++i) {
       const Outcome& e = outcomes[i];
-      lines += Json{{"episode", i}, {"duration_s", e.simulated_s}, {"end_cause", e.end_cause},
-                    {"decisions", e.decisions}, {"end_state", e.terminal_state}}.dump() + "\n";
+      lines += Json{{"episode", i},
+                    {"duration_s", e.simulated_s},
+                    {"end_cause", e.end_cause},
+                    {"decisions", e.decisions},
+                    {"end_state", e.terminal_state}}
+                   .dump() +
+               "\n";
     }
     write_file_atomic(o.episodes_out, lines);
   }
@@ -81,21 +94,35 @@ int run_keepaway_eval(const Params& params, const std::string& policy_name, cons
   }
   const double hours = s.simulated_s / 3600.0;
   if (o.json) {
-    std::printf("%s\n", Json{{"episodes", s.episodes}, {"mean_s", s.mean}, {"stderr_s", s.se}, {"std_s", s.sd},
-                             {"out_fraction", s.out}, {"taken_fraction", s.taken}, {"limit_fraction", s.limit},
-                             {"sim_hours", hours}, {"wall_s", wall}, {"x_realtime", s.simulated_s / wall},
-                             {"policy", policy_name}, {"seed", o.seed}, {"keepers", params.keepers},
-                             {"takers", params.takers}, {"length", params.length}, {"width", params.width},
-                             {"profile", profile_name(params.profile)}, {"provenance", provenance()}}
+    std::printf("%s\n", Json{{"episodes", s.episodes},
+                             {"mean_s", s.mean},
+                             {"stderr_s", s.se},
+                             {"std_s", s.sd},
+                             {"out_fraction", s.out},
+                             {"taken_fraction", s.taken},
+                             {"limit_fraction", s.limit},
+                             {"sim_hours", hours},
+                             {"wall_s", wall},
+                             {"x_realtime", s.simulated_s / wall},
+                             {"policy", policy_name},
+                             {"seed", o.seed},
+                             {"keepers", params.keepers},
+                             {"takers", params.takers},
+                             {"length", params.length},
+                             {"width", params.width},
+                             {"profile", profile_name(params.profile)},
+                             {"provenance", provenance()}}
                             .dump(2)
                             .c_str());
     return 0;
   }
-  std::printf("result: mean duration %.3f s +- %.3f s (standard error), sd %.3f s\n", s.mean, s.se, s.sd);
+  std::printf("result: mean duration %.3f s +- %.3f s (standard error), sd %.3f s\n", s.mean, s.se,
+              s.sd);
   std::printf("        out %.1f %%, taken %.1f %%", 100 * s.out, 100 * s.taken);
   if (s.limit > 0) std::printf(", cut at max_cycles %.1f %%", 100 * s.limit);
   std::printf("\n");
-  std::printf("        %.3f simulated hours in %.2f s wall: %.0fx real time\n", hours, wall, s.simulated_s / wall);
+  std::printf("        %.3f simulated hours in %.2f s wall: %.0fx real time\n", hours, wall,
+              s.simulated_s / wall);
   if (!o.episodes_out.empty()) std::printf("episodes written to %s\n", o.episodes_out.c_str());
   if (!o.record.empty()) std::printf("trajectory of episode 0 written to %s\n", o.record.c_str());
   return 0;

@@ -36,7 +36,8 @@ int dispatch(const std::vector<std::string>& args) {
   }
   if (cmd == "--version") {
     std::printf("testbed %s (commit %s, %s build)\n", std::string(testbed::version()).c_str(),
-                std::string(testbed::git_commit()).c_str(), std::string(testbed::build_type()).c_str());
+                std::string(testbed::git_commit()).c_str(),
+                std::string(testbed::build_type()).c_str());
     return 0;
   }
   if (cmd == "acrobot") return testbed::cli::acrobot_command(rest);
@@ -47,7 +48,8 @@ int dispatch(const std::vector<std::string>& args) {
   if (cmd == "crossval") return testbed::cli::crossval_command(rest);
   if (cmd == "bench") return testbed::cli::bench_command(rest);
   throw testbed::UsageError("unknown command '" + cmd +
-                            "' (allowed: train, eval, inspect, acrobot, keepaway, crossval, bench; see 'testbed --help')");
+                            "' (allowed: train, eval, inspect, acrobot, keepaway, crossval, bench; "
+                            "see 'testbed --help')");
 }
 
 }  // namespace

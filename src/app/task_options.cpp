@@ -16,7 +16,8 @@ void TaskOptions::add_to(ArgParser& parser) {
 }
 
 void TaskOptions::use_config_file(const std::string& file) {
-  if (!config_file_.empty()) throw UsageError("give the config file once (positional CONFIG or --config, not both)");
+  if (!config_file_.empty())
+    throw UsageError("give the config file once (positional CONFIG or --config, not both)");
   config_file_ = file;
 }
 
@@ -29,9 +30,11 @@ void TaskOptions::alias(ArgParser& parser, const std::string& flag,
     if (!same.empty()) same.append(" ");
     same.append("--set ").append(key).append("=").append(metavar);
   }
-  parser.option(flag, metavar, help + " (same as " + same + ")", [this, flag, keys](const std::string& v) {
-    for (const std::string& key : keys) assignments_.emplace_back(key + "=" + v, flag + " " + v);
-  });
+  parser.option(flag, metavar, help + " (same as " + same + ")",
+                [this, flag, keys](const std::string& v) {
+                  for (const std::string& key : keys)
+                    assignments_.emplace_back(key + "=" + v, flag + " " + v);
+                });
 }
 
 Config TaskOptions::build() const { return build({}); }

@@ -46,7 +46,9 @@ struct Rate {
 };
 
 Rate time_training(int repeat) {
-  const fs::path dir = fs::temp_directory_path() / ("testbed-bench-train-" + std::to_string(::getpid()) + "-" + std::to_string(repeat));
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("testbed-bench-train-" + std::to_string(::getpid()) + "-" + std::to_string(repeat));
   fs::remove_all(dir);
   run::TrainOptions options;
   options.dir = dir;
@@ -69,7 +71,8 @@ Rate time_hand_coded(int episodes, int repeat) {
   const auto outcomes = evaluate_episodes(
       task,
       [&](std::size_t i) {
-        return std::make_unique<KeepawayBaselinePolicy>(keepaway::Baseline::hand_coded, params, Rng::stream(7, {i, 1}));
+        return std::make_unique<KeepawayBaselinePolicy>(keepaway::Baseline::hand_coded, params,
+                                                        Rng::stream(7, {i, 1}));
       },
       static_cast<std::size_t>(episodes), 1000 + static_cast<std::uint64_t>(repeat), 1);
   Rate r;
@@ -94,25 +97,38 @@ int train_bench(int repeats, bool json) {
     sim_ratio.push_back(t.x_realtime() / e.x_realtime());
   }
   const double best = *std::max_element(ratio.begin(), ratio.end()), med = median(ratio);
-  const double sim_best = *std::max_element(sim_ratio.begin(), sim_ratio.end()), sim_med = median(sim_ratio);
+  const double sim_best = *std::max_element(sim_ratio.begin(), sim_ratio.end()),
+               sim_med = median(sim_ratio);
   if (json) {
-    std::printf("%s\n", Json{{"benchmark", "train"}, {"repeats", repeats}, {"train_decisions_per_s_median", median(train)},
-                             {"eval_decisions_per_s_median", median(eval)}, {"ratio_best", best}, {"ratio_median", med},
-                             {"simulated_s_ratio_best", sim_best}, {"simulated_s_ratio_median", sim_med},
+    std::printf("%s\n", Json{{"benchmark", "train"},
+                             {"repeats", repeats},
+                             {"train_decisions_per_s_median", median(train)},
+                             {"eval_decisions_per_s_median", median(eval)},
+                             {"ratio_best", best},
+                             {"ratio_median", med},
+                             {"simulated_s_ratio_best", sim_best},
+                             {"simulated_s_ratio_median", sim_med},
                              {"provenance", provenance()}}
                             .dump(2)
                             .c_str());
     return 0;
   }
-  std::printf("train benchmark: keepaway SBB training (40 hosts, 5 games each, 6 generations, fitness sharing,\n"
-              "checkpoint every generation) against hand-coded keepaway eval (400 episodes), 1 thread, %d rounds\n",
-              repeats);
+  std::printf(
+      "train benchmark: keepaway SBB training (40 hosts, 5 games each, 6 generations, fitness "
+      "sharing,\n"
+      "checkpoint every generation) against hand-coded keepaway eval (400 episodes), 1 thread, %d "
+      "rounds\n",
+      repeats);
   std::printf("  training  %10.0f decisions/s (median)\n", median(train));
   std::printf("  eval      %10.0f decisions/s (median)\n", median(eval));
   std::printf("  training / eval: best %.2f, median %.2f (target >= 0.8)\n", best, med);
-  std::printf("  simulated seconds per wall second, training / eval: best %.2f, median %.2f\n", sim_best, sim_med);
-  std::printf("  (decisions come once per cycle while a keeper holds the ball, so a policy that holds less\n"
-              "   decides less often per simulated second; the second ratio compares the simulator's work)\n");
+  std::printf("  simulated seconds per wall second, training / eval: best %.2f, median %.2f\n",
+              sim_best, sim_med);
+  std::printf(
+      "  (decisions come once per cycle while a keeper holds the ball, so a policy that holds "
+      "less\n"
+      "   decides less often per simulated second; the second ratio compares the simulator's "
+      "work)\n");
   return 0;
 }
 

@@ -25,9 +25,12 @@ constexpr int kStoppedExit = 130;
 
 std::string population(const run::TrainConfig& t) {
   switch (t.algorithm) {
-    case run::Algorithm::sbb: return std::to_string(t.sbb.hosts) + " hosts";
-    case run::Algorithm::neat: return std::to_string(t.neat.population) + " genomes";
-    default: return std::to_string(t.sarsa_episodes) + " learning episodes";
+    case run::Algorithm::sbb:
+      return std::to_string(t.sbb.hosts) + " hosts";
+    case run::Algorithm::neat:
+      return std::to_string(t.neat.population) + " genomes";
+    default:
+      return std::to_string(t.sarsa_episodes) + " learning episodes";
   }
 }
 
@@ -37,24 +40,35 @@ void print_result(const std::filesystem::path& dir) {
   const Json& c = summary["final_champion"];
   if (c.contains("test")) {
     const Json& t = c["test"];
-    std::printf("result: final champion (phase %d, generation %d) keeps the ball %.2f s +- %.2f s over %d test games "
-                "(out %.0f %%, taken %.0f %%)\n",
-                c["phase"].get<int>(), c["generation"].get<int>(), t["mean"].get<double>(), t["stderr"].get<double>(),
-                t["episodes"].get<int>(), 100 * t["out_fraction"].get<double>(), 100 * t["taken_fraction"].get<double>());
+    std::printf(
+        "result: final champion (phase %d, generation %d) keeps the ball %.2f s +- %.2f s over %d "
+        "test games "
+        "(out %.0f %%, taken %.0f %%)\n",
+        c["phase"].get<int>(), c["generation"].get<int>(), t["mean"].get<double>(),
+        t["stderr"].get<double>(), t["episodes"].get<int>(), 100 * t["out_fraction"].get<double>(),
+        100 * t["taken_fraction"].get<double>());
   } else if (c.contains("hanging_decisions")) {
-    std::printf("result: final champion (level %d) %s from hanging in %lld decisions; %.0f %% of the generalisation starts solved\n",
-                c["phase"].get<int>() - 1, c["hanging_solved"].get<bool>() ? "reaches the goal" : "does not reach the goal",
-                static_cast<long long>(c["hanging_decisions"].get<std::int64_t>()), 100 * c["generalisation_solved"].get<double>());
+    std::printf(
+        "result: final champion (level %d) %s from hanging in %lld decisions; %.0f %% of the "
+        "generalisation starts solved\n",
+        c["phase"].get<int>() - 1,
+        c["hanging_solved"].get<bool>() ? "reaches the goal" : "does not reach the goal",
+        static_cast<long long>(c["hanging_decisions"].get<std::int64_t>()),
+        100 * c["generalisation_solved"].get<double>());
   }
-  std::printf("        %.1f simulated hours, %lld games in %.1f s wall; run directory %s (champion.json, summary.json)\n",
-              summary["sim_hours"].get<double>(), static_cast<long long>(summary["games"].get<std::int64_t>()),
-              summary["wall_s"].get<double>(), dir.string().c_str());
+  std::printf(
+      "        %.1f simulated hours, %lld games in %.1f s wall; run directory %s (champion.json, "
+      "summary.json)\n",
+      summary["sim_hours"].get<double>(),
+      static_cast<long long>(summary["games"].get<std::int64_t>()), summary["wall_s"].get<double>(),
+      dir.string().c_str());
 }
 
 // runs/<config name>-seed<S>, or with -2, -3, ... when that exists already, so the same
 // command can be run again; an explicit --out that exists is an error instead.
 std::filesystem::path default_run_dir(const std::string& config_file, std::uint64_t seed) {
-  const std::string base = "runs/" + std::filesystem::path(config_file).stem().string() + "-seed" + std::to_string(seed);
+  const std::string base =
+      "runs/" + std::filesystem::path(config_file).stem().string() + "-seed" + std::to_string(seed);
   std::filesystem::path dir = base;
   for (int n = 2; std::filesystem::exists(dir); ++n) dir = base + "-" + std::to_string(n);
   return dir;
@@ -63,27 +77,35 @@ std::filesystem::path default_run_dir(const std::string& config_file, std::uint6
 }  // namespace
 
 int train_command(std::span<const std::string> args) {
-  ArgParser parser("testbed train",
-                   "Trains SBB or NEAT policies (specs/sbb.md, specs/neat.md) on keepaway or the\n"
-                   "acrobot, or linear Sarsa on keepaway, as the config says, into a run\n"
-                   "directory (config, per-generation log, checkpoints, champion policies,\n"
-                   "summary). Same config and seed give the same results with any --threads.\n"
-                   "SIGINT/SIGTERM stop at the end of the generation with a\n"
-                   "checkpoint; --resume DIR continues exactly where it stopped.\n\n"
-                   "  testbed train CONFIG [--out DIR] [--seed S] [--threads N] [--set key=value ...]\n"
-                   "  testbed train --resume DIR [--threads N]");
+  ArgParser parser(
+      "testbed train",
+      "Trains SBB or NEAT policies (specs/sbb.md, specs/neat.md) on keepaway or the\n"
+      "acrobot, or linear Sarsa on keepaway, as the config says, into a run\n"
+      "directory (config, per-generation log, checkpoints, champion policies,\n"
+      "summary). Same config and seed give the same results with any --threads.\n"
+      "SIGINT/SIGTERM stop at the end of the generation with a\n"
+      "checkpoint; --resume DIR continues exactly where it stopped.\n\n"
+      "  testbed train CONFIG [--out DIR] [--seed S] [--threads N] [--set key=value ...]\n"
+      "  testbed train --resume DIR [--threads N]");
   TaskOptions task;
   std::string config_file, out, resume;
-  parser.positional("CONFIG", "TOML experiment config (e.g. assets/experiments/quick.toml)", &config_file, false);
-  parser.option("--out", "DIR", "run directory to create (default runs/<config name>-seed<S>, numbered if taken)",
+  parser.positional("CONFIG", "TOML experiment config (e.g. assets/experiments/quick.toml)",
+                    &config_file, false);
+  parser.option("--out", "DIR",
+                "run directory to create (default runs/<config name>-seed<S>, numbered if taken)",
                 [&](const std::string& v) { out = v; });
-  parser.option("--resume", "DIR", "continue the run in DIR from its checkpoint", [&](const std::string& v) { resume = v; });
+  parser.option("--resume", "DIR", "continue the run in DIR from its checkpoint",
+                [&](const std::string& v) { resume = v; });
   task.alias(parser, "--seed", {"train.seed"}, "S", "run seed");
   run::TrainOptions options;
-  parser.option("--threads", "N", "worker threads (default 1)",
-                [&](const std::string& v) { options.threads = static_cast<int>(parse_integer("--threads", v, 1, 256)); });
-  parser.option("--stop-after", "G", "stop after G generations of this invocation, as an interrupt would",
-                [&](const std::string& v) { options.stop_after = parse_integer("--stop-after", v, 1, 1000000000); });
+  parser.option("--threads", "N", "worker threads (default 1)", [&](const std::string& v) {
+    options.threads = static_cast<int>(parse_integer("--threads", v, 1, 256));
+  });
+  parser.option("--stop-after", "G",
+                "stop after G generations of this invocation, as an interrupt would",
+                [&](const std::string& v) {
+                  options.stop_after = parse_integer("--stop-after", v, 1, 1000000000);
+                });
   parser.flag("--quiet", "no progress output", &options.quiet);
   task.add_to(parser);
   if (!parser.parse(args)) return 0;
@@ -95,23 +117,29 @@ int train_command(std::span<const std::string> args) {
   run::TrainStatus status;
   if (!resume.empty()) {
     if (!config_file.empty() || !out.empty() || !task.empty())
-      throw UsageError("testbed train --resume DIR takes no CONFIG, --out, --seed or --set: the run directory holds its config");
+      throw UsageError(
+          "testbed train --resume DIR takes no CONFIG, --out, --seed or --set: the run directory "
+          "holds its config");
     options.dir = resume;
     status = run::train_resume(options);
   } else {
-    if (config_file.empty()) throw UsageError("testbed train: give a CONFIG file, or --resume DIR (see --help)");
+    if (config_file.empty())
+      throw UsageError("testbed train: give a CONFIG file, or --resume DIR (see --help)");
     task.use_config_file(config_file);
     const Config config = task.build();
     ConfigReader reader(config);
     const run::TrainConfig train = run::read_train_config(reader);
     reader.finish();
-    options.dir = out.empty() ? default_run_dir(config_file, train.seed) : std::filesystem::path(out);
+    options.dir =
+        out.empty() ? default_run_dir(config_file, train.seed) : std::filesystem::path(out);
     if (!options.quiet)
-      std::printf("train: %s on %s, %d level%s x %d generations of %s, seed %llu, %d thread%s -> %s\n",
-                  std::string(run::algorithm_name(train.algorithm)).c_str(), std::string(run::task_name(train.task)).c_str(),
-                  train.levels, train.levels == 1 ? "" : "s", train.generations, population(train).c_str(),
-                  static_cast<unsigned long long>(train.seed), options.threads, options.threads == 1 ? "" : "s",
-                  options.dir.string().c_str());
+      std::printf(
+          "train: %s on %s, %d level%s x %d generations of %s, seed %llu, %d thread%s -> %s\n",
+          std::string(run::algorithm_name(train.algorithm)).c_str(),
+          std::string(run::task_name(train.task)).c_str(), train.levels,
+          train.levels == 1 ? "" : "s", train.generations, population(train).c_str(),
+          static_cast<unsigned long long>(train.seed), options.threads,
+          options.threads == 1 ? "" : "s", options.dir.string().c_str());
     status = run::train_new(reader.resolved_toml(), options);
   }
   if (status == run::TrainStatus::stopped) return kStoppedExit;

@@ -45,14 +45,17 @@ void json_error(std::string_view source, const std::string& what) {
   throw FileError(std::string(source) + ": " + what);
 }
 
-const Json& json_field(const Json& obj, const char* key, std::string_view source, const std::string& where) {
+const Json& json_field(const Json& obj, const char* key, std::string_view source,
+                       const std::string& where) {
   const auto it = obj.find(key);
   if (it == obj.end()) json_error(source, where + "missing key '" + key + "'");
   return *it;
 }
 
-double json_number(const Json& v, std::string_view source, const std::string& what, double lo, double hi) {
-  if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < lo || v.get<double>() > hi) {
+double json_number(const Json& v, std::string_view source, const std::string& what, double lo,
+                   double hi) {
+  if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < lo ||
+      v.get<double>() > hi) {
     std::ostringstream range;
     range << lo << " to " << hi;
     json_error(source, what + " must be a finite number from " + range.str());
@@ -60,9 +63,11 @@ double json_number(const Json& v, std::string_view source, const std::string& wh
   return v.get<double>();
 }
 
-long json_integer(const Json& v, std::string_view source, const std::string& what, long lo, long hi) {
+long json_integer(const Json& v, std::string_view source, const std::string& what, long lo,
+                  long hi) {
   if (!v.is_number_integer() || v.get<long>() < lo || v.get<long>() > hi) {
-    json_error(source, what + " must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
+    json_error(source, what + " must be an integer from " + std::to_string(lo) + " to " +
+                           std::to_string(hi));
   }
   return v.get<long>();
 }

@@ -3,10 +3,9 @@
 // atomically and carries a format name and version; readers check both and name the file
 // in every error.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
-
-#include <nlohmann/json.hpp>
 
 namespace testbed {
 

@@ -39,8 +39,8 @@ class Cli : public ::testing::Test {
 
   // Runs the binary with `args` from the test's own working directory.
   Result run(const std::string& args) {
-    const std::string cmd = "cd '" + dir_.string() + "' && '" TESTBED_BINARY "' " + args +
-                            " >'" + (dir_ / "stdout").string() + "' 2>'" + (dir_ / "stderr").string() + "'";
+    const std::string cmd = "cd '" + dir_.string() + "' && '" TESTBED_BINARY "' " + args + " >'" +
+                            (dir_ / "stdout").string() + "' 2>'" + (dir_ / "stderr").string() + "'";
     const int status = std::system(cmd.c_str());
     Result r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

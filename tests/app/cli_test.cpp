@@ -1,6 +1,5 @@
 // End-to-end tests of the `testbed` executable: what a user types and sees.
 #include "app/cli_fixture.hpp"
-
 #include "core/json_file.hpp"
 #include "sims/acrobot/trajectory.hpp"
 #include "sims/keepaway/trajectory.hpp"
@@ -16,8 +15,9 @@ TEST_F(Cli, VersionNamesTheCommit) {
 }
 
 TEST_F(Cli, EveryCommandHasHelp) {
-  for (const char* cmd : {"--help", "acrobot --help", "acrobot run --help", "keepaway --help", "keepaway eval --help",
-                          "crossval --help", "bench --help", "train --help", "eval --help", "inspect --help"}) {
+  for (const char* cmd :
+       {"--help", "acrobot --help", "acrobot run --help", "keepaway --help", "keepaway eval --help",
+        "crossval --help", "bench --help", "train --help", "eval --help", "inspect --help"}) {
     const Result r = run(cmd);
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("usage: testbed"), std::string::npos) << cmd;
@@ -77,7 +77,8 @@ TEST_F(Cli, BadInputExitsTwoWithAClearMessage) {
   std::ofstream(dir_ / "unknown.toml") << "[acrobot]\ncsae = 2\n";
   std::ofstream(dir_ / "broken.toml") << "[acrobot\n";
   expect_bad_input({
-      {"acrobot run --engine bullet", "--engine bullet: key 'acrobot.engine': must be one of \"ode\", \"rk4\""},
+      {"acrobot run --engine bullet",
+       "--engine bullet: key 'acrobot.engine': must be one of \"ode\", \"rk4\""},
       {"acrobot run --case 3", "must be an integer from 1 to 2"},
       {"acrobot run --policy best", "unknown policy 'best' (allowed: pump, zero, random)"},
       {"acrobot run --theta1 nan", "--theta1: 'nan' is not finite"},
@@ -138,8 +139,8 @@ TEST_F(Cli, KeepawayEvalJsonHasTheDocumentedKeysAndIgnoresThreads) {
   ASSERT_EQ(one.code, 0) << one.err;
   ASSERT_EQ(two.code, 0) << two.err;
   const Json a = Json::parse(one.out), b = Json::parse(two.out);
-  for (const char* key : {"episodes", "mean_s", "stderr_s", "std_s", "out_fraction", "taken_fraction",
-                          "sim_hours", "wall_s", "x_realtime"}) {
+  for (const char* key : {"episodes", "mean_s", "stderr_s", "std_s", "out_fraction",
+                          "taken_fraction", "sim_hours", "wall_s", "x_realtime"}) {
     EXPECT_TRUE(a.contains(key)) << key;
   }
   EXPECT_EQ(a["episodes"], 60);
@@ -149,7 +150,8 @@ TEST_F(Cli, KeepawayEvalJsonHasTheDocumentedKeysAndIgnoresThreads) {
 }
 
 TEST_F(Cli, KeepawayEvalWritesEpisodesAndTrajectory) {
-  const Result r = run("keepaway eval --policy hand-coded --episodes 7 --episodes-out eps.jsonl --record t.json");
+  const Result r = run(
+      "keepaway eval --policy hand-coded --episodes 7 --episodes-out eps.jsonl --record t.json");
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream in(dir_ / "eps.jsonl");
   std::string line;
@@ -171,7 +173,9 @@ TEST_F(Cli, KeepawayBadInputExitsTwo) {
       {"keepaway eval --field 4", "must be a finite number from 5 to 100"},
       {"keepaway eval --keepers 1", "must be an integer from 2 to 11"},
       {"keepaway eval --takers 0", "must be an integer from 1 to 11"},
-      {"keepaway eval --policy best", "unknown policy 'best' (allowed: random, always-hold, hand-coded, or a policy file FILE.json)"},
+      {"keepaway eval --policy best",
+       "unknown policy 'best' (allowed: random, always-hold, hand-coded, or a policy file "
+       "FILE.json)"},
       {"keepaway eval --profile v20", "must be one of \"v19\", \"classic\""},
       {"keepaway eval --noise maybe", "must be one of \"on\", \"off\""},
       {"keepaway eval --set keepaway.speed=2", "unknown key 'keepaway.speed'"},

@@ -77,16 +77,20 @@ other_fields = []
 
 class TrainCli : public Cli {
  protected:
-  void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
+  void write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+  }
   // The per-generation log without its wall-clock times (they differ between runs).
   std::string log_without_wall(const std::string& run) {
-    return std::regex_replace(slurp(dir_ / run / "generations.jsonl"), std::regex("\"wall_s\":[0-9.e+-]+"), "");
+    return std::regex_replace(slurp(dir_ / run / "generations.jsonl"),
+                              std::regex("\"wall_s\":[0-9.e+-]+"), "");
   }
   std::string file(const std::string& path) { return slurp(dir_ / path); }
   // The policy beats Random by more than three standard errors of the difference, over
   // 400 episodes each on the same streams.
   void expect_beats_random(const std::string& policy) {
-    const Result champion = run("keepaway eval --policy " + policy + " --episodes 400 --threads 2 --json");
+    const Result champion =
+        run("keepaway eval --policy " + policy + " --episodes 400 --threads 2 --json");
     const Result random = run("keepaway eval --policy random --episodes 400 --threads 2 --json");
     ASSERT_EQ(champion.code, 0) << champion.err;
     const Json c = Json::parse(champion.out), r = Json::parse(random.out);
@@ -101,16 +105,18 @@ TEST_F(TrainCli, ARunWritesItsDirectoryAndItsChampionReplays) {
   const Result r = run("train tiny.toml --out run");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("phase 2 gen 4 champion"), std::string::npos) << r.out;
-  for (const char* f : {"config.toml", "generations.jsonl", "checkpoint.json", "summary.json", "champion.json",
-                        "champions/phase1-gen0001.json", "champions/phase1-gen0003.json", "champions/phase1-gen0004.json",
-                        "champions/phase2-gen0004.json"})
+  for (const char* f :
+       {"config.toml", "generations.jsonl", "checkpoint.json", "summary.json", "champion.json",
+        "champions/phase1-gen0001.json", "champions/phase1-gen0003.json",
+        "champions/phase1-gen0004.json", "champions/phase2-gen0004.json"})
     EXPECT_TRUE(fs::exists(dir_ / "run" / f)) << f;
   std::istringstream log(file("run/generations.jsonl"));
   int lines = 0;
   for (std::string line; std::getline(log, line); ++lines) {
     const Json j = Json::parse(line);
-    for (const char* key : {"phase", "generation", "best", "mean", "median", "hosts", "symbionts", "mean_team_size",
-                            "mean_program_length", "games", "decisions", "sim_hours", "wall_s"})
+    for (const char* key :
+         {"phase", "generation", "best", "mean", "median", "hosts", "symbionts", "mean_team_size",
+          "mean_program_length", "games", "decisions", "sim_hours", "wall_s"})
       EXPECT_TRUE(j.contains(key)) << key;
     EXPECT_EQ(j["hosts"], 12);
   }
@@ -122,7 +128,8 @@ TEST_F(TrainCli, ARunWritesItsDirectoryAndItsChampionReplays) {
   EXPECT_EQ(summary["final_champion"]["other_fields"][0]["field_m"], 15.0);
   // The policy file holds no wall time, thread count or path.
   const std::string champion = file("run/champion.json");
-  for (const char* word : {"wall", "thread", "run/"}) EXPECT_EQ(champion.find(word), std::string::npos) << word;
+  for (const char* word : {"wall", "thread", "run/"})
+    EXPECT_EQ(champion.find(word), std::string::npos) << word;
   // testbed eval and keepaway eval --policy replay it on the same streams.
   const Result e = run("eval run/champion.json --episodes 20 --json");
   ASSERT_EQ(e.code, 0) << e.err;
@@ -131,12 +138,14 @@ TEST_F(TrainCli, ARunWritesItsDirectoryAndItsChampionReplays) {
   EXPECT_EQ(Json::parse(e.out)["mean_s"], Json::parse(k.out)["mean_s"]);
   const Result i = run("inspect run/champion.json");
   ASSERT_EQ(i.code, 0) << i.err;
-  EXPECT_NE(i.out.find("sbb policy for keepaway, 13 inputs, 3 actions"), std::string::npos) << i.out;
+  EXPECT_NE(i.out.find("sbb policy for keepaway, 13 inputs, 3 actions"), std::string::npos)
+      << i.out;
   EXPECT_NE(i.out.find("level 1: 1 host"), std::string::npos) << i.out;
   const Result d = run("inspect run/champion.json --dot");
   ASSERT_EQ(d.code, 0) << d.err;
   EXPECT_EQ(d.out.rfind("digraph policy {", 0), 0u) << d.out;
-  EXPECT_EQ(std::count(d.out.begin(), d.out.end(), '{'), std::count(d.out.begin(), d.out.end(), '}'));
+  EXPECT_EQ(std::count(d.out.begin(), d.out.end(), '{'),
+            std::count(d.out.begin(), d.out.end(), '}'));
   const Result t = run("eval run/champion.json --trace");
   ASSERT_EQ(t.code, 0) << t.err;
   EXPECT_NE(t.out.find("decision 0: state"), std::string::npos);
@@ -148,7 +157,8 @@ TEST_F(TrainCli, ResultsAreBitIdenticalForOneAndThreeThreads) {
   write("tiny.toml", kTinyKeepaway);
   ASSERT_EQ(run("train tiny.toml --out one --threads 1 --quiet").code, 0);
   ASSERT_EQ(run("train tiny.toml --out three --threads 3 --quiet").code, 0);
-  for (const char* f : {"champion.json", "champions/phase1-gen0001.json", "champions/phase2-gen0004.json"})
+  for (const char* f :
+       {"champion.json", "champions/phase1-gen0001.json", "champions/phase2-gen0004.json"})
     EXPECT_EQ(file(std::string("one/") + f), file(std::string("three/") + f)) << f;
   EXPECT_EQ(log_without_wall("one"), log_without_wall("three"));
 }
@@ -163,18 +173,22 @@ TEST_F(TrainCli, AResumedRunEqualsAnUninterruptedOne) {
   EXPECT_EQ(read_json_file(dir_ / "parts/summary.json")["status"], "stopped");
   EXPECT_EQ(run("train --resume parts --stop-after 2 --quiet").code, 130);
   ASSERT_EQ(run("train --resume parts --threads 2 --quiet").code, 0);
-  for (const char* f : {"champion.json", "champions/phase1-gen0003.json", "champions/phase2-gen0004.json"})
+  for (const char* f :
+       {"champion.json", "champions/phase1-gen0003.json", "champions/phase2-gen0004.json"})
     EXPECT_EQ(file(std::string("whole/") + f), file(std::string("parts/") + f)) << f;
   EXPECT_EQ(log_without_wall("whole"), log_without_wall("parts"));
 }
 
 TEST_F(TrainCli, SigintStopsAtAGenerationEndAndTheRunResumesExactly) {
-  write("tiny.toml", std::regex_replace(kTinyKeepaway, std::regex("generations = 4"), "generations = 12"));
+  write("tiny.toml",
+        std::regex_replace(kTinyKeepaway, std::regex("generations = 4"), "generations = 12"));
   ASSERT_EQ(run("train tiny.toml --out whole --quiet").code, 0);
   // Interrupt as soon as the first generation is logged (the run takes ~20 generations'
   // time longer), and wait for the process to stop.
-  write("interrupt.sh", "'" TESTBED_BINARY "' train tiny.toml --out parts --quiet & p=$!\n"
-                        "n=0; while [ ! -s parts/generations.jsonl ] && [ $n -lt 1000 ]; do sleep 0.01; n=$((n+1)); done\n"
+  write("interrupt.sh", "'" TESTBED_BINARY
+                        "' train tiny.toml --out parts --quiet & p=$!\n"
+                        "n=0; while [ ! -s parts/generations.jsonl ] && [ $n -lt 1000 ]; do sleep "
+                        "0.01; n=$((n+1)); done\n"
                         "kill -INT $p; wait $p; echo $? > rc\n");
   ASSERT_EQ(std::system(("cd '" + dir_.string() + "' && sh interrupt.sh").c_str()), 0);
   ASSERT_EQ(std::stoi(file("rc")), 130);
@@ -192,7 +206,8 @@ TEST_F(TrainCli, BadInputIsRejectedAndNothingWrittenIsLost) {
   const std::string champion = file("run/champion.json");
   write("bad_gap.toml", std::regex_replace(kTinyKeepaway, std::regex("gap = 6"), "gap = 12"));
   write("bad_key.toml", std::string(kTinyKeepaway) + "[sbb.extra]\nomega = 3\n");
-  write("bad_history.toml", std::regex_replace(kTinyKeepaway, std::regex("history = 9"), "history = 2"));
+  write("bad_history.toml",
+        std::regex_replace(kTinyKeepaway, std::regex("history = 9"), "history = 2"));
   expect_bad_input({
       {"train tiny.toml --out run", "run directory run already exists"},
       {"train bad_gap.toml --out x", "sbb.gap = 12 must be smaller than sbb.hosts = 12"},
@@ -205,7 +220,8 @@ TEST_F(TrainCli, BadInputIsRejectedAndNothingWrittenIsLost) {
       {"train --resume run --set sbb.hosts=3", "takes no CONFIG, --out, --seed or --set"},
       {"train", "give a CONFIG file, or --resume DIR"},
       {"eval tiny.toml", "tiny.toml"},
-      {"eval run/champion.json --keepers 4", "the policy was trained for keepaway with 13 inputs and 3 actions"},
+      {"eval run/champion.json --keepers 4",
+       "the policy was trained for keepaway with 13 inputs and 3 actions"},
       {"eval run/champion.json --task acrobot", "the policy was trained for keepaway"},
       {"eval run/champion.json --task soccer", "unknown task 'soccer'"},
   });
@@ -215,20 +231,27 @@ TEST_F(TrainCli, BadInputIsRejectedAndNothingWrittenIsLost) {
   // A corrupt checkpoint or policy file: exit 2 naming the file and the entry.
   ASSERT_EQ(run("train tiny.toml --out stopped --stop-after 1 --quiet").code, 130);
   std::string checkpoint = file("stopped/checkpoint.json");
-  write("stopped/checkpoint.json", std::regex_replace(checkpoint, std::regex("\"next_host_id\": [0-9]+"), "\"next_host_id\": 1"));
-  expect_bad_input({{"train --resume stopped", "checkpoint.json: 'next_host_id' is not above every host id"}});
+  write("stopped/checkpoint.json",
+        std::regex_replace(checkpoint, std::regex("\"next_host_id\": [0-9]+"),
+                           "\"next_host_id\": 1"));
+  expect_bad_input(
+      {{"train --resume stopped", "checkpoint.json: 'next_host_id' is not above every host id"}});
   write("stopped/checkpoint.json", checkpoint.substr(0, checkpoint.size() / 2));
   expect_bad_input({{"train --resume stopped", "checkpoint.json"}});
-  write("broken.json", std::regex_replace(champion, std::regex("\"action\": [0-9]+"), "\"action\": 7", std::regex_constants::format_first_only));
+  write("broken.json",
+        std::regex_replace(champion, std::regex("\"action\": [0-9]+"), "\"action\": 7",
+                           std::regex_constants::format_first_only));
   expect_bad_input({{"eval broken.json", "broken.json: levels[0]: symbionts[0] action"}});
 }
 
 TEST_F(TrainCli, ATinyKeepawayRunBeatsTheRandomBaseline) {
   // 2 phases x 12 generations of 20 hosts, 5 games each: about 5 s on one core.
-  write("learn.toml", std::regex_replace(
-                          std::regex_replace(std::regex_replace(kTinyKeepaway, std::regex("generations = 4"), "generations = 12"),
-                                             std::regex("hosts = 12\ngap = 6"), "hosts = 20\ngap = 10"),
-                          std::regex("games = 3\nhistory = 9"), "games = 5\nhistory = 25"));
+  write("learn.toml",
+        std::regex_replace(
+            std::regex_replace(std::regex_replace(kTinyKeepaway, std::regex("generations = 4"),
+                                                  "generations = 12"),
+                               std::regex("hosts = 12\ngap = 6"), "hosts = 20\ngap = 10"),
+            std::regex("games = 3\nhistory = 9"), "games = 5\nhistory = 25"));
   ASSERT_EQ(run("train learn.toml --out run --threads 2 --quiet").code, 0);
   expect_beats_random("run/champion.json");
 }
@@ -242,7 +265,8 @@ TEST_F(TrainCli, AnAcrobotRunReportsBothLevelsAndItsChampionReplays) {
   const Json summary = read_json_file(dir_ / "run/summary.json");
   ASSERT_EQ(summary["reports"].size(), 2u);
   for (const Json& rep : summary["reports"])
-    for (const char* key : {"hanging_decisions", "generalisation_solved", "training_points_solved"}) EXPECT_TRUE(rep.contains(key));
+    for (const char* key : {"hanging_decisions", "generalisation_solved", "training_points_solved"})
+      EXPECT_TRUE(rep.contains(key));
   EXPECT_GT(summary["decisions"].get<long>(), 0);
   EXPECT_NE(file("run/config.toml").find("engine = 'rk4'"), std::string::npos);
   // The champion replays on the task it was trained on (rk4, 300 decisions) by default.
@@ -285,8 +309,10 @@ TEST_F(TrainCli, NeatRunsUnderTheSameHarnessDeterministicallyAndResumes) {
   }
   const Json policy = read_json_file(dir_ / "one/champion.json");
   EXPECT_EQ(policy["algorithm"], "neat");
-  const Json line = Json::parse(file("one/generations.jsonl").substr(0, file("one/generations.jsonl").find('\n')));
-  for (const char* key : {"species", "mean_nodes", "mean_enabled_links", "games", "decisions", "sim_hours"})
+  const Json line = Json::parse(
+      file("one/generations.jsonl").substr(0, file("one/generations.jsonl").find('\n')));
+  for (const char* key :
+       {"species", "mean_nodes", "mean_enabled_links", "games", "decisions", "sim_hours"})
     EXPECT_TRUE(line.contains(key)) << key;
   const Result e = run("eval one/champion.json --episodes 10 --json");
   ASSERT_EQ(e.code, 0) << e.err;
@@ -296,22 +322,27 @@ TEST_F(TrainCli, NeatRunsUnderTheSameHarnessDeterministicallyAndResumes) {
   const Result i = run("inspect one/champion.json --dot");
   ASSERT_EQ(i.code, 0) << i.err;
   EXPECT_EQ(i.out.rfind("digraph genome {", 0), 0u) << i.out;
-  EXPECT_NE(run("inspect one/champion.json").out.find("neat policy for keepaway"), std::string::npos);
+  EXPECT_NE(run("inspect one/champion.json").out.find("neat policy for keepaway"),
+            std::string::npos);
   write("bad.toml", std::string(kTinyNeat) + "[sbb]\nhosts = 10\n");
-  expect_bad_input({{"train bad.toml --out x", "unknown key 'sbb.hosts'"},
-                    {"train neat.toml --out x --set train.levels=2", "train.levels"},
-                    {"train neat.toml --out x --set neat.survival_threshold=0", "neat.survival_threshold"},
-                    {"train neat.toml --out x --set neat.population=1", "neat.population"},
-                    {"train neat.toml --out x --set fitness.sharing=true", "unknown key 'fitness.sharing'"}});
+  expect_bad_input(
+      {{"train bad.toml --out x", "unknown key 'sbb.hosts'"},
+       {"train neat.toml --out x --set train.levels=2", "train.levels"},
+       {"train neat.toml --out x --set neat.survival_threshold=0", "neat.survival_threshold"},
+       {"train neat.toml --out x --set neat.population=1", "neat.population"},
+       {"train neat.toml --out x --set fitness.sharing=true", "unknown key 'fitness.sharing'"}});
   std::string broken = file("one/champion.json");
-  broken = std::regex_replace(broken, std::regex("\"out\": [0-9]+"), "\"out\": 1", std::regex_constants::format_first_only);
+  broken = std::regex_replace(broken, std::regex("\"out\": [0-9]+"), "\"out\": 1",
+                              std::regex_constants::format_first_only);
   write("broken.json", broken);
   expect_bad_input({{"eval broken.json", "broken.json: policy: links[0] ends at a sensor"}});
 }
 
 TEST_F(TrainCli, ATinyNeatKeepawayRunBeatsTheRandomBaseline) {
-  write("learn.toml", std::regex_replace(std::regex_replace(kTinyNeat, std::regex("generations = 5"), "generations = 15"),
-                                         std::regex("population = 16"), "population = 30"));
+  write("learn.toml",
+        std::regex_replace(
+            std::regex_replace(kTinyNeat, std::regex("generations = 5"), "generations = 15"),
+            std::regex("population = 16"), "population = 30"));
   ASSERT_EQ(run("train learn.toml --out run --threads 2 --quiet").code, 0);
   expect_beats_random("run/champion.json");
 }
@@ -327,17 +358,21 @@ TEST_F(TrainCli, SarsaLearnsKeepawayWellPastRandomAndResumesExactly) {
   EXPECT_EQ(read_json_file(dir_ / "one/champion.json")["algorithm"], "sarsa");
   expect_beats_random("one/champion.json");  // the frozen, greedy value function
   EXPECT_LT(read_json_file(dir_ / "one/summary.json")["sim_hours"].get<double>(), 3.0);
-  EXPECT_NE(run("inspect one/champion.json").out.find("linear Sarsa value function"), std::string::npos);
+  EXPECT_NE(run("inspect one/champion.json").out.find("linear Sarsa value function"),
+            std::string::npos);
   // A budget in simulated hours ends the run within the block that reaches it.
-  ASSERT_EQ(run("train sarsa.toml --out hours --quiet --set sarsa.max_simulated_hours=0.5").code, 0);
+  ASSERT_EQ(run("train sarsa.toml --out hours --quiet --set sarsa.max_simulated_hours=0.5").code,
+            0);
   const Json hours = read_json_file(dir_ / "hours/summary.json");
   EXPECT_GE(hours["sim_hours"].get<double>(), 0.5);
   EXPECT_LT(hours["sim_hours"].get<double>(), 0.5 + 0.1);  // one episode past the limit at most
   EXPECT_EQ(hours["status"], "finished");
-  expect_bad_input({{"train sarsa.toml --out x --set sarsa.converge_episodes=5", "unknown key 'sarsa.converge_episodes'"},
-                    {"train sarsa.toml --out x --set sarsa.lambda=2", "sarsa.lambda"},
-                    {"train sarsa.toml --out x --set fitness.games=3", "unknown key 'fitness.games'"},
-                    {"inspect one/champion.json --dot", "has no graph to draw"}});
+  expect_bad_input(
+      {{"train sarsa.toml --out x --set sarsa.converge_episodes=5",
+        "unknown key 'sarsa.converge_episodes'"},
+       {"train sarsa.toml --out x --set sarsa.lambda=2", "sarsa.lambda"},
+       {"train sarsa.toml --out x --set fitness.games=3", "unknown key 'fitness.games'"},
+       {"inspect one/champion.json --dot", "has no graph to draw"}});
 }
 
 TEST_F(TrainCli, AcrobotSarsaLearnsFromHangingAndStopsWhenConverged) {
@@ -368,25 +403,32 @@ engine = "rk4"
   const Json summary = read_json_file(dir_ / "run/summary.json");
   EXPECT_TRUE(summary["final_champion"]["hanging_solved"].get<bool>());
   // A loose tolerance converges at once: the run ends after 5 episodes of the first block.
-  ASSERT_EQ(run("train sarsa.toml --out loose --quiet --set sarsa.converge_tolerance=1e6 --set sarsa.converge_episodes=5").code, 0);
+  ASSERT_EQ(run("train sarsa.toml --out loose --quiet --set sarsa.converge_tolerance=1e6 --set "
+                "sarsa.converge_episodes=5")
+                .code,
+            0);
   const Json loose = read_json_file(dir_ / "loose/summary.json");
   EXPECT_EQ(loose["generations_done"], 1);
   EXPECT_EQ(loose["games"], 5);
-  EXPECT_NE(file("loose/generations.jsonl").find("\"episodes_to_convergence\":5"), std::string::npos);
+  EXPECT_NE(file("loose/generations.jsonl").find("\"episodes_to_convergence\":5"),
+            std::string::npos);
   EXPECT_TRUE(fs::exists(dir_ / "loose/champion.json"));
 }
 
 TEST_F(TrainCli, NeatTrainsOnTheAcrobotToo) {
-  write("acrobot.toml", std::regex_replace(
-                            std::regex_replace(kTinyAcrobot, std::regex("\\[sbb\\][^\\[]*"), "[neat]\npopulation = 12\n"),
-                            std::regex("task = \"acrobot\""), "task = \"acrobot\"\nalgorithm = \"neat\""));
+  write("acrobot.toml",
+        std::regex_replace(std::regex_replace(kTinyAcrobot, std::regex("\\[sbb\\][^\\[]*"),
+                                              "[neat]\npopulation = 12\n"),
+                           std::regex("task = \"acrobot\""),
+                           "task = \"acrobot\"\nalgorithm = \"neat\""));
   write("acrobot.toml", std::regex_replace(file("acrobot.toml"), std::regex("levels = 2\n"), ""));
   const Result r = run("train acrobot.toml --out run");
   ASSERT_EQ(r.code, 0) << r.err << file("acrobot.toml");
   EXPECT_NE(r.out.find("level 0 champion"), std::string::npos) << r.out;
   const Result e = run("eval run/champion.json --json");
   ASSERT_EQ(e.code, 0) << e.err;
-  EXPECT_EQ(Json::parse(e.out)["hanging_decisions"], read_json_file(dir_ / "run/summary.json")["final_champion"]["hanging_decisions"]);
+  EXPECT_EQ(Json::parse(e.out)["hanging_decisions"],
+            read_json_file(dir_ / "run/summary.json")["final_champion"]["hanging_decisions"]);
   // The sin/cos encoding: six network inputs for the four state variables.
   ASSERT_EQ(run("train acrobot.toml --out sincos --quiet --set neat.inputs=sincos").code, 0);
   const Json policy = read_json_file(dir_ / "sincos/champion.json");
@@ -397,7 +439,8 @@ TEST_F(TrainCli, NeatTrainsOnTheAcrobotToo) {
   EXPECT_EQ(Json::parse(s.out)["hanging_decisions"],
             read_json_file(dir_ / "sincos/summary.json")["final_champion"]["hanging_decisions"]);
   write("neat.toml", kTinyNeat);
-  expect_bad_input({{"train neat.toml --out x --set neat.inputs=sincos", "neat.inputs = \"sincos\" is for train.task = \"acrobot\""}});
+  expect_bad_input({{"train neat.toml --out x --set neat.inputs=sincos",
+                     "neat.inputs = \"sincos\" is for train.task = \"acrobot\""}});
 }
 
 }  // namespace

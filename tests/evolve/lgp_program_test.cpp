@@ -1,12 +1,12 @@
 // The linear GP machine of specs/sbb.md section 2.
-#include "evolve/lgp/program.hpp"
-
 #include <gtest/gtest.h>
 
 #include <bit>
 #include <cmath>
 #include <cstdlib>
 #include <vector>
+
+#include "evolve/lgp/program.hpp"
 
 namespace testbed::lgp {
 namespace {
@@ -40,8 +40,8 @@ TEST(LgpProgram, EachOperationComputesItsFormula) {
   EXPECT_DOUBLE_EQ(run({inp(ln, 0, 1)}, x), std::log(4.0));  // ln |S|
   EXPECT_DOUBLE_EQ(run({inp(exp, 0, 0)}, x), std::exp(2.5));
   // cond: if R[x] < S then R[x] = -R[x].
-  EXPECT_DOUBLE_EQ(run({inp(add, 0, 0), inp(cond, 0, 0)}, x), 2.5);         // 2.5 < 2.5 is false
-  EXPECT_DOUBLE_EQ(run({inp(add, 0, 1), inp(cond, 0, 0)}, x), 4.0);         // -4 < 2.5: negated
+  EXPECT_DOUBLE_EQ(run({inp(add, 0, 0), inp(cond, 0, 0)}, x), 2.5);  // 2.5 < 2.5 is false
+  EXPECT_DOUBLE_EQ(run({inp(add, 0, 1), inp(cond, 0, 0)}, x), 4.0);  // -4 < 2.5: negated
 }
 
 TEST(LgpProgram, NonFiniteResultsBecomeZeroAfterEveryInstruction) {
@@ -123,7 +123,8 @@ TEST(LgpProgram, VariationWithOnlyMutationFlipsExactlyOneBit) {
   const Program q = vary(p, v, rng);
   ASSERT_EQ(q.code().size(), p.code().size());
   int flipped = 0;
-  for (std::size_t i = 0; i < p.code().size(); ++i) flipped += std::popcount(p.code()[i] ^ q.code()[i]);
+  for (std::size_t i = 0; i < p.code().size(); ++i)
+    flipped += std::popcount(p.code()[i] ^ q.code()[i]);
   EXPECT_EQ(flipped, 1);
 }
 

@@ -111,7 +111,8 @@ TEST(NeatNetwork, SignalsThroughHiddenNodesArriveOnePassPerHiddenLayerLate) {
   // in(1) -> hidden(4) -> out(3); bias(2) unconnected. First call: passes until the
   // output activates; later calls: one pass each, so the output lags the input.
   Genome g;
-  g.nodes = {{1, NodeKind::input}, {2, NodeKind::bias}, {3, NodeKind::output}, {4, NodeKind::hidden}};
+  g.nodes = {
+      {1, NodeKind::input}, {2, NodeKind::bias}, {3, NodeKind::output}, {4, NodeKind::hidden}};
   g.links = {{1, 4, 1.0, true, false, 1, 1.0}, {4, 3, 1.0, true, false, 2, 1.0}};
   Network net(g);
   ASSERT_TRUE(net.activate(std::vector<double>{1.0}));
@@ -162,7 +163,8 @@ TEST(NeatMutation, StructuralMutationsExcludeEveryOtherChange) {
   mutate(g, inn, p, rng);
   ASSERT_EQ(g.links.size(), before.links.size() + 2);
   int changed_weights = 0;
-  for (std::size_t i = 0; i < before.links.size(); ++i) changed_weights += g.links[i].weight != before.links[i].weight;
+  for (std::size_t i = 0; i < before.links.size(); ++i)
+    changed_weights += g.links[i].weight != before.links[i].weight;
   EXPECT_EQ(changed_weights, 0);
 }
 
@@ -182,15 +184,18 @@ TEST(NeatPopulation, ASpeciesWithMoreThanFiveOffspringKeepsItsChampionUnchanged)
   const Genome champion = pop.organisms()[best].genome;
   pop.epoch(rng);
   ASSERT_EQ(pop.organisms().size(), 30u);
-  const bool cloned = std::any_of(pop.organisms().begin(), pop.organisms().end(), [&](const Organism& o) {
-    if (o.genome.links.size() != champion.links.size()) return false;
-    for (std::size_t k = 0; k < champion.links.size(); ++k)
-      if (o.genome.links[k].weight != champion.links[k].weight || o.genome.links[k].innovation != champion.links[k].innovation)
-        return false;
-    return true;
-  });
+  const bool cloned =
+      std::any_of(pop.organisms().begin(), pop.organisms().end(), [&](const Organism& o) {
+        if (o.genome.links.size() != champion.links.size()) return false;
+        for (std::size_t k = 0; k < champion.links.size(); ++k)
+          if (o.genome.links[k].weight != champion.links[k].weight ||
+              o.genome.links[k].innovation != champion.links[k].innovation)
+            return false;
+        return true;
+      });
   EXPECT_TRUE(cloned);
-  for (const Organism& o : pop.organisms()) EXPECT_NE(o.genome.id, champion.id);  // a new individual, new id
+  for (const Organism& o : pop.organisms())
+    EXPECT_NE(o.genome.id, champion.id);  // a new individual, new id
 }
 
 // XOR as Stanley's xor experiment scores it: fitness (4 - sum |error|)^2, solved when

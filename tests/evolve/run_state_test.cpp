@@ -28,7 +28,8 @@ class FakeContext final : public GenerationContext {
   const Evaluation& evaluate(const Contestants& who) override {
     e_ = Evaluation{};
     for (std::size_t i = 0; i < who.size(); ++i) {
-      const double f = static_cast<double>(mix64(who.id(i) * 977 + static_cast<std::uint64_t>(gen)) % 1000);
+      const double f =
+          static_cast<double>(mix64(who.id(i) * 977 + static_cast<std::uint64_t>(gen)) % 1000);
       e_.score[who.id(i)] = e_.selection[who.id(i)] = f;
       e_.states.push_back({0.1 * static_cast<double>(i), 1.0, -2.0, 0.5});
     }
@@ -40,7 +41,9 @@ class FakeContext final : public GenerationContext {
   void report(const Contestants&) override {}
   void finish_run() override {}
   void forget(const std::vector<Id>&) override {}
-  Rng stream(std::uint64_t purpose) const override { return Rng::stream(1, {purpose, 0, static_cast<std::uint64_t>(gen)}); }
+  Rng stream(std::uint64_t purpose) const override {
+    return Rng::stream(1, {purpose, 0, static_cast<std::uint64_t>(gen)});
+  }
 
  private:
   Evaluation e_;

@@ -1,11 +1,10 @@
 // Linear Sarsa with hashed 1-D tile coding (the keepaway framework learner).
-#include "evolve/sarsa/linear_sarsa.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <set>
 
+#include "evolve/sarsa/linear_sarsa.hpp"
 #include "evolve/sarsa/sarsa_model.hpp"
 #include "sims/keepaway/params.hpp"
 #include "sims/keepaway/state_vars.hpp"
@@ -87,7 +86,8 @@ TEST(LinearSarsa, IndependentAgentsLearnInTheirOwnWeightsUnlessShared) {
     agents.act(std::vector<double>{0.3});
     agents.end_episode(7.0);  // only agent 1 acted: only its weights move
     for (std::size_t g = 0; g < v.weights.size(); ++g) {
-      const bool moved = std::any_of(v.weights[g].begin(), v.weights[g].end(), [](double x) { return x != 0.0; });
+      const bool moved =
+          std::any_of(v.weights[g].begin(), v.weights[g].end(), [](double x) { return x != 0.0; });
       EXPECT_EQ(moved, shared || g == 1) << "group " << g;
     }
   }
@@ -98,7 +98,8 @@ TEST(SarsaModel, JsonRoundTripKeepsEveryWeightAndRejectsBadIndices) {
   m.params.memory_bits = 8;
   m.num_actions = 3;
   m.num_agents = 2;
-  m.coder = std::make_shared<const TileCoder>(TileCoder::one_dimensional({2.0, 3.0}, m.params.tilings, 8));
+  m.coder = std::make_shared<const TileCoder>(
+      TileCoder::one_dimensional({2.0, 3.0}, m.params.tilings, 8));
   m.values.weights.assign(2, std::vector<double>(256, 0.0));
   m.values.weights[1][17] = 0.1 + 0.2;
   const Json j = model_to_json(m);

@@ -15,7 +15,8 @@ inline lgp::Program bid_input(int k, int inputs, int extra = 0, int one = 0) {
   return lgp::Program(code, 8, inputs);
 }
 
-inline void add_symbiont(Population& p, Id id, int action, lgp::Program program, int birth_gen = 0) {
+inline void add_symbiont(Population& p, Id id, int action, lgp::Program program,
+                         int birth_gen = 0) {
   Symbiont s;
   s.id = id;
   s.action = action;

@@ -42,7 +42,8 @@ Population level1() {
   return p;
 }
 
-int decide(const Team& t, int level, std::span<const std::vector<Team>> libs, std::vector<double> state) {
+int decide(const Team& t, int level, std::span<const std::vector<Team>> libs,
+           std::vector<double> state) {
   SbbPolicy policy(t, level, libs);
   return policy.act(state);
 }
@@ -101,7 +102,8 @@ TEST(SbbPolicyModel, ExtractKeepsOnlyReachableLibraryHostsAndRenumbers) {
   const std::vector<std::vector<Team>> libs{compile(lib)};
   const auto teams = compile(top);
   auto policy = m.make_policy();
-  for (const std::vector<double>& s : {std::vector<double>{5, 3, 1}, {3, 5, 1}, {1, 9, 1}, {9, 1, 1}})
+  for (const std::vector<double>& s :
+       {std::vector<double>{5, 3, 1}, {3, 5, 1}, {1, 9, 1}, {9, 1, 1}})
     EXPECT_EQ(policy->act(s), decide(teams[0], 1, libs, s));
 }
 
@@ -112,7 +114,8 @@ TEST(SbbPolicyModel, JsonRoundTripGivesTheSameFileAndDecisions) {
   const PolicyModel back = PolicyModel::from_json(j, kInputs, 3, "test");
   EXPECT_EQ(back.to_json().dump(), j.dump());
   auto a = m.make_policy(), b = back.make_policy();
-  for (const std::vector<double>& s : {std::vector<double>{5, 3, 1}, {3, 5, 1}}) EXPECT_EQ(a->act(s), b->act(s));
+  for (const std::vector<double>& s : {std::vector<double>{5, 3, 1}, {3, 5, 1}})
+    EXPECT_EQ(a->act(s), b->act(s));
 }
 
 TEST(SbbPolicyModel, LoadingRejectsBadEntriesByName) {
@@ -123,12 +126,19 @@ TEST(SbbPolicyModel, LoadingRejectsBadEntriesByName) {
     std::string expect;
   };
   const std::vector<Case> cases{
-      {[](Json& j) { j["levels"][0]["symbionts"][0]["program"][0] = 1 << 23; }, "23-bit instruction"},
+      {[](Json& j) { j["levels"][0]["symbionts"][0]["program"][0] = 1 << 23; },
+       "23-bit instruction"},
       {[](Json& j) { j["levels"][0]["symbionts"][0]["action"] = 3; }, "action"},
       {[](Json& j) { j["levels"][1]["symbionts"][0]["action"] = 2; }, "action"},
-      {[](Json& j) { j["levels"][0]["hosts"][0]["members"] = {1, 99}; }, "99 is not a symbiont"},
+      {[](Json& j) {
+         j["levels"][0]["hosts"][0]["members"] = {1, 99};
+       },
+       "99 is not a symbiont"},
       {[](Json& j) { j["levels"][0]["hosts"][0]["members"] = {1}; }, "at least 2"},
-      {[](Json& j) { j["levels"][0]["hosts"][0]["members"] = {2, 1}; }, "ascending"},
+      {[](Json& j) {
+         j["levels"][0]["hosts"][0]["members"] = {2, 1};
+       },
+       "ascending"},
       {[](Json& j) { j["registers"] = 9; }, "registers"},
       {[](Json& j) { j["root"] = 21; }, "root host"},
       {[](Json& j) { j["levels"][0]["symbionts"][0]["program"] = Json::array(); }, "non-empty"},

@@ -68,7 +68,9 @@ TEST(SbbVariation, ManyGenerationsKeepEveryInvariant) {
   IdCounters ids;
   ProfileArchive archive(20);
   Rng states(7);
-  for (int i = 0; i < 20; ++i) archive.add(std::vector<double>{states.uniform(-5, 5), states.uniform(-5, 5), states.uniform(-5, 5)});
+  for (int i = 0; i < 20; ++i)
+    archive.add(
+        std::vector<double>{states.uniform(-5, 5), states.uniform(-5, 5), states.uniform(-5, 5)});
   Breeder breeder(params, 3, ids, archive);
   Rng rng(2);
   breeder.initialise(pop, 1, rng);
@@ -98,7 +100,8 @@ TEST(SbbVariation, UniqueBidProfilesRejectBehaviourallyNeutralClones) {
   IdCounters ids;
   ProfileArchive archive(30);
   Rng states(11);
-  for (int i = 0; i < 30; ++i) archive.add(std::vector<double>{states.uniform(-3, 3), states.uniform(-3, 3)});
+  for (int i = 0; i < 30; ++i)
+    archive.add(std::vector<double>{states.uniform(-3, 3), states.uniform(-3, 3)});
   Breeder breeder(params, 2, ids, archive);
   Rng rng(4);
   breeder.initialise(pop, 1, rng);
@@ -151,7 +154,8 @@ TEST(SbbVariation, OffspringDrawOnlyFromThePoolAsTheRoundBegan) {
     }
     for (Id m : h.members) {
       if (m < before) continue;
-      EXPECT_TRUE(made_for.emplace(m, h.id).second) << "symbiont " << m << " made for another offspring";
+      EXPECT_TRUE(made_for.emplace(m, h.id).second)
+          << "symbiont " << m << " made for another offspring";
     }
   }
 }
@@ -163,7 +167,8 @@ struct OneParent {
   ProfileArchive archive{1};
   OneParent() {
     pop.num_actions = 3;
-    for (Id s = 1; s <= 6; ++s) add_symbiont(pop, s, static_cast<int>((s - 1) % 3), bid_input(0, 1));
+    for (Id s = 1; s <= 6; ++s)
+      add_symbiont(pop, s, static_cast<int>((s - 1) % 3), bid_input(0, 1));
     add_host(pop, 1, {1, 2, 3, 4, 5});
   }
 };

@@ -15,7 +15,8 @@ std::vector<std::vector<Game>> histories(double far) {
   return {{{10.0, {0.0, 0.0}}}, {{4.0, {0.0, 0.0}}, {6.0, {far, far}}}, {}};
 }
 
-std::vector<double> share(const std::vector<std::vector<Game>>& h, SharingOptions o = {}, int threads = 1) {
+std::vector<double> share(const std::vector<std::vector<Game>>& h, SharingOptions o = {},
+                          int threads = 1) {
   std::vector<std::span<const Game>> spans(h.begin(), h.end());
   return shared_fitness(spans, o, threads);
 }
@@ -58,7 +59,8 @@ TEST(FitnessSharing, TheResultDoesNotDependOnTheThreadCount) {
   Rng rng(5);
   std::vector<std::vector<Game>> h(17);
   for (auto& games : h)
-    for (int g = 0; g < 9; ++g) games.push_back({rng.uniform(0, 20), {rng.uniform01(), rng.uniform01(), rng.uniform01()}});
+    for (int g = 0; g < 9; ++g)
+      games.push_back({rng.uniform(0, 20), {rng.uniform01(), rng.uniform01(), rng.uniform01()}});
   EXPECT_EQ(share(h, {}, 1), share(h, {}, 4));
 }
 

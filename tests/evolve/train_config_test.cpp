@@ -138,15 +138,18 @@ void expect_rejected(const std::string& text, const std::string& expect) {
 }
 
 TEST(TrainConfig, ImpossibleParametersNameTheirKey) {
-  expect_rejected("[sbb]\nhosts = 10\ngap = 10\n", "sbb.gap = 10 must be smaller than sbb.hosts = 10");
+  expect_rejected("[sbb]\nhosts = 10\ngap = 10\n",
+                  "sbb.gap = 10 must be smaller than sbb.hosts = 10");
   expect_rejected("[sbb]\nmax_team_size = 1\n", "sbb.max_team_size");
-  expect_rejected("[sbb]\nmax_team_size = 4\ninit_max_team_size = 5\n", "sbb.init_max_team_size = 5 must be at most");
+  expect_rejected("[sbb]\nmax_team_size = 4\ninit_max_team_size = 5\n",
+                  "sbb.init_max_team_size = 5 must be at most");
   expect_rejected("[sbb]\npmm = 0\n", "sbb.pmm must be in (0, 1]");
   expect_rejected("[sbb]\np_mutate = 0\n", "sbb.p_mutate must be in (0, 1]");
   expect_rejected("[sbb]\nregisters = 9\n", "sbb.registers");
   expect_rejected("[fitness]\ngames = 0\n", "fitness.games");
   expect_rejected("[fitness]\nhistory_mode = 'lifo'\n", "fitness.history_mode");
-  expect_rejected("[train]\ntask = 'acrobot'\n[fitness]\npoints = 5\npoint_gap = 6\n", "fitness.point_gap = 6");
+  expect_rejected("[train]\ntask = 'acrobot'\n[fitness]\npoints = 5\npoint_gap = 6\n",
+                  "fitness.point_gap = 6");
   expect_rejected("[train]\ntask = 'chess'\n", "train.task");
   expect_rejected("[protocol]\nreport_at = [1.5]\n", "protocol.report_at");
   expect_rejected("[protocol]\nother_fields = [3]\n", "protocol.other_fields");
