@@ -1,4 +1,5 @@
 add_library(testbed_evolve
+  acrobot_generalisation.cpp
   episode_stats.cpp
   evaluate.cpp
   policy_file.cpp

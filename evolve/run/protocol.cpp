@@ -2,8 +2,8 @@
 
 #include <tuple>
 
+#include "evolve/acrobot_generalisation.hpp"
 #include "evolve/episode_stats.hpp"
-#include "sims/acrobot/start_states.hpp"
 #include "sims/keepaway/episode.hpp"
 
 namespace testbed::run {
@@ -66,7 +66,7 @@ Json keepaway_other_fields(const Contestants& who, std::size_t index, std::uint6
 }
 
 Champion acrobot_champion(const Contestants& who, const AcrobotArena& arena,
-                          const std::map<std::uint64_t, double>& score, GamePool& pool) {
+                          const std::map<std::uint64_t, double>& score) {
   std::size_t best = 0;
   auto key = [&](std::size_t c) {
     return std::make_tuple(arena.solved_share(who.id(c)), score.at(who.id(c)));
@@ -74,28 +74,15 @@ Champion acrobot_champion(const Contestants& who, const AcrobotArena& arena,
   for (std::size_t c = 1; c < who.size(); ++c)
     if (key(c) > key(best)) best = c;
   const acrobot::Params& params = static_cast<const acrobot::AcrobotTask&>(arena.task()).params();
-  std::vector<GameJob> jobs;
-  auto add = [&](const acrobot::State& s) {
-    const auto a = s.as_array();
-    jobs.push_back(GameJob{best, {a.begin(), a.end()}, 0});
-  };
-  add(acrobot::hanging());
-  for (const acrobot::State& s : acrobot::generalisation_starts()) add(s);
-  const std::vector<GameResult> results = pool.play(who, jobs);
-  const double limit = acrobot::kGeneralisationLimitS / params.decision_interval_s;
-  int solved = 0;
-  for (std::size_t i = 1; i < results.size(); ++i)
-    solved += results[i].outcome.success && results[i].outcome.decisions <= limit + 1e-9;
+  const GeneralisationResult g = acrobot_generalisation(params, [&] { return who.policy(best, nullptr); });
   Champion c;
   c.index = best;
   const Id id = who.id(best);
-  const Outcome& hanging = results.front().outcome;
   c.report = Json{{"host", id},
                   {"fitness", score.at(id)},
-                  {"hanging_decisions", hanging.decisions},
-                  {"hanging_solved", hanging.success},
-                  {"generalisation_solved",
-                   static_cast<double>(solved) / static_cast<double>(results.size() - 1)}};
+                  {"hanging_decisions", g.hanging.decisions},
+                  {"hanging_solved", g.hanging.success},
+                  {"generalisation_solved", g.solved_share()}};
   if (arena.played_points(id)) c.report["training_points_solved"] = arena.solved_share(id);
   return c;
 }

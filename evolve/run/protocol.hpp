@@ -34,6 +34,6 @@ Json keepaway_other_fields(const Contestants& who, std::size_t index, std::uint6
                            int threads);
 
 Champion acrobot_champion(const Contestants& who, const AcrobotArena& arena,
-                          const std::map<std::uint64_t, double>& score, GamePool& pool);
+                          const std::map<std::uint64_t, double>& score);
 
 }  // namespace testbed::run

@@ -162,7 +162,7 @@ void Trainer::report(const Contestants& who) {
   Champion champ = c_.task == TaskKind::keepaway
                        ? keepaway_champion(who, level, gen_, c_.seed, c_.protocol, pool_)
                        : acrobot_champion(who, static_cast<const AcrobotArena&>(*arena_),
-                                          evaluation_.score, pool_);
+                                          evaluation_.score);
   champ.report["phase"] = level + 1;
   champ.report["generation"] = gen_;
   const std::string name = champion_name(level, gen_);

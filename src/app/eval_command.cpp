@@ -12,6 +12,7 @@
 #include "app/task_options.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "evolve/acrobot_generalisation.hpp"
 #include "evolve/evaluate.hpp"
 #include "evolve/neat/neat_policy.hpp"
 #include "evolve/policy_file.hpp"
@@ -78,33 +79,16 @@ void print_trace(const PolicyFile& file, Episode& episode, std::span<const doubl
 }
 
 int eval_acrobot(const PolicyFile& file, const acrobot::Params& params, bool json) {
-  const acrobot::AcrobotTask task(params);
-  std::vector<acrobot::State> starts{acrobot::hanging()};
-  for (const acrobot::State& s : acrobot::generalisation_starts()) starts.push_back(s);
-  std::vector<Outcome> outcomes(starts.size());
-  auto episode = task.make_episode();
-  for (std::size_t i = 0; i < starts.size(); ++i) {
-    auto policy = file.make_policy();
-    const auto a = starts[i].as_array();
-    outcomes[i] = rollout(*episode, *policy, a, Rng(0));
-  }
-  int solved = 0, reached = 0;
-  double time = 0.0;
-  for (std::size_t i = 1; i < outcomes.size(); ++i) {
-    if (!outcomes[i].success) continue;
-    ++reached;
-    time += outcomes[i].simulated_s;
-    solved += outcomes[i].simulated_s <= acrobot::kGeneralisationLimitS + 1e-9;
-  }
-  const double share = solved / 100.0;
-  const Outcome& h = outcomes.front();
+  const GeneralisationResult g = acrobot_generalisation(params, [&] { return file.make_policy(); });
+  const int solved = g.solved, reached = g.reached;
+  const Outcome& h = g.hanging;
   if (json) {
     std::printf("%s\n", Json{{"hanging_solved", h.success},
                              {"hanging_decisions", h.decisions},
                              {"hanging_time_s", h.simulated_s},
-                             {"generalisation_solved", share},
+                             {"generalisation_solved", g.solved_share()},
                              {"generalisation_reached", reached / 100.0},
-                             {"generalisation_mean_time_s", reached > 0 ? time / reached : 0.0},
+                             {"generalisation_mean_time_s", g.mean_time_s},
                              {"engine", acrobot::engine_name(params.engine)},
                              {"case", params.case_id},
                              {"provenance", provenance()}}
@@ -120,7 +104,7 @@ int eval_acrobot(const PolicyFile& file, const acrobot::Params& params, bool jso
   std::printf(
       "        generalisation starts solved within %.0f s: %d of 100 (%d reached at all, mean time "
       "%.2f s)\n",
-      acrobot::kGeneralisationLimitS, solved, reached, reached > 0 ? time / reached : 0.0);
+      acrobot::kGeneralisationLimitS, solved, reached, g.mean_time_s);
   return 0;
 }
 
