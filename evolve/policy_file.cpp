@@ -88,9 +88,10 @@ PolicyFile read_policy_file(const std::filesystem::path& file) {
 }
 
 std::vector<std::pair<std::string, std::string>> training_task_keys(const PolicyFile& p,
-                                                                    const std::string& source) {
+                                                                    const std::string& source,
+                                                                    const std::string& task) {
   std::vector<std::pair<std::string, std::string>> keys;
-  if (p.training.is_object() && p.training.contains("task_config") &&
+  if (task == p.task && p.training.is_object() && p.training.contains("task_config") &&
       p.training["task_config"].is_object())
     for (const auto& [key, value] : p.training["task_config"].items())
       keys.emplace_back(key + "=" + value.dump(), source + ": training.task_config." + key);

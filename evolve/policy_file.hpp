@@ -48,9 +48,11 @@ void write_policy_file(const std::filesystem::path& file, const sarsa::Model& mo
 PolicyFile read_policy_file(const std::filesystem::path& file);
 
 // The task keys the policy was trained with, as ("key=value", source) pairs, so an
-// evaluation can set the task up as in training (empty for files without them).
+// evaluation on `task` can set it up as in training (empty for files without them, and
+// when `task` is not the one the policy was trained on).
 std::vector<std::pair<std::string, std::string>> training_task_keys(const PolicyFile& p,
-                                                                    const std::string& source);
+                                                                    const std::string& source,
+                                                                    const std::string& task);
 
 // Throws UserError unless the file was trained for a task of this name and these sizes.
 void check_policy_fits(const PolicyFile& p, const std::string& source, const std::string& task,

@@ -6,9 +6,7 @@ void tally(const Contestants& who, std::span<const GameJob> jobs,
            std::span<const GameResult> results, Evaluation& e) {
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     const GameResult& r = results[i];
-    ++e.games;
-    e.decisions += r.outcome.decisions;
-    e.simulated_s += r.outcome.simulated_s;
+    e.count(r.outcome);
     e.notes[who.id(jobs[i].contestant)].insert(r.notes.begin(), r.notes.end());
     e.states.push_back(r.last_observation);
   }

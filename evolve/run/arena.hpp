@@ -39,6 +39,13 @@ struct Evaluation {
   long games = 0;
   std::int64_t decisions = 0;
   double simulated_s = 0.0;
+
+  // Counts one game's decisions and simulated time.
+  void count(const Outcome& o) {
+    ++games;
+    decisions += o.decisions;
+    simulated_s += o.simulated_s;
+  }
 };
 
 class Arena {

@@ -137,9 +137,7 @@ const Evaluation& Trainer::played(Id id, const std::vector<Outcome>& outcomes) {
   evaluation_ = Evaluation{};
   double sum = 0.0;
   for (const Outcome& o : outcomes) {
-    ++evaluation_.games;
-    evaluation_.decisions += o.decisions;
-    evaluation_.simulated_s += o.simulated_s;
+    evaluation_.count(o);
     sum += o.reward;
   }
   evaluation_.score[id] = evaluation_.selection[id] =

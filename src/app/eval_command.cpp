@@ -136,9 +136,7 @@ int eval_command(std::span<const std::string> args) {
   if (task_name != "keepaway" && task_name != "acrobot")
     throw UsageError("--task: unknown task '" + task_name + "' (allowed: keepaway, acrobot)");
   // By default the task is set up as in training (the policy file's task_config).
-  const Config config =
-      task.build(task_name == file.task ? training_task_keys(file, policy_path)
-                                        : std::vector<std::pair<std::string, std::string>>{});
+  const Config config = task.build(training_task_keys(file, policy_path, task_name));
   ConfigReader reader(config);
   if (task_name == "keepaway") {
     const keepaway::Params params = keepaway::read_params(reader);

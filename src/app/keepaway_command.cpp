@@ -43,9 +43,7 @@ int eval(std::span<const std::string> args) {
       (policy_name.ends_with(".json") || std::filesystem::exists(policy_name))) {
     // A saved policy: the task is set up as in its training unless flags say otherwise.
     const PolicyFile file = read_policy_file(policy_name);
-    const Config config =
-        task.build(file.task == "keepaway" ? training_task_keys(file, policy_name)
-                                           : std::vector<std::pair<std::string, std::string>>{});
+    const Config config = task.build(training_task_keys(file, policy_name, "keepaway"));
     ConfigReader reader(config);
     const Params params = read_params(reader);
     reader.finish();
