@@ -44,7 +44,7 @@ SarsaLearner::SarsaLearner(const sarsa::Params& params, sarsa::TileCoder coder, 
 
 Json SarsaLearner::generation(GenerationContext& ctx) {
   sarsa::SarsaAgents learners(model_.params, *model_.coder, model_.num_actions, model_.num_agents,
-                              model_.values, true);
+                              &model_.values);
   std::vector<Outcome> outcomes;
   const std::uint64_t base = ctx.stream(kTrainGameStream).next();
   const auto out_of_time = [&] {

@@ -60,25 +60,38 @@ void TileCoder::tiles(std::span<const double> state, int action, std::uint32_t* 
   }
 }
 
+namespace {
+ValueFunction& with_weights(ValueFunction& v, const Params& p, int num_agents) {
+  if (v.weights.empty())
+    v.weights.assign(p.shared ? 1 : static_cast<std::size_t>(num_agents),
+                     std::vector<double>(std::size_t{1} << p.memory_bits, 0.0));
+  return v;
+}
+}  // namespace
+
 SarsaAgents::SarsaAgents(const Params& params, const TileCoder& coder, int num_actions,
-                         int num_agents, ValueFunction& values, bool learning)
+                         int num_agents, ValueFunction* learn_into)
+    : SarsaAgents(
+          params, coder, num_actions, num_agents,
+          static_cast<const ValueFunction&>(with_weights(*learn_into, params, num_agents))) {
+  learn_ = learn_into;
+  learning_ = true;
+}
+
+SarsaAgents::SarsaAgents(const Params& params, const TileCoder& coder, int num_actions,
+                         int num_agents, const ValueFunction& values)
     : params_(params),
       coder_(coder),
       num_actions_(num_actions),
       values_(values),
-      learning_(learning),
+      learn_(nullptr),
+      learning_(false),
       agents_(static_cast<std::size_t>(num_agents)),
       tiles_(static_cast<std::size_t>(num_actions) * coder.tiles_per_action()),
       q_(static_cast<std::size_t>(num_actions)) {
   const std::size_t groups = params.shared ? 1 : static_cast<std::size_t>(num_agents);
-  if (values_.weights.empty())
-    values_.weights.assign(groups, std::vector<double>(std::size_t{1} << params.memory_bits, 0.0));
   if (values_.weights.size() != groups)
     throw std::invalid_argument("SarsaAgents: weight sets do not match the agents");
-}
-
-std::vector<double>& SarsaAgents::weights_of(int agent) {
-  return values_.weights[params_.shared ? 0 : static_cast<std::size_t>(agent)];
 }
 
 double SarsaAgents::q(const std::vector<double>& w, int action) const {
@@ -120,7 +133,7 @@ void SarsaAgents::begin_decision(int agent, double clock) {
 
 int SarsaAgents::act(std::span<const double> obs) {
   Agent& a = agents_[static_cast<std::size_t>(current_)];
-  std::vector<double>& w = weights_of(current_);
+  const std::vector<double>& w = values_.weights[group_of(current_)];
   const std::size_t n = coder_.tiles_per_action();
   for (int act = 0; act < num_actions_; ++act)
     coder_.tiles(obs, act, &tiles_[static_cast<std::size_t>(act) * n]);
@@ -131,7 +144,7 @@ int SarsaAgents::act(std::span<const double> obs) {
       // The SMDP step of this agent: reward = clock since its last decision.
       const double delta =
           (clock_ - a.last_clock) + params_.gamma * q_[static_cast<std::size_t>(chosen)] - a.last_q;
-      update(a, w, delta);
+      update(a, learn_->weights[group_of(current_)], delta);
       q_[static_cast<std::size_t>(chosen)] = q(w, chosen);
       const double decay = params_.gamma * params_.lambda;
       for (auto it = a.traces.begin(); it != a.traces.end();) {
@@ -167,7 +180,7 @@ void SarsaAgents::end_episode(double clock) {
   for (std::size_t k = 0; k < agents_.size(); ++k) {
     Agent& a = agents_[k];
     if (learning_ && a.active)
-      update(a, weights_of(static_cast<int>(k)), (clock - a.last_clock) - a.last_q);
+      update(a, learn_->weights[group_of(static_cast<int>(k))], (clock - a.last_clock) - a.last_q);
     a = Agent{};
   }
 }

@@ -67,10 +67,13 @@ struct ValueFunction {
 
 class SarsaAgents final : public Policy {
  public:
-  // `learning` false: a frozen policy reading `values`, epsilon-greedy with
+  // Learning agents: they update `*learn_into` (zero weights are made if it is empty).
+  SarsaAgents(const Params& params, const TileCoder& coder, int num_actions, int num_agents,
+              ValueFunction* learn_into);
+  // A frozen policy reading `values` (which must outlive it), epsilon-greedy with
   // frozen_epsilon (0: greedy).
   SarsaAgents(const Params& params, const TileCoder& coder, int num_actions, int num_agents,
-              ValueFunction& values, bool learning);
+              const ValueFunction& values);
   std::string name() const override { return learning_ ? "sarsa (learning)" : "sarsa (frozen)"; }
   // The exploration and tie-breaking stream of the next episode.
   void set_stream(Rng rng) { rng_ = rng; }
@@ -90,7 +93,9 @@ class SarsaAgents final : public Policy {
     double last_q = 0.0;
     std::unordered_map<std::uint32_t, double> traces;
   };
-  std::vector<double>& weights_of(int agent);
+  std::size_t group_of(int agent) const {
+    return params_.shared ? 0 : static_cast<std::size_t>(agent);
+  }
   double q(const std::vector<double>& w, int action) const;
   int select(std::span<const double> q);
   void update(Agent& a, std::vector<double>& w, double delta);
@@ -98,7 +103,8 @@ class SarsaAgents final : public Policy {
   Params params_;
   const TileCoder& coder_;
   int num_actions_;
-  ValueFunction& values_;
+  const ValueFunction& values_;
+  ValueFunction* learn_;  // null when frozen
   bool learning_;
   std::vector<Agent> agents_;
   std::vector<std::uint32_t> tiles_;  // [action][tile] for the current state

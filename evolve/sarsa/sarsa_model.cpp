@@ -4,27 +4,9 @@
 
 namespace testbed::sarsa {
 
-namespace {
-
-// The frozen policy keeps its own copy of nothing but a reference to the weights.
-class Frozen final : public Policy {
- public:
-  explicit Frozen(const Model& m)
-      : values_(const_cast<ValueFunction&>(m.values)),
-        agents_(m.params, *m.coder, m.num_actions, m.num_agents, values_, false) {}
-  std::string name() const override { return agents_.name(); }
-  void begin_decision(int agent, double clock) override { agents_.begin_decision(agent, clock); }
-  int act(std::span<const double> obs) override { return agents_.act(obs); }
-  void end_episode(double clock) override { agents_.end_episode(clock); }
-
- private:
-  ValueFunction& values_;  // never written: learning is off
-  SarsaAgents agents_;
-};
-
-}  // namespace
-
-std::unique_ptr<Policy> frozen_policy(const Model& m) { return std::make_unique<Frozen>(m); }
+std::unique_ptr<Policy> frozen_policy(const Model& m) {
+  return std::make_unique<SarsaAgents>(m.params, *m.coder, m.num_actions, m.num_agents, m.values);
+}
 
 namespace {
 Json tilings(const TileCoder& c) {

@@ -55,7 +55,7 @@ TEST(LinearSarsa, TheSmdpUpdateUsesTheClockBetweenAnAgentsDecisions) {
   p.epsilon = 0.0;
   const TileCoder coder = TileCoder::one_dimensional({1.0}, 1, 10);
   ValueFunction v;
-  SarsaAgents agents(p, coder, 2, 1, v, true);
+  SarsaAgents agents(p, coder, 2, 1, &v);
   const std::uint32_t hold = tiles_of(coder, 0.5, 0)[0], pass = tiles_of(coder, 0.5, 1)[0];
   v.weights[0][hold] = 1.0;  // action 0 is greedy
   agents.set_stream(Rng(1));
@@ -79,7 +79,7 @@ TEST(LinearSarsa, IndependentAgentsLearnInTheirOwnWeightsUnlessShared) {
   for (bool shared : {false, true}) {
     p.shared = shared;
     ValueFunction v;
-    SarsaAgents agents(p, coder, 2, 3, v, true);
+    SarsaAgents agents(p, coder, 2, 3, &v);
     ASSERT_EQ(v.weights.size(), shared ? 1u : 3u);
     agents.set_stream(Rng(2));
     agents.begin_decision(1, 0.0);
