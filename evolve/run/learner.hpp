@@ -5,6 +5,7 @@
 // contestants played and scored, asks for the protocol, and tells the arena whom it
 // dropped — in whatever order the algorithm needs.
 #include <filesystem>
+#include <stdexcept>
 #include <string_view>
 #include <vector>
 
@@ -45,7 +46,8 @@ class Learner {
   // One generation; returns the algorithm's own fields for the generation log.
   virtual Json generation(GenerationContext& ctx) = 0;
   // The level just finished; the next one starts (SBB freezes its library).
-  virtual void next_level() = 0;
+  // One-level learners never get here (train.levels is 1 for them).
+  virtual void next_level() { throw std::logic_error("this learner has one level"); }
   // Writes individual `id` of the current population as a standalone policy file.
   virtual void save_policy(Id id, const std::filesystem::path& file,
                            const Json& training) const = 0;

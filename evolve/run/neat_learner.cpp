@@ -65,8 +65,6 @@ Json NeatLearner::generation(GenerationContext& ctx) {
   return Json{{"species", species}, {"mean_nodes", nodes / n}, {"mean_enabled_links", links / n}};
 }
 
-void NeatLearner::next_level() { throw std::logic_error("NEAT has one level"); }
-
 void NeatLearner::save_policy(Id id, const std::filesystem::path& file,
                               const Json& training) const {
   for (const neat::Organism& o : evaluated_)

@@ -17,7 +17,6 @@ class NeatLearner final : public Learner {
   NeatLearner(const neat::Params& params, const Task& task, std::uint64_t seed);
   void start() override;
   Json generation(GenerationContext& ctx) override;
-  void next_level() override;
   void save_policy(Id id, const std::filesystem::path& file, const Json& training) const override;
   Json save() const override;
   void load(const Json& state, std::string_view source) override;

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include "evolve/policy_file.hpp"
 #include "evolve/rollout.hpp"
@@ -78,8 +77,6 @@ Json SarsaLearner::generation(GenerationContext& ctx) {
   }
   return fields;
 }
-
-void SarsaLearner::next_level() { throw std::logic_error("Sarsa has one level"); }
 
 void SarsaLearner::save_policy(Id, const std::filesystem::path& file, const Json& training) const {
   write_policy_file(file, model_, task_.name(), task_.observation_size(), task_.num_actions(),
