@@ -34,6 +34,11 @@ bool Skills::is_opponent(const View& v, int id) const {
   return (v.self < params_.keepers) != (id < params_.keepers);
 }
 
+Vec2 Skills::opponent_goal(const View& v) const {
+  constexpr double kHalfPitch = 52.5;  // [RS] pitch_length 105
+  return Vec2{v.self < params_.keepers ? kHalfPitch : -kHalfPitch, 0.0};
+}
+
 bool Skills::kickable(const View& v) const {
   return v.pos.dist(v.ball.pos) <= params_.server.kickable_distance();
 }
@@ -289,13 +294,17 @@ Command Skills::hold_ball(const View& v, double margin_fraction) const {
     angle = (v.pos - o.pos).dir_deg();
     angle += norm_deg(angle - o.body_deg) >= 0.0 ? 45.0 : -45.0;
   }
-  const Vec2 me_next = v.pos + v.vel;
-  const double dist = s.player_size + s.ball_size + margin_fraction * s.kickable_margin;
-  const Vec2 spot = me_next + Vec2::polar(dist, angle);
-  const Vec2 ball_next = v.ball.pos + v.ball.vel;
-  // The ball already sits near the spot and stays well inside reach: just turn.
-  if (v.ball.pos.dist(spot) < 0.3 && ball_next.dist(me_next) < 0.85 * s.kickable_distance()) {
-    return turn_to_angle(v, angle);
+  // [FW] holdBall tests "the ball already lies where it should" against the point
+  // margin_fraction metres from the player at the angle *relative to the body*, read as a
+  // global direction, and then turns towards the opponents' goal if the ball stays well
+  // inside reach. We keep that test as it is: it decides how often the holder kicks the
+  // ball (almost every cycle while a taker is near) rather than turning on the spot.
+  const double relative = norm_deg(angle - v.body_deg);
+  if (v.ball.pos.dist(v.pos + Vec2::polar(margin_fraction, relative)) < 0.3) {
+    const Command turn = turn_to_point(v, opponent_goal(v));
+    BodyState me{v.pos, v.vel, v.body_deg};
+    predict_move(me, turn);
+    if (me.pos.dist(ball_after(v, 1)) < 0.85 * s.kickable_distance()) return turn;
   }
   return kick_ball_to_spot(v, angle, margin_fraction);
 }

@@ -80,6 +80,9 @@ class Skills {
 
  private:
   bool is_opponent(const View& v, int id) const;
+  // The goal the player's team attacks on the server's 105 m pitch, whose centre the
+  // keepaway region shares: keepers play from the left (+x), takers from the right.
+  Vec2 opponent_goal(const View& v) const;
   Command accelerate_ball_to(const View& v, Vec2 vel) const;
   Command freeze_ball(const View& v) const;
 

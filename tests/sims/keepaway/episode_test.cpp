@@ -63,8 +63,10 @@ TEST(KeepawayEpisode, DecisionsComeFromKeepersWithTheBall) {
   while (!e.done()) {
     ASSERT_GE(e.decider(), 0);
     ASSERT_LT(e.decider(), 3);
-    // Its own view said kickable; the truth agrees within perception noise (5 % of 1 m).
-    EXPECT_LT(e.world().player(e.decider()).pos.dist(e.world().ball().pos), 1.085 + 0.15);
+    // Its own view said kickable; the truth agrees within what the view cannot know
+    // between two sees: the overlap rule may have pushed the ball out of the holder's body
+    // (up to the 0.385 m of ball + player radius) without the holder predicting it.
+    EXPECT_LT(e.world().player(e.decider()).pos.dist(e.world().ball().pos), 1.085 + 0.385);
     EXPECT_EQ(e.observation().size(), 13u);
     e.step(0);
     ++decisions;
