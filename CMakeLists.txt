@@ -35,6 +35,7 @@ include(cmake/version_info.cmake)
 add_subdirectory(src/core)
 add_subdirectory(sims)
 add_subdirectory(evolve)
+add_subdirectory(render)
 add_subdirectory(src/app)
 
 if(TESTBED_BUILD_TESTS)

@@ -7,11 +7,12 @@ add_library(testbed_cli
   inspect_command.cpp
   keepaway_command.cpp
   keepaway_eval.cpp
+  render_command.cpp
   task_options.cpp
   train_bench.cpp
   train_command.cpp)
 target_include_directories(testbed_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(testbed_cli PUBLIC testbed_evolve)
+target_link_libraries(testbed_cli PUBLIC testbed_evolve testbed_render)
 
 add_executable(testbed main.cpp)
 target_link_libraries(testbed PRIVATE testbed_cli)

@@ -13,5 +13,6 @@ int keepaway_command(std::span<const std::string> args);
 int train_command(std::span<const std::string> args);
 int eval_command(std::span<const std::string> args);
 int inspect_command(std::span<const std::string> args);
+int render_command(std::span<const std::string> args);
 
 }  // namespace testbed::cli

@@ -19,6 +19,7 @@ const char* kUsage =
     "  eval                evaluate a saved policy file on its task\n"
     "  inspect             summarise a policy file, or draw it as a Graphviz graph (--dot)\n"
     "  keepaway eval       play keepaway episodes with a baseline or saved policy\n"
+    "  render              draw episodes or a recorded trajectory to PNG frames and MP4\n"
     "  crossval acrobot    cross-validate the ODE acrobot against the RK4 reference\n"
     "  bench acrobot       measure engine costs per decision\n\n"
     "Every command takes --help. 'testbed --version' prints the version and git commit.\n";
@@ -45,10 +46,11 @@ int dispatch(const std::vector<std::string>& args) {
   if (cmd == "train") return testbed::cli::train_command(rest);
   if (cmd == "eval") return testbed::cli::eval_command(rest);
   if (cmd == "inspect") return testbed::cli::inspect_command(rest);
+  if (cmd == "render") return testbed::cli::render_command(rest);
   if (cmd == "crossval") return testbed::cli::crossval_command(rest);
   if (cmd == "bench") return testbed::cli::bench_command(rest);
   throw testbed::UsageError("unknown command '" + cmd +
-                            "' (allowed: train, eval, inspect, acrobot, keepaway, crossval, bench; "
+                            "' (allowed: train, eval, inspect, render, acrobot, keepaway, crossval, bench; "
                             "see 'testbed --help')");
 }
 

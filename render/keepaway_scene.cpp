@@ -1,0 +1,124 @@
+#include "render/keepaway_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace testbed::render {
+
+namespace {
+
+// The field is drawn with this much grass beyond the region, so an "out" ball shows.
+constexpr double kSurroundM = 1.5;
+
+}  // namespace
+
+KeepawayLayout keepaway_layout(const keepaway::KeepawayTrajectory& t, int width, int height) {
+  KeepawayLayout l;
+  l.text_scale = hud_scale(height);
+  // Two HUD lines above the field.
+  l.hud_height = 2 * kCellHeight * l.text_scale + 4 * l.text_scale;
+  const double margin = 0.02 * std::min(width, height);
+  const double avail_w = width - 2.0 * margin;
+  const double avail_h = height - l.hud_height - 2.0 * margin;
+  l.pixels_per_m = std::min(avail_w / (t.length + 2.0 * kSurroundM),
+                            avail_h / (t.width + 2.0 * kSurroundM));
+  l.origin_x = width / 2.0;
+  l.origin_y = l.hud_height + margin + avail_h / 2.0;
+  return l;
+}
+
+KeepawayScene::KeepawayScene(keepaway::KeepawayTrajectory trajectory, int episode, int width,
+                             int height)
+    : t_(std::move(trajectory)),
+      episode_(episode),
+      width_(width),
+      height_(height),
+      layout_(keepaway_layout(t_, width, height)),
+      receivers_(t_.frames.size(), -1),
+      // Spec section 4: 4 cycles of taker possession since rcssserver 10.0.4, 5 before.
+      turnover_limit_(t_.profile == "classic" ? 5 : 4) {
+  // A pass is in flight from the cycle it is kicked until another keeper controls the
+  // ball or a taker touches it.
+  int receiver = -1, passer = -1;
+  for (std::size_t i = 0; i < t_.frames.size(); ++i) {
+    const keepaway::KeepawayFrame& f = t_.frames[i];
+    if (f.pass_from >= 0) {
+      passer = f.pass_from;
+      receiver = f.pass_to;
+    } else if (receiver >= 0) {
+      const bool taker_touched = std::any_of(f.kickers.begin(), f.kickers.end(),
+                                             [&](int k) { return k >= t_.keepers; });
+      if (taker_touched || (f.holder >= 0 && f.holder != passer)) receiver = passer = -1;
+    }
+    receivers_[i] = receiver;
+  }
+}
+
+double KeepawayScene::player_radius_px() const {
+  return std::max(4.0, t_.player_radius * layout_.pixels_per_m);
+}
+
+double KeepawayScene::ball_radius_px() const {
+  return std::max(3.0, t_.ball_radius * layout_.pixels_per_m);
+}
+
+void KeepawayScene::draw(const Painter& painter, std::size_t frame) const {
+  const KeepawayLayout& l = layout_;
+  const keepaway::KeepawayFrame& f = t_.frames[frame];
+  painter.clear(palette::kBackground);
+
+  const double hl = t_.length / 2.0, hw = t_.width / 2.0;
+  const Point a = l.to_pixel(-hl - kSurroundM, hw + kSurroundM);
+  const Point b = l.to_pixel(hl + kSurroundM, -hw - kSurroundM);
+  painter.rect(std::round(a.x), std::round(a.y), std::round(b.x), std::round(b.y), palette::kField);
+  // The region's border.
+  const double line_w = std::max(1.0, 0.06 * l.pixels_per_m);
+  const Point c0 = l.to_pixel(-hl, hw), c1 = l.to_pixel(hl, hw), c2 = l.to_pixel(hl, -hw),
+              c3 = l.to_pixel(-hl, -hw);
+  painter.line(c0, c1, line_w, palette::kFieldLine);
+  painter.line(c1, c2, line_w, palette::kFieldLine);
+  painter.line(c2, c3, line_w, palette::kFieldLine);
+  painter.line(c3, c0, line_w, palette::kFieldLine);
+
+  const double pr = player_radius_px(), br = ball_radius_px();
+  const Point ball = l.to_pixel(f.ball_x, f.ball_y);
+  const int receiver = receivers_[frame];
+  if (receiver >= 0 && receiver < static_cast<int>(f.players.size())) {
+    const keepaway::PlayerPose& r = f.players[static_cast<std::size_t>(receiver)];
+    painter.line(ball, l.to_pixel(r.x, r.y), std::max(1.5, 0.4 * pr), palette::kPass);
+  }
+  for (std::size_t i = 0; i < f.players.size(); ++i) {
+    const keepaway::PlayerPose& p = f.players[i];
+    const Point c = l.to_pixel(p.x, p.y);
+    const bool keeper = static_cast<int>(i) < t_.keepers;
+    painter.disc(c, pr, keeper ? palette::kKeeper : palette::kTaker);
+    // The body direction: a tick on the outer half of the disc (the centre keeps the team
+    // colour). World angles are counter-clockwise with y up; the screen's y points down.
+    const double ux = std::cos(p.angle), uy = -std::sin(p.angle);
+    painter.line({c.x + ux * 0.3 * pr, c.y + uy * 0.3 * pr}, {c.x + ux * pr, c.y + uy * pr},
+                 std::max(2.0, 0.3 * pr), palette::kBodyTick);
+    if (static_cast<int>(i) == f.holder) {
+      painter.ring(c, pr + std::max(2.0, 0.3 * pr), std::max(1.5, 0.2 * pr), palette::kHolderRing);
+    }
+  }
+  painter.disc(ball, br, palette::kBall);
+  draw_hud(painter, frame);
+}
+
+void KeepawayScene::draw_hud(const Painter& painter, std::size_t frame) const {
+  const keepaway::KeepawayFrame& f = t_.frames[frame];
+  const int s = layout_.text_scale;
+  char line1[256], line2[256];
+  std::snprintf(line1, sizeof line1, "episode %d   t %.1f s   cycle %ld   policy %s", episode_,
+                static_cast<double>(f.cycle) / 10.0, f.cycle, t_.policy.c_str());
+  std::snprintf(line2, sizeof line2, "%dv%d  %g x %g m  %s   takers' counter %d/%d", t_.keepers,
+                t_.takers, t_.length, t_.width, t_.profile.c_str(), f.counter, turnover_limit_);
+  std::string second = line2;
+  if (frame + 1 == t_.frames.size() && !t_.end_cause.empty()) second += "   end: " + t_.end_cause;
+  const double x = 0.02 * std::min(width_, height_);
+  painter.text(x, 2 * s, line1, s, palette::kText);
+  painter.text(x, 2 * s + kCellHeight * s, second, s, palette::kTextDim);
+}
+
+}  // namespace testbed::render

@@ -1,0 +1,51 @@
+#pragma once
+// Keepaway from above: the region and its border, keepers and takers as discs in their
+// team colours with a tick for the body direction, the ball, a ring round the holder,
+// the line of a pass in flight, and a HUD (episode, time, cycle, policy, the takers'
+// possession counter, the end cause on the last frame).
+#include <string>
+#include <vector>
+
+#include "render/scene.hpp"
+#include "sims/keepaway/trajectory.hpp"
+
+namespace testbed::render {
+
+// Where the field lies in the frame: world metres (x right, y up, the region's centre at
+// the origin) to pixels.
+struct KeepawayLayout {
+  double pixels_per_m = 1.0;
+  double origin_x = 0.0, origin_y = 0.0;  // pixel of the world origin
+  int hud_height = 0, text_scale = 1;
+  Point to_pixel(double x, double y) const { return {origin_x + x * pixels_per_m, origin_y - y * pixels_per_m}; }
+};
+
+KeepawayLayout keepaway_layout(const keepaway::KeepawayTrajectory& t, int width, int height);
+
+class KeepawayScene final : public Scene {
+ public:
+  // `episode` is the number shown in the HUD (1-based).
+  KeepawayScene(keepaway::KeepawayTrajectory trajectory, int episode, int width, int height);
+  std::size_t frames() const override { return t_.frames.size(); }
+  double frame_rate() const override { return 10.0; }  // one frame per 100 ms cycle
+  void draw(const Painter& painter, std::size_t frame) const override;
+
+  const KeepawayLayout& layout() const { return layout_; }
+  // The keeper a pass in flight at `frame` goes to, or -1.
+  int pass_receiver(std::size_t frame) const { return receivers_[frame]; }
+  // Pixel radii (never under a few pixels, so small frames still show everything).
+  double player_radius_px() const;
+  double ball_radius_px() const;
+
+ private:
+  void draw_hud(const Painter& painter, std::size_t frame) const;
+
+  keepaway::KeepawayTrajectory t_;
+  int episode_;
+  int width_, height_;
+  KeepawayLayout layout_;
+  std::vector<int> receivers_;
+  int turnover_limit_;
+};
+
+}  // namespace testbed::render
