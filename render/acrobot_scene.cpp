@@ -44,7 +44,7 @@ void AcrobotScene::draw(const Painter& painter, std::size_t frame) const {
   // The goal: the tip higher than one link length above the pivot.
   const double reach = t_.l1 + t_.l2;
   const Point g0 = l.to_pixel(-reach, t_.l1), g1 = l.to_pixel(reach, t_.l1);
-  painter.line(g0, g1, std::max(1.0, 0.01 * l.pixels_per_m), palette::kGoalLine);
+  painter.line(g0, g1, std::max(2.0, 0.01 * l.pixels_per_m), palette::kGoalLine);
 
   const AcrobotPose pose = acrobot_pose(t_, f);
   const Point pivot = l.to_pixel(0.0, 0.0);

@@ -59,6 +59,10 @@ double KeepawayScene::player_radius_px() const {
   return std::max(4.0, t_.player_radius * layout_.pixels_per_m);
 }
 
+double KeepawayScene::holder_ring_radius_px() const {
+  return player_radius_px() + std::max(2.0, 0.3 * player_radius_px());
+}
+
 double KeepawayScene::ball_radius_px() const {
   return std::max(3.0, t_.ball_radius * layout_.pixels_per_m);
 }
@@ -73,7 +77,8 @@ void KeepawayScene::draw(const Painter& painter, std::size_t frame) const {
   const Point b = l.to_pixel(hl + kSurroundM, -hw - kSurroundM);
   painter.rect(std::round(a.x), std::round(a.y), std::round(b.x), std::round(b.y), palette::kField);
   // The region's border.
-  const double line_w = std::max(1.0, 0.06 * l.pixels_per_m);
+  // At least 2 pixels, so some pixel along it is fully covered wherever it falls.
+  const double line_w = std::max(2.0, 0.06 * l.pixels_per_m);
   const Point c0 = l.to_pixel(-hl, hw), c1 = l.to_pixel(hl, hw), c2 = l.to_pixel(hl, -hw),
               c3 = l.to_pixel(-hl, -hw);
   painter.line(c0, c1, line_w, palette::kFieldLine);
@@ -99,7 +104,7 @@ void KeepawayScene::draw(const Painter& painter, std::size_t frame) const {
     painter.line({c.x + ux * 0.3 * pr, c.y + uy * 0.3 * pr}, {c.x + ux * pr, c.y + uy * pr},
                  std::max(2.0, 0.3 * pr), palette::kBodyTick);
     if (static_cast<int>(i) == f.holder) {
-      painter.ring(c, pr + std::max(2.0, 0.3 * pr), std::max(1.5, 0.2 * pr), palette::kHolderRing);
+      painter.ring(c, holder_ring_radius_px(), std::max(2.5, 0.2 * pr), palette::kHolderRing);
     }
   }
   painter.disc(ball, br, palette::kBall);

@@ -36,6 +36,7 @@ class KeepawayScene final : public Scene {
   // Pixel radii (never under a few pixels, so small frames still show everything).
   double player_radius_px() const;
   double ball_radius_px() const;
+  double holder_ring_radius_px() const;
 
  private:
   void draw_hud(const Painter& painter, std::size_t frame) const;

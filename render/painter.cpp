@@ -54,7 +54,9 @@ Painter::Painter(int width, int height) {
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // Colours blend by coverage; the frame's own alpha stays opaque (as clear() left it), so
+  // PNG frames are never partly transparent.
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   glShadeModel(GL_SMOOTH);
 }
 

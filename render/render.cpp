@@ -53,6 +53,16 @@ void prepare_output_dir(const std::filesystem::path& dir) {
   }
 }
 
+Image render_frame(const Scene& scene, std::size_t frame, int width, int height) {
+  const std::unique_ptr<OffscreenContext> context = make_osmesa_context(width, height);
+  const Painter painter(width, height);
+  scene.draw(painter, frame);
+  const std::uint8_t* pixels = context->finish();
+  Image image(width, height);
+  std::copy(pixels, pixels + image.rgba.size(), image.rgba.begin());
+  return image;
+}
+
 RenderResult render_scenes(const std::vector<std::unique_ptr<Scene>>& scenes,
                            const RenderSettings& settings, const RenderProgress& progress) {
   check_render_settings(settings);

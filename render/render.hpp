@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "render/image.hpp"
 #include "render/scene.hpp"
 
 namespace testbed::render {
@@ -41,6 +42,9 @@ struct RenderResult {
 };
 
 using RenderProgress = std::function<void(std::size_t done, std::size_t total)>;
+
+// One frame of a scene, drawn in a context of its own (for tests and single stills).
+Image render_frame(const Scene& scene, std::size_t frame, int width, int height);
 
 RenderResult render_scenes(const std::vector<std::unique_ptr<Scene>>& scenes,
                            const RenderSettings& settings, const RenderProgress& progress = {});

@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(testbed_tests
   app/args_test.cpp
   app/cli_test.cpp
+  app/render_cli_test.cpp
   app/train_cli_test.cpp
   core/atomic_file_test.cpp
   core/config_test.cpp
@@ -18,6 +19,7 @@ add_executable(testbed_tests
   evolve/sbb_variation_test.cpp
   evolve/sharing_test.cpp
   evolve/train_config_test.cpp
+  render/render_scene_test.cpp
   sims/acrobot/crossval_test.cpp
   sims/acrobot/dynamics_test.cpp
   sims/acrobot/engine_test.cpp

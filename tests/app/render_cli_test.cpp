@@ -1,0 +1,121 @@
+// testbed render end to end: frames and video from a baseline, from a saved trajectory,
+// and its answers to bad input.
+#include <cstdio>
+
+#include "app/cli_fixture.hpp"
+#include "render/image.hpp"
+#include "render/video_writer.hpp"
+
+namespace testbed {
+namespace {
+
+using RenderCli = Cli;
+
+std::size_t count_frames(const fs::path& dir) {
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.starts_with("frame_") && name.ends_with(".png")) ++n;
+  }
+  return n;
+}
+
+bool have_program(const char* name) {
+  return std::system((std::string("command -v ") + name + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+TEST_F(RenderCli, RendersARecordedTrajectoryFrameByFrame) {
+  // Keepaway records one frame per cycle, the reset included.
+  ASSERT_EQ(run("keepaway eval --policy always-hold --episodes 1 --record ep.json").code, 0);
+  const Result r = run("render --trajectory ep.json --out frames --size 320x240");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string json = slurp(dir_ / "ep.json");
+  const std::size_t recorded = [&] {
+    std::size_t n = 0;
+    for (std::size_t at = json.find("\"cycle\""); at != std::string::npos; at = json.find("\"cycle\"", at + 1)) ++n;
+    return n;
+  }();
+  EXPECT_EQ(count_frames(dir_ / "frames"), recorded);
+  const render::Image first = render::read_png(dir_ / "frames" / "frame_000001.png");
+  EXPECT_EQ(first.width, 320);
+  EXPECT_EQ(first.height, 240);
+  // Rendering the same trajectory again gives the same bytes.
+  ASSERT_EQ(run("render --trajectory ep.json --out again --size 320x240").code, 0);
+  EXPECT_EQ(slurp(dir_ / "frames" / "frame_000002.png"), slurp(dir_ / "again" / "frame_000002.png"));
+  // A second render into the same directory is refused rather than mixed in.
+  const Result again = run("render --trajectory ep.json --out frames --size 320x240");
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("already holds rendered frames"), std::string::npos) << again.err;
+}
+
+TEST_F(RenderCli, SpeedAndFpsResampleTheRecording) {
+  ASSERT_EQ(run("render pump --out normal --size 160x120").code, 0);
+  ASSERT_EQ(run("render pump --out fast --size 160x120 --speed 2").code, 0);
+  const std::size_t normal = count_frames(dir_ / "normal"), fast = count_frames(dir_ / "fast");
+  // At the default fps (recorded rate x speed) every decision is one frame either way.
+  EXPECT_EQ(fast, normal);
+  ASSERT_EQ(run("render pump --out slow-fps --size 160x120 --speed 2 --fps 5").code, 0);
+  // 5 fps at twice real time: every other decision, plus the last.
+  EXPECT_EQ(count_frames(dir_ / "slow-fps"), (normal - 1 + 1) / 2 + 1);
+}
+
+TEST_F(RenderCli, VideoHasOneFramePerPng) {
+  if (!have_program("ffmpeg") || !have_program("ffprobe")) {
+    GTEST_SKIP() << "ffmpeg/ffprobe not installed (Debian package ffmpeg): video not tested";
+  }
+  const Result r = run("render hand-coded --episodes 2 --out frames --video ep.mp4 --size 320x240");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::size_t pngs = count_frames(dir_ / "frames");
+  const Result probe = [&] {
+    Result p;
+    const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                            "stream=nb_read_frames,codec_name,pix_fmt,width,height -of csv=p=0 '" +
+                            (dir_ / "ep.mp4").string() + "'";
+    FILE* f = popen(cmd.c_str(), "r");
+    char buf[256] = {};
+    if (f != nullptr && std::fgets(buf, sizeof buf, f) != nullptr) p.out = buf;
+    p.code = f != nullptr ? pclose(f) : -1;
+    return p;
+  }();
+  ASSERT_EQ(probe.code, 0);
+  EXPECT_EQ(probe.out, "h264,320,240,yuv420p," + std::to_string(pngs) + "\n");
+  // No temporary file left beside the video.
+  for (const auto& e : fs::directory_iterator(dir_)) EXPECT_EQ(e.path().filename().string().find(".partial."), std::string::npos);
+}
+
+TEST_F(RenderCli, MissingFfmpegIsAnErrorButTheFramesAreWritten) {
+  const std::string saved = std::getenv("PATH") != nullptr ? std::getenv("PATH") : "";
+  setenv("PATH", dir_.c_str(), 1);  // a directory with no ffmpeg in it
+  const Result r = run("render pump --out frames --video v.mp4 --size 160x120");
+  setenv("PATH", saved.c_str(), 1);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("ffmpeg"), std::string::npos) << r.err;
+  EXPECT_GT(count_frames(dir_ / "frames"), 10u);
+  EXPECT_FALSE(fs::exists(dir_ / "v.mp4"));
+}
+
+TEST_F(RenderCli, RejectsBadInput) {
+  std::FILE* f = std::fopen((dir_ / "not-json.json").c_str(), "w");
+  std::fputs("{\"format\": \"testbed-trajectory\", \"version\": 1, \"task\": \"keepaway\"}", f);
+  std::fclose(f);
+  f = std::fopen((dir_ / "a-file").c_str(), "w");
+  std::fclose(f);
+  expect_bad_input({
+      {"render hand-coded --out o --size 641x480", "--size"},
+      {"render hand-coded --out o --size 1280", "--size"},
+      {"render hand-coded --out o --size 8x8", "--size"},
+      {"render hand-coded --out o --fps 0", "--fps"},
+      {"render hand-coded --out o --speed 0", "--speed"},
+      {"render hand-coded --task soccer --out o", "unknown task 'soccer'"},
+      {"render pump --task keepaway --out o", "pump"},
+      {"render hand-coded", "--out"},
+      {"render --trajectory missing.json --out o", "missing.json"},
+      {"render --trajectory not-json.json --out o", "not-json.json"},
+      {"render hand-coded --out a-file/frames --size 160x120", "a-file"},
+  });
+  // Nothing was rendered by any of them.
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+}
+
+}  // namespace
+}  // namespace testbed
