@@ -36,7 +36,7 @@ AcrobotScene::AcrobotScene(acrobot::Trajectory trajectory, int episode, int widt
 
 double AcrobotScene::link_width_px() const { return std::max(3.0, 0.07 * layout_.pixels_per_m); }
 
-void AcrobotScene::draw(const Painter& painter, std::size_t frame) const {
+void AcrobotScene::draw(Painter& painter, std::size_t frame) const {
   const AcrobotLayout& l = layout_;
   const acrobot::TrajectoryFrame& f = t_.frames[frame];
   painter.clear(palette::kBackground);
@@ -78,6 +78,7 @@ void AcrobotScene::draw(const Painter& painter, std::size_t frame) const {
   const double x = 0.02 * std::min(width_, height_);
   painter.text(x, 2 * s, line1, s, palette::kText);
   painter.text(x, 2 * s + kCellHeight * s, second, s, palette::kTextDim);
+  painter.flush();
 }
 
 }  // namespace testbed::render

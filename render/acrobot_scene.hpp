@@ -28,7 +28,7 @@ class AcrobotScene final : public Scene {
   AcrobotScene(acrobot::Trajectory trajectory, int episode, int width, int height);
   std::size_t frames() const override { return t_.frames.size(); }
   double frame_rate() const override { return 1.0 / t_.decision_interval_s; }
-  void draw(const Painter& painter, std::size_t frame) const override;
+  void draw(Painter& painter, std::size_t frame) const override;
   const AcrobotLayout& layout() const { return layout_; }
   double link_width_px() const;
 

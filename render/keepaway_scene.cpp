@@ -67,7 +67,7 @@ double KeepawayScene::ball_radius_px() const {
   return std::max(3.0, t_.ball_radius * layout_.pixels_per_m);
 }
 
-void KeepawayScene::draw(const Painter& painter, std::size_t frame) const {
+void KeepawayScene::draw(Painter& painter, std::size_t frame) const {
   const KeepawayLayout& l = layout_;
   const keepaway::KeepawayFrame& f = t_.frames[frame];
   painter.clear(palette::kBackground);
@@ -75,7 +75,9 @@ void KeepawayScene::draw(const Painter& painter, std::size_t frame) const {
   const double hl = t_.length / 2.0, hw = t_.width / 2.0;
   const Point a = l.to_pixel(-hl - kSurroundM, hw + kSurroundM);
   const Point b = l.to_pixel(hl + kSurroundM, -hw - kSurroundM);
-  painter.rect(std::round(a.x), std::round(a.y), std::round(b.x), std::round(b.y), palette::kField);
+  painter.fill_pixels(static_cast<int>(std::lround(a.x)), static_cast<int>(std::lround(a.y)),
+                      static_cast<int>(std::lround(b.x)), static_cast<int>(std::lround(b.y)),
+                      palette::kField);
   // The region's border.
   // At least 2 pixels, so some pixel along it is fully covered wherever it falls.
   const double line_w = std::max(2.0, 0.06 * l.pixels_per_m);
@@ -109,9 +111,10 @@ void KeepawayScene::draw(const Painter& painter, std::size_t frame) const {
   }
   painter.disc(ball, br, palette::kBall);
   draw_hud(painter, frame);
+  painter.flush();
 }
 
-void KeepawayScene::draw_hud(const Painter& painter, std::size_t frame) const {
+void KeepawayScene::draw_hud(Painter& painter, std::size_t frame) const {
   const keepaway::KeepawayFrame& f = t_.frames[frame];
   const int s = layout_.text_scale;
   char line1[256], line2[256];

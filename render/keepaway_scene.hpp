@@ -28,7 +28,7 @@ class KeepawayScene final : public Scene {
   KeepawayScene(keepaway::KeepawayTrajectory trajectory, int episode, int width, int height);
   std::size_t frames() const override { return t_.frames.size(); }
   double frame_rate() const override { return 10.0; }  // one frame per 100 ms cycle
-  void draw(const Painter& painter, std::size_t frame) const override;
+  void draw(Painter& painter, std::size_t frame) const override;
 
   const KeepawayLayout& layout() const { return layout_; }
   // The keeper a pass in flight at `frame` goes to, or -1.
@@ -39,7 +39,7 @@ class KeepawayScene final : public Scene {
   double holder_ring_radius_px() const;
 
  private:
-  void draw_hud(const Painter& painter, std::size_t frame) const;
+  void draw_hud(Painter& painter, std::size_t frame) const;
 
   keepaway::KeepawayTrajectory t_;
   int episode_;

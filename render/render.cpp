@@ -55,7 +55,7 @@ void prepare_output_dir(const std::filesystem::path& dir) {
 
 Image render_frame(const Scene& scene, std::size_t frame, int width, int height) {
   const std::unique_ptr<OffscreenContext> context = make_osmesa_context(width, height);
-  const Painter painter(width, height);
+  Painter painter(width, height);
   scene.draw(painter, frame);
   const std::uint8_t* pixels = context->finish();
   Image image(width, height);
@@ -92,7 +92,7 @@ RenderResult render_scenes(const std::vector<std::unique_ptr<Scene>>& scenes,
     }
   }
   const std::unique_ptr<OffscreenContext> context = make_osmesa_context(settings.width, settings.height);
-  const Painter painter(settings.width, settings.height);
+  Painter painter(settings.width, settings.height);
   Image image(settings.width, settings.height);
   for (std::size_t s = 0; s < scenes.size(); ++s) {
     for (std::size_t frame : plan[s]) {

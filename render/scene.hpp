@@ -14,7 +14,8 @@ class Scene {
   virtual std::size_t frames() const = 0;
   // Recorded frames per simulated second (keepaway 10, the acrobot 1 / decision interval).
   virtual double frame_rate() const = 0;
-  virtual void draw(const Painter& painter, std::size_t frame) const = 0;
+  // Draws the whole frame and flushes the painter.
+  virtual void draw(Painter& painter, std::size_t frame) const = 0;
 };
 
 // The HUD's text size for a frame `height` pixels high: 1 font pixel per 360 rows.

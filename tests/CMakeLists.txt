@@ -41,4 +41,9 @@ add_dependencies(testbed_tests testbed)
 target_compile_definitions(testbed_tests PRIVATE
   TESTBED_BINARY="$<TARGET_FILE:testbed>"
   TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(testbed_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+set(test_environment "")
+if(TESTBED_SANITIZE)
+  # The render tests and the testbed processes they start inherit this.
+  set(test_environment "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+endif()
+gtest_discover_tests(testbed_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 ENVIRONMENT "${test_environment}")

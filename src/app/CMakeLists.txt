@@ -7,6 +7,7 @@ add_library(testbed_cli
   inspect_command.cpp
   keepaway_command.cpp
   keepaway_eval.cpp
+  render_bench.cpp
   render_command.cpp
   task_options.cpp
   train_bench.cpp

@@ -6,6 +6,7 @@
 
 #include "app/args.hpp"
 #include "app/commands.hpp"
+#include "app/render_bench.hpp"
 #include "app/train_bench.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
@@ -71,9 +72,11 @@ int bench_command(std::span<const std::string> args) {
                    "Benchmarks: acrobot (ns per decision, rk4 and ode, both cases, against raw\n"
                    "dWorldStep on the same model); keepaway (simulated seconds per wall second\n"
                    "per core, against raw Box2D stepping of the same bodies); train (keepaway\n"
-                   "SBB training decisions per second against hand-coded keepaway eval).");
+                   "SBB training decisions per second against hand-coded keepaway eval); render\n"
+                   "(drawing, read-back, PNG and MP4 encoding against an empty clear and a bare\n"
+                   "ffmpeg pipe).");
   std::string which;
-  parser.positional("BENCHMARK", "acrobot | keepaway | train", &which, true);
+  parser.positional("BENCHMARK", "acrobot | keepaway | train | render", &which, true);
   acrobot::BenchOptions options;
   parser.option("--repeats", "N", "timed chunks per configuration (default 15)",
                 [&](const std::string& v) {
@@ -89,9 +92,10 @@ int bench_command(std::span<const std::string> args) {
   if (!parser.parse(args)) return 0;
   if (which == "keepaway") return keepaway_bench(options.repeats, json);
   if (which == "train") return train_bench(std::min(options.repeats, 5), json);
+  if (which == "render") return render_bench(std::min(options.repeats, 5), json);
   if (which != "acrobot") {
     throw UsageError("testbed bench: unknown benchmark '" + which +
-                     "' (allowed: acrobot, keepaway, train)");
+                     "' (allowed: acrobot, keepaway, train, render)");
   }
 
   const acrobot::BenchReport report = acrobot::run_benchmark(options);
