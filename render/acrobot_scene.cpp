@@ -74,7 +74,8 @@ void AcrobotScene::draw(Painter& painter, std::size_t frame) const {
   std::snprintf(line2, sizeof line2, "case %d  %s   torque %+.0f N m   tip height %+.2f m",
                 t_.case_id, t_.engine.c_str(), f.torque, pose.tip.y);
   std::string second = line2;
-  if (frame + 1 == t_.frames.size()) second += t_.reached ? "   goal reached" : "   goal not reached";
+  if (frame + 1 == t_.frames.size())
+    second += t_.reached ? "   goal reached" : "   goal not reached";
   const double x = 0.02 * std::min(width_, height_);
   painter.text(x, 2 * s, line1, s, palette::kText);
   painter.text(x, 2 * s + kCellHeight * s, second, s, palette::kTextDim);

@@ -33,8 +33,8 @@ void png_warning_ignored(png_structp, png_const_charp) {}
 
 std::vector<std::uint8_t> encode_png(const Image& image, int compression_level) {
   std::vector<std::uint8_t> out;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, png_failure,
-                                            png_warning_ignored);
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, png_failure, png_warning_ignored);
   if (png == nullptr) throw std::runtime_error("libpng: cannot create a write struct");
   png_infop info = png_create_info_struct(png);
   struct Guard {
@@ -61,7 +61,8 @@ std::vector<std::uint8_t> encode_png(const Image& image, int compression_level) 
 
 void write_png(const std::filesystem::path& path, const Image& image) {
   const std::vector<std::uint8_t> bytes = encode_png(image);
-  write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  write_file_atomic(path,
+                    std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 Image read_png(const std::filesystem::path& path) {

@@ -21,8 +21,8 @@ KeepawayLayout keepaway_layout(const keepaway::KeepawayTrajectory& t, int width,
   const double margin = 0.02 * std::min(width, height);
   const double avail_w = width - 2.0 * margin;
   const double avail_h = height - l.hud_height - 2.0 * margin;
-  l.pixels_per_m = std::min(avail_w / (t.length + 2.0 * kSurroundM),
-                            avail_h / (t.width + 2.0 * kSurroundM));
+  l.pixels_per_m =
+      std::min(avail_w / (t.length + 2.0 * kSurroundM), avail_h / (t.width + 2.0 * kSurroundM));
   l.origin_x = width / 2.0;
   l.origin_y = l.hud_height + margin + avail_h / 2.0;
   return l;
@@ -47,8 +47,8 @@ KeepawayScene::KeepawayScene(keepaway::KeepawayTrajectory trajectory, int episod
       passer = f.pass_from;
       receiver = f.pass_to;
     } else if (receiver >= 0) {
-      const bool taker_touched = std::any_of(f.kickers.begin(), f.kickers.end(),
-                                             [&](int k) { return k >= t_.keepers; });
+      const bool taker_touched =
+          std::any_of(f.kickers.begin(), f.kickers.end(), [&](int k) { return k >= t_.keepers; });
       if (taker_touched || (f.holder >= 0 && f.holder != passer)) receiver = passer = -1;
     }
     receivers_[i] = receiver;

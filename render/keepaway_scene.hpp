@@ -17,7 +17,9 @@ struct KeepawayLayout {
   double pixels_per_m = 1.0;
   double origin_x = 0.0, origin_y = 0.0;  // pixel of the world origin
   int hud_height = 0, text_scale = 1;
-  Point to_pixel(double x, double y) const { return {origin_x + x * pixels_per_m, origin_y - y * pixels_per_m}; }
+  Point to_pixel(double x, double y) const {
+    return {origin_x + x * pixels_per_m, origin_y - y * pixels_per_m};
+  }
 };
 
 KeepawayLayout keepaway_layout(const keepaway::KeepawayTrajectory& t, int width, int height);

@@ -43,7 +43,8 @@ void prepare_output_dir(const std::filesystem::path& dir) {
   if (ec || !std::filesystem::is_directory(dir)) {
     throw FileError(dir.string() + ": cannot create the output directory (" + ec.message() + ")");
   }
-  if (access(dir.c_str(), W_OK) != 0) throw FileError(dir.string() + ": output directory is not writable");
+  if (access(dir.c_str(), W_OK) != 0)
+    throw FileError(dir.string() + ": output directory is not writable");
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
     if (name.starts_with("frame_") && name.ends_with(".png")) {
@@ -70,7 +71,8 @@ RenderResult render_scenes(const std::vector<std::unique_ptr<Scene>>& scenes,
   if (scenes.empty()) return result;
   const double rate = scenes.front()->frame_rate();
   for (const auto& s : scenes) {
-    if (s->frame_rate() != rate) throw std::logic_error("render_scenes: scenes of different frame rates");
+    if (s->frame_rate() != rate)
+      throw std::logic_error("render_scenes: scenes of different frame rates");
   }
   result.fps = settings.fps.value_or(default_fps(rate, settings.speed));
   std::vector<std::vector<std::size_t>> plan;
@@ -83,7 +85,8 @@ RenderResult render_scenes(const std::vector<std::unique_ptr<Scene>>& scenes,
   std::unique_ptr<VideoWriter> video;
   if (settings.video) {
     if (find_ffmpeg()) {
-      video = std::make_unique<VideoWriter>(*settings.video, settings.width, settings.height, result.fps);
+      video = std::make_unique<VideoWriter>(*settings.video, settings.width, settings.height,
+                                            result.fps);
     } else {
       result.video_error = settings.video->string() +
                            ": no video written: the ffmpeg program is not on PATH (Debian package "
@@ -91,7 +94,8 @@ RenderResult render_scenes(const std::vector<std::unique_ptr<Scene>>& scenes,
                            settings.out_dir.string();
     }
   }
-  const std::unique_ptr<OffscreenContext> context = make_osmesa_context(settings.width, settings.height);
+  const std::unique_ptr<OffscreenContext> context =
+      make_osmesa_context(settings.width, settings.height);
   Painter painter(settings.width, settings.height);
   Image image(settings.width, settings.height);
   for (std::size_t s = 0; s < scenes.size(); ++s) {

@@ -45,7 +45,8 @@ bool Skills::kickable(const View& v) const {
 
 Vec2 Skills::ball_after(const View& v, int n) const {
   // Closed form of n cycles of x += v; v *= decay.
-  if (n < static_cast<int>(ball_roll_.size())) return v.ball.pos + v.ball.vel * ball_roll_[static_cast<std::size_t>(n)];
+  if (n < static_cast<int>(ball_roll_.size()))
+    return v.ball.pos + v.ball.vel * ball_roll_[static_cast<std::size_t>(n)];
   const double decay = params_.server.ball_decay;
   return v.ball.pos + v.ball.vel * ((1.0 - std::pow(decay, n)) / (1.0 - decay));
 }
@@ -149,7 +150,8 @@ std::optional<Command> Skills::intercept_close(const View& v) const {
   const double along = rel.x * u.x + rel.y * u.y;
   const double rate = s.dash_power_rate * s.effort;
   const double power = std::clamp(along / rate, 0.0, s.max_power);
-  if ((me_next + u * (power * rate)).dist(ball1) < 0.95 * s.kickable_distance()) return Command::dash(power);
+  if ((me_next + u * (power * rate)).dist(ball1) < 0.95 * s.kickable_distance())
+    return Command::dash(power);
   return std::nullopt;
 }
 
@@ -173,7 +175,9 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
       ball += ball_vel;
       ball_vel *= s.ball_decay;
     }
-    if (std::abs(ball.x) > params_.length / 2.0 + 5.0 || std::abs(ball.y) > params_.width / 2.0 + 5.0) break;
+    if (std::abs(ball.x) > params_.length / 2.0 + 5.0 ||
+        std::abs(ball.y) > params_.width / 2.0 + 5.0)
+      break;
     const Vec2 speed = n == 0 ? v.ball.vel : ball - prev;
     const Vec2 rolled = rolled_out(v.pos, v.vel, n);
     if (rolled.dist(ball) / s.player_speed_max > n + max_kick) continue;
@@ -188,17 +192,20 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
     const double gap = sim.pos.dist(ball);
     if (gap >= max_kick) continue;
     if (first < 0) first = best = n;
-    if (ball.dist(memory.point) < std::min(1.0, old_gap) && gap < 0.7 * max_kick && speed.norm() > 0.6) {
+    if (ball.dist(memory.point) < std::min(1.0, old_gap) && gap < 0.7 * max_kick &&
+        speed.norm() > 0.6) {
       old = n;
       safest = gap;
       old_gap = ball.dist(memory.point);
-    } else if (gap < safest && safest > 0.5 * max_kick && (n <= best + 3 || (old >= 0 && n <= old + 3))) {
+    } else if (gap < safest && safest > 0.5 * max_kick &&
+               (n <= best + 3 || (old >= 0 && n <= old + 3))) {
       best = n;
       safest = gap;
       if (old == best - 1) old = best;
     }
   }
-  const int chosen = (old >= 0 && !(best > old + 2)) ? old : (first >= 0 ? first : kPredictionCycles);
+  const int chosen =
+      (old >= 0 && !(best > old + 2)) ? old : (first >= 0 ? first : kPredictionCycles);
   const Vec2 point = ball_after(v, chosen);
   memory.point = point;
   if (chosen < 3 && close) return *close;
@@ -337,8 +344,9 @@ Command Skills::freeze_ball(const View& v) const {
   if (stopped.dist(me_next) < 0.8 * s.kickable_distance()) {
     return Command::kick(power, norm_deg(v.ball.vel.dir_deg() + 180.0 - v.body_deg));
   }
-  const Vec2 to = me_next + (v.ball.pos - me_next).with_norm(
-                                std::min(0.7 * s.kickable_distance(), v.ball.pos.dist(me_next) - 0.1));
+  const Vec2 to = me_next + (v.ball.pos - me_next)
+                                .with_norm(std::min(0.7 * s.kickable_distance(),
+                                                    v.ball.pos.dist(me_next) - 0.1));
   return accelerate_ball_to(v, to - v.ball.pos);
 }
 
@@ -378,9 +386,11 @@ Command Skills::kick_to(const View& v, Vec2 target, double end_speed) const {
   const double cross = v.ball.vel.x * -u.y + v.ball.vel.y * u.x;
   const double along_now = v.ball.vel.x * u.x + v.ball.vel.y * u.y;
   const double power_speed = rate * s.max_power;
-  const double reachable =
-      std::abs(cross) < power_speed ? along_now + std::sqrt(power_speed * power_speed - cross * cross) : 0.0;
-  if (std::min(reachable, s.ball_speed_max) >= 0.85 * s.ball_accel_max) return accelerate_ball_to(v, vel);
+  const double reachable = std::abs(cross) < power_speed
+                               ? along_now + std::sqrt(power_speed * power_speed - cross * cross)
+                               : 0.0;
+  if (std::min(reachable, s.ball_speed_max) >= 0.85 * s.ball_accel_max)
+    return accelerate_ball_to(v, vel);
   // [UvA] kickBallCloseToBody(0) with its default kick ratio 0.16: ball just ahead.
   return kick_ball_to_spot(v, v.body_deg, 0.16);
 }

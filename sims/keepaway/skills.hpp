@@ -31,7 +31,8 @@ struct BodyState {
   Vec2 pos, vel;
   double body_deg = 0.0;
   Vec2 body;  // unit vector of body_deg, kept with it (predictions use it every step)
-  BodyState(Vec2 p, Vec2 v, double deg) : pos(p), vel(v), body_deg(deg), body(Vec2::polar(1.0, deg)) {}
+  BodyState(Vec2 p, Vec2 v, double deg)
+      : pos(p), vel(v), body_deg(deg), body(Vec2::polar(1.0, deg)) {}
 };
 
 class Skills {
@@ -44,7 +45,7 @@ class Skills {
   struct Interception {
     int player = -1;  // who gets there first
     int cycles = kPredictionCycles;
-    Vec2 point;       // where the ball is then
+    Vec2 point;  // where the ball is then
   };
   // The first of players [first, last) to reach the ball, by the view's beliefs: each
   // counted as a turn when the ball is more than 7 degrees off its body, then dashing
@@ -87,16 +88,20 @@ class Skills {
   Command freeze_ball(const View& v) const;
 
   // Distance a player rolls in n cycles per unit of velocity: (1 - decay^n) / (1 - decay).
-  double player_roll(int n) const { return player_roll_[static_cast<std::size_t>(std::min(n, 63))]; }
+  double player_roll(int n) const {
+    return player_roll_[static_cast<std::size_t>(std::min(n, 63))];
+  }
   // Where a player drifts to without dashing, looking at most 4 cycles ahead (the
   // framework's predictPosAfterNrCycles(obj, min(n, 4))).
-  Vec2 rolled_out(Vec2 pos, Vec2 vel, int cycles) const { return pos + vel * player_roll(std::min(cycles, 4)); }
+  Vec2 rolled_out(Vec2 pos, Vec2 vel, int cycles) const {
+    return pos + vel * player_roll(std::min(cycles, 4));
+  }
   Command turn_body(double body_deg, Vec2 vel, double abs_deg) const;
 
   Params params_;
   std::array<double, 64> run_distance_{};  // metres covered in n cycles of dashing from rest
   std::array<double, 64> player_roll_{};
-  std::array<double, 64> ball_roll_{};      // the same for the ball
+  std::array<double, 64> ball_roll_{};  // the same for the ball
 };
 
 }  // namespace testbed::keepaway

@@ -120,8 +120,9 @@ SizeReport measure(const keepaway::KeepawayTrajectory& t, int width, int height,
 
 int render_bench(int repeats, bool json) {
   const keepaway::KeepawayTrajectory t = hand_coded_episode();
-  const std::filesystem::path scratch = std::filesystem::temp_directory_path() /
-                                        ("testbed-bench-render-" + std::to_string(getpid()) + ".mp4");
+  const std::filesystem::path scratch =
+      std::filesystem::temp_directory_path() /
+      ("testbed-bench-render-" + std::to_string(getpid()) + ".mp4");
   std::vector<SizeReport> reports;
   for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 480}}) {
     reports.push_back(measure(t, w, h, repeats, scratch));
@@ -160,14 +161,16 @@ int render_bench(int repeats, bool json) {
   for (const SizeReport& r : reports) {
     std::printf("%dx%d (ms per frame):\n", r.width, r.height);
     std::printf("  clear + read-back (baseline) %7.2f\n", 1e3 * r.clear_readback);
-    std::printf("  draw %7.2f   read-back %7.2f   -> (draw + read-back) / baseline %.2f (target <= 2)\n",
-                1e3 * r.draw, 1e3 * r.readback, (r.draw + r.readback) / r.clear_readback);
+    std::printf(
+        "  draw %7.2f   read-back %7.2f   -> (draw + read-back) / baseline %.2f (target <= 2)\n",
+        1e3 * r.draw, 1e3 * r.readback, (r.draw + r.readback) / r.clear_readback);
     std::printf("  PNG encode %7.2f   -> PNG frames at %.0f fps\n", 1e3 * r.png,
                 1.0 / (r.draw + r.readback + r.png));
     if (r.video) {
-      std::printf("  pipe drawn frames into ffmpeg (baseline) %7.2f   MP4 end to end %7.2f"
-                  "   -> rate ratio %.2f (target >= 0.8)\n",
-                  1e3 * r.pipe_only, 1e3 * r.video_end_to_end, r.pipe_only / r.video_end_to_end);
+      std::printf(
+          "  pipe drawn frames into ffmpeg (baseline) %7.2f   MP4 end to end %7.2f"
+          "   -> rate ratio %.2f (target >= 0.8)\n",
+          1e3 * r.pipe_only, 1e3 * r.video_end_to_end, r.pipe_only / r.video_end_to_end);
     } else {
       std::printf("  video: ffmpeg not on PATH, not measured\n");
     }

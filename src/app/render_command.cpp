@@ -34,7 +34,9 @@ using Scenes = std::vector<std::unique_ptr<render::Scene>>;
 bool is_keepaway_baseline(const std::string& s) {
   return s == "hand-coded" || s == "always-hold" || s == "random";
 }
-bool is_acrobot_baseline(const std::string& s) { return s == "pump" || s == "zero" || s == "random"; }
+bool is_acrobot_baseline(const std::string& s) {
+  return s == "pump" || s == "zero" || s == "random";
+}
 
 // Episode i as `keepaway eval` plays it: world stream (seed, i), baseline stream (seed, i, 1).
 Scenes keepaway_scenes(const keepaway::Params& params, const std::string& label,
@@ -90,8 +92,8 @@ Scenes trajectory_scenes(const std::string& path, const render::RenderSettings& 
     scenes.push_back(std::make_unique<render::KeepawayScene>(
         keepaway::keepaway_trajectory_from_json(doc, path), 1, s.width, s.height));
   } else if (task == "acrobot") {
-    scenes.push_back(std::make_unique<render::AcrobotScene>(acrobot::trajectory_from_json(doc, path),
-                                                            1, s.width, s.height));
+    scenes.push_back(std::make_unique<render::AcrobotScene>(
+        acrobot::trajectory_from_json(doc, path), 1, s.width, s.height));
   } else {
     json_error(path, "key 'task' must be \"keepaway\" or \"acrobot\"");
   }
@@ -121,9 +123,8 @@ int render_command(std::span<const std::string> args) {
   parser.option("--trajectory", "FILE", "render a trajectory saved with --record instead",
                 [&](const std::string& v) { trajectory = v; });
   long episodes = 1;
-  parser.option("--episodes", "N", "episodes to play and render (default 1)", [&](const std::string& v) {
-    episodes = parse_integer("--episodes", v, 1, 1000);
-  });
+  parser.option("--episodes", "N", "episodes to play and render (default 1)",
+                [&](const std::string& v) { episodes = parse_integer("--episodes", v, 1, 1000); });
   std::uint64_t seed = 1;
   parser.option("--seed", "S", "run seed (default 1; keepaway episode i as keepaway eval's)",
                 [&](const std::string& v) { seed = parse_seed("--seed", v); });
@@ -140,10 +141,12 @@ int render_command(std::span<const std::string> args) {
   parser.option("--video", "FILE.mp4", "also write an MP4 (needs the ffmpeg program)",
                 [&](const std::string& v) { video = v; });
   render::RenderSettings settings;
-  parser.option("--size", "WxH", "frame size, even sides (default 1280x720)", [&](const std::string& v) {
-    std::tie(settings.width, settings.height) = render::parse_size(v);
-  });
-  parser.option("--fps", "F", "output frames per second (default: recorded rate x speed, at most 60)",
+  parser.option("--size", "WxH", "frame size, even sides (default 1280x720)",
+                [&](const std::string& v) {
+                  std::tie(settings.width, settings.height) = render::parse_size(v);
+                });
+  parser.option("--fps", "F",
+                "output frames per second (default: recorded rate x speed, at most 60)",
                 [&](const std::string& v) { settings.fps = parse_finite("--fps", v); });
   parser.option("--speed", "X", "playback speed, 1 = real time (default 1)",
                 [&](const std::string& v) { settings.speed = parse_finite("--speed", v); });
@@ -152,10 +155,13 @@ int render_command(std::span<const std::string> args) {
 
   if (out.empty()) throw UsageError("testbed render: --out DIR is required");
   if (trajectory.empty() == policy_name.empty()) {
-    throw UsageError("testbed render: give a POLICY (file or baseline name) or --trajectory FILE, not both");
+    throw UsageError(
+        "testbed render: give a POLICY (file or baseline name) or --trajectory FILE, not both");
   }
   if (!trajectory.empty() && !task.empty()) {
-    throw UsageError("testbed render: --trajectory renders the file as recorded; task flags, --config and --set do not apply");
+    throw UsageError(
+        "testbed render: --trajectory renders the file as recorded; task flags, --config and --set "
+        "do not apply");
   }
   settings.out_dir = out;
   if (!video.empty()) settings.video = video;
@@ -169,11 +175,14 @@ int render_command(std::span<const std::string> args) {
     std::optional<PolicyFile> file;
     if (!baseline) file = read_policy_file(policy_name);
     if (task_name.empty()) {
-      task_name = file ? file->task : (policy_name == "pump" || policy_name == "zero") ? "acrobot" : "keepaway";
+      task_name = file                                               ? file->task
+                  : (policy_name == "pump" || policy_name == "zero") ? "acrobot"
+                                                                     : "keepaway";
     }
     if (task_name != "keepaway" && task_name != "acrobot")
       throw UsageError("--task: unknown task '" + task_name + "' (allowed: keepaway, acrobot)");
-    const Config config = file ? task.build(training_task_keys(*file, policy_name, task_name)) : task.build();
+    const Config config =
+        file ? task.build(training_task_keys(*file, policy_name, task_name)) : task.build();
     ConfigReader reader(config);
     if (task_name == "keepaway") {
       const keepaway::Params params = keepaway::read_params(reader);
@@ -183,7 +192,8 @@ int render_command(std::span<const std::string> args) {
         check_policy_fits(*file, policy_name, "keepaway", params.num_state_vars(), params.keepers);
         make = [&](std::size_t) { return file->make_policy(); };
       } else {
-        const keepaway::Baseline b = keepaway::parse_baseline(policy_name, "POLICY for --task keepaway");
+        const keepaway::Baseline b =
+            keepaway::parse_baseline(policy_name, "POLICY for --task keepaway");
         make = [&, b](std::size_t i) -> std::unique_ptr<Policy> {
           return std::make_unique<KeepawayBaselinePolicy>(b, params, Rng::stream(seed, {i, 1}));
         };
@@ -197,7 +207,8 @@ int render_command(std::span<const std::string> args) {
         check_policy_fits(*file, policy_name, "acrobot", 4, acrobot::kNumActions);
         make = [&](std::size_t) { return file->make_policy(); };
       } else {
-        const acrobot::Baseline b = acrobot::parse_baseline(policy_name, "POLICY for --task acrobot");
+        const acrobot::Baseline b =
+            acrobot::parse_baseline(policy_name, "POLICY for --task acrobot");
         make = [&, b](std::size_t i) -> std::unique_ptr<Policy> {
           return std::make_unique<AcrobotBaselinePolicy>(b, Rng::stream(seed, {2 * i}));
         };
@@ -208,12 +219,13 @@ int render_command(std::span<const std::string> args) {
   // Only now, with everything valid, touch the output directory.
   render::prepare_output_dir(settings.out_dir);
   const bool terminal = isatty(fileno(stdout));
-  const render::RenderResult r = render::render_scenes(scenes, settings, [&](std::size_t done, std::size_t total) {
-    if (terminal && (done % 25 == 0 || done == total)) {
-      std::printf("\rrendering frame %zu / %zu", done, total);
-      std::fflush(stdout);
-    }
-  });
+  const render::RenderResult r =
+      render::render_scenes(scenes, settings, [&](std::size_t done, std::size_t total) {
+        if (terminal && (done % 25 == 0 || done == total)) {
+          std::printf("\rrendering frame %zu / %zu", done, total);
+          std::fflush(stdout);
+        }
+      });
   if (terminal) std::printf("\n");
   std::printf("render: %zu frames (%dx%d, %g fps, speed %g) written to %s/frame_*.png\n", r.frames,
               settings.width, settings.height, r.fps, settings.speed, settings.out_dir.c_str());

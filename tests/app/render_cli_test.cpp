@@ -32,7 +32,9 @@ TEST_F(RenderCli, RendersARecordedTrajectoryFrameByFrame) {
   const std::string json = slurp(dir_ / "ep.json");
   const std::size_t recorded = [&] {
     std::size_t n = 0;
-    for (std::size_t at = json.find("\"cycle\""); at != std::string::npos; at = json.find("\"cycle\"", at + 1)) ++n;
+    for (std::size_t at = json.find("\"cycle\""); at != std::string::npos;
+         at = json.find("\"cycle\"", at + 1))
+      ++n;
     return n;
   }();
   EXPECT_EQ(count_frames(dir_ / "frames"), recorded);
@@ -41,7 +43,8 @@ TEST_F(RenderCli, RendersARecordedTrajectoryFrameByFrame) {
   EXPECT_EQ(first.height, 240);
   // Rendering the same trajectory again gives the same bytes.
   ASSERT_EQ(run("render --trajectory ep.json --out again --size 320x240").code, 0);
-  EXPECT_EQ(slurp(dir_ / "frames" / "frame_000002.png"), slurp(dir_ / "again" / "frame_000002.png"));
+  EXPECT_EQ(slurp(dir_ / "frames" / "frame_000002.png"),
+            slurp(dir_ / "again" / "frame_000002.png"));
   // A second render into the same directory is refused rather than mixed in.
   const Result again = run("render --trajectory ep.json --out frames --size 320x240");
   EXPECT_EQ(again.code, 2);
@@ -68,9 +71,10 @@ TEST_F(RenderCli, VideoHasOneFramePerPng) {
   const std::size_t pngs = count_frames(dir_ / "frames");
   const Result probe = [&] {
     Result p;
-    const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                            "stream=nb_read_frames,codec_name,pix_fmt,width,height -of csv=p=0 '" +
-                            (dir_ / "ep.mp4").string() + "'";
+    const std::string cmd =
+        "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+        "stream=nb_read_frames,codec_name,pix_fmt,width,height -of csv=p=0 '" +
+        (dir_ / "ep.mp4").string() + "'";
     FILE* f = popen(cmd.c_str(), "r");
     char buf[256] = {};
     if (f != nullptr && std::fgets(buf, sizeof buf, f) != nullptr) p.out = buf;
@@ -80,7 +84,8 @@ TEST_F(RenderCli, VideoHasOneFramePerPng) {
   ASSERT_EQ(probe.code, 0);
   EXPECT_EQ(probe.out, "h264,320,240,yuv420p," + std::to_string(pngs) + "\n");
   // No temporary file left beside the video.
-  for (const auto& e : fs::directory_iterator(dir_)) EXPECT_EQ(e.path().filename().string().find(".partial."), std::string::npos);
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".partial."), std::string::npos);
 }
 
 TEST_F(RenderCli, MissingFfmpegIsAnErrorButTheFramesAreWritten) {

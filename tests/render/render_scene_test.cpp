@@ -26,7 +26,8 @@ keepaway::KeepawayTrajectory known_keepaway() {
     f.cycle = i;
     f.ball_x = -5.0 + 0.5 * i;
     f.ball_y = -4.0;
-    f.players = {{-6.5, -4.0, 0.0}, {6.0, -6.0, 1.0}, {6.0, 6.0, 2.0}, {-6.0, 6.0, -1.0}, {0.0, 3.0, 3.0}};
+    f.players = {
+        {-6.5, -4.0, 0.0}, {6.0, -6.0, 1.0}, {6.0, 6.0, 2.0}, {-6.0, 6.0, -1.0}, {0.0, 3.0, 3.0}};
     f.holder = 0;
     f.counter = i;
     t.frames.push_back(f);
@@ -37,7 +38,8 @@ keepaway::KeepawayTrajectory known_keepaway() {
 // The colour is the palette's exactly at the pixel whose centre is nearest to p (pixel k
 // spans [k, k + 1)): shapes are opaque there, their feathered edges are further out.
 void expect_colour(const Image& img, Point p, Color c, const char* what) {
-  const std::uint8_t* px = img.pixel(static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y)));
+  const std::uint8_t* px =
+      img.pixel(static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y)));
   EXPECT_EQ(px[0], c.r) << what << " at (" << p.x << ", " << p.y << ")";
   EXPECT_EQ(px[1], c.g) << what;
   EXPECT_EQ(px[2], c.b) << what;
