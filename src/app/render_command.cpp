@@ -1,10 +1,14 @@
 // testbed render: plays episodes with trajectory recording and renders them off-screen to
 // PNG frames and, with --video, an MP4; or renders a trajectory saved with --record.
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "app/args.hpp"
