@@ -78,8 +78,8 @@ void KeepawayScene::draw(Painter& painter, std::size_t frame) const {
   painter.fill_pixels(static_cast<int>(std::lround(a.x)), static_cast<int>(std::lround(a.y)),
                       static_cast<int>(std::lround(b.x)), static_cast<int>(std::lround(b.y)),
                       palette::kField);
-  // The region's border.
-  // At least 2 pixels, so some pixel along it is fully covered wherever it falls.
+  // The region's border, at least 2 pixels wide, so some pixel along it is fully covered
+  // wherever it falls.
   const double line_w = std::max(2.0, 0.06 * l.pixels_per_m);
   const Point c0 = l.to_pixel(-hl, hw), c1 = l.to_pixel(hl, hw), c2 = l.to_pixel(hl, -hw),
               c3 = l.to_pixel(-hl, -hw);
