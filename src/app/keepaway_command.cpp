@@ -8,7 +8,6 @@
 #include "app/task_options.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
-#include "evolve/baseline_policies.hpp"
 #include "evolve/policy_file.hpp"
 #include "sims/keepaway/episode.hpp"
 
@@ -17,10 +16,6 @@ namespace testbed::cli {
 namespace {
 
 using namespace testbed::keepaway;
-
-bool is_baseline_name(const std::string& s) {
-  return s == "random" || s == "always-hold" || s == "hand-coded";
-}
 
 int eval(std::span<const std::string> args) {
   ArgParser parser("testbed keepaway eval",
@@ -39,7 +34,7 @@ int eval(std::span<const std::string> args) {
   task.add_to(parser);
   if (!parser.parse(args)) return 0;
 
-  if (!is_baseline_name(policy_name) &&
+  if (!is_keepaway_baseline_name(policy_name) &&
       (policy_name.ends_with(".json") || std::filesystem::exists(policy_name))) {
     // A saved policy: the task is set up as in its training unless flags say otherwise.
     const PolicyFile file = read_policy_file(policy_name);
@@ -55,17 +50,12 @@ int eval(std::span<const std::string> args) {
   ConfigReader reader(config);
   const Params params = read_params(reader);
   reader.finish();
-  if (!is_baseline_name(policy_name))
+  if (!is_keepaway_baseline_name(policy_name))
     throw UsageError("--policy: unknown policy '" + policy_name +
                      "' (allowed: random, always-hold, hand-coded, or a policy file FILE.json)");
   const Baseline baseline = parse_baseline(policy_name, "--policy");
-  return run_keepaway_eval(
-      params, policy_name,
-      [&](std::size_t i) -> std::unique_ptr<Policy> {
-        return std::make_unique<KeepawayBaselinePolicy>(baseline, params,
-                                                        Rng::stream(options.seed, {i, 1}));
-      },
-      options);
+  return run_keepaway_eval(params, policy_name,
+                           keepaway_baseline_factory(baseline, params, options.seed), options);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/json_file.hpp"
+#include "evolve/baseline_policies.hpp"
 #include "evolve/episode_stats.hpp"
 #include "evolve/evaluate.hpp"
 #include "evolve/rollout.hpp"
@@ -53,6 +54,30 @@ std::string describe(const Params& p) {
 
 }  // namespace
 
+bool is_keepaway_baseline_name(const std::string& name) {
+  return name == "random" || name == "always-hold" || name == "hand-coded";
+}
+
+EpisodePolicyFactory keepaway_baseline_factory(Baseline baseline, const Params& params,
+                                               std::uint64_t seed) {
+  return [baseline, params, seed](std::size_t i) -> std::unique_ptr<Policy> {
+    return std::make_unique<KeepawayBaselinePolicy>(baseline, params, Rng::stream(seed, {i, 1}));
+  };
+}
+
+KeepawayTrajectory record_keepaway_episode(const Params& params,
+                                           const EpisodePolicyFactory& make_policy,
+                                           std::uint64_t seed, std::size_t episode,
+                                           const std::string& label) {
+  KeepawayEpisode e(params);
+  KeepawayTrajectory trajectory;
+  e.record_to(&trajectory);
+  const std::unique_ptr<Policy> policy = make_policy(episode);
+  rollout(e, *policy, {}, Rng::stream(seed, {episode}));
+  trajectory.policy = label;
+  return trajectory;
+}
+
 int run_keepaway_eval(const Params& params, const std::string& policy_name,
                       const EpisodePolicyFactory& make_policy, const KeepawayEvalOptions& o) {
   const KeepawayTask keepaway(params);
@@ -83,14 +108,7 @@ int run_keepaway_eval(const Params& params, const std::string& policy_name,
     write_file_atomic(o.episodes_out, lines);
   }
   if (!o.record.empty()) {
-    // Episode 0 again, recorded: same stream, same policy stream, so the same episode.
-    KeepawayEpisode episode(params);
-    KeepawayTrajectory trajectory;
-    episode.record_to(&trajectory);
-    std::unique_ptr<Policy> policy = make_policy(0);
-    rollout(episode, *policy, {}, Rng::stream(o.seed, {0}));
-    trajectory.policy = policy_name;
-    save_trajectory(o.record, trajectory);
+    save_trajectory(o.record, record_keepaway_episode(params, make_policy, o.seed, 0, policy_name));
   }
   const double hours = s.simulated_s / 3600.0;
   if (o.json) {

@@ -9,7 +9,9 @@
 #include "app/args.hpp"
 #include "app/task_options.hpp"
 #include "evolve/policy.hpp"
+#include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/params.hpp"
+#include "sims/keepaway/trajectory.hpp"
 
 namespace testbed::cli {
 
@@ -25,6 +27,18 @@ struct KeepawayEvalOptions {
 };
 
 using EpisodePolicyFactory = std::function<std::unique_ptr<Policy>(std::size_t episode)>;
+
+// "random", "always-hold" or "hand-coded".
+bool is_keepaway_baseline_name(const std::string& name);
+// The baseline's policy for episode i, on the stream (seed, i, 1).
+EpisodePolicyFactory keepaway_baseline_factory(keepaway::Baseline baseline,
+                                               const keepaway::Params& params, std::uint64_t seed);
+// Episode i (world stream (seed, i)) played again with recording, so it is the episode the
+// evaluation played; `label` names the policy in the trajectory.
+keepaway::KeepawayTrajectory record_keepaway_episode(const keepaway::Params& params,
+                                                     const EpisodePolicyFactory& make_policy,
+                                                     std::uint64_t seed, std::size_t episode,
+                                                     const std::string& label);
 
 // Plays the episodes (episode i on stream (seed, i)) and prints the report; returns 0.
 int run_keepaway_eval(const keepaway::Params& params, const std::string& policy_name,

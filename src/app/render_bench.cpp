@@ -9,14 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "app/keepaway_eval.hpp"
 #include "core/json_file.hpp"
-#include "evolve/baseline_policies.hpp"
-#include "evolve/rollout.hpp"
 #include "render/image.hpp"
 #include "render/keepaway_scene.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/video_writer.hpp"
-#include "sims/keepaway/episode.hpp"
 
 namespace testbed::cli {
 
@@ -29,15 +27,12 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// `keepaway eval --policy hand-coded --seed 1`'s episode 0.
 keepaway::KeepawayTrajectory hand_coded_episode() {
   const keepaway::Params params;
-  keepaway::KeepawayEpisode episode(params);
-  keepaway::KeepawayTrajectory t;
-  episode.record_to(&t);
-  KeepawayBaselinePolicy policy(keepaway::Baseline::hand_coded, params, Rng::stream(1, {0, 1}));
-  rollout(episode, policy, {}, Rng::stream(1, {0}));
-  t.policy = "hand-coded";
-  return t;
+  return record_keepaway_episode(
+      params, keepaway_baseline_factory(keepaway::Baseline::hand_coded, params, 1), 1, 0,
+      "hand-coded");
 }
 
 // Best (least) seconds per frame of each part over the repeats.

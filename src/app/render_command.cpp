@@ -13,6 +13,7 @@
 
 #include "app/args.hpp"
 #include "app/commands.hpp"
+#include "app/keepaway_eval.hpp"
 #include "app/task_options.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
@@ -35,28 +36,19 @@ namespace {
 
 using Scenes = std::vector<std::unique_ptr<render::Scene>>;
 
-bool is_keepaway_baseline(const std::string& s) {
-  return s == "hand-coded" || s == "always-hold" || s == "random";
-}
 bool is_acrobot_baseline(const std::string& s) {
   return s == "pump" || s == "zero" || s == "random";
 }
 
-// Episode i as `keepaway eval` plays it: world stream (seed, i), baseline stream (seed, i, 1).
+// Episode i as `keepaway eval` plays it.
 Scenes keepaway_scenes(const keepaway::Params& params, const std::string& label,
-                       const std::function<std::unique_ptr<Policy>(std::size_t)>& make_policy,
-                       long episodes, std::uint64_t seed, const render::RenderSettings& s) {
+                       const EpisodePolicyFactory& make_policy, long episodes, std::uint64_t seed,
+                       const render::RenderSettings& s) {
   Scenes scenes;
   for (long i = 0; i < episodes; ++i) {
-    const auto index = static_cast<std::size_t>(i);
-    keepaway::KeepawayEpisode episode(params);
-    keepaway::KeepawayTrajectory t;
-    episode.record_to(&t);
-    const std::unique_ptr<Policy> policy = make_policy(index);
-    rollout(episode, *policy, {}, Rng::stream(seed, {index}));
-    t.policy = label;
-    scenes.push_back(std::make_unique<render::KeepawayScene>(std::move(t), static_cast<int>(i) + 1,
-                                                             s.width, s.height));
+    scenes.push_back(std::make_unique<render::KeepawayScene>(
+        record_keepaway_episode(params, make_policy, seed, static_cast<std::size_t>(i), label),
+        static_cast<int>(i) + 1, s.width, s.height));
   }
   return scenes;
 }
@@ -64,8 +56,8 @@ Scenes keepaway_scenes(const keepaway::Params& params, const std::string& label,
 // Episode 0 starts hanging (policy stream (seed, 0), as `acrobot run`), episode i > 0 from
 // the (i-1)-th generalisation start of seed 001, policy stream (seed, 2i).
 Scenes acrobot_scenes(const acrobot::Params& params, const std::string& label,
-                      const std::function<std::unique_ptr<Policy>(std::size_t)>& make_policy,
-                      long episodes, std::uint64_t seed, const render::RenderSettings& s) {
+                      const EpisodePolicyFactory& make_policy, long episodes, std::uint64_t seed,
+                      const render::RenderSettings& s) {
   const std::vector<acrobot::State> starts = acrobot::generalisation_starts();
   if (episodes > static_cast<long>(starts.size()) + 1) {
     throw UsageError("--episodes: the acrobot has " + std::to_string(starts.size() + 1) +
@@ -175,7 +167,8 @@ int render_command(std::span<const std::string> args) {
   if (!trajectory.empty()) {
     scenes = trajectory_scenes(trajectory, settings);
   } else {
-    const bool baseline = is_keepaway_baseline(policy_name) || is_acrobot_baseline(policy_name);
+    const bool baseline =
+        is_keepaway_baseline_name(policy_name) || is_acrobot_baseline(policy_name);
     std::optional<PolicyFile> file;
     if (!baseline) file = read_policy_file(policy_name);
     if (task_name.empty()) {
@@ -191,22 +184,20 @@ int render_command(std::span<const std::string> args) {
     if (task_name == "keepaway") {
       const keepaway::Params params = keepaway::read_params(reader);
       reader.finish();
-      std::function<std::unique_ptr<Policy>(std::size_t)> make;
+      EpisodePolicyFactory make;
       if (file) {
         check_policy_fits(*file, policy_name, "keepaway", params.num_state_vars(), params.keepers);
         make = [&](std::size_t) { return file->make_policy(); };
       } else {
         const keepaway::Baseline b =
             keepaway::parse_baseline(policy_name, "POLICY for --task keepaway");
-        make = [&, b](std::size_t i) -> std::unique_ptr<Policy> {
-          return std::make_unique<KeepawayBaselinePolicy>(b, params, Rng::stream(seed, {i, 1}));
-        };
+        make = keepaway_baseline_factory(b, params, seed);
       }
       scenes = keepaway_scenes(params, policy_name, make, episodes, seed, settings);
     } else {
       const acrobot::Params params = acrobot::read_params(reader);
       reader.finish();
-      std::function<std::unique_ptr<Policy>(std::size_t)> make;
+      EpisodePolicyFactory make;
       if (file) {
         check_policy_fits(*file, policy_name, "acrobot", 4, acrobot::kNumActions);
         make = [&](std::size_t) { return file->make_policy(); };
