@@ -21,6 +21,7 @@ add_library(testbed_render
   osmesa_context.cpp
   painter.cpp
   render.cpp
+  scene.cpp
   timeline.cpp
   video_writer.cpp
   ${font_source})

@@ -8,17 +8,9 @@
 
 namespace testbed::render {
 
-AcrobotLayout acrobot_layout(const acrobot::Trajectory& t, int width, int height) {
-  AcrobotLayout l;
-  l.text_scale = hud_scale(height);
-  l.hud_height = 2 * kCellHeight * l.text_scale + 4 * l.text_scale;
-  const double margin = 0.04 * std::min(width, height);
+SceneLayout acrobot_layout(const acrobot::Trajectory& t, int width, int height) {
   const double reach = t.l1 + t.l2;
-  const double avail_h = height - l.hud_height - 2.0 * margin;
-  l.pixels_per_m = std::min((width - 2.0 * margin) / (2.0 * reach), avail_h / (2.0 * reach));
-  l.origin_x = width / 2.0;
-  l.origin_y = l.hud_height + margin + avail_h / 2.0;
-  return l;
+  return fit_scene(width, height, 2.0 * reach, 2.0 * reach, 0.04);
 }
 
 AcrobotPose acrobot_pose(const acrobot::Trajectory& t, const acrobot::TrajectoryFrame& f) {
@@ -28,16 +20,12 @@ AcrobotPose acrobot_pose(const acrobot::Trajectory& t, const acrobot::Trajectory
 }
 
 AcrobotScene::AcrobotScene(acrobot::Trajectory trajectory, int episode, int width, int height)
-    : t_(std::move(trajectory)),
-      episode_(episode),
-      width_(width),
-      height_(height),
-      layout_(acrobot_layout(t_, width, height)) {}
+    : t_(std::move(trajectory)), episode_(episode), layout_(acrobot_layout(t_, width, height)) {}
 
 double AcrobotScene::link_width_px() const { return std::max(3.0, 0.07 * layout_.pixels_per_m); }
 
 void AcrobotScene::draw(Painter& painter, std::size_t frame) const {
-  const AcrobotLayout& l = layout_;
+  const SceneLayout& l = layout_;
   const acrobot::TrajectoryFrame& f = t_.frames[frame];
   painter.clear(palette::kBackground);
 
@@ -67,7 +55,6 @@ void AcrobotScene::draw(Painter& painter, std::size_t frame) const {
   painter.disc(elbow, 0.7 * w, palette::kJoint);
   painter.disc(tip, 0.5 * w, palette::kJoint);
 
-  const int s = l.text_scale;
   char line1[256], line2[256];
   std::snprintf(line1, sizeof line1, "episode %d   t %.2f s   decision %zu   policy %s", episode_,
                 f.t, frame, t_.policy.c_str());
@@ -76,9 +63,7 @@ void AcrobotScene::draw(Painter& painter, std::size_t frame) const {
   std::string second = line2;
   if (frame + 1 == t_.frames.size())
     second += t_.reached ? "   goal reached" : "   goal not reached";
-  const double x = 0.02 * std::min(width_, height_);
-  painter.text(x, 2 * s, line1, s, palette::kText);
-  painter.text(x, 2 * s + kCellHeight * s, second, s, palette::kTextDim);
+  draw_hud(painter, l, line1, second);
   painter.flush();
 }
 

@@ -13,27 +13,14 @@ constexpr double kSurroundM = 1.5;
 
 }  // namespace
 
-KeepawayLayout keepaway_layout(const keepaway::KeepawayTrajectory& t, int width, int height) {
-  KeepawayLayout l;
-  l.text_scale = hud_scale(height);
-  // Two HUD lines above the field.
-  l.hud_height = 2 * kCellHeight * l.text_scale + 4 * l.text_scale;
-  const double margin = 0.02 * std::min(width, height);
-  const double avail_w = width - 2.0 * margin;
-  const double avail_h = height - l.hud_height - 2.0 * margin;
-  l.pixels_per_m =
-      std::min(avail_w / (t.length + 2.0 * kSurroundM), avail_h / (t.width + 2.0 * kSurroundM));
-  l.origin_x = width / 2.0;
-  l.origin_y = l.hud_height + margin + avail_h / 2.0;
-  return l;
+SceneLayout keepaway_layout(const keepaway::KeepawayTrajectory& t, int width, int height) {
+  return fit_scene(width, height, t.length + 2.0 * kSurroundM, t.width + 2.0 * kSurroundM, 0.02);
 }
 
 KeepawayScene::KeepawayScene(keepaway::KeepawayTrajectory trajectory, int episode, int width,
                              int height)
     : t_(std::move(trajectory)),
       episode_(episode),
-      width_(width),
-      height_(height),
       layout_(keepaway_layout(t_, width, height)),
       receivers_(t_.frames.size(), -1),
       // Spec section 4: 4 cycles of taker possession since rcssserver 10.0.4, 5 before.
@@ -68,7 +55,7 @@ double KeepawayScene::ball_radius_px() const {
 }
 
 void KeepawayScene::draw(Painter& painter, std::size_t frame) const {
-  const KeepawayLayout& l = layout_;
+  const SceneLayout& l = layout_;
   const keepaway::KeepawayFrame& f = t_.frames[frame];
   painter.clear(palette::kBackground);
 
@@ -110,13 +97,12 @@ void KeepawayScene::draw(Painter& painter, std::size_t frame) const {
     }
   }
   painter.disc(ball, br, palette::kBall);
-  draw_hud(painter, frame);
+  draw_status(painter, frame);
   painter.flush();
 }
 
-void KeepawayScene::draw_hud(Painter& painter, std::size_t frame) const {
+void KeepawayScene::draw_status(Painter& painter, std::size_t frame) const {
   const keepaway::KeepawayFrame& f = t_.frames[frame];
-  const int s = layout_.text_scale;
   char line1[256], line2[256];
   std::snprintf(line1, sizeof line1, "episode %d   t %.1f s   cycle %ld   policy %s", episode_,
                 static_cast<double>(f.cycle) / 10.0, f.cycle, t_.policy.c_str());
@@ -124,9 +110,7 @@ void KeepawayScene::draw_hud(Painter& painter, std::size_t frame) const {
                 t_.takers, t_.length, t_.width, t_.profile.c_str(), f.counter, turnover_limit_);
   std::string second = line2;
   if (frame + 1 == t_.frames.size() && !t_.end_cause.empty()) second += "   end: " + t_.end_cause;
-  const double x = 0.02 * std::min(width_, height_);
-  painter.text(x, 2 * s, line1, s, palette::kText);
-  painter.text(x, 2 * s + kCellHeight * s, second, s, palette::kTextDim);
+  draw_hud(painter, layout_, line1, second);
 }
 
 }  // namespace testbed::render

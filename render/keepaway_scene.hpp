@@ -11,18 +11,9 @@
 
 namespace testbed::render {
 
-// Where the field lies in the frame: world metres (x right, y up, the region's centre at
-// the origin) to pixels.
-struct KeepawayLayout {
-  double pixels_per_m = 1.0;
-  double origin_x = 0.0, origin_y = 0.0;  // pixel of the world origin
-  int hud_height = 0, text_scale = 1;
-  Point to_pixel(double x, double y) const {
-    return {origin_x + x * pixels_per_m, origin_y - y * pixels_per_m};
-  }
-};
-
-KeepawayLayout keepaway_layout(const keepaway::KeepawayTrajectory& t, int width, int height);
+// The region with its grass surround fitted into a width x height frame, the region's
+// centre at the world origin.
+SceneLayout keepaway_layout(const keepaway::KeepawayTrajectory& t, int width, int height);
 
 class KeepawayScene final : public Scene {
  public:
@@ -32,7 +23,7 @@ class KeepawayScene final : public Scene {
   double frame_rate() const override { return 10.0; }  // one frame per 100 ms cycle
   void draw(Painter& painter, std::size_t frame) const override;
 
-  const KeepawayLayout& layout() const { return layout_; }
+  const SceneLayout& layout() const { return layout_; }
   // The keeper a pass in flight at `frame` goes to, or -1.
   int pass_receiver(std::size_t frame) const { return receivers_[frame]; }
   // Pixel radii (never under a few pixels, so small frames still show everything).
@@ -41,12 +32,11 @@ class KeepawayScene final : public Scene {
   double holder_ring_radius_px() const;
 
  private:
-  void draw_hud(Painter& painter, std::size_t frame) const;
+  void draw_status(Painter& painter, std::size_t frame) const;  // the HUD's two lines
 
   keepaway::KeepawayTrajectory t_;
   int episode_;
-  int width_, height_;
-  KeepawayLayout layout_;
+  SceneLayout layout_;
   std::vector<int> receivers_;
   int turnover_limit_;
 };

@@ -53,7 +53,7 @@ TEST(KeepawayScene, DrawsEachObjectInItsColourAtItsPosition) {
   ASSERT_EQ(img.width, 640);
   ASSERT_EQ(img.height, 480);
   ASSERT_EQ(img.rgba.size(), 640u * 480u * 4u);
-  const KeepawayLayout& l = scene.layout();
+  const SceneLayout& l = scene.layout();
   const keepaway::KeepawayFrame& f = t.frames[0];
   expect_colour(img, l.to_pixel(f.ball_x, f.ball_y), palette::kBall, "ball");
   for (int i = 0; i < 5; ++i) {
@@ -130,7 +130,7 @@ TEST(AcrobotScene, DrawsLinksAndJointsWhereThePoseSaysAndTheGoalLine) {
   t.frames.push_back({0.2, 0.6, 0.8, 0.0, 0.0, 0.0});
   const AcrobotScene scene(t, 1, 640, 480);
   const Image img = render_frame(scene, 0, 640, 480);
-  const AcrobotLayout& l = scene.layout();
+  const SceneLayout& l = scene.layout();
   const AcrobotPose pose = acrobot_pose(t, t.frames[0]);
   // theta1 = 0.5 rad counter-clockwise from hanging: the elbow is right of and below the pivot.
   EXPECT_NEAR(pose.elbow.x, std::sin(0.5), 1e-12);
