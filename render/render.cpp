@@ -56,13 +56,23 @@ void prepare_output_dir(const std::filesystem::path& dir) {
   }
 }
 
+namespace {
+
+// Draws the frame and reads it back into `image` (of the context's size).
+void draw_into(const Scene& scene, std::size_t frame, Painter& painter, OffscreenContext& context,
+               Image& image) {
+  scene.draw(painter, frame);
+  const std::uint8_t* pixels = context.finish();
+  std::copy(pixels, pixels + image.rgba.size(), image.rgba.begin());
+}
+
+}  // namespace
+
 Image render_frame(const Scene& scene, std::size_t frame, int width, int height) {
   const std::unique_ptr<OffscreenContext> context = make_osmesa_context(width, height);
   Painter painter(width, height);
-  scene.draw(painter, frame);
-  const std::uint8_t* pixels = context->finish();
   Image image(width, height);
-  std::copy(pixels, pixels + image.rgba.size(), image.rgba.begin());
+  draw_into(scene, frame, painter, *context, image);
   return image;
 }
 
@@ -102,9 +112,7 @@ RenderResult render_scenes(const std::vector<std::unique_ptr<Scene>>& scenes,
   Image image(settings.width, settings.height);
   for (std::size_t s = 0; s < scenes.size(); ++s) {
     for (std::size_t frame : plan[s]) {
-      scenes[s]->draw(painter, frame);
-      const std::uint8_t* pixels = context->finish();
-      std::copy(pixels, pixels + image.rgba.size(), image.rgba.begin());
+      draw_into(*scenes[s], frame, painter, *context, image);
       char name[32];
       std::snprintf(name, sizeof name, "frame_%06zu.png", result.frames + 1);
       write_png(settings.out_dir / name, image);
