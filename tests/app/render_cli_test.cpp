@@ -4,7 +4,7 @@
 
 #include "app/cli_fixture.hpp"
 #include "render/image.hpp"
-#include "render/video_writer.hpp"
+#include "sims/keepaway/trajectory.hpp"
 
 namespace testbed {
 namespace {
@@ -29,14 +29,7 @@ TEST_F(RenderCli, RendersARecordedTrajectoryFrameByFrame) {
   ASSERT_EQ(run("keepaway eval --policy always-hold --episodes 1 --record ep.json").code, 0);
   const Result r = run("render --trajectory ep.json --out frames --size 320x240");
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string json = slurp(dir_ / "ep.json");
-  const std::size_t recorded = [&] {
-    std::size_t n = 0;
-    for (std::size_t at = json.find("\"cycle\""); at != std::string::npos;
-         at = json.find("\"cycle\"", at + 1))
-      ++n;
-    return n;
-  }();
+  const std::size_t recorded = keepaway::load_keepaway_trajectory(dir_ / "ep.json").frames.size();
   EXPECT_EQ(count_frames(dir_ / "frames"), recorded);
   const render::Image first = render::read_png(dir_ / "frames" / "frame_000001.png");
   EXPECT_EQ(first.width, 320);
@@ -58,8 +51,10 @@ TEST_F(RenderCli, SpeedAndFpsResampleTheRecording) {
   // At the default fps (recorded rate x speed) every decision is one frame either way.
   EXPECT_EQ(fast, normal);
   ASSERT_EQ(run("render pump --out slow-fps --size 160x120 --speed 2 --fps 5").code, 0);
-  // 5 fps at twice real time: every other decision, plus the last.
-  EXPECT_EQ(count_frames(dir_ / "slow-fps"), (normal - 1 + 1) / 2 + 1);
+  // 5 fps at twice real time: every other decision before the last (ceil(steps / 2) of
+  // them), plus the last.
+  const std::size_t steps = normal - 1;
+  EXPECT_EQ(count_frames(dir_ / "slow-fps"), (steps + 1) / 2 + 1);
 }
 
 TEST_F(RenderCli, VideoHasOneFramePerPng) {
