@@ -6,10 +6,15 @@
 
 namespace testbed::acrobot {
 
-Baseline parse_baseline(std::string_view name, std::string_view what) {
+std::optional<Baseline> find_baseline(std::string_view name) {
   if (name == "pump") return Baseline::pump;
   if (name == "zero") return Baseline::zero;
   if (name == "random") return Baseline::random;
+  return std::nullopt;
+}
+
+Baseline parse_baseline(std::string_view name, std::string_view what) {
+  if (const std::optional<Baseline> b = find_baseline(name)) return *b;
   throw UsageError(std::string(what) + ": unknown policy '" + std::string(name) +
                    "' (allowed: pump, zero, random)");
 }

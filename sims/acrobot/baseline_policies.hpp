@@ -1,5 +1,6 @@
 #pragma once
 // Hand-written acrobot policies for demos, tests and cross-validation.
+#include <optional>
 #include <string_view>
 
 #include "core/rng.hpp"
@@ -13,6 +14,8 @@ enum class Baseline {
   random,  // each action with probability 1/3
 };
 
+// The baseline called `name`, if there is one.
+std::optional<Baseline> find_baseline(std::string_view name);
 // Parses "pump" | "zero" | "random"; throws UsageError naming `what` and the choices.
 Baseline parse_baseline(std::string_view name, std::string_view what);
 std::string_view baseline_name(Baseline b);

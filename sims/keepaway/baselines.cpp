@@ -8,10 +8,15 @@
 
 namespace testbed::keepaway {
 
-Baseline parse_baseline(std::string_view name, std::string_view what) {
+std::optional<Baseline> find_baseline(std::string_view name) {
   if (name == "random") return Baseline::random;
   if (name == "always-hold") return Baseline::always_hold;
   if (name == "hand-coded") return Baseline::hand_coded;
+  return std::nullopt;
+}
+
+Baseline parse_baseline(std::string_view name, std::string_view what) {
+  if (const std::optional<Baseline> b = find_baseline(name)) return *b;
   throw UsageError(std::string(what) + ": unknown policy '" + std::string(name) +
                    "' (allowed: random, always-hold, hand-coded)");
 }

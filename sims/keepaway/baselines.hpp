@@ -1,6 +1,7 @@
 #pragma once
 // The framework's baseline keeper policies ([FW] HandCodedAgent.cc, spec section 7),
 // functions of the state vector.
+#include <optional>
 #include <span>
 #include <string_view>
 
@@ -11,6 +12,8 @@ namespace testbed::keepaway {
 
 enum class Baseline { random, always_hold, hand_coded };
 
+// The baseline called `name`, if there is one.
+std::optional<Baseline> find_baseline(std::string_view name);
 // "random" | "always-hold" | "hand-coded"; throws UsageError naming `what` otherwise.
 Baseline parse_baseline(std::string_view name, std::string_view what);
 std::string_view baseline_name(Baseline b);

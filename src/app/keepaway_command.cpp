@@ -1,5 +1,6 @@
 // testbed keepaway eval: play N keepaway episodes with a baseline or a saved policy.
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "app/args.hpp"
@@ -34,8 +35,8 @@ int eval(std::span<const std::string> args) {
   task.add_to(parser);
   if (!parser.parse(args)) return 0;
 
-  if (!is_keepaway_baseline_name(policy_name) &&
-      (policy_name.ends_with(".json") || std::filesystem::exists(policy_name))) {
+  const std::optional<Baseline> baseline = find_baseline(policy_name);
+  if (!baseline && (policy_name.ends_with(".json") || std::filesystem::exists(policy_name))) {
     // A saved policy: the task is set up as in its training unless flags say otherwise.
     const PolicyFile file = read_policy_file(policy_name);
     const Config config = task.build(training_task_keys(file, policy_name, "keepaway"));
@@ -50,12 +51,11 @@ int eval(std::span<const std::string> args) {
   ConfigReader reader(config);
   const Params params = read_params(reader);
   reader.finish();
-  if (!is_keepaway_baseline_name(policy_name))
+  if (!baseline)
     throw UsageError("--policy: unknown policy '" + policy_name +
                      "' (allowed: random, always-hold, hand-coded, or a policy file FILE.json)");
-  const Baseline baseline = parse_baseline(policy_name, "--policy");
   return run_keepaway_eval(params, policy_name,
-                           keepaway_baseline_factory(baseline, params, options.seed), options);
+                           keepaway_baseline_factory(*baseline, params, options.seed), options);
 }
 
 }  // namespace

@@ -54,10 +54,6 @@ std::string describe(const Params& p) {
 
 }  // namespace
 
-bool is_keepaway_baseline_name(const std::string& name) {
-  return name == "random" || name == "always-hold" || name == "hand-coded";
-}
-
 EpisodePolicyFactory keepaway_baseline_factory(Baseline baseline, const Params& params,
                                                std::uint64_t seed) {
   return [baseline, params, seed](std::size_t i) -> std::unique_ptr<Policy> {

@@ -28,8 +28,6 @@ struct KeepawayEvalOptions {
 
 using EpisodePolicyFactory = std::function<std::unique_ptr<Policy>(std::size_t episode)>;
 
-// "random", "always-hold" or "hand-coded".
-bool is_keepaway_baseline_name(const std::string& name);
 // The baseline's policy for episode i, on the stream (seed, i, 1).
 EpisodePolicyFactory keepaway_baseline_factory(keepaway::Baseline baseline,
                                                const keepaway::Params& params, std::uint64_t seed);

@@ -36,10 +36,6 @@ namespace {
 
 using Scenes = std::vector<std::unique_ptr<render::Scene>>;
 
-bool is_acrobot_baseline(const std::string& s) {
-  return s == "pump" || s == "zero" || s == "random";
-}
-
 // Episode i as `keepaway eval` plays it.
 Scenes keepaway_scenes(const keepaway::Params& params, const std::string& label,
                        const EpisodePolicyFactory& make_policy, long episodes, std::uint64_t seed,
@@ -168,7 +164,7 @@ int render_command(std::span<const std::string> args) {
     scenes = trajectory_scenes(trajectory, settings);
   } else {
     const bool baseline =
-        is_keepaway_baseline_name(policy_name) || is_acrobot_baseline(policy_name);
+        keepaway::find_baseline(policy_name) || acrobot::find_baseline(policy_name);
     std::optional<PolicyFile> file;
     if (!baseline) file = read_policy_file(policy_name);
     if (task_name.empty()) {
