@@ -38,9 +38,8 @@ Genome genome_from_json(const Json& doc, int inputs, int outputs, std::string_vi
                         const std::string& where) {
   constexpr long kMax = std::numeric_limits<int>::max();
   Genome g;
-  g.id =
-      static_cast<std::uint64_t>(json_integer(json_field(doc, "id", source, where), source,
-                                              where + "id", 0, std::numeric_limits<long>::max()));
+  g.id = static_cast<std::uint64_t>(
+      json_integer_field(doc, "id", source, where, 0, std::numeric_limits<long>::max()));
   const Json& nodes = json_field(doc, "nodes", source, where);
   if (!nodes.is_array()) json_error(source, where + "'nodes' must be an array of [id, kind]");
   for (const Json& n : nodes) {
@@ -77,21 +76,17 @@ Genome genome_from_json(const Json& doc, int inputs, int outputs, std::string_vi
     const std::string w = where + "links[" + std::to_string(k) + "] ";
     const Json& l = links[k];
     LinkGene gene{};
-    gene.in =
-        static_cast<int>(json_integer(json_field(l, "in", source, w), source, w + "in", 1, kMax));
-    gene.out =
-        static_cast<int>(json_integer(json_field(l, "out", source, w), source, w + "out", 1, kMax));
+    gene.in = static_cast<int>(json_integer_field(l, "in", source, w, 1, kMax));
+    gene.out = static_cast<int>(json_integer_field(l, "out", source, w, 1, kMax));
     const NodeGene* in = g.node(gene.in);
     const NodeGene* out = g.node(gene.out);
     if (!in || !out) json_error(source, w + "links a node the genome does not have");
     if (out->sensor()) json_error(source, w + "ends at a sensor");
-    gene.weight = json_number(json_field(l, "weight", source, w), source, w + "weight", -1e6, 1e6);
-    gene.mutation_num = json_number(json_field(l, "mutation_num", source, w), source,
-                                    w + "mutation_num", -1e6, 1e6);
-    gene.innovation = static_cast<int>(
-        json_integer(json_field(l, "innovation", source, w), source, w + "innovation", 1, kMax));
-    gene.enabled = json_boolean(json_field(l, "enabled", source, w), source, w + "enabled");
-    gene.recurrent = json_boolean(json_field(l, "recurrent", source, w), source, w + "recurrent");
+    gene.weight = json_number_field(l, "weight", source, w, -1e6, 1e6);
+    gene.mutation_num = json_number_field(l, "mutation_num", source, w, -1e6, 1e6);
+    gene.innovation = static_cast<int>(json_integer_field(l, "innovation", source, w, 1, kMax));
+    gene.enabled = json_boolean_field(l, "enabled", source, w);
+    gene.recurrent = json_boolean_field(l, "recurrent", source, w);
     if (!g.links.empty() && gene.innovation < g.links.back().innovation)
       json_error(source, w + "links must be in ascending innovation order");
     g.links.push_back(gene);

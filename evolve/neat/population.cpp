@@ -271,7 +271,7 @@ void Population::load_json(const Json& doc, int inputs, int outputs, std::string
   constexpr long kMax = std::numeric_limits<int>::max();
   const std::string w = "neat population: ";
   auto integer = [&](const char* key, long lo, long hi) {
-    return json_integer(json_field(doc, key, src, w), src, w + key, lo, hi);
+    return json_integer_field(doc, key, src, w, lo, hi);
   };
   generation_ = static_cast<int>(integer("generation", 1, kMax));
   innovations_ = Innovations(static_cast<int>(integer("next_innovation", 1, kMax)),
@@ -279,8 +279,7 @@ void Population::load_json(const Json& doc, int inputs, int outputs, std::string
   next_species_ = static_cast<int>(integer("next_species", 1, kMax));
   next_genome_ =
       static_cast<std::uint64_t>(integer("next_genome", 1, std::numeric_limits<long>::max()));
-  highest_fitness_ =
-      json_number(json_field(doc, "highest_fitness", src, w), src, w + "highest_fitness", 0, 1e300);
+  highest_fitness_ = json_number_field(doc, "highest_fitness", src, w, 0, 1e300);
   highest_last_changed_ = static_cast<int>(integer("highest_last_changed", 0, kMax));
   organisms_.clear();
   const Json& orgs = json_field(doc, "organisms", src, w);
@@ -304,12 +303,10 @@ void Population::load_json(const Json& doc, int inputs, int outputs, std::string
     s.age = static_cast<int>(
         json_integer(json_field(js, "age", src, w), src, w + "species age", 0, kMax));
     s.age_of_last_improvement =
-        static_cast<int>(json_integer(json_field(js, "age_of_last_improvement", src, w), src,
-                                      w + "age_of_last_improvement", 0, kMax));
-    s.best_fitness_ever = json_number(json_field(js, "best_fitness_ever", src, w), src,
-                                      w + "best_fitness_ever", 0, 1e300);
-    s.novel = json_boolean(json_field(js, "novel", src, w), src, w + "novel");
-    s.obliterate = json_boolean(json_field(js, "obliterate", src, w), src, w + "obliterate");
+        static_cast<int>(json_integer_field(js, "age_of_last_improvement", src, w, 0, kMax));
+    s.best_fitness_ever = json_number_field(js, "best_fitness_ever", src, w, 0, 1e300);
+    s.novel = json_boolean_field(js, "novel", src, w);
+    s.obliterate = json_boolean_field(js, "obliterate", src, w);
     for (const Json& m : json_field(js, "members", src, w)) {
       const long i =
           json_integer(m, src, w + "species member", 0, static_cast<long>(organisms_.size()) - 1);

@@ -43,20 +43,17 @@ Model model_from_json(const Json& doc, int inputs, int num_actions, std::string_
   Model m;
   m.num_actions = num_actions;
   auto number = [&](const char* key, double lo, double hi) {
-    return json_number(json_field(doc, key, src, w), src, w + key, lo, hi);
+    return json_number_field(doc, key, src, w, lo, hi);
   };
   m.params.alpha = number("alpha", 0, 1e6);
   m.params.gamma = number("gamma", 0, 1);
   m.params.lambda = number("lambda", 0, 1);
   m.params.epsilon = number("epsilon", 0, 1);
   m.params.frozen_epsilon = number("frozen_epsilon", 0, 1);
-  m.params.tilings = static_cast<int>(
-      json_integer(json_field(doc, "tilings", src, w), src, w + "tilings", 1, 4096));
-  m.params.memory_bits = static_cast<int>(
-      json_integer(json_field(doc, "memory_bits", src, w), src, w + "memory_bits", 4, 26));
-  m.params.shared = json_boolean(json_field(doc, "shared", src, w), src, w + "shared");
-  m.num_agents =
-      static_cast<int>(json_integer(json_field(doc, "agents", src, w), src, w + "agents", 1, 64));
+  m.params.tilings = static_cast<int>(json_integer_field(doc, "tilings", src, w, 1, 4096));
+  m.params.memory_bits = static_cast<int>(json_integer_field(doc, "memory_bits", src, w, 4, 26));
+  m.params.shared = json_boolean_field(doc, "shared", src, w);
+  m.num_agents = static_cast<int>(json_integer_field(doc, "agents", src, w, 1, 64));
   const Json& jg = json_field(doc, "tile_groups", src, w);
   if (!jg.is_array() || jg.empty()) json_error(src, w + "'tile_groups' must be a non-empty array");
   std::vector<TilingGroup> tg;

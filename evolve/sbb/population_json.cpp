@@ -30,8 +30,7 @@ Population population_from_json(const Json& doc, int level, int num_actions, int
   Population p;
   p.level = level;
   p.num_actions = num_actions;
-  if (json_integer(json_field(doc, "level", source, where), source, where + "level", 0, 16) !=
-      level)
+  if (json_integer_field(doc, "level", source, where, 0, 16) != level)
     json_error(source, where + "'level' must be " + std::to_string(level));
   const Json& js = json_field(doc, "symbionts", source, where);
   const Json& jh = json_field(doc, "hosts", source, where);
@@ -40,12 +39,10 @@ Population population_from_json(const Json& doc, int level, int num_actions, int
   for (std::size_t k = 0; k < js.size(); ++k) {
     const std::string w = where + "symbionts[" + std::to_string(k) + "] ";
     Symbiont s;
-    s.id = static_cast<Id>(
-        json_integer(json_field(js[k], "id", source, w), source, w + "id", 1, kMaxId));
-    s.action = static_cast<int>(json_integer(json_field(js[k], "action", source, w), source,
-                                             w + "action", 0, num_actions - 1));
-    s.birth_gen = static_cast<int>(json_integer(json_field(js[k], "birth_gen", source, w), source,
-                                                w + "birth_gen", 0, kMaxGeneration));
+    s.id = static_cast<Id>(json_integer_field(js[k], "id", source, w, 1, kMaxId));
+    s.action = static_cast<int>(json_integer_field(js[k], "action", source, w, 0, num_actions - 1));
+    s.birth_gen =
+        static_cast<int>(json_integer_field(js[k], "birth_gen", source, w, 0, kMaxGeneration));
     const Json& code = json_field(js[k], "program", source, w);
     if (!code.is_array() || code.empty() || code.size() > 100000)
       json_error(source, w + "'program' must be a non-empty array of instructions");
@@ -61,10 +58,9 @@ Population population_from_json(const Json& doc, int level, int num_actions, int
   for (std::size_t k = 0; k < jh.size(); ++k) {
     const std::string w = where + "hosts[" + std::to_string(k) + "] ";
     Host h;
-    h.id = static_cast<Id>(
-        json_integer(json_field(jh[k], "id", source, w), source, w + "id", 1, kMaxId));
-    h.birth_gen = static_cast<int>(json_integer(json_field(jh[k], "birth_gen", source, w), source,
-                                                w + "birth_gen", 0, kMaxGeneration));
+    h.id = static_cast<Id>(json_integer_field(jh[k], "id", source, w, 1, kMaxId));
+    h.birth_gen =
+        static_cast<int>(json_integer_field(jh[k], "birth_gen", source, w, 0, kMaxGeneration));
     auto ids = [&](const char* key) {
       std::vector<Id> out;
       const Json& a = json_field(jh[k], key, source, w);

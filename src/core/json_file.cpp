@@ -77,6 +77,21 @@ bool json_boolean(const Json& v, std::string_view source, const std::string& wha
   return v.get<bool>();
 }
 
+double json_number_field(const Json& obj, const char* key, std::string_view source,
+                         const std::string& where, double lo, double hi) {
+  return json_number(json_field(obj, key, source, where), source, where + key, lo, hi);
+}
+
+long json_integer_field(const Json& obj, const char* key, std::string_view source,
+                        const std::string& where, long lo, long hi) {
+  return json_integer(json_field(obj, key, source, where), source, where + key, lo, hi);
+}
+
+bool json_boolean_field(const Json& obj, const char* key, std::string_view source,
+                        const std::string& where) {
+  return json_boolean(json_field(obj, key, source, where), source, where + key);
+}
+
 Json provenance() {
   return Json{{"testbed_version", std::string(version())},
               {"git_commit", std::string(git_commit())},

@@ -38,6 +38,15 @@ long json_integer(const Json& v, std::string_view source, const std::string& wha
 // true or false.
 bool json_boolean(const Json& v, std::string_view source, const std::string& what);
 
+// obj[key] read as json_number / json_integer / json_boolean, the message naming
+// `where` + key.
+double json_number_field(const Json& obj, const char* key, std::string_view source,
+                         const std::string& where, double lo, double hi);
+long json_integer_field(const Json& obj, const char* key, std::string_view source,
+                        const std::string& where, long lo, long hi);
+bool json_boolean_field(const Json& obj, const char* key, std::string_view source,
+                        const std::string& where);
+
 // Provenance block for result files: version, git commit, build type. Holds nothing that
 // varies between equivalent runs (no time, host, path or thread count).
 Json provenance();
