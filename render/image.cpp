@@ -2,8 +2,7 @@
 
 #include <png.h>
 
-#include <cstdio>
-#include <memory>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -12,50 +11,24 @@
 
 namespace testbed::render {
 
-namespace {
-
-void append_bytes(png_structp png, png_bytep data, png_size_t length) {
-  auto* out = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(png));
-  out->insert(out->end(), data, data + length);
-}
-
-void flush_nothing(png_structp) {}
-
-[[noreturn]] void png_failure(png_structp png, png_const_charp message) {
-  // libpng must not return from here; its setjmp is replaced by an exception.
-  (void)png;
-  throw std::runtime_error(std::string("libpng: ") + message);
-}
-
-void png_warning_ignored(png_structp, png_const_charp) {}
-
-}  // namespace
-
-std::vector<std::uint8_t> encode_png(const Image& image, int compression_level) {
-  std::vector<std::uint8_t> out;
-  png_structp png =
-      png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, png_failure, png_warning_ignored);
-  if (png == nullptr) throw std::runtime_error("libpng: cannot create a write struct");
-  png_infop info = png_create_info_struct(png);
-  struct Guard {
-    png_structp* png;
-    png_infop* info;
-    ~Guard() { png_destroy_write_struct(png, info); }
-  } guard{&png, &info};
-  if (info == nullptr) throw std::runtime_error("libpng: cannot create an info struct");
-  png_set_write_fn(png, &out, append_bytes, flush_nothing);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
-               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, compression_level);
-  // "Sub" filtering only: most of a frame is flat colour, and it is the cheapest filter.
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-  png_write_info(png, info);
-  const std::size_t stride = static_cast<std::size_t>(image.width) * 4;
-  for (int y = 0; y < image.height; ++y) {
-    png_write_row(png, const_cast<png_bytep>(image.rgba.data() + y * stride));
+std::vector<std::uint8_t> encode_png(const Image& image) {
+  // libpng's simplified API handles its own errors (no setjmp, nothing thrown through C
+  // code). FLAG_FAST picks its fastest filtering and compression: frames are
+  // intermediate files, and encoding costs several times the drawing.
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.width);
+  png.height = static_cast<png_uint_32>(image.height);
+  png.format = PNG_FORMAT_RGBA;
+  png.flags = PNG_IMAGE_FLAG_FAST;
+  std::vector<std::uint8_t> out(PNG_IMAGE_PNG_SIZE_MAX(png));
+  png_alloc_size_t size = out.size();
+  if (!png_image_write_to_memory(&png, out.data(), &size, 0, image.rgba.data(), 0, nullptr)) {
+    const std::string why = png.message;
+    png_image_free(&png);
+    throw std::runtime_error("libpng: cannot encode a frame (" + why + ")");
   }
-  png_write_end(png, nullptr);
+  out.resize(size);
   return out;
 }
 

@@ -17,9 +17,9 @@ struct Image {
   }
 };
 
-// PNG bytes of the image. Level 1 is the fastest zlib setting: PNG encoding costs about
-// ten times the drawing (specs/platform.md section 4), and frames are intermediate files.
-std::vector<std::uint8_t> encode_png(const Image& image, int compression_level = 1);
+// PNG bytes of the image, encoded for speed: frames are intermediate files, and PNG
+// encoding costs about ten times the drawing (specs/platform.md section 4).
+std::vector<std::uint8_t> encode_png(const Image& image);
 // Written to a temporary name and renamed; throws FileError naming the path.
 void write_png(const std::filesystem::path& path, const Image& image);
 // Throws FileError naming the path when it is missing or not an 8-bit RGB(A) PNG.
