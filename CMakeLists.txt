@@ -11,6 +11,7 @@ endif()
 option(TESTBED_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(TESTBED_WERROR "Treat compiler warnings as errors" OFF)
 option(TESTBED_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TESTBED_MPI "Distribute training games over MPI ranks when MPI is found" ON)
 
 # Floating point is pinned: no contraction into FMA (results would differ between
 # machines with and without FMA), never -ffast-math.
@@ -29,6 +30,14 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(box2d 2.4 REQUIRED CONFIG)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+if(TESTBED_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    message(STATUS "testbed: MPI found (${MPIEXEC_EXECUTABLE}); train and experiment run under mpirun")
+  else()
+    message(STATUS "testbed: MPI not found; building without it (scripts/setup installs MPICH)")
+  endif()
+endif()
 
 include(cmake/version_info.cmake)
 

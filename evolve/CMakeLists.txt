@@ -26,6 +26,8 @@ add_library(testbed_evolve
   run/acrobot_arena.cpp
   run/arena.cpp
   run/game_pool.cpp
+  run/experiment.cpp
+  run/game_result_codec.cpp
   run/keepaway_arena.cpp
   run/learner_factory.cpp
   run/neat_learner.cpp
@@ -37,4 +39,11 @@ add_library(testbed_evolve
   run/train_config.cpp
   run/trainer.cpp)
 target_include_directories(testbed_evolve PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(testbed_evolve PUBLIC testbed_sims)
+target_link_libraries(testbed_evolve PUBLIC testbed_sims PRIVATE tomlplusplus::tomlplusplus)
+
+if(MPI_CXX_FOUND)
+  target_sources(testbed_evolve PRIVATE run/mpi_cluster.cpp)
+  target_link_libraries(testbed_evolve PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(testbed_evolve PRIVATE run/no_cluster.cpp)
+endif()

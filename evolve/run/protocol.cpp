@@ -50,13 +50,13 @@ Champion keepaway_champion(const Contestants& who, int level, int generation, st
 
 Json keepaway_other_fields(const Contestants& who, std::size_t index, std::uint64_t seed,
                            const keepaway::Params& trained_on, const Protocol& protocol,
-                           int threads) {
+                           int threads, Cluster* cluster) {
   Json out = Json::array();
   for (double side : protocol.other_fields) {
     keepaway::Params p = trained_on;
     p.length = p.width = side;
     const keepaway::KeepawayTask task(p);
-    GamePool pool(task, threads);
+    GamePool pool(task, threads, cluster);
     Json j = to_json(
         summarise(play(who, index, protocol.test_games, stream_key(seed, {kTestStream}), pool)));
     j["field_m"] = side;
@@ -74,7 +74,8 @@ Champion acrobot_champion(const Contestants& who, const AcrobotArena& arena,
   for (std::size_t c = 1; c < who.size(); ++c)
     if (key(c) > key(best)) best = c;
   const acrobot::Params& params = static_cast<const acrobot::AcrobotTask&>(arena.task()).params();
-  const GeneralisationResult g = acrobot_generalisation(params, [&] { return who.policy(best, nullptr); });
+  const GeneralisationResult g =
+      acrobot_generalisation(params, [&] { return who.policy(best, nullptr); });
   Champion c;
   c.index = best;
   const Id id = who.id(best);

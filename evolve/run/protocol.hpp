@@ -31,7 +31,7 @@ Champion keepaway_champion(const Contestants& who, int level, int generation, st
 // regions, in metres).
 Json keepaway_other_fields(const Contestants& who, std::size_t index, std::uint64_t seed,
                            const keepaway::Params& trained_on, const Protocol& protocol,
-                           int threads);
+                           int threads, Cluster* cluster);
 
 Champion acrobot_champion(const Contestants& who, const AcrobotArena& arena,
                           const std::map<std::uint64_t, double>& score);

@@ -27,8 +27,10 @@ void save_checkpoint(const std::filesystem::path& file, const RunState& s,
 }
 
 RunState load_checkpoint(const std::filesystem::path& file, const std::string& config_hash) {
-  const std::string src = file.string();
-  const Json doc = read_json_file(file);
+  return checkpoint_state(read_json_file(file), file.string(), config_hash);
+}
+
+RunState checkpoint_state(const Json& doc, const std::string& src, const std::string& config_hash) {
   check_format(doc, "testbed-checkpoint", kCheckpointVersion, src);
   if (json_field(doc, "config_hash", src) != config_hash)
     json_error(src,

@@ -36,5 +36,8 @@ void save_checkpoint(const std::filesystem::path& file, const RunState& s,
 // Checks the format, the hash and the run's own fields; the learner and the arena
 // validate their parts when they load them. Errors name the file.
 RunState load_checkpoint(const std::filesystem::path& file, const std::string& config_hash);
+// The same checks on a checkpoint document already read; `source` names it in errors.
+RunState checkpoint_state(const Json& doc, const std::string& source,
+                          const std::string& config_hash);
 
 }  // namespace testbed::run

@@ -62,9 +62,10 @@ class Trainer : public GenerationContext {
         hash_(std::move(config_hash)),
         opt_(options),
         arena_(make_arena(c_, options.threads)),
-        pool_(arena_->task(), options.threads),
+        pool_(arena_->task(), options.threads, options.cluster),
         learner_(make_learner(c_, arena_->task())),
-        progress_(stdout, options.quiet) {}
+        writes_(options.cluster == nullptr || options.cluster->root()),
+        progress_(stdout, options.quiet || !writes_) {}
 
   TrainStatus run(RunState s, bool fresh);
 
@@ -111,6 +112,7 @@ class Trainer : public GenerationContext {
   std::unique_ptr<Arena> arena_;
   GamePool pool_;
   std::unique_ptr<Learner> learner_;
+  bool writes_;  // only rank 0 of an MPI job touches the run directory
   Progress progress_;
   RunState* s_ = nullptr;
   int gen_ = 0;
@@ -157,10 +159,10 @@ bool Trainer::reporting_point() const {
 void Trainer::report(const Contestants& who) {
   if (!reporting_point()) return;
   const int level = s_->level;
-  Champion champ = c_.task == TaskKind::keepaway
-                       ? keepaway_champion(who, level, gen_, c_.seed, c_.protocol, pool_)
-                       : acrobot_champion(who, static_cast<const AcrobotArena&>(*arena_),
-                                          evaluation_.score);
+  Champion champ =
+      c_.task == TaskKind::keepaway
+          ? keepaway_champion(who, level, gen_, c_.seed, c_.protocol, pool_)
+          : acrobot_champion(who, static_cast<const AcrobotArena&>(*arena_), evaluation_.score);
   champ.report["phase"] = level + 1;
   champ.report["generation"] = gen_;
   const std::string name = champion_name(level, gen_);
@@ -169,7 +171,7 @@ void Trainer::report(const Contestants& who) {
   // The task's keys let `testbed eval` replay the policy on the task it was trained on.
   const Json training{{"seed", c_.seed},    {"config_hash", hash_}, {"phase", level + 1},
                       {"generation", gen_}, {"host", id},           {"task_config", task_keys_}};
-  learner_->save_policy(id, opt_.dir / "champions" / name, training);
+  if (writes_) learner_->save_policy(id, opt_.dir / "champions" / name, training);
   char buf[256];
   if (c_.task == TaskKind::keepaway) {
     const Json& t = champ.report["test"];
@@ -198,8 +200,8 @@ void Trainer::report(const Contestants& who) {
   progress_.line(buf);
   if (final()) {
     if (c_.task == TaskKind::keepaway && !c_.protocol.other_fields.empty()) {
-      champ.report["other_fields"] =
-          keepaway_other_fields(who, champ.index, c_.seed, c_.keepaway, c_.protocol, opt_.threads);
+      champ.report["other_fields"] = keepaway_other_fields(who, champ.index, c_.seed, c_.keepaway,
+                                                           c_.protocol, opt_.threads, opt_.cluster);
       for (const Json& f : champ.report["other_fields"]) {
         std::snprintf(buf, sizeof buf, "  final champion on %g m field: %.2f +- %.2f s",
                       f["field_m"].get<double>(), f["mean"].get<double>(),
@@ -208,7 +210,7 @@ void Trainer::report(const Contestants& who) {
       }
     }
     champ.report["final"] = true;
-    learner_->save_policy(id, opt_.dir / "champion.json", training);
+    if (writes_) learner_->save_policy(id, opt_.dir / "champion.json", training);
   }
   s_->reports.push_back(champ.report);
 }
@@ -233,9 +235,11 @@ void Trainer::log_generation(const Json& learner_fields) {
             {"sim_hours", s_->counters.simulated_s / 3600.0},
             {"wall_s", s_->counters.wall_s}};
   line.update(learner_fields);
-  std::ofstream out(opt_.dir / "generations.jsonl", std::ios::app);
-  out << line.dump() << "\n";
-  if (!out) throw FileError((opt_.dir / "generations.jsonl").string() + ": cannot append");
+  if (writes_) {
+    std::ofstream out(opt_.dir / "generations.jsonl", std::ios::app);
+    out << line.dump() << "\n";
+    if (!out) throw FileError((opt_.dir / "generations.jsonl").string() + ": cannot append");
+  }
   char buf[200];
   const char* unit = c_.task == TaskKind::keepaway ? " s" : "";
   std::snprintf(buf, sizeof buf, "phase %d gen %d/%d: best %.2f%s, mean %.2f%s, %.1f sim h",
@@ -245,6 +249,7 @@ void Trainer::log_generation(const Json& learner_fields) {
 }
 
 void Trainer::write_summary(const std::string& status) const {
+  if (!writes_) return;
   const RunState& s = *s_;
   const double wall = s.counters.wall_s;
   Json final_champion;
@@ -270,6 +275,7 @@ void Trainer::write_summary(const std::string& status) const {
            {"games_per_s", wall > 0 ? static_cast<double>(s.counters.games) / wall : 0.0},
            {"x_realtime", wall > 0 ? s.counters.simulated_s / wall : 0.0},
            {"threads", opt_.threads},
+           {"mpi_ranks", opt_.cluster ? opt_.cluster->size() : 1},
            {"reports", s.reports},
            {"final_champion", final_champion},
            {"provenance", provenance()},
@@ -307,9 +313,12 @@ TrainStatus Trainer::run(RunState s, bool fresh) {
       arena_->start_level(s.level);
     }
     ++this_invocation;
-    const bool stop = !s.finished && ((opt_.interrupt && opt_.interrupt->load()) ||
-                                      (opt_.stop_after > 0 && this_invocation >= opt_.stop_after));
-    if (s.finished || stop || s.generation % c_.checkpoint_every == 0 || s.generation == 0) {
+    bool stop = !s.finished && ((opt_.interrupt && opt_.interrupt->load()) ||
+                                (opt_.stop_after > 0 && this_invocation >= opt_.stop_after));
+    // Rank 0's signal decides for every rank, so all stop after the same generation.
+    if (opt_.cluster) stop = opt_.cluster->broadcast(stop ? "stop" : "go") == "stop";
+    if (writes_ &&
+        (s.finished || stop || s.generation % c_.checkpoint_every == 0 || s.generation == 0)) {
       s.arena = arena_->save();
       s.learner = learner_->save();
       save_checkpoint(checkpoint, s, hash_);
@@ -337,6 +346,14 @@ void trim_generation_log(const fs::path& dir, long keep) {
   write_file_atomic(file, kept);
 }
 
+// What rank 0 sends the other ranks of an MPI job before a run: its config and, for a
+// resumed run, the checkpoint it continues from.
+void send_start(const TrainOptions& options, const std::string& config_toml,
+                const Json& checkpoint) {
+  if (options.cluster == nullptr) return;
+  options.cluster->broadcast(Json{{"config", config_toml}, {"checkpoint", checkpoint}}.dump());
+}
+
 }  // namespace
 
 TrainStatus train_new(const std::string& config_toml, const TrainOptions& options) {
@@ -352,6 +369,7 @@ TrainStatus train_new(const std::string& config_toml, const TrainOptions& option
   if (ec)
     throw FileError(options.dir.string() + ": cannot create the run directory: " + ec.message());
   write_file_atomic(config_file, config_toml);
+  send_start(options, config_toml, nullptr);
   Trainer trainer(std::move(config), content_hash(config_toml), options);
   return trainer.run(RunState{}, true);
 }
@@ -365,11 +383,25 @@ TrainStatus train_resume(const TrainOptions& options) {
   ParsedConfig config = parse_config(text, config_file.string());
   const std::string hash = content_hash(text);
   const long generations = config.train.generations;
-  RunState s = load_checkpoint(options.dir / "checkpoint.json", hash);
+  const fs::path checkpoint = options.dir / "checkpoint.json";
+  RunState s = load_checkpoint(checkpoint, hash);
   if (s.finished) throw UserError(options.dir.string() + ": the run has already finished");
   trim_generation_log(options.dir, static_cast<long>(s.level) * generations + s.generation);
+  send_start(options, text, read_json_file(checkpoint));
   Trainer trainer(std::move(config), hash, options);
   return trainer.run(std::move(s), false);
+}
+
+TrainStatus train_worker(const TrainOptions& options) {
+  const Json start = Json::parse(options.cluster->broadcast(""));
+  const std::string text = start["config"].get<std::string>();
+  const std::string source = "config from MPI rank 0";
+  ParsedConfig config = parse_config(text, source);
+  const std::string hash = content_hash(text);
+  const Json& checkpoint = start["checkpoint"];
+  Trainer trainer(std::move(config), hash, options);
+  if (checkpoint.is_null()) return trainer.run(RunState{}, true);
+  return trainer.run(checkpoint_state(checkpoint, "checkpoint from MPI rank 0", hash), false);
 }
 
 }  // namespace testbed::run

@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <string>
 
+#include "evolve/run/cluster.hpp"
+
 namespace testbed::run {
 
 struct TrainOptions {
@@ -21,6 +23,9 @@ struct TrainOptions {
   long stop_after = 0;
   const std::atomic<bool>* interrupt = nullptr;  // set by SIGINT / SIGTERM
   bool quiet = false;
+  // An MPI job's ranks (null: one process). On rank 0 train_new / train_resume work as
+  // without it and send every other rank what it needs; the others call train_worker.
+  Cluster* cluster = nullptr;
 };
 
 enum class TrainStatus { finished, stopped };
@@ -30,5 +35,8 @@ enum class TrainStatus { finished, stopped };
 TrainStatus train_new(const std::string& config_toml, const TrainOptions& options);
 // Continues the run in options.dir from its checkpoint.
 TrainStatus train_resume(const TrainOptions& options);
+// On a rank other than 0: takes part in the run rank 0 starts or resumes (it reads and
+// writes no file; options.dir and options.quiet are ignored).
+TrainStatus train_worker(const TrainOptions& options);
 
 }  // namespace testbed::run

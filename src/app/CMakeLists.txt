@@ -2,6 +2,9 @@ add_library(testbed_cli
   acrobot_command.cpp
   args.cpp
   bench_command.cpp
+  run_options.cpp
+  experiment_baselines.cpp
+  experiment_command.cpp
   crossval_command.cpp
   eval_command.cpp
   inspect_command.cpp

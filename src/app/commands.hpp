@@ -4,13 +4,23 @@
 #include <span>
 #include <string>
 
+namespace testbed::run {
+class Cluster;
+}
+
 namespace testbed::cli {
+
+// Exit code of a run stopped by a signal or --stop-after (128 + SIGINT, as shells report).
+constexpr int kStoppedExit = 130;
 
 int acrobot_command(std::span<const std::string> args);
 int crossval_command(std::span<const std::string> args);
 int bench_command(std::span<const std::string> args);
 int keepaway_command(std::span<const std::string> args);
-int train_command(std::span<const std::string> args);
+// `cluster`: the MPI job's ranks, or null for one process.
+int train_command(std::span<const std::string> args, run::Cluster* cluster);
+int experiment_command(std::span<const std::string> args, run::Cluster* cluster);
+int report_command(std::span<const std::string> args);
 int eval_command(std::span<const std::string> args);
 int inspect_command(std::span<const std::string> args);
 int render_command(std::span<const std::string> args);

@@ -2,12 +2,14 @@
 // 2 bad input (usage, config, files), 3 internal error.
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "app/commands.hpp"
 #include "core/error.hpp"
 #include "core/version.hpp"
+#include "evolve/run/cluster.hpp"
 
 namespace {
 
@@ -15,7 +17,9 @@ const char* kUsage =
     "usage: testbed <command> [arguments]\n\n"
     "commands:\n"
     "  acrobot run         run one acrobot episode (engine ode|rk4, case 1|2)\n"
-    "  train               train SBB policies on keepaway or the acrobot (run directory)\n"
+    "  train               train SBB, NEAT or Sarsa on keepaway or the acrobot (run directory)\n"
+    "  experiment          run a batch of training runs from an experiment spec (resumable)\n"
+    "  report              write report.md and plots of an experiment directory\n"
     "  eval                evaluate a saved policy file on its task\n"
     "  inspect             summarise a policy file, or draw it as a Graphviz graph (--dot)\n"
     "  keepaway eval       play keepaway episodes with a baseline or saved policy\n"
@@ -24,7 +28,7 @@ const char* kUsage =
     "  bench acrobot       measure engine costs per decision\n\n"
     "Every command takes --help. 'testbed --version' prints the version and git commit.\n";
 
-int dispatch(const std::vector<std::string>& args) {
+int dispatch(const std::vector<std::string>& args, testbed::run::Cluster* cluster) {
   if (args.empty()) {
     std::fputs(kUsage, stderr);
     return 2;
@@ -41,30 +45,49 @@ int dispatch(const std::vector<std::string>& args) {
                 std::string(testbed::build_type()).c_str());
     return 0;
   }
+  if (cmd == "train") return testbed::cli::train_command(rest, cluster);
+  if (cmd == "experiment") return testbed::cli::experiment_command(rest, cluster);
+  if (cluster != nullptr)
+    throw testbed::UsageError("'" + cmd +
+                              "' runs as one process; only train and experiment run under MPI "
+                              "with more than one rank");
   if (cmd == "acrobot") return testbed::cli::acrobot_command(rest);
   if (cmd == "keepaway") return testbed::cli::keepaway_command(rest);
-  if (cmd == "train") return testbed::cli::train_command(rest);
   if (cmd == "eval") return testbed::cli::eval_command(rest);
   if (cmd == "inspect") return testbed::cli::inspect_command(rest);
   if (cmd == "render") return testbed::cli::render_command(rest);
   if (cmd == "crossval") return testbed::cli::crossval_command(rest);
   if (cmd == "bench") return testbed::cli::bench_command(rest);
   throw testbed::UsageError("unknown command '" + cmd +
-                            "' (allowed: train, eval, inspect, render, acrobot, keepaway, crossval, bench; "
+                            "' (allowed: train, experiment, report, eval, inspect, render, "
+                            "acrobot, keepaway, crossval, bench; "
                             "see 'testbed --help')");
+}
+
+int run(const std::vector<std::string>& args, testbed::run::Cluster* cluster) {
+  // In an MPI job every rank parses the same arguments; rank 0 reports the errors that
+  // all ranks meet alike, and each rank its own internal ones.
+  const bool speaks = cluster == nullptr || cluster->root();
+  try {
+    return dispatch(args, cluster);
+  } catch (const testbed::UserError& e) {
+    if (speaks) std::fprintf(stderr, "testbed: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "testbed: internal error%s: %s\n",
+                 speaks ? "" : (" on MPI rank " + std::to_string(cluster->rank())).c_str(),
+                 e.what());
+    return 3;
+  }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::unique_ptr<testbed::run::Cluster> cluster = testbed::run::join_cluster(&argc, &argv);
   const std::vector<std::string> args(argv + 1, argv + argc);
-  try {
-    return dispatch(args);
-  } catch (const testbed::UserError& e) {
-    std::fprintf(stderr, "testbed: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "testbed: internal error: %s\n", e.what());
-    return 3;
-  }
+  const int code = run(args, cluster.get());
+  // A rank that failed cannot leave the others waiting for it: the whole job stops.
+  if (cluster && code != 0 && code != testbed::cli::kStoppedExit) cluster->abort(code);
+  return code;
 }

@@ -1,11 +1,10 @@
 // testbed train: an SBB training run into a run directory, or its continuation.
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
 #include "app/args.hpp"
 #include "app/commands.hpp"
+#include "app/run_options.hpp"
 #include "app/task_options.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
@@ -16,12 +15,6 @@
 namespace testbed::cli {
 
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_stop_signal(int) { g_interrupted.store(true); }
-
-// Exit code of a run stopped by a signal or --stop-after (128 + SIGINT, as shells report).
-constexpr int kStoppedExit = 130;
 
 std::string population(const run::TrainConfig& t) {
   switch (t.algorithm) {
@@ -76,7 +69,7 @@ std::filesystem::path default_run_dir(const std::string& config_file, std::uint6
 
 }  // namespace
 
-int train_command(std::span<const std::string> args) {
+int train_command(std::span<const std::string> args, run::Cluster* cluster) {
   ArgParser parser(
       "testbed train",
       "Trains SBB or NEAT policies (specs/sbb.md, specs/neat.md) on keepaway or the\n"
@@ -86,7 +79,8 @@ int train_command(std::span<const std::string> args) {
       "SIGINT/SIGTERM stop at the end of the generation with a\n"
       "checkpoint; --resume DIR continues exactly where it stopped.\n\n"
       "  testbed train CONFIG [--out DIR] [--seed S] [--threads N] [--set key=value ...]\n"
-      "  testbed train --resume DIR [--threads N]");
+      "  testbed train --resume DIR [--threads N]\n"
+      "  mpirun -np R testbed train ...   (the games of each generation spread over R ranks)");
   TaskOptions task;
   std::string config_file, out, resume;
   parser.positional("CONFIG", "TOML experiment config (e.g. assets/experiments/quick.toml)",
@@ -107,12 +101,16 @@ int train_command(std::span<const std::string> args) {
                   options.stop_after = parse_integer("--stop-after", v, 1, 1000000000);
                 });
   parser.flag("--quiet", "no progress output", &options.quiet);
+  add_rank_timeout_option(parser, cluster);
   task.add_to(parser);
   if (!parser.parse(args)) return 0;
 
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
-  options.interrupt = &g_interrupted;
+  options.interrupt = install_stop_signals();
+  options.cluster = cluster;
+  if (cluster && !cluster->root()) {
+    // Rank 0 checks the arguments, reads the files and sends this rank what it needs.
+    return run::train_worker(options) == run::TrainStatus::stopped ? kStoppedExit : 0;
+  }
 
   run::TrainStatus status;
   if (!resume.empty()) {
@@ -134,12 +132,14 @@ int train_command(std::span<const std::string> args) {
         out.empty() ? default_run_dir(config_file, train.seed) : std::filesystem::path(out);
     if (!options.quiet)
       std::printf(
-          "train: %s on %s, %d level%s x %d generations of %s, seed %llu, %d thread%s -> %s\n",
+          "train: %s on %s, %d level%s x %d generations of %s, seed %llu, %d thread%s%s -> %s\n",
           std::string(run::algorithm_name(train.algorithm)).c_str(),
           std::string(run::task_name(train.task)).c_str(), train.levels,
           train.levels == 1 ? "" : "s", train.generations, population(train).c_str(),
           static_cast<unsigned long long>(train.seed), options.threads,
-          options.threads == 1 ? "" : "s", options.dir.string().c_str());
+          options.threads == 1 ? "" : "s",
+          cluster ? (" on each of " + std::to_string(cluster->size()) + " MPI ranks").c_str() : "",
+          options.dir.string().c_str());
     status = run::train_new(reader.resolved_toml(), options);
   }
   if (status == run::TrainStatus::stopped) return kStoppedExit;

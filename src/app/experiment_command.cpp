@@ -1,0 +1,211 @@
+// testbed experiment: every run of an experiment spec into one directory, resumable as a
+// whole, then the keepaway baselines on each test field. Layout:
+//   DIR/experiment.json   the spec's text, scale, runs per configuration, the run list
+//   DIR/runs/<config>-runNN/   one `testbed train` run directory each
+//   DIR/baselines.json    keepaway: each baseline on the trained field and the others
+// Under MPI every rank walks the same run list; rank 0 decides what each run needs and
+// the runs' games are spread over the ranks as in `testbed train`.
+#include <cstdio>
+#include <filesystem>
+
+#include "app/args.hpp"
+#include "app/commands.hpp"
+#include "app/experiment_baselines.hpp"
+#include "app/run_options.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/hash.hpp"
+#include "core/json_file.hpp"
+#include "evolve/run/experiment.hpp"
+#include "evolve/run/trainer.hpp"
+
+namespace testbed::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kExperimentVersion = 1;
+
+Json experiment_record(const run::ExperimentSpec& spec, const std::string& spec_text,
+                       const fs::path& spec_file, const run::Scaling& scaling,
+                       const std::vector<run::PlannedRun>& plan) {
+  Json runs = Json::array();
+  for (const run::PlannedRun& p : plan)
+    runs.push_back(Json{{"name", p.name},
+                        {"config", p.config},
+                        {"index", p.index},
+                        {"seed", p.seed},
+                        {"task", p.task},
+                        {"algorithm", p.algorithm}});
+  Json configs = Json::array();
+  for (const run::ExperimentConfig& c : spec.configs)
+    configs.push_back(Json{{"name", c.name}, {"file", c.file.string()}, {"set", c.set}});
+  return Json{{"format", "testbed-experiment"},
+              {"version", kExperimentVersion},
+              {"name", spec.name},
+              {"description", spec.description},
+              {"spec_file", spec_file.string()},
+              {"spec_hash", content_hash(spec_text)},
+              {"spec", spec_text},
+              {"scale", scaling.scale},
+              {"runs_per_config", plan.size() / spec.configs.size()},
+              {"first_seed", spec.first_seed},
+              {"configs", configs},
+              {"runs", runs},
+              {"provenance", provenance()}};
+}
+
+// A directory that holds this experiment already must hold it at the same scale, runs
+// and spec; anything else would mix runs of two experiments.
+void check_same_experiment(const fs::path& file, const Json& planned) {
+  const Json old = read_json_file(file);
+  const std::string src = file.string();
+  check_format(old, "testbed-experiment", kExperimentVersion, src);
+  for (const char* key : {"spec_hash", "scale", "runs_per_config", "first_seed"}) {
+    if (json_field(old, key, src) != planned[key])
+      throw UserError(src + ": this directory holds the experiment with " + key + " = " +
+                      old[key].dump() + ", not " + planned[key].dump() +
+                      "; continue it with the same spec, --scale and --runs, or choose another "
+                      "--out");
+  }
+}
+
+enum class RunAction { done, resume, fresh };
+
+// What run directory `dir` needs. A directory without a checkpoint never finished its
+// first generation: it is started again.
+RunAction inspect_run(const fs::path& dir, const std::string& planned_config) {
+  if (!fs::exists(dir)) return RunAction::fresh;
+  if (fs::exists(dir / "summary.json") &&
+      read_json_file(dir / "summary.json").value("status", "") == "finished")
+    return RunAction::done;
+  if (!fs::exists(dir / "checkpoint.json")) {
+    fs::remove_all(dir);
+    return RunAction::fresh;
+  }
+  if (read_file(dir / "config.toml") != planned_config)
+    throw UserError((dir / "config.toml").string() +
+                    " differs from the config the spec gives this run now; was the spec or a "
+                    "config file edited? Restore it, or choose another --out");
+  return RunAction::resume;
+}
+
+void print_plan(const run::ExperimentSpec& spec, const run::Scaling& scaling,
+                const std::vector<run::PlannedRun>& plan, const fs::path& out, int threads,
+                const run::Cluster* cluster) {
+  std::printf("experiment %s: %zu configuration%s x %zu runs, scale %g -> %s (%d thread%s%s)\n",
+              spec.name.c_str(), spec.configs.size(), spec.configs.size() == 1 ? "" : "s",
+              plan.size() / spec.configs.size(), scaling.scale, out.string().c_str(), threads,
+              threads == 1 ? "" : "s",
+              cluster ? (", " + std::to_string(cluster->size()) + " MPI ranks").c_str() : "");
+}
+
+}  // namespace
+
+int experiment_command(std::span<const std::string> args, run::Cluster* cluster) {
+  ArgParser parser(
+      "testbed experiment",
+      "Runs every training run an experiment spec names (configurations x runs, each\n"
+      "run its own `testbed train` directory under DIR/runs), then the keepaway\n"
+      "baselines on every test field. Run it again to continue: finished runs are\n"
+      "kept, an interrupted one resumes from its checkpoint. `testbed report DIR`\n"
+      "then writes the report.\n\n"
+      "  testbed experiment SPEC.toml --out DIR [--scale S] [--runs N] [--threads N]\n"
+      "  mpirun -np R testbed experiment ...   (each generation's games over R ranks)");
+  std::string spec_file, out;
+  run::Scaling scaling;
+  int threads = 1;
+  bool quiet = false;
+  parser.positional("SPEC", "experiment spec (e.g. assets/experiments/seed000-keepaway.toml)",
+                    &spec_file, true);
+  parser.option("--out", "DIR", "experiment directory (created, or continued)",
+                [&](const std::string& v) { out = v; });
+  parser.option("--scale", "S",
+                "0 < S <= 1: multiply generations, reporting generations and test-game counts "
+                "by S, rounding up (default 1)",
+                [&](const std::string& v) {
+                  scaling.scale = parse_finite("--scale", v);
+                  if (!(scaling.scale > 0.0 && scaling.scale <= 1.0))
+                    throw UsageError("--scale: '" + v + "' must be in (0, 1]");
+                });
+  parser.option("--runs", "N", "runs per configuration (default: the spec's)",
+                [&](const std::string& v) {
+                  scaling.runs = static_cast<int>(parse_integer("--runs", v, 1, 100000));
+                });
+  parser.option("--threads", "N", "worker threads per process (default 1)",
+                [&](const std::string& v) {
+                  threads = static_cast<int>(parse_integer("--threads", v, 1, 256));
+                });
+  parser.flag("--quiet", "no progress output", &quiet);
+  add_rank_timeout_option(parser, cluster);
+  if (!parser.parse(args)) return 0;
+  if (out.empty()) throw UsageError("testbed experiment: --out DIR is required");
+
+  run::TrainOptions options;
+  options.threads = threads;
+  options.quiet = quiet;
+  options.interrupt = install_stop_signals();
+  options.cluster = cluster;
+  const bool root = cluster == nullptr || cluster->root();
+  // Rank 0 says, before each run, whether another one follows.
+  auto next = [&](bool more) {
+    if (cluster) return cluster->broadcast(more ? "run" : "end") == "run";
+    return more;
+  };
+  if (!root) {
+    while (next(false))
+      if (run::train_worker(options) == run::TrainStatus::stopped) return kStoppedExit;
+    return 0;
+  }
+
+  const std::string spec_text = read_file(spec_file);
+  const run::ExperimentSpec spec =
+      run::parse_experiment_spec(spec_text, spec_file, fs::path(spec_file).parent_path());
+  const std::vector<run::PlannedRun> plan = run::plan_runs(spec, scaling);
+  const fs::path dir = out;
+  const Json record = experiment_record(spec, spec_text, spec_file, scaling, plan);
+  if (fs::exists(dir / "experiment.json")) {
+    check_same_experiment(dir / "experiment.json", record);
+  } else {
+    if (fs::exists(dir) && !fs::is_empty(dir))
+      throw UserError(dir.string() +
+                      " exists and is not an experiment directory; choose another --out");
+    fs::create_directories(dir / "runs");
+    write_json_file(dir / "experiment.json", record);
+  }
+  if (!quiet) print_plan(spec, scaling, plan, dir, threads, cluster);
+
+  std::size_t done = 0;
+  for (const run::PlannedRun& p : plan) {
+    options.dir = dir / "runs" / p.name;
+    const RunAction action = inspect_run(options.dir, p.config_toml);
+    ++done;
+    if (action == RunAction::done) {
+      if (!quiet)
+        std::printf("[%zu/%zu] %s: finished earlier\n", done, plan.size(), p.name.c_str());
+      continue;
+    }
+    if (!quiet)
+      std::printf("[%zu/%zu] %s: %s (%s %s, seed %llu)\n", done, plan.size(), p.name.c_str(),
+                  action == RunAction::resume ? "resuming" : "starting", p.algorithm.c_str(),
+                  p.task.c_str(), static_cast<unsigned long long>(p.seed));
+    std::fflush(stdout);
+    next(true);
+    const run::TrainStatus status = action == RunAction::resume
+                                        ? run::train_resume(options)
+                                        : run::train_new(p.config_toml, options);
+    if (status == run::TrainStatus::stopped) {
+      std::printf("experiment stopped; continue with the same command\n");
+      return kStoppedExit;
+    }
+  }
+  next(false);
+  write_experiment_baselines(dir, spec, plan, threads, quiet);
+  if (!quiet)
+    std::printf("experiment %s: all %zu runs finished; write the report with: testbed report %s\n",
+                spec.name.c_str(), plan.size(), dir.string().c_str());
+  return 0;
+}
+
+}  // namespace testbed::cli
