@@ -4,12 +4,17 @@ include(GoogleTest)
 add_executable(testbed_tests
   app/args_test.cpp
   app/cli_test.cpp
+  app/experiment_cli_test.cpp
+  app/mpi_cli_test.cpp
   app/render_cli_test.cpp
   app/train_cli_test.cpp
   core/atomic_file_test.cpp
   core/config_test.cpp
   core/json_file_test.cpp
+  core/rank_tests_test.cpp
   core/rng_test.cpp
+  evolve/experiment_test.cpp
+  evolve/game_result_codec_test.cpp
   evolve/lgp_program_test.cpp
   evolve/neat_test.cpp
   evolve/rollout_test.cpp
@@ -41,6 +46,9 @@ add_dependencies(testbed_tests testbed)
 target_compile_definitions(testbed_tests PRIVATE
   TESTBED_BINARY="$<TARGET_FILE:testbed>"
   TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(MPI_CXX_FOUND)
+  target_compile_definitions(testbed_tests PRIVATE TESTBED_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 set(test_environment "")
 if(TESTBED_SANITIZE)
   # The render tests and the testbed processes they start inherit this.

@@ -24,7 +24,8 @@ class Cluster {
   virtual std::vector<std::string> all_gather(const std::string& mine) = 0;
   // Stops the whole job at once with `code` (a rank that cannot go on).
   [[noreturn]] virtual void abort(int code) = 0;
-  // How long any wait for another rank may last before the job stops (default 600 s).
+  // How long rank 0 waits for another rank before the job stops (default 600 s); the
+  // other ranks wait twice as long for rank 0.
   virtual void set_timeout(double seconds) = 0;
 };
 

@@ -88,12 +88,15 @@ class MpiCluster final : public Cluster {
   void wait(MPI_Request& req, int peer, const char* what) {
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();
+    // Rank 0 hears from every rank, so it is the one to name a silent one; the others
+    // wait twice as long before they give up on rank 0.
+    const double limit = root() ? timeout_s_ : 2 * timeout_s_;
     for (long polls = 0;; ++polls) {
       int done = 0;
       MPI_Test(&req, &done, MPI_STATUS_IGNORE);
       if (done) return;
       const double waited = std::chrono::duration<double>(clock::now() - start).count();
-      if (waited > timeout_s_) {
+      if (waited > limit) {
         std::fprintf(stderr,
                      "testbed: error: rank %d of %d: no answer from rank %d for %.0f s (%s "
                      "rank %d); stopping the whole job. A run directory keeps the checkpoint of "

@@ -83,7 +83,9 @@ Champion acrobot_champion(const Contestants& who, const AcrobotArena& arena,
                   {"fitness", score.at(id)},
                   {"hanging_decisions", g.hanging.decisions},
                   {"hanging_solved", g.hanging.success},
-                  {"generalisation_solved", g.solved_share()}};
+                  {"generalisation_solved", g.solved_share()},
+                  {"generalisation_mean_time_s", g.mean_time_s},
+                  {"decision_interval_s", params.decision_interval_s}};
   if (arena.played_points(id)) c.report["training_points_solved"] = arena.solved_share(id);
   return c;
 }

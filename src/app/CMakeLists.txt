@@ -12,6 +12,11 @@ add_library(testbed_cli
   keepaway_eval.cpp
   render_bench.cpp
   render_command.cpp
+  report_command.cpp
+  report/experiment_results.cpp
+  report/report_markdown.cpp
+  report/report_plots.cpp
+  report/summary_stats.cpp
   task_options.cpp
   train_bench.cpp
   train_command.cpp)

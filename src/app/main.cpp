@@ -51,6 +51,7 @@ int dispatch(const std::vector<std::string>& args, testbed::run::Cluster* cluste
     throw testbed::UsageError("'" + cmd +
                               "' runs as one process; only train and experiment run under MPI "
                               "with more than one rank");
+  if (cmd == "report") return testbed::cli::report_command(rest);
   if (cmd == "acrobot") return testbed::cli::acrobot_command(rest);
   if (cmd == "keepaway") return testbed::cli::keepaway_command(rest);
   if (cmd == "eval") return testbed::cli::eval_command(rest);

@@ -3,6 +3,7 @@ add_library(testbed_core
   config.cpp
   json_file.cpp
   parallel.cpp
+  rank_tests.cpp
   rng.cpp
   ${TESTBED_VERSION_CPP})
 add_dependencies(testbed_core testbed_version_info)

@@ -1,0 +1,135 @@
+// End-to-end tests of `testbed experiment` and `testbed report`: the directory layout,
+// seeds and scale, resuming a batch (finished runs kept, a stopped run continued to the
+// same champion), bad input, and a report with its plots and tests.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "app/cli_fixture.hpp"
+#include "core/json_file.hpp"
+
+namespace testbed {
+namespace {
+
+// 2 phases x 3 generations of 10 hosts: well under a second a run.
+const char* kTiny = R"([train]
+task = "keepaway"
+levels = 2
+generations = 6
+[sbb]
+hosts = 10
+gap = 5
+[fitness]
+games = 2
+history = 6
+[protocol]
+report_at = [1, 6]
+host_games = 4
+test_games = 40
+other_fields = [15]
+)";
+
+const char* kSpec = R"([experiment]
+name = "tiny"
+runs = 2
+first_seed = 7
+[tests]
+test_games = 30
+baselines = ["random", "always-hold"]
+[[config]]
+name = "shared"
+file = "tiny.toml"
+[[config]]
+name = "plain"
+file = "tiny.toml"
+set = ["fitness.sharing=false"]
+)";
+
+class ExperimentCli : public Cli {
+ protected:
+  void SetUp() override {
+    Cli::SetUp();
+    write("tiny.toml", kTiny);
+    write("spec.toml", kSpec);
+  }
+  void write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+  }
+  std::string file(const std::string& path) { return slurp(dir_ / path); }
+};
+
+TEST_F(ExperimentCli, RunsEveryConfigurationAndRunWithItsSeedAndScale) {
+  const Result r = run("experiment spec.toml --out ex --scale 0.5 --threads 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Json x = read_json_file(dir_ / "ex/experiment.json");
+  EXPECT_EQ(x["scale"], 0.5);
+  EXPECT_EQ(x["runs_per_config"], 2);
+  ASSERT_EQ(x["runs"].size(), 4u);
+  for (const char* run : {"shared-run01", "shared-run02", "plain-run01", "plain-run02"}) {
+    const Json s = read_json_file(dir_ / "ex/runs" / run / "summary.json");
+    EXPECT_EQ(s["status"], "finished") << run;
+    EXPECT_EQ(s["generations_per_level"], 3) << run;  // 6 x 0.5
+    EXPECT_EQ(s["seed"], std::string(run).ends_with("01") ? 7 : 8) << run;
+    EXPECT_EQ(s["final_champion"]["test"]["episodes"], 15) << run;  // the spec's 30 x 0.5
+  }
+  EXPECT_NE(file("ex/runs/plain-run01/config.toml").find("sharing = false"), std::string::npos);
+  const Json b = read_json_file(dir_ / "ex/baselines.json");
+  ASSERT_EQ(b["fields"].size(), 2u);  // the trained 20 m field and 15 m
+  EXPECT_EQ(b["fields"][0]["field_m"], 20.0);
+  EXPECT_EQ(b["fields"][1]["random"]["episodes"], 15);
+}
+
+TEST_F(ExperimentCli, ARerunKeepsFinishedRunsAndAStoppedRunResumesToTheSameChampion) {
+  ASSERT_EQ(run("experiment spec.toml --out ex --runs 1 --quiet").code, 0);
+  const std::string champion = file("ex/runs/plain-run01/champion.json");
+  // Replace one run by the same run stopped after 2 generations, as an interrupt leaves it.
+  write("plain.toml", file("ex/runs/plain-run01/config.toml"));
+  std::filesystem::remove_all(dir_ / "ex/runs/plain-run01");
+  ASSERT_EQ(run("train plain.toml --out ex/runs/plain-run01 --stop-after 2 --quiet").code, 130);
+  const Result again = run("experiment spec.toml --out ex --runs 1");
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.out.find("shared-run01: finished earlier"), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find("plain-run01: resuming"), std::string::npos) << again.out;
+  EXPECT_EQ(file("ex/runs/plain-run01/champion.json"), champion);
+  // The same directory with another scale would mix two experiments.
+  const Result other = run("experiment spec.toml --out ex --runs 1 --scale 0.5");
+  EXPECT_EQ(other.code, 2);
+  EXPECT_NE(other.err.find("scale"), std::string::npos) << other.err;
+}
+
+TEST_F(ExperimentCli, BadInputIsRejectedWithExitTwo) {
+  write("missing.toml", std::regex_replace(kSpec, std::regex("file = \"tiny.toml\"\n\\[\\[config"),
+                                           "file = \"nowhere.toml\"\n[[config"));
+  write("twice.toml", std::regex_replace(kSpec, std::regex("\"plain\""), "\"shared\""));
+  expect_bad_input({
+      {"experiment missing.toml --out a", "nowhere.toml not found"},
+      {"experiment twice.toml --out a", "duplicate configuration name 'shared'"},
+      {"experiment spec.toml --out a --scale 0", "--scale: '0' must be in (0, 1]"},
+      {"experiment spec.toml --out a --scale 1.5", "--scale: '1.5' must be in (0, 1]"},
+      {"experiment spec.toml --out a --runs 0", "--runs: '0' must be an integer from 1"},
+      {"experiment spec.toml", "--out DIR is required"},
+      {"experiment absent.toml --out a", "absent.toml"},
+      {"report nowhere", "an experiment directory"},
+  });
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "a"));
+}
+
+TEST_F(ExperimentCli, TheReportHasItsTablesTestsAndPlots) {
+  ASSERT_EQ(run("experiment spec.toml --out ex --quiet --threads 2").code, 0);
+  const Result r = run("report ex");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string md = file("ex/report.md");
+  for (const char* part :
+       {"Scale: **1**", "| phase 2 gen 6 |", "final champion on 15.00 m", "| always-hold |",
+        "Wilcoxon rank-sum", "Holm", "learning-generations.png", "champions-box.png", "fields.png"})
+    EXPECT_NE(md.find(part), std::string::npos) << part;
+  for (const char* png :
+       {"learning-generations.png", "learning-hours.png", "champions-box.png", "fields.png"}) {
+    const std::string bytes = file(std::string("ex/") + png);
+    ASSERT_GT(bytes.size(), 1000u) << png;
+    EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;
+  }
+}
+
+}  // namespace
+}  // namespace testbed

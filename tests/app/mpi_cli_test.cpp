@@ -1,0 +1,137 @@
+// `testbed train` and `testbed experiment` under mpiexec: results byte-identical to one
+// process, and a rank that stops answering stops the job within its timeout with the
+// checkpoint kept, from which --resume reaches the uninterrupted result. Skipped (with a
+// message) in builds without MPI.
+#include <gtest/gtest.h>
+
+#include "app/cli_fixture.hpp"
+#include "core/json_file.hpp"
+
+namespace testbed {
+namespace {
+
+// 2 phases x 5 generations of 12 hosts, each generation a few tens of milliseconds.
+const char* kTiny = R"([train]
+task = "keepaway"
+levels = 2
+generations = 5
+[sbb]
+hosts = 12
+gap = 6
+[fitness]
+games = 3
+history = 9
+[protocol]
+report_at = [1, 3]
+host_games = 4
+test_games = 30
+other_fields = [15]
+)";
+
+class MpiCli : public Cli {
+ protected:
+  void SetUp() override {
+#ifndef TESTBED_MPIEXEC
+    GTEST_SKIP() << "built without MPI (scripts/setup installs MPICH)";
+#endif
+    Cli::SetUp();
+    std::ofstream(dir_ / "tiny.toml") << kTiny;
+  }
+  // OpenMPI refuses root and more ranks than cores without these; MPICH ignores them.
+  Result mpirun(int ranks, const std::string& args) {
+#ifdef TESTBED_MPIEXEC
+    return run_shell(
+        "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+        "OMPI_MCA_rmaps_base_oversubscribe=1 '" TESTBED_MPIEXEC "' -n " +
+        std::to_string(ranks) + " '" TESTBED_BINARY "' " + args);
+#else
+    (void)ranks;
+    return run(args);
+#endif
+  }
+  Result run_shell(const std::string& command) {
+    const std::string cmd = "cd '" + dir_.string() + "' && " + command + " >stdout 2>stderr";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(dir_ / "stdout");
+    r.err = slurp(dir_ / "stderr");
+    return r;
+  }
+  std::string file(const std::string& path) { return slurp(dir_ / path); }
+};
+
+TEST_F(MpiCli, ThreeRanksTrainTheSameChampionAsOneProcess) {
+  ASSERT_EQ(run("train tiny.toml --out single --threads 2 --quiet").code, 0);
+  const Result r = mpirun(3, "train tiny.toml --out ranks");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("on each of 3 MPI ranks"), std::string::npos) << r.out;
+  EXPECT_EQ(file("single/champion.json"), file("ranks/champion.json"));
+  EXPECT_EQ(read_json_file(dir_ / "ranks/summary.json")["mpi_ranks"], 3);
+  // One rank under the launcher is the plain single process.
+  ASSERT_EQ(mpirun(1, "train tiny.toml --out one --quiet").code, 0);
+  EXPECT_EQ(file("single/champion.json"), file("one/champion.json"));
+  EXPECT_EQ(read_json_file(dir_ / "one/summary.json")["mpi_ranks"], 1);
+}
+
+TEST_F(MpiCli, AnExperimentUnderTwoRanksEqualsOneProcess) {
+  std::ofstream(dir_ / "spec.toml") << "[experiment]\nname = \"m\"\nruns = 2\n"
+                                       "[[config]]\nname = \"a\"\nfile = \"tiny.toml\"\n";
+  ASSERT_EQ(run("experiment spec.toml --out one --quiet").code, 0);
+  const Result r = mpirun(2, "experiment spec.toml --out two --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* run : {"a-run01", "a-run02"})
+    EXPECT_EQ(file(std::string("one/runs/") + run + "/champion.json"),
+              file(std::string("two/runs/") + run + "/champion.json"))
+        << run;
+}
+
+TEST_F(MpiCli, OnlyTrainAndExperimentRunOnSeveralRanks) {
+  const Result r = mpirun(2, "keepaway eval --policy random --episodes 2");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("only train and experiment run under MPI"), std::string::npos) << r.err;
+}
+
+TEST_F(MpiCli, ASilentRankStopsTheJobWithTheCheckpointKept) {
+  {
+    std::ofstream(dir_ / "long.toml") << std::string(kTiny).replace(
+        std::string(kTiny).find("generations = 5"), 15, "generations = 40");
+  }
+  ASSERT_EQ(run("train long.toml --out whole --threads 2 --quiet").code, 0);
+  // Rank 2 is frozen (SIGSTOP) once a few generations are logged; rank 0 must give up
+  // after --rank-timeout 2 s. The launcher's environment tells the ranks apart.
+  std::ofstream(dir_ / "freeze.sh")
+      << "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+         "OMPI_MCA_rmaps_base_oversubscribe=1 '"
+#ifdef TESTBED_MPIEXEC
+      TESTBED_MPIEXEC
+#endif
+         "' -n 3 '" TESTBED_BINARY
+         "' train long.toml --out frozen --quiet --rank-timeout 2 "
+         ">job.out 2>job.err & job=$!\n"
+         "n=0; while [ \"$(wc -l < frozen/generations.jsonl 2>/dev/null || echo 0)\" -lt 3 ] && "
+         "[ $n -lt 3000 ]; do sleep 0.01; n=$((n+1)); done\n"
+         "for p in $(pgrep -f 'out frozen'); do\n"
+         "  if tr '\\0' '\\n' < /proc/$p/environ 2>/dev/null | "
+         "grep -Eq '^(PMI_RANK|OMPI_COMM_WORLD_RANK)=2$'; then kill -STOP $p; echo $p > "
+         "frozen.pid; fi\n"
+         "done\n"
+         "wait $job; echo $? > rc\n"
+         "kill -CONT $(cat frozen.pid) 2>/dev/null; kill -KILL $(cat frozen.pid) 2>/dev/null; exit "
+         "0\n";
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(run_shell("sh freeze.sh").code, 0);
+  const double took =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_TRUE(std::filesystem::exists(dir_ / "frozen.pid")) << "rank 2 was not found";
+  EXPECT_NE(std::stoi(file("rc")), 0);
+  EXPECT_NE(file("job.err").find("no answer from rank 2"), std::string::npos) << file("job.err");
+  EXPECT_LT(took, 60.0);  // not a hang: the job ends soon after the 2 s timeout
+  const Json checkpoint = read_json_file(dir_ / "frozen/checkpoint.json");
+  EXPECT_FALSE(checkpoint["finished"].get<bool>());
+  ASSERT_EQ(run("train --resume frozen --quiet").code, 0);
+  EXPECT_EQ(file("whole/champion.json"), file("frozen/champion.json"));
+}
+
+}  // namespace
+}  // namespace testbed

@@ -1,0 +1,122 @@
+// Experiment specs: the shipped seed protocols plan the runs they describe, --scale and
+// --runs change exactly what they promise, and bad specs are rejected by name.
+#include "evolve/run/experiment.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/atomic_file.hpp"
+#include "core/config.hpp"
+#include "core/error.hpp"
+#include "evolve/run/train_config.hpp"
+
+namespace testbed::run {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kExperiments = fs::path(TESTBED_SOURCE_DIR) / "assets" / "experiments";
+
+ExperimentSpec shipped(const std::string& name) {
+  const fs::path file = kExperiments / name;
+  return parse_experiment_spec(read_file(file), file.string(), kExperiments);
+}
+
+TrainConfig read(const PlannedRun& p) {
+  const Config c = Config::parse(p.config_toml, p.name);
+  ConfigReader r(c);
+  TrainConfig t = read_train_config(r);
+  r.finish();
+  return t;
+}
+
+TEST(ExperimentSpec, Seed000PlansTwelveRunsOfBothVariantsOnSharedSeeds) {
+  const ExperimentSpec spec = shipped("seed000-keepaway.toml");
+  const std::vector<PlannedRun> plan = plan_runs(spec, {});
+  ASSERT_EQ(plan.size(), 24u);
+  EXPECT_EQ(plan[0].name, "sbb-diversity-run01");
+  EXPECT_EQ(plan[23].name, "sbb-no-diversity-run12");
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const TrainConfig t = read(plan[i]);
+    EXPECT_EQ(t.seed, 1 + i % 12);
+    EXPECT_EQ(t.generations, 250);
+    EXPECT_EQ(t.protocol.report_at, (std::vector<double>{1, 125, 250}));
+    EXPECT_EQ(t.protocol.test_games, 1000);
+    EXPECT_EQ(t.protocol.other_fields, (std::vector<double>{15, 25, 30}));
+    EXPECT_EQ(t.keepaway_fitness.sharing, i < 12);
+  }
+  EXPECT_EQ(spec.tests.baselines.size(), 3u);
+}
+
+TEST(ExperimentSpec, ScaleShrinksGenerationsReportsAndTestGamesOnly) {
+  const ExperimentSpec spec = shipped("seed000-keepaway.toml");
+  const std::vector<PlannedRun> plan = plan_runs(spec, {0.1, 2});
+  ASSERT_EQ(plan.size(), 4u);
+  const TrainConfig t = read(plan[0]);
+  EXPECT_EQ(t.generations, 25);
+  EXPECT_EQ(t.protocol.report_at, (std::vector<double>{1, 13, 25}));  // ceil(12.5) = 13
+  EXPECT_EQ(t.protocol.host_games, 10);
+  EXPECT_EQ(t.protocol.test_games, 100);
+  EXPECT_EQ(t.sbb.hosts, 80);               // population stays
+  EXPECT_EQ(t.keepaway_fitness.games, 10);  // P stays
+  EXPECT_EQ(t.levels, 2);
+  EXPECT_EQ(read(plan[1]).seed, 2u);
+  // A tiny scale still leaves at least one of everything.
+  const TrainConfig tiny = read(plan_runs(spec, {1e-6, 1})[0]);
+  EXPECT_EQ(tiny.generations, 1);
+  EXPECT_EQ(tiny.protocol.report_at, (std::vector<double>{1}));
+  EXPECT_EQ(tiny.protocol.test_games, 1);
+}
+
+TEST(ExperimentSpec, Seed001PlansEveryAlgorithmAndCase) {
+  const ExperimentSpec spec = shipped("seed001-acrobot.toml");
+  EXPECT_EQ(spec.runs, 100);
+  const std::vector<PlannedRun> plan = plan_runs(spec, {0.1, 1});
+  ASSERT_EQ(plan.size(), 6u);
+  const char* algorithms[] = {"sbb", "sbb", "neat", "neat", "sarsa", "sarsa"};
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const TrainConfig t = read(plan[i]);
+    EXPECT_EQ(plan[i].task, "acrobot");
+    EXPECT_EQ(plan[i].algorithm, algorithms[i]);
+    EXPECT_EQ(t.acrobot.case_id, i % 2 == 0 ? 1 : 2) << plan[i].name;
+  }
+  EXPECT_EQ(read(plan[0]).generations, 5);   // 50 per level
+  EXPECT_EQ(read(plan[2]).generations, 10);  // NEAT's 94 rounds up
+}
+
+TEST(ExperimentSpec, ScaledCountRoundsUpToAtLeastOne) {
+  EXPECT_EQ(scaled_count(250, 0.1), 25);
+  EXPECT_EQ(scaled_count(125, 0.1), 13);
+  EXPECT_EQ(scaled_count(1000, 0.2), 200);
+  EXPECT_EQ(scaled_count(3, 0.01), 1);
+  EXPECT_EQ(scaled_count(94, 1.0), 94);
+}
+
+void expect_rejected(const std::string& text, const std::string& expect) {
+  try {
+    parse_experiment_spec(text, "spec.toml", kExperiments);
+    ADD_FAILURE() << "accepted:\n" << text;
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("spec.toml"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ExperimentSpec, BadSpecsNameTheKeyAndWhatIsAllowed) {
+  const std::string head = "[experiment]\nname = \"x\"\n";
+  const std::string ok = "[[config]]\nname = \"a\"\nfile = \"quick.toml\"\n";
+  expect_rejected(head + "[[config]]\nname = \"a\"\nfile = \"missing.toml\"\n",
+                  "missing.toml not found");
+  expect_rejected(head + ok + ok, "duplicate configuration name 'a'");
+  expect_rejected(head + "[[config]]\nname = \"a/b\"\nfile = \"quick.toml\"\n", "config[1].name");
+  expect_rejected(head + "runs = 0\n" + ok, "experiment.runs: must be an integer from 1");
+  expect_rejected(head + "colour = 1\n" + ok, "experiment.colour: unknown key");
+  expect_rejected(head, "give at least one [[config]]");
+  expect_rejected(ok, "missing table [experiment]");
+  expect_rejected(head + "[tests]\nbaselines = [\"pump\"]\n" + ok,
+                  "'pump' is not a keepaway baseline");
+  expect_rejected(head + "[[config]]\nname = \"a\"\nfile = \"quick.toml\"\nset = [\"x\"]\n",
+                  "'x' must be key=value");
+}
+
+}  // namespace
+}  // namespace testbed::run
