@@ -31,6 +31,13 @@ std::string describe(const std::vector<double>& v) {
          " (n " + std::to_string(f.n) + ")";
 }
 
+// "| a | b |\n". Built with append(): g++ 12 warns falsely (-Wrestrict) on + chains here.
+std::string table_row(const std::vector<std::string>& cells) {
+  std::string row = "|";
+  for (const std::string& c : cells) row.append(" ").append(c).append(" |");
+  return row.append("\n");
+}
+
 // One sample per configuration, or nothing for a run that lacks the value.
 using Measure = std::function<std::optional<double>(const RunResult&)>;
 
@@ -107,9 +114,9 @@ std::string keepaway_tables(const ExperimentResults& e,
       return std::nullopt;
     };
     measures.push_back({label + " champion (s)", m});
-    s += "| " + label + " |";
-    for (const std::string& c : e.configs) s += " " + describe(sample(e, c, m)) + " |";
-    s += "\n";
+    std::vector<std::string> cells{label};
+    for (const std::string& c : e.configs) cells.push_back(describe(sample(e, c, m)));
+    s += table_row(cells);
   }
   std::set<double> fields;
   for (const RunResult& r : e.runs)
@@ -121,9 +128,9 @@ std::string keepaway_tables(const ExperimentResults& e,
     };
     const std::string label = "final champion on " + f2(f) + " m";
     measures.push_back({label + " (s)", m});
-    s += "| " + label + " |";
-    for (const std::string& c : e.configs) s += " " + describe(sample(e, c, m)) + " |";
-    s += "\n";
+    std::vector<std::string> cells{label};
+    for (const std::string& c : e.configs) cells.push_back(describe(sample(e, c, m)));
+    s += table_row(cells);
   }
   s += "\n";
   if (!e.baselines.empty()) {
@@ -135,9 +142,9 @@ std::string keepaway_tables(const ExperimentResults& e,
     for (std::size_t i = 0; i < first.size(); ++i) s += "---|";
     s += "\n";
     for (const auto& [f, by_name] : e.baselines) {
-      s += "| " + f2(f) + " |";
-      for (const auto& [name, b] : by_name) s += " " + f2(b.mean) + " ± " + f2(b.stderr_) + " |";
-      s += "\n";
+      std::vector<std::string> cells{f2(f)};
+      for (const auto& [name, b] : by_name) cells.push_back(f2(b.mean) + " ± " + f2(b.stderr_));
+      s += table_row(cells);
     }
     s += "\n";
   }
