@@ -200,8 +200,10 @@ int experiment_command(std::span<const std::string> args, run::Cluster* cluster)
       return kStoppedExit;
     }
   }
-  next(false);
+  // Before the other ranks are let go: they wait for "end" napping, not spinning in
+  // MPI_Finalize as they would after it.
   write_experiment_baselines(dir, spec, plan, threads, quiet);
+  next(false);
   if (!quiet)
     std::printf("experiment %s: all %zu runs finished; write the report with: testbed report %s\n",
                 spec.name.c_str(), plan.size(), dir.string().c_str());

@@ -45,6 +45,24 @@ file = "tiny.toml"
 set = ["fitness.sharing=false"]
 )";
 
+// Two levels of 2 generations of 10 hosts on the RK4 acrobot, 6 points: about a second.
+const char* kTinyAcrobot = R"([train]
+task = "acrobot"
+levels = 2
+generations = 2
+[sbb]
+hosts = 10
+gap = 5
+max_team_size = 10
+init_max_team_size = 10
+[fitness]
+points = 6
+point_gap = 2
+[acrobot]
+engine = "rk4"
+max_decisions = 300
+)";
+
 class ExperimentCli : public Cli {
  protected:
   void SetUp() override {
@@ -129,6 +147,27 @@ TEST_F(ExperimentCli, TheReportHasItsTablesTestsAndPlots) {
     ASSERT_GT(bytes.size(), 1000u) << png;
     EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;
   }
+}
+
+TEST_F(ExperimentCli, AnAcrobotReportHasTheDistributionsAndTheComparisonsWithinACase) {
+  write("acrobot.toml", kTinyAcrobot);
+  write("acrobot-spec.toml",
+        "[experiment]\nname = \"tiny-acrobot\"\nruns = 2\n"
+        "[[config]]\nname = \"sbb-case1\"\nfile = \"acrobot.toml\"\n"
+        "[[config]]\nname = \"small-case1\"\nfile = \"acrobot.toml\"\nset = [\"sbb.hosts=8\", "
+        "\"sbb.gap=4\"]\n"
+        "[[config]]\nname = \"sbb-case2\"\nfile = \"acrobot.toml\"\nset = [\"acrobot.case=2\"]\n");
+  ASSERT_EQ(run("experiment acrobot-spec.toml --out ac --quiet --threads 2").code, 0);
+  const Result r = run("report ac");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string md = file("ac/report.md");
+  for (const char* part :
+       {"generalisation starts solved (%)", "time to goal", "LSTD", "acrobot-generalisation.png"})
+    EXPECT_NE(md.find(part), std::string::npos) << part;
+  // Case 1 configurations are compared with each other, never with Case 2.
+  EXPECT_NE(md.find("| sbb-case1 | small-case1 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| sbb-case1 | sbb-case2 |"), std::string::npos) << md;
+  EXPECT_EQ(file("ac/acrobot-generalisation.png").substr(1, 3), "PNG");
 }
 
 }  // namespace
