@@ -77,9 +77,6 @@ enum class RunAction { done, resume, fresh };
 // first generation: it is started again.
 RunAction inspect_run(const fs::path& dir, const std::string& planned_config) {
   if (!fs::exists(dir)) return RunAction::fresh;
-  if (fs::exists(dir / "summary.json") &&
-      read_json_file(dir / "summary.json").value("status", "") == "finished")
-    return RunAction::done;
   if (!fs::exists(dir / "checkpoint.json")) {
     fs::remove_all(dir);
     return RunAction::fresh;
@@ -88,7 +85,9 @@ RunAction inspect_run(const fs::path& dir, const std::string& planned_config) {
     throw UserError((dir / "config.toml").string() +
                     " differs from the config the spec gives this run now; was the spec or a "
                     "config file edited? Restore it, or choose another --out");
-  return RunAction::resume;
+  const bool finished = fs::exists(dir / "summary.json") &&
+                        read_json_file(dir / "summary.json").value("status", "") == "finished";
+  return finished ? RunAction::done : RunAction::resume;
 }
 
 void print_plan(const run::ExperimentSpec& spec, const run::Scaling& scaling,

@@ -113,6 +113,14 @@ TEST_F(ExperimentCli, ARerunKeepsFinishedRunsAndAStoppedRunResumesToTheSameChamp
   const Result other = run("experiment spec.toml --out ex --runs 1 --scale 0.5");
   EXPECT_EQ(other.code, 2);
   EXPECT_NE(other.err.find("scale"), std::string::npos) << other.err;
+  // So would a config file edited under finished runs.
+  write("tiny.toml", std::regex_replace(kTiny, std::regex("host_games = 4"), "host_games = 5"));
+  const Result edited = run("experiment spec.toml --out ex --runs 1");
+  EXPECT_EQ(edited.code, 2);
+  EXPECT_NE(edited.err.find("differs from the config the spec gives this run now"),
+            std::string::npos)
+      << edited.err;
+  EXPECT_EQ(file("ex/runs/plain-run01/champion.json"), champion);
 }
 
 TEST_F(ExperimentCli, BadInputIsRejectedWithExitTwo) {
