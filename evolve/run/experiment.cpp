@@ -225,8 +225,10 @@ ExperimentSpec parse_experiment_spec(const std::string& text, const std::string&
 std::vector<PlannedRun> plan_runs(const ExperimentSpec& spec, const Scaling& scaling) {
   const int runs = scaling.runs > 0 ? scaling.runs : spec.runs;
   std::vector<PlannedRun> plan;
-  for (const ExperimentConfig& c : spec.configs) {
-    for (int r = 1; r <= runs; ++r) {
+  // Run 1 of every configuration, then run 2 of every one, ...: a batch stopped early
+  // still has as many runs of each configuration, give or take one.
+  for (int r = 1; r <= runs; ++r) {
+    for (const ExperimentConfig& c : spec.configs) {
       PlannedRun p;
       char name[32];
       std::snprintf(name, sizeof name, "-run%02d", r);

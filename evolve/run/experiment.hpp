@@ -69,7 +69,7 @@ struct PlannedRun {
   std::string config_toml;  // resolved, scaled: the run's config.toml
 };
 
-// Every run of the experiment, configuration by configuration; reads each config file.
+// Every run of the experiment, run 1 of each configuration first; reads the config files.
 std::vector<PlannedRun> plan_runs(const ExperimentSpec& spec, const Scaling& scaling);
 
 // ceil(x * scale), at least 1: how the scale shrinks every count it touches.

@@ -34,15 +34,16 @@ TEST(ExperimentSpec, Seed000PlansTwelveRunsOfBothVariantsOnSharedSeeds) {
   const std::vector<PlannedRun> plan = plan_runs(spec, {});
   ASSERT_EQ(plan.size(), 24u);
   EXPECT_EQ(plan[0].name, "sbb-diversity-run01");
+  EXPECT_EQ(plan[1].name, "sbb-no-diversity-run01");
   EXPECT_EQ(plan[23].name, "sbb-no-diversity-run12");
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const TrainConfig t = read(plan[i]);
-    EXPECT_EQ(t.seed, 1 + i % 12);
+    EXPECT_EQ(t.seed, 1 + i / 2);
     EXPECT_EQ(t.generations, 250);
     EXPECT_EQ(t.protocol.report_at, (std::vector<double>{1, 125, 250}));
     EXPECT_EQ(t.protocol.test_games, 1000);
     EXPECT_EQ(t.protocol.other_fields, (std::vector<double>{15, 25, 30}));
-    EXPECT_EQ(t.keepaway_fitness.sharing, i < 12);
+    EXPECT_EQ(t.keepaway_fitness.sharing, i % 2 == 0);
   }
   EXPECT_EQ(spec.tests.baselines.size(), 3u);
 }
@@ -59,7 +60,7 @@ TEST(ExperimentSpec, ScaleShrinksGenerationsReportsAndTestGamesOnly) {
   EXPECT_EQ(t.sbb.hosts, 80);               // population stays
   EXPECT_EQ(t.keepaway_fitness.games, 10);  // P stays
   EXPECT_EQ(t.levels, 2);
-  EXPECT_EQ(read(plan[1]).seed, 2u);
+  EXPECT_EQ(read(plan[2]).seed, 2u);
   // A tiny scale still leaves at least one of everything.
   const TrainConfig tiny = read(plan_runs(spec, {1e-6, 1})[0]);
   EXPECT_EQ(tiny.generations, 1);
