@@ -58,7 +58,7 @@ class Script {
         "# Written by testbed report; run `gnuplot report.gp` in this directory to redraw.\n"
         "set terminal pngcairo size 900,540 font 'sans,11'\n"
         "set grid ytics lc rgb '#dddddd'\n"
-        "set key below\n"
+        "set key top left box opaque\n"
         "set style fill solid 0.35 border -1\n";
   }
   void data(const std::string& name, const std::string& text) {
@@ -244,7 +244,7 @@ void acrobot_boxes(const ExperimentResults& e, Script& gp, std::vector<Plot>& pl
   gp.add("set output '../acrobot-generalisation.png'\n" + setup +
          "set ylabel 'generalisation starts solved (%)'\nset title 'Champions: share of the 100 "
          "generalisation starts solved within 20 s'\nplot 'acrobot-generalisation.tsv' " +
-         box + "\nset key below\nset xtics autofreq norotate\nset xrange [*:*]\n");
+         box + "\nset key top left box opaque\nset xtics autofreq norotate\nset xrange [*:*]\n");
   plots.push_back({"acrobot-generalisation.png",
                    "Share of the 100 generalisation starts each run's final champion solves "
                    "within 20 s of simulated time."});
