@@ -97,6 +97,8 @@ ExperimentResults load_experiment(const fs::path& dir) {
   e.dir = dir;
   e.name = json_field(x, "name", src).get<std::string>();
   e.description = x.value("description", "");
+  e.spec_file = x.value("spec_file", "");
+  if (x.contains("provenance")) e.commit = x["provenance"].value("git_commit", "");
   e.scale = json_number_field(x, "scale", src, "", 0, 1);
   e.runs_per_config =
       static_cast<int>(json_integer_field(x, "runs_per_config", src, "", 1, 1L << 30));

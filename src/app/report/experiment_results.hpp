@@ -41,6 +41,7 @@ struct BaselineResult {
 struct ExperimentResults {
   std::filesystem::path dir;
   std::string name, description, task;  // task: keepaway, acrobot or mixed
+  std::string spec_file, commit;        // as given to `testbed experiment`; its build
   double scale = 1;
   int runs_per_config = 0;
   std::vector<std::string> configs;                 // spec order

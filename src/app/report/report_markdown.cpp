@@ -1,6 +1,7 @@
 #include "app/report/report_markdown.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <set>
 
@@ -220,8 +221,13 @@ std::string report_markdown(const ExperimentResults& e, const std::vector<Plot>&
                 "- Scale: **%g** (generations of every phase, reporting generations and test-game "
                 "counts multiplied by it, rounded up; populations, games per generation and runs "
                 "unchanged)\n- Runs per configuration: **%d**; finished: %zu of %zu\n"
-                "- Simulated time over all runs: %.1f h; wall time of the runs: %.0f s\n\n",
+                "- Simulated time over all runs: %.1f h; wall time of the runs: %.0f s\n",
                 e.scale, e.runs_per_config, finished, e.runs.size(), hours, wall);
+  s += buf;
+  std::snprintf(buf, sizeof buf,
+                "- Made with: `testbed experiment %s --out DIR --scale %g --runs %d` (build of "
+                "commit %s), then `testbed report DIR`\n\n",
+                e.spec_file.c_str(), e.scale, e.runs_per_config, e.commit.c_str());
   s += buf;
   s += "| configuration | algorithm | finished runs |\n|---|---|---|\n";
   for (const std::string& c : e.configs)
