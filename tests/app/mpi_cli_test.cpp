@@ -1,6 +1,7 @@
 // `testbed train` and `testbed experiment` under mpiexec: results byte-identical to one
 // process, and a rank that stops answering stops the job within its timeout with the
-// checkpoint kept, from which --resume reaches the uninterrupted result. Skipped (with a
+// checkpoint kept (and so does a rank that dies), from which --resume reaches the
+// uninterrupted result. Skipped (with a
 // message) in builds without MPI.
 #include <gtest/gtest.h>
 
@@ -92,45 +93,82 @@ TEST_F(MpiCli, OnlyTrainAndExperimentRunOnSeveralRanks) {
   EXPECT_NE(r.err.find("only train and experiment run under MPI"), std::string::npos) << r.err;
 }
 
-TEST_F(MpiCli, ASilentRankStopsTheJobWithTheCheckpointKept) {
-  {
+// What became of a job whose rank 2 was struck by a signal.
+struct Struck {
+  int code = -1;
+  double seconds = 0;
+  bool found = false;
+};
+
+class MpiFailure : public MpiCli {
+ protected:
+  void SetUp() override {
+    MpiCli::SetUp();
+    if (IsSkipped()) return;
     std::ofstream(dir_ / "long.toml") << std::string(kTiny).replace(
         std::string(kTiny).find("generations = 5"), 15, "generations = 40");
+    ASSERT_EQ(run("train long.toml --out whole --threads 2 --quiet").code, 0);
   }
-  ASSERT_EQ(run("train long.toml --out whole --threads 2 --quiet").code, 0);
-  // Rank 2 is frozen (SIGSTOP) once a few generations are logged; rank 0 must give up
-  // after --rank-timeout 2 s. The launcher's environment tells the ranks apart.
-  std::ofstream(dir_ / "freeze.sh")
-      << "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
-         "OMPI_MCA_rmaps_base_oversubscribe=1 '"
+  // Runs a 40-generation job on 3 ranks into `out` and sends rank 2 `signal` once three
+  // generations are logged (the launcher's environment tells the ranks apart).
+  Struck strike(const std::string& out, const std::string& signal) {
+    std::ofstream(dir_ / "strike.sh")
+        << "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+           "OMPI_MCA_rmaps_base_oversubscribe=1 '"
 #ifdef TESTBED_MPIEXEC
-      TESTBED_MPIEXEC
+        TESTBED_MPIEXEC
 #endif
-         "' -n 3 '" TESTBED_BINARY
-         "' train long.toml --out frozen --quiet --rank-timeout 2 "
-         ">job.out 2>job.err & job=$!\n"
-         "n=0; while [ \"$(wc -l < frozen/generations.jsonl 2>/dev/null || echo 0)\" -lt 3 ] && "
-         "[ $n -lt 3000 ]; do sleep 0.01; n=$((n+1)); done\n"
-         "for p in $(pgrep -f 'out frozen'); do\n"
-         "  if tr '\\0' '\\n' < /proc/$p/environ 2>/dev/null | "
-         "grep -Eq '^(PMI_RANK|OMPI_COMM_WORLD_RANK)=2$'; then kill -STOP $p; echo $p > "
-         "frozen.pid; fi\n"
-         "done\n"
-         "wait $job; echo $? > rc\n"
-         "kill -CONT $(cat frozen.pid) 2>/dev/null; kill -KILL $(cat frozen.pid) 2>/dev/null; exit "
-         "0\n";
-  const auto start = std::chrono::steady_clock::now();
-  ASSERT_EQ(run_shell("sh freeze.sh").code, 0);
-  const double took =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  ASSERT_TRUE(std::filesystem::exists(dir_ / "frozen.pid")) << "rank 2 was not found";
-  EXPECT_NE(std::stoi(file("rc")), 0);
+           "' -n 3 '" TESTBED_BINARY "' train long.toml --out "
+        << out
+        << " --quiet --rank-timeout 2 >job.out 2>job.err & job=$!\n"
+           "n=0; while [ \"$(wc -l < "
+        << out
+        << "/generations.jsonl 2>/dev/null || echo 0)\" -lt 3 ] && [ $n -lt 3000 ]; do sleep "
+           "0.01; n=$((n+1)); done\n"
+           "for p in $(pgrep -f 'out "
+        << out
+        << "'); do\n"
+           "  if tr '\\0' '\\n' < /proc/$p/environ 2>/dev/null | "
+           "grep -Eq '^(PMI_RANK|OMPI_COMM_WORLD_RANK)=2$'; then kill -"
+        << signal
+        << " $p; echo $p > struck.pid; fi\n"
+           "done\n"
+           "wait $job; echo $? > rc\n"
+           "kill -CONT $(cat struck.pid) 2>/dev/null; kill -KILL $(cat struck.pid) 2>/dev/null; "
+           "exit 0\n";
+    const auto start = std::chrono::steady_clock::now();
+    Struck s;
+    if (run_shell("sh strike.sh").code != 0) return s;
+    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    s.found = std::filesystem::exists(dir_ / "struck.pid");
+    s.code = std::stoi(file("rc"));
+    return s;
+  }
+  // The checkpoint of the last finished generation is there, and resuming it (one
+  // process) reaches the champion of the uninterrupted run.
+  void expect_resumable(const std::string& out) {
+    const Json checkpoint = read_json_file(dir_ / out / "checkpoint.json");
+    EXPECT_FALSE(checkpoint["finished"].get<bool>());
+    ASSERT_EQ(run("train --resume " + out + " --quiet").code, 0);
+    EXPECT_EQ(file("whole/champion.json"), file(out + "/champion.json"));
+  }
+};
+
+TEST_F(MpiFailure, ASilentRankStopsTheJobWithinItsTimeoutAndTheRunResumes) {
+  const Struck s = strike("frozen", "STOP");
+  ASSERT_TRUE(s.found) << "rank 2 was not found";
+  EXPECT_NE(s.code, 0);
   EXPECT_NE(file("job.err").find("no answer from rank 2"), std::string::npos) << file("job.err");
-  EXPECT_LT(took, 60.0);  // not a hang: the job ends soon after the 2 s timeout
-  const Json checkpoint = read_json_file(dir_ / "frozen/checkpoint.json");
-  EXPECT_FALSE(checkpoint["finished"].get<bool>());
-  ASSERT_EQ(run("train --resume frozen --quiet").code, 0);
-  EXPECT_EQ(file("whole/champion.json"), file("frozen/champion.json"));
+  EXPECT_LT(s.seconds, 60.0);  // not a hang: the job ends soon after the 2 s timeout
+  expect_resumable("frozen");
+}
+
+TEST_F(MpiFailure, ADeadRankStopsTheJobAndTheRunResumes) {
+  const Struck s = strike("killed", "KILL");
+  ASSERT_TRUE(s.found) << "rank 2 was not found";
+  EXPECT_NE(s.code, 0);
+  EXPECT_LT(s.seconds, 60.0);
+  expect_resumable("killed");
 }
 
 }  // namespace
