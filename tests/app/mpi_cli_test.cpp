@@ -1,8 +1,7 @@
 // `testbed train` and `testbed experiment` under mpiexec: results byte-identical to one
 // process, and a rank that stops answering stops the job within its timeout with the
 // checkpoint kept (and so does a rank that dies), from which --resume reaches the
-// uninterrupted result. Skipped (with a
-// message) in builds without MPI.
+// uninterrupted result. Skipped (with a message) in builds without MPI.
 #include <gtest/gtest.h>
 
 #include "app/cli_fixture.hpp"
