@@ -190,6 +190,11 @@ int experiment_command(std::span<const std::string> args, run::Cluster* cluster)
                   action == RunAction::resume ? "resuming" : "starting", p.algorithm.c_str(),
                   p.task.c_str(), static_cast<unsigned long long>(p.seed));
     std::fflush(stdout);
+    if (options.interrupt->load()) {  // stopped between runs: start no other
+      next(false);
+      std::printf("experiment stopped; continue with the same command\n");
+      return kStoppedExit;
+    }
     next(true);
     const run::TrainStatus status = action == RunAction::resume
                                         ? run::train_resume(options)
