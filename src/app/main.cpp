@@ -1,9 +1,11 @@
 // testbed: the one executable. Exit codes: 0 success, 1 a check or run failed,
 // 2 bad input (usage, config, files), 3 internal error.
+#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app/commands.hpp"
@@ -88,7 +90,12 @@ int main(int argc, char** argv) {
   std::unique_ptr<testbed::run::Cluster> cluster = testbed::run::join_cluster(&argc, &argv);
   const std::vector<std::string> args(argv + 1, argv + argc);
   const int code = run(args, cluster.get());
-  // A rank that failed cannot leave the others waiting for it: the whole job stops.
-  if (cluster && code != 0 && code != testbed::cli::kStoppedExit) cluster->abort(code);
+  // A rank that failed cannot leave the others waiting for it: the whole job stops. Bad
+  // input fails every rank alike, and rank 0 reports it: the others give it a moment to
+  // print and abort the job itself before they would.
+  if (cluster && code != 0 && code != testbed::cli::kStoppedExit) {
+    if (!cluster->root() && code == 2) std::this_thread::sleep_for(std::chrono::seconds(2));
+    cluster->abort(code);
+  }
   return code;
 }

@@ -10,6 +10,17 @@
 namespace testbed {
 namespace {
 
+#ifndef TESTBED_LEAK_ENV
+#define TESTBED_LEAK_ENV ""
+#endif
+// The environment of every launch. OpenMPI refuses root and more ranks than cores
+// without the first three; MPICH ignores them. In sanitizer builds CMake adds
+// ASAN_OPTIONS=detect_leaks=0: MPICH leaks a few allocations from modules LSan cannot
+// name (so no suppression matches); the same code runs leak-checked in the other tests.
+#define TESTBED_LAUNCHER_ENV                                   \
+  "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " \
+  "OMPI_MCA_rmaps_base_oversubscribe=1 " TESTBED_LEAK_ENV
+
 // 2 phases x 5 generations of 12 hosts, each generation a few tens of milliseconds.
 const char* kTiny = R"([train]
 task = "keepaway"
@@ -37,13 +48,10 @@ class MpiCli : public Cli {
     Cli::SetUp();
     std::ofstream(dir_ / "tiny.toml") << kTiny;
   }
-  // OpenMPI refuses root and more ranks than cores without these; MPICH ignores them.
   Result mpirun(int ranks, const std::string& args) {
 #ifdef TESTBED_MPIEXEC
-    return run_shell(
-        "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
-        "OMPI_MCA_rmaps_base_oversubscribe=1 '" TESTBED_MPIEXEC "' -n " +
-        std::to_string(ranks) + " '" TESTBED_BINARY "' " + args);
+    return run_shell(TESTBED_LAUNCHER_ENV "'" TESTBED_MPIEXEC "' -n " + std::to_string(ranks) +
+                     " '" TESTBED_BINARY "' " + args);
 #else
     (void)ranks;
     return run(args);
@@ -112,12 +120,11 @@ class MpiFailure : public MpiCli {
   // generations are logged (the launcher's environment tells the ranks apart).
   Struck strike(const std::string& out, const std::string& signal) {
     std::ofstream(dir_ / "strike.sh")
-        << "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
-           "OMPI_MCA_rmaps_base_oversubscribe=1 '"
+        << TESTBED_LAUNCHER_ENV "'"
 #ifdef TESTBED_MPIEXEC
         TESTBED_MPIEXEC
 #endif
-           "' -n 3 '" TESTBED_BINARY "' train long.toml --out "
+                                "' -n 3 '" TESTBED_BINARY "' train long.toml --out "
         << out
         << " --quiet --rank-timeout 2 >job.out 2>job.err & job=$!\n"
            "n=0; while [ \"$(wc -l < "
