@@ -38,7 +38,8 @@ TEST(ArgParser, ErrorsNameCommandAndFlag) {
   p.flag("--json", "json", &f);
   p.option("--n", "N", "n", [](const std::string&) {});
   p.positional("WHAT", "what", &pos, true);
-  EXPECT_NE(usage_error(p, {"a", "--nope"}).find("testbed x: unknown flag '--nope'"), std::string::npos);
+  EXPECT_NE(usage_error(p, {"a", "--nope"}).find("testbed x: unknown flag '--nope'"),
+            std::string::npos);
   EXPECT_NE(usage_error(p, {"a", "--n"}).find("needs a value N"), std::string::npos);
   EXPECT_NE(usage_error(p, {"a", "--json=1"}).find("takes no value"), std::string::npos);
   EXPECT_NE(usage_error(p, {}).find("missing argument WHAT"), std::string::npos);

@@ -38,8 +38,11 @@ class Cli : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   // Runs the binary with `args` from the test's own working directory.
-  Result run(const std::string& args) {
-    const std::string cmd = "cd '" + dir_.string() + "' && '" TESTBED_BINARY "' " + args + " >'" +
+  Result run(const std::string& args) { return run_shell("'" TESTBED_BINARY "' " + args); }
+
+  // Runs a shell command line from the test's own working directory.
+  Result run_shell(const std::string& command) {
+    const std::string cmd = "cd '" + dir_.string() + "' && " + command + " >'" +
                             (dir_ / "stdout").string() + "' 2>'" + (dir_ / "stderr").string() + "'";
     const int status = std::system(cmd.c_str());
     Result r;
@@ -50,6 +53,12 @@ class Cli : public ::testing::Test {
     fs::remove(dir_ / "stderr");
     return r;
   }
+
+  // A file of the test's directory, written or read back.
+  void write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+  }
+  std::string file(const std::string& path) { return slurp(dir_ / path); }
 
   // Each command must exit 2 with a message containing `expect`.
   struct BadInput {

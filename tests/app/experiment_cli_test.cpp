@@ -6,6 +6,7 @@
 #include <regex>
 
 #include "app/cli_fixture.hpp"
+#include "app/tiny_configs.hpp"
 #include "core/json_file.hpp"
 
 namespace testbed {
@@ -45,24 +46,6 @@ file = "tiny.toml"
 set = ["fitness.sharing=false"]
 )";
 
-// Two levels of 2 generations of 10 hosts on the RK4 acrobot, 6 points: about a second.
-const char* kTinyAcrobot = R"([train]
-task = "acrobot"
-levels = 2
-generations = 2
-[sbb]
-hosts = 10
-gap = 5
-max_team_size = 10
-init_max_team_size = 10
-[fitness]
-points = 6
-point_gap = 2
-[acrobot]
-engine = "rk4"
-max_decisions = 300
-)";
-
 class ExperimentCli : public Cli {
  protected:
   void SetUp() override {
@@ -70,10 +53,6 @@ class ExperimentCli : public Cli {
     write("tiny.toml", kTiny);
     write("spec.toml", kSpec);
   }
-  void write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-  }
-  std::string file(const std::string& path) { return slurp(dir_ / path); }
 };
 
 TEST_F(ExperimentCli, RunsEveryConfigurationAndRunWithItsSeedAndScale) {

@@ -4,7 +4,10 @@
 // uninterrupted result. Skipped (with a message) in builds without MPI.
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include "app/cli_fixture.hpp"
+#include "app/tiny_configs.hpp"
 #include "core/json_file.hpp"
 
 namespace testbed {
@@ -21,24 +24,6 @@ namespace {
   "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " \
   "OMPI_MCA_rmaps_base_oversubscribe=1 " TESTBED_LEAK_ENV
 
-// 2 phases x 5 generations of 12 hosts, each generation a few tens of milliseconds.
-const char* kTiny = R"([train]
-task = "keepaway"
-levels = 2
-generations = 5
-[sbb]
-hosts = 12
-gap = 6
-[fitness]
-games = 3
-history = 9
-[protocol]
-report_at = [1, 3]
-host_games = 4
-test_games = 30
-other_fields = [15]
-)";
-
 class MpiCli : public Cli {
  protected:
   void SetUp() override {
@@ -46,7 +31,7 @@ class MpiCli : public Cli {
     GTEST_SKIP() << "built without MPI (scripts/setup installs MPICH)";
 #endif
     Cli::SetUp();
-    std::ofstream(dir_ / "tiny.toml") << kTiny;
+    write("tiny.toml", kTinyKeepaway);
   }
   Result mpirun(int ranks, const std::string& args) {
 #ifdef TESTBED_MPIEXEC
@@ -57,16 +42,6 @@ class MpiCli : public Cli {
     return run(args);
 #endif
   }
-  Result run_shell(const std::string& command) {
-    const std::string cmd = "cd '" + dir_.string() + "' && " + command + " >stdout 2>stderr";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(dir_ / "stdout");
-    r.err = slurp(dir_ / "stderr");
-    return r;
-  }
-  std::string file(const std::string& path) { return slurp(dir_ / path); }
 };
 
 TEST_F(MpiCli, ThreeRanksTrainTheSameChampionAsOneProcess) {
@@ -83,8 +58,9 @@ TEST_F(MpiCli, ThreeRanksTrainTheSameChampionAsOneProcess) {
 }
 
 TEST_F(MpiCli, AnExperimentUnderTwoRanksEqualsOneProcess) {
-  std::ofstream(dir_ / "spec.toml") << "[experiment]\nname = \"m\"\nruns = 2\n"
-                                       "[[config]]\nname = \"a\"\nfile = \"tiny.toml\"\n";
+  write("spec.toml",
+        "[experiment]\nname = \"m\"\nruns = 2\n"
+        "[[config]]\nname = \"a\"\nfile = \"tiny.toml\"\n");
   ASSERT_EQ(run("experiment spec.toml --out one --quiet").code, 0);
   const Result r = mpirun(2, "experiment spec.toml --out two --quiet");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -112,8 +88,8 @@ class MpiFailure : public MpiCli {
   void SetUp() override {
     MpiCli::SetUp();
     if (IsSkipped()) return;
-    std::ofstream(dir_ / "long.toml") << std::string(kTiny).replace(
-        std::string(kTiny).find("generations = 5"), 15, "generations = 40");
+    write("long.toml",
+          std::regex_replace(kTinyKeepaway, std::regex("generations = 4"), "generations = 40"));
     ASSERT_EQ(run("train long.toml --out whole --threads 2 --quiet").code, 0);
   }
   // Runs a 40-generation job on 3 ranks into `out` and sends rank 2 `signal` once three

@@ -4,45 +4,11 @@
 #include <regex>
 
 #include "app/cli_fixture.hpp"
+#include "app/tiny_configs.hpp"
 #include "core/json_file.hpp"
 
 namespace testbed {
 namespace {
-
-// 2 phases x 4 generations of 12 hosts: about a second.
-const char* kTinyKeepaway = R"([train]
-task = "keepaway"
-levels = 2
-generations = 4
-[sbb]
-hosts = 12
-gap = 6
-[fitness]
-games = 3
-history = 9
-[protocol]
-report_at = [1, 3]
-host_games = 4
-test_games = 30
-other_fields = [15]
-)";
-
-const char* kTinyAcrobot = R"([train]
-task = "acrobot"
-levels = 2
-generations = 2
-[sbb]
-hosts = 10
-gap = 5
-max_team_size = 10
-init_max_team_size = 10
-[fitness]
-points = 6
-point_gap = 2
-[acrobot]
-engine = "rk4"
-max_decisions = 300
-)";
 
 // NEAT on keepaway: 5 generations of 16 genomes, 3 games each.
 const char* kTinyNeat = R"([train]
@@ -77,15 +43,11 @@ other_fields = []
 
 class TrainCli : public Cli {
  protected:
-  void write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-  }
   // The per-generation log without its wall-clock times (they differ between runs).
   std::string log_without_wall(const std::string& run) {
     return std::regex_replace(slurp(dir_ / run / "generations.jsonl"),
                               std::regex("\"wall_s\":[0-9.e+-]+"), "");
   }
-  std::string file(const std::string& path) { return slurp(dir_ / path); }
   // The policy beats Random by more than three standard errors of the difference, over
   // 400 episodes each on the same streams.
   void expect_beats_random(const std::string& policy) {
