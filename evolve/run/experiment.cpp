@@ -124,11 +124,9 @@ std::string resolve_run_config(const ExperimentSpec& spec, const ExperimentConfi
   Config config = Config::load(c.file);
   const std::string from = spec.source + ", config '" + c.name + "'";
   const ExperimentTests& tests = spec.tests;
-  const auto keepaway_only = [&](const Config& cfg) {
-    ConfigReader probe(cfg);
-    return read_train_config(probe).task == TaskKind::keepaway;
-  };
-  if (keepaway_only(config)) {
+  // The protocol keys are the keepaway task's; an acrobot config would reject them.
+  ConfigReader probe(config);
+  if (probe.choice("train.task", "keepaway", {"keepaway", "acrobot"}) == "keepaway") {
     if (tests.report_at) config.set("protocol.report_at=" + toml_array(*tests.report_at), from);
     if (tests.host_games)
       config.set("protocol.host_games=" + std::to_string(*tests.host_games), from);

@@ -384,10 +384,11 @@ TrainStatus train_resume(const TrainOptions& options) {
   const std::string hash = content_hash(text);
   const long generations = config.train.generations;
   const fs::path checkpoint = options.dir / "checkpoint.json";
-  RunState s = load_checkpoint(checkpoint, hash);
+  const Json checkpoint_doc = read_json_file(checkpoint);
+  RunState s = checkpoint_state(checkpoint_doc, checkpoint.string(), hash);
   if (s.finished) throw UserError(options.dir.string() + ": the run has already finished");
   trim_generation_log(options.dir, static_cast<long>(s.level) * generations + s.generation);
-  send_start(options, text, read_json_file(checkpoint));
+  send_start(options, text, checkpoint_doc);
   Trainer trainer(std::move(config), hash, options);
   return trainer.run(std::move(s), false);
 }

@@ -34,8 +34,7 @@ void read_curve(const fs::path& file, RunResult& run) {
   }
 }
 
-void read_summary(const fs::path& file, RunResult& run) {
-  const Json s = read_json_file(file);
+void read_summary(const Json& s, const fs::path& file, RunResult& run) {
   const std::string src = file.string();
   check_format(s, "testbed-run-summary", 1, src);
   run.finished = json_field(s, "status", src) == "finished";
@@ -117,7 +116,7 @@ ExperimentResults load_experiment(const fs::path& dir) {
       try {
         const Json s = read_json_file(run_dir / "summary.json");
         run.generations_per_phase = s.value("generations_per_level", 0);
-        read_summary(run_dir / "summary.json", run);
+        read_summary(s, run_dir / "summary.json", run);
         const Config config = Config::load(run_dir / "config.toml");
         ConfigReader reader(config);
         if (task == "keepaway") run.trained_field = reader.real("keepaway.length", 20, 5, 100);
