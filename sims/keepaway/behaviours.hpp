@@ -6,9 +6,6 @@
 
 namespace testbed::keepaway {
 
-// [UvA] PlayerSettings player confidence threshold: beliefs below it are too old to use.
-inline constexpr double kPlayerConfidenceThreshold = 0.88;
-
 class Behaviours {
  public:
   explicit Behaviours(const Params& params) : params_(params), skills_(params) {}

@@ -111,17 +111,21 @@ void WorldModel::sense(const World& truth, long cycle, const Params& params) {
 
 void WorldModel::see(const World& truth, const Params& params) {
   const long now = view_.now;
+  const ServerParams& s = params.server;
+  // The rand values the server announces: its own, as this world's noise scales them.
+  const double ball_rand = s.ball_rand * params.noise.movement;
+  const double player_rand = s.player_rand * params.noise.movement;
   // The prediction from the last cycle is kept where it is consistent with what the see
   // reports (it falls in the same quantisation cell): it is more precise than the cell.
-  // The see's velocity always replaces the predicted one. (Predicting keeps each belief's
-  // time, so "recently known" is read from the predicted beliefs themselves.)
+  // (Predicting keeps each belief's time, so "recently known" is read from the predicted
+  // beliefs themselves.)
   predict(params);
   auto fuse = [&](const Seen& seen, const Belief& predicted) {
     Belief b = seen.belief;
     if (predicted.time > now - 3 && in_cell(view_, seen, predicted.pos)) b.pos = predicted.pos;
     return b;
   };
-  view_.ball = fuse(observe(view_, truth.ball(), true, 0.0, false, now), view_.ball);
+  // [UvA] updateAfterSeeMessage: the players first, then the ball.
   for (int i = 0; i < truth.num_players(); ++i) {
     if (i == view_.self) continue;
     const Player& p = truth.player(i);
@@ -133,8 +137,41 @@ void WorldModel::see(const World& truth, const Params& params) {
       // old body estimate and assume the player stands.
       b.body_deg = slot.body_deg;
     }
+    // [UvA] calculateStatePlayer: a speed beyond what noise allows is the maximum.
+    if (b.vel.norm() >= (1.0 + player_rand) * s.player_speed_max)
+      b.vel = b.vel.with_norm(s.player_speed_max);
     slot = b;
   }
+  view_.ball = see_ball(fuse(observe(view_, truth.ball(), true, 0.0, false, now), view_.ball),
+                        view_.ball.vel, ball_rand, params);
+}
+
+Belief WorldModel::see_ball(Belief seen, Vec2 predicted_vel, double ball_rand,
+                            const Params& params) const {
+  // [UvA] calculateStateBall, the velocity from the see's change information:
+  const ServerParams& s = params.server;
+  // averaged with the predicted velocity unless they differ by more than noise explains
+  // (a kick, a collision);
+  const double noise = 2.0 * ball_rand * predicted_vel.norm();
+  if (std::abs(seen.vel.x - predicted_vel.x) <= noise && std::abs(seen.vel.y - predicted_vel.y) <= noise)
+    seen.vel = (seen.vel + predicted_vel) * 0.5;
+  // zero when an opponent can kick the ball and this player cannot (the opponent
+  // controls it; its velocity says nothing of where it goes);
+  bool opponent_controls = false;
+  for (int id = 0; id < params.num_players(); ++id) {
+    const Belief& o = view_.players[static_cast<std::size_t>(id)];
+    if ((id < params.keepers) != (view_.self < params.keepers) &&
+        view_.confidence(o) >= kPlayerConfidenceThreshold &&
+        o.pos.dist(seen.pos) < s.kickable_distance())
+      opponent_controls = true;
+  }
+  if (opponent_controls && view_.pos.dist(seen.pos) > s.kickable_distance()) {
+    seen.vel = Vec2{};
+  } else if (seen.vel.norm() > (1.0 + ball_rand) * s.ball_speed_max) {
+    // and the maximum when faster than noise allows.
+    seen.vel = seen.vel.with_norm(s.ball_speed_max);
+  }
+  return seen;
 }
 
 void WorldModel::predict(const Params& params) {

@@ -28,6 +28,8 @@ class World;
 
 inline constexpr double kConfidenceDecay = 0.01;   // per cycle [FW/UvA WorldModel]
 inline constexpr double kBallConfidenceThreshold = 0.9;  // spec section 3.5
+// [UvA] PlayerSettings player confidence threshold: beliefs below it are too old to use.
+inline constexpr double kPlayerConfidenceThreshold = 0.88;
 inline constexpr double kUnumFarLength = 20.0;     // m, rcssserver unum_far_length
 
 struct Belief {
@@ -76,6 +78,8 @@ class WorldModel {
 
  private:
   void see(const World& truth, const Params& params);
+  // The ball's belief after a see, from what the see reports.
+  Belief see_ball(Belief seen, Vec2 predicted_vel, double ball_rand, const Params& params) const;
   void predict(const Params& params);
 
   View view_;

@@ -138,21 +138,125 @@ Command Skills::move_to(const View& v, Vec2 target) const {
   return Command::dash(std::clamp(along / rate, 0.0, params_.server.max_power));
 }
 
-std::optional<Command> Skills::intercept_close(const View& v) const {
-  // [UvA] interceptClose, its first cases: if the ball will be within reach next cycle
-  // anyway, face it; else if one dash along the body line brings it within reach, dash.
+double Skills::nearest_opponent_distance(const View& v) const {
+  // [UvA] getClosestInSetTo(OBJECT_SET_OPPONENTS, agent, ..., PlayerConfThr): opponents
+  // believed with less than the player confidence threshold do not count.
+  double nearest = 1e300;
+  for (int id = 0; id < params_.num_players(); ++id) {
+    const Belief& b = v.players[static_cast<std::size_t>(id)];
+    if (is_opponent(v, id) && v.confidence(b) >= kPlayerConfidenceThreshold)
+      nearest = std::min(nearest, b.pos.dist(v.pos));
+  }
+  return nearest;
+}
+
+double Skills::power_for_dash(const BodyState& b, Vec2 target, int cycles) const {
+  // [UvA] getPowerForDash: the first speed that covers the distance along the body in
+  // `cycles` cycles, d (1 - decay) / (1 - decay^cycles) = d / roll(cycles), capped, less
+  // the current speed along the body.
   const ServerParams& s = params_.server;
+  const double along = (target - b.pos).dot(b.body);
+  const double first = std::min(along / player_roll(cycles), s.player_speed_max);
+  double power = (first - b.vel.dot(b.body)) / (s.dash_power_rate * s.effort);
+  if (power < 0.0) power /= s.back_dash_rate;  // backward dashes push at back_dash_rate
+  return std::clamp(power, s.min_power, s.max_power);
+}
+
+std::optional<Command> Skills::collide_with_ball(const View& v) const {
+  // [UvA] collideWithBall: running into the ball stops both (the server's collision
+  // rule), after which the player can turn at once; try a turn, then one dash.
+  const ServerParams& s = params_.server;
+  if (v.pos.dist(v.ball.pos) > v.ball.vel.norm() + s.player_speed_max) return std::nullopt;
   const Vec2 ball1 = ball_after(v, 1);
-  const Vec2 me_next = v.pos + v.vel;
-  if (me_next.dist(ball1) < 0.8 * s.kickable_distance()) return turn_to_point(v, ball1);
-  const Vec2 u = Vec2::polar(1.0, v.body_deg);
-  const Vec2 rel = ball1 - me_next;
-  const double along = rel.x * u.x + rel.y * u.y;
-  const double rate = s.dash_power_rate * s.effort;
-  const double power = std::clamp(along / rate, 0.0, s.max_power);
-  if ((me_next + u * (power * rate)).dist(ball1) < 0.95 * s.kickable_distance())
-    return Command::dash(power);
+  const double touch = s.ball_size + s.player_size;
+  const BodyState me{v.pos, v.vel, v.body_deg};
+  for (const Command c : {turn_to_point(v, v.pos + Vec2{1.0, 0.0}),
+                          Command::dash(power_for_dash(me, ball1, 1))}) {
+    BodyState after = me;
+    predict_move(after, c);
+    if (after.pos.dist(ball1) < touch) return c;
+  }
   return std::nullopt;
+}
+
+std::optional<Command> Skills::one_dash_intercept(const View& v) const {
+  // [UvA] interceptClose's "dash 1x": the points where the body line (from where the
+  // player rolls to next cycle) crosses a circle of radius player + ball +
+  // kickable_margin / 6 round the ball's next position, the one farther up the x axis
+  // first ("move as much forward as possible"); the framework predicts these dashes with
+  // the power cut to an integer.
+  const ServerParams& s = params_.server;
+  const BodyState me{v.pos, v.vel, v.body_deg};
+  const Vec2 ball1 = ball_after(v, 1);
+  const auto reaches = [&](double power) {
+    BodyState after = me;
+    predict_move(after, Command::dash(power));
+    return after.pos.dist(ball1) < 0.95 * s.kickable_distance();
+  };
+  const Vec2 from = v.pos + v.vel;
+  const Vec2 rel = from - ball1;
+  const double radius = s.player_size + s.ball_size + s.kickable_margin / 6.0;
+  const double half_b = me.body.dot(rel);
+  const double disc = half_b * half_b - (rel.dot(rel) - radius * radius);
+  if (disc >= 0.0) {
+    const double root = std::sqrt(disc);
+    Vec2 first = from + me.body * (-half_b + root), second = from + me.body * (-half_b - root);
+    if (second.x > first.x || (second.x == first.x && second.y > first.y)) std::swap(first, second);
+    for (const Vec2 point : {first, second}) {
+      const double power = power_for_dash(me, point, 1);
+      if (reaches(std::trunc(power))) return Command::dash(power);
+    }
+  }
+  // "dash 1x possible (special)": straight for the ball, for when the circle lies off
+  // the body line.
+  const double power = power_for_dash(me, ball1, 1);
+  if (reaches(power)) return Command::dash(power);
+  return std::nullopt;
+}
+
+std::optional<Command> Skills::intercept_close(const View& v) const {
+  // [UvA] interceptClose: a command that brings the ball within reach in one or two
+  // cycles, preferring to end up facing the desired heading (0 degrees; the opponents'
+  // goal when far up the pitch) unless an opponent is within 3 m.
+  const ServerParams& s = params_.server;
+  const double max_kick = s.kickable_distance();
+  // "bReady": beyond this distance the framework returns no command (the branches it
+  // still tries then all need the ball within a few metres next cycle).
+  if (v.pos.dist(v.ball.pos) >
+      3.0 * s.player_speed_max + (1.0 + s.ball_decay) * s.ball_speed_max + max_kick)
+    return std::nullopt;
+  constexpr double kPenaltyX = 52.5 - 16.5;  // [RS] pitch half length - penalty area length
+  constexpr double kAngleThreshold = 25.0;
+  const double desired = v.pos.x > kPenaltyX - 5.0 ? (opponent_goal(v) - v.pos).dir_deg() : 0.0;
+  const std::optional<Command> dash = one_dash_intercept(v);
+  if (dash && nearest_opponent_distance(v) < 3.0) return dash;
+
+  // A turn towards the desired heading, and a second one: acceptable if the ball stays
+  // well within reach, taken at once if the heading is then within 25 degrees of it.
+  std::optional<Command> turn;
+  const Command first = turn_to_angle(v, desired);
+  BodyState after{v.pos, v.vel, v.body_deg};
+  const auto turn_ends_facing = [&](int cycles) {
+    if (after.pos.dist(ball_after(v, cycles)) >= 0.8 * max_kick) return false;
+    turn = first;
+    return std::abs(norm_deg(desired - after.body_deg)) < kAngleThreshold;
+  };
+  predict_move(after, first);
+  if (turn_ends_facing(1)) return first;
+  predict_move(after, turn_body(after.body_deg, after.vel, desired));
+  if (turn_ends_facing(2)) return first;
+
+  if (std::abs(norm_deg(desired - v.body_deg)) > kAngleThreshold) {
+    if (const std::optional<Command> collide = collide_with_ball(v)) return collide;
+    // Stop, to turn next cycle. The framework compares where the player is after one
+    // cycle with where the ball is after two; kept as it is.
+    BodyState stopped{v.pos, v.vel, v.body_deg};
+    const Command stop = Command::dash(power_for_dash(stopped, v.pos, 1));
+    predict_move(stopped, stop);
+    if (stopped.pos.dist(ball_after(v, 2)) < 0.8 * max_kick) return stop;
+  }
+  if (turn) return turn;
+  return dash;
 }
 
 Command Skills::intercept(const View& v, InterceptMemory& memory) const {
@@ -210,8 +314,9 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
   memory.point = point;
   if (chosen < 3 && close) return *close;
   const Vec2 rolled = rolled_out(v.pos, v.vel, chosen);
-  // Already where the ball will be: do not move (the framework then turns to face +x).
-  if (rolled.dist(point) < 0.5) return turn_to_angle(v, 0.0);
+  // Already where the ball will be: do not move; [FW] intercept then turns to the point
+  // 1 m up the x axis from the player.
+  if (rolled.dist(point) < 0.5) return turn_to_point(v, v.pos + Vec2{1.0, 0.0});
   return move_to_in(me, point, std::max(1, chosen), 2.5);
 }
 
@@ -231,14 +336,7 @@ Command Skills::move_to_in(const BodyState& b, Vec2 target, int cycles, double d
   if (off_line > ratio * s.kickable_distance() || (to.norm() > dist_back && to.dot(body) < 0.0)) {
     return turn_body(b.body_deg, b.vel, to.dir_deg());
   }
-  // [UvA] getPowerForDash: the first speed that covers the distance along the body in
-  // `cycles` cycles, d (1 - decay) / (1 - decay^cycles), capped, less the current speed.
-  const double along = (target - b.pos).dot(body);
-  // d (1 - decay) / (1 - decay^n) = d / roll(n)
-  const double first = std::min(along / player_roll(cycles), s.player_speed_max);
-  double power = (first - b.vel.dot(body)) / (s.dash_power_rate * s.effort);
-  if (power < 0.0) power /= s.back_dash_rate;  // backward dashes push at back_dash_rate
-  return Command::dash(std::clamp(power, s.min_power, s.max_power));
+  return Command::dash(power_for_dash(b, target, cycles));
 }
 
 void Skills::predict_move(BodyState& b, const Command& c) const {

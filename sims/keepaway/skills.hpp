@@ -62,6 +62,7 @@ class Skills {
   Command move_to_in(const BodyState& b, Vec2 target, int cycles, double dist_back) const;
   // The server's effect of `c` on a player's body, without noise (prediction).
   void predict_move(BodyState& b, const Command& c) const;
+  // [UvA] interceptClose: a command that gets the ball within reach in one or two cycles.
   std::optional<Command> intercept_close(const View& v) const;
   Command search() const;
 
@@ -85,6 +86,11 @@ class Skills {
   // keepaway region shares: keepers play from the left (+x), takers from the right.
   Vec2 opponent_goal(const View& v) const;
   Command accelerate_ball_to(const View& v, Vec2 vel) const;
+  double nearest_opponent_distance(const View& v) const;
+  // Dash power that covers the distance to `target` along the body in `cycles` cycles.
+  double power_for_dash(const BodyState& b, Vec2 target, int cycles) const;
+  std::optional<Command> collide_with_ball(const View& v) const;
+  std::optional<Command> one_dash_intercept(const View& v) const;
   Command freeze_ball(const View& v) const;
 
   // Distance a player rolls in n cycles per unit of velocity: (1 - decay^n) / (1 - decay).
