@@ -96,7 +96,7 @@ void KeepawayEpisode::step(int action) {
 void KeepawayEpisode::perceive() {
   const int n = params_.num_players();
   if (params_.noise.perception == Perception::full) {
-    for (int i = 0; i < n; ++i) true_view(world_, i, cycle_, views_[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < n; ++i) full_view(world_, i, cycle_, views_[static_cast<std::size_t>(i)]);
     return;
   }
   for (int i = 0; i < n; ++i) {

@@ -59,6 +59,23 @@ bool in_cell(const View& self, const Seen& seen, Vec2 p) {
 }
 }  // namespace
 
+bool opponent_controls_ball(const View& v, Vec2 ball, const Params& params) {
+  const double reach = params.server.kickable_distance();
+  if (v.pos.dist(ball) <= reach) return false;
+  for (int id = 0; id < params.num_players(); ++id) {
+    const Belief& o = v.players[static_cast<std::size_t>(id)];
+    if ((id < params.keepers) != (v.self < params.keepers) &&
+        v.confidence(o) >= kPlayerConfidenceThreshold && o.pos.dist(ball) < reach)
+      return true;
+  }
+  return false;
+}
+
+void full_view(const World& truth, int self, long cycle, View& view) {
+  true_view(truth, self, cycle, view);
+  if (opponent_controls_ball(view, view.ball.pos, truth.params())) view.ball.vel = Vec2{};
+}
+
 double quantise_distance(double d) { return quantise(std::exp(log_step(d) * 0.1), 0.1); }
 
 void true_view(const World& truth, int self, long cycle, View& view) {
@@ -155,17 +172,8 @@ Belief WorldModel::see_ball(Belief seen, Vec2 predicted_vel, double ball_rand,
   const double noise = 2.0 * ball_rand * predicted_vel.norm();
   if (std::abs(seen.vel.x - predicted_vel.x) <= noise && std::abs(seen.vel.y - predicted_vel.y) <= noise)
     seen.vel = (seen.vel + predicted_vel) * 0.5;
-  // zero when an opponent can kick the ball and this player cannot (the opponent
-  // controls it; its velocity says nothing of where it goes);
-  bool opponent_controls = false;
-  for (int id = 0; id < params.num_players(); ++id) {
-    const Belief& o = view_.players[static_cast<std::size_t>(id)];
-    if ((id < params.keepers) != (view_.self < params.keepers) &&
-        view_.confidence(o) >= kPlayerConfidenceThreshold &&
-        o.pos.dist(seen.pos) < s.kickable_distance())
-      opponent_controls = true;
-  }
-  if (opponent_controls && view_.pos.dist(seen.pos) > s.kickable_distance()) {
+  // zero when an opponent controls it;
+  if (opponent_controls_ball(view_, seen.pos, params)) {
     seen.vel = Vec2{};
   } else if (seen.vel.norm() > (1.0 + ball_rand) * s.ball_speed_max) {
     // and the maximum when faster than noise allows.

@@ -87,8 +87,18 @@ class WorldModel {
   Vec2 own_kick_;  // acceleration our last kick gave the ball, by our own estimate
 };
 
-// Fills `view` with the true state (full perception).
+// Fills `view` with the true state.
 void true_view(const World& truth, int self, long cycle, View& view);
+
+// [UvA] calculateStateBall: the ball is taken to stand still, whatever its velocity, when
+// an opponent of v's player (believed with player confidence) can kick it and the player
+// cannot: a ball at an opponent's feet goes where the opponent kicks it next.
+bool opponent_controls_ball(const View& v, Vec2 ball, const Params& params);
+
+// Full perception: the true state, read by the world model's rule above (the other rules
+// of a see are void with exact information). Without it, takers facing a holder chase
+// the true velocity of each side switch and can circle the holder for ever.
+void full_view(const World& truth, int self, long cycle, View& view);
 
 // The server's quantisation of a distance (quantize_step 0.1 for moving objects).
 double quantise_distance(double d);
