@@ -448,49 +448,60 @@ Command Skills::freeze_ball(const View& v) const {
   return accelerate_ball_to(v, to - v.ball.pos);
 }
 
+double Skills::kick_speed_to_travel(double dist, double end_speed) const {
+  // [UvA] getKickSpeedToTravel: the geometric series from the end speed backwards, with
+  // ratio 1 / ball_decay, cut to a whole number of terms; the first speed is then
+  // end_speed / decay^n (spec section 6: about 1.85 m/cycle for 10 m at end speed 1.2).
+  const double decay = params_.server.ball_decay;
+  if (end_speed < 0.0001) return dist * (1.0 - decay);
+  const double ratio = 1.0 / decay;
+  const double terms = std::log(dist * (ratio - 1.0) / end_speed + 1.0) / std::log(ratio);
+  return end_speed * std::pow(ratio, std::rint(terms));
+}
+
 Command Skills::kick_to(const View& v, Vec2 target, double end_speed) const {
+  // [UvA] kickTo.
   const ServerParams& s = params_.server;
   const Vec2 path = target - v.ball.pos;
-  // Speed that arrives at end_speed after travelling |path|: from the geometric series,
-  // v0 = end + d (1 - decay) (spec section 6: 1.8 m/cycle for 10 m at end speed 1.2).
-  const double speed = end_speed + path.norm() * (1.0 - s.ball_decay);
+  const double speed = kick_speed_to_travel(path.norm(), end_speed);
   Vec2 vel = Vec2::polar(speed, path.dir_deg());
   // If the ball would end inside our own body next cycle, lengthen or shorten its first
-  // step to pass us by ([UvA] kickTo).
-  const Vec2 me_next = v.pos + v.vel;
+  // step to pass us by: to the foot of the player on the ball's line, plus or minus the
+  // touching distance.
   const double body = s.ball_size + s.player_size;
-  if (me_next.dist(v.ball.pos + vel) < body) {
+  if ((v.pos + v.vel).dist(v.ball.pos + vel) < body) {
     const Vec2 u = vel.with_norm(1.0);
-    const Vec2 rel = me_next - v.ball.pos;
-    double along = rel.x * u.x + rel.y * u.y;
-    along += (speed < along) ? -body : body;
-    vel = u * std::max(0.0, along);
+    const Vec2 foot = v.ball.pos + u * (v.pos - v.ball.pos).dot(u);
+    double dist = v.ball.pos.dist(foot);
+    dist += speed < dist ? -body : body;
+    vel = u * dist;
   }
   const double rate = kick_rate(v);
-  const double needed = rate > 0.0 ? (vel - v.ball.vel).norm() / rate : 1e300;
-  bool opponent_close = false;
-  for (int id = 0; id < params_.num_players(); ++id) {
-    if (is_opponent(v, id) && v.players[static_cast<std::size_t>(id)].pos.dist(v.ball.pos) < 2.0) {
-      opponent_close = true;
+  if (vel.norm() > s.ball_speed_max) {
+    // Out of reach at any power: kick anyway if a full-power kick along the path still
+    // gives the ball player_when_to_kick (0.85) of the maximum acceleration; else, if the
+    // ball lies well for kicking, stop it, or put it in front of the body.
+    const double power_speed = rate * s.max_power;
+    const Vec2 u = vel.with_norm(1.0);
+    const double cross = v.ball.vel.x * -u.y + v.ball.vel.y * u.x;
+    if (std::abs(cross) < power_speed) {
+      const double angle = path.dir_deg() - std::asin(cross / power_speed) * kRadToDeg;
+      if ((v.ball.vel + Vec2::polar(power_speed, angle)).norm() > kWhenToKick * s.ball_accel_max)
+        return accelerate_ball_to(v, vel);
     }
+    if (rate > kWhenToKick * s.kick_power_rate) return freeze_ball(v);
+    return kick_ball_to_spot(v, v.body_deg, kCloseKickRatio);
   }
-  if (needed <= 1.05 * s.max_power || (opponent_close && needed <= 1.30 * s.max_power)) {
-    return accelerate_ball_to(v, vel);
+  double opponent_dist = 1e300;
+  for (int id = 0; id < params_.num_players(); ++id) {
+    if (is_opponent(v, id))
+      opponent_dist = std::min(opponent_dist, v.players[static_cast<std::size_t>(id)].pos.dist(v.ball.pos));
   }
-  // Too fast for one kick from here: kick as hard as possible if that still gives at
-  // least player_when_to_kick (0.85) of the maximum acceleration, else pull the ball
-  // close to the body for a better kick next cycle.
-  const Vec2 u = vel.with_norm(1.0);
-  const double cross = v.ball.vel.x * -u.y + v.ball.vel.y * u.x;
-  const double along_now = v.ball.vel.x * u.x + v.ball.vel.y * u.y;
-  const double power_speed = rate * s.max_power;
-  const double reachable = std::abs(cross) < power_speed
-                               ? along_now + std::sqrt(power_speed * power_speed - cross * cross)
-                               : 0.0;
-  if (std::min(reachable, s.ball_speed_max) >= 0.85 * s.ball_accel_max)
+  const double needed = rate > 0.0 ? (vel - v.ball.vel).norm() / rate : 1e300;
+  // 1.05: the kick cannot be exact anyway; 1.30 when an opponent is within 2 m of the ball.
+  if (needed <= 1.05 * s.max_power || (opponent_dist < 2.0 && needed <= 1.30 * s.max_power))
     return accelerate_ball_to(v, vel);
-  // [UvA] kickBallCloseToBody(0) with its default kick ratio 0.16: ball just ahead.
-  return kick_ball_to_spot(v, v.body_deg, 0.16);
+  return kick_ball_to_spot(v, v.body_deg, kCloseKickRatio);  // a better kick next cycle
 }
 
 }  // namespace testbed::keepaway

@@ -15,6 +15,12 @@ namespace testbed::keepaway {
 inline constexpr double kWhenToTurnDeg = 7.0;
 // Ball predictions look this far ahead (spec section 6: fastest teammate, <= 30 cycles).
 inline constexpr int kPredictionCycles = 30;
+// [UvA] PlayerSettings player_when_to_kick: a kick worth making reaches this fraction of
+// the maximum ball acceleration (spec section 6).
+inline constexpr double kWhenToKick = 0.85;
+// [UvA] kickBallCloseToBody's default kick ratio: the ball put kickable_margin * 0.16
+// beyond the touching distance.
+inline constexpr double kCloseKickRatio = 0.16;
 // Spec section 6: a taker closer than this to the ball makes the holder hide it.
 inline constexpr double kHoldOpponentRadius = 5.0;
 
@@ -75,6 +81,8 @@ class Skills {
   // Kicks so the ball reaches `target` at `end_speed` m/cycle; when one kick cannot give
   // the speed, pulls the ball close to the body first (multi-kick pass).
   Command kick_to(const View& v, Vec2 target, double end_speed) const;
+  // Speed a kick must give the ball to cover `dist` and arrive at `end_speed`.
+  double kick_speed_to_travel(double dist, double end_speed) const;
 
   // Kick power rate of the view's ball position relative to the body (power -> accel).
   double kick_rate(const View& v) const;
