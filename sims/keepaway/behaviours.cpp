@@ -107,8 +107,8 @@ Command Behaviours::taker(const View& v, InterceptMemory& memory) const {
       closest = id;
     }
   }
-  if (closest >= params_.keepers && closest != v.self && closest_dist <= params_.server.kickable_distance()) {
-    return skills_.turn_to_point(v, v.ball.pos);
+  if (closest >= params_.keepers && closest != v.self && closest_dist < params_.server.kickable_distance()) {
+    return skills_.turn_to_point(v, skills_.ball_after(v, 1));  // [UvA] turnBodyToObject(ball)
   }
   return skills_.intercept(v, memory);
 }

@@ -125,17 +125,25 @@ Command Skills::turn_to_point(const View& v, Vec2 p) const {
 }
 
 Command Skills::move_to(const View& v, Vec2 target) const {
-  // [UvA] moveToPos judges the direction from where the player will roll out to.
-  const Vec2 rolled = v.pos + v.vel * (1.0 / (1.0 - params_.server.player_decay));
-  const Vec2 heading = target - rolled;
-  if (std::abs(norm_deg(heading.dir_deg() - v.body_deg)) > kWhenToTurnDeg) {
-    return turn_to_angle(v, heading.dir_deg());
+  // [UvA] moveToPos(target, when-to-turn angle) with no backward dashing: dash when the
+  // target lies within 7 degrees of the body direction, seen from where the player rolls
+  // out to; else directTowards.
+  const ServerParams& s = params_.server;
+  const BodyState me{v.pos, v.vel, v.body_deg};
+  const double to_deg = (target - (v.pos + v.vel * (1.0 / (1.0 - s.player_decay)))).dir_deg();
+  if (std::abs(norm_deg(to_deg - v.body_deg)) < kWhenToTurnDeg)
+    return Command::dash(power_for_dash(me, target, 1));
+  // [UvA] directTowards: count the turns it takes to face the target; one or two: turn
+  // (aiming from where the player will be in two cycles); more: stop first.
+  BodyState b = me;
+  int turns = 0;
+  while (std::abs(norm_deg(to_deg - b.body_deg)) > kWhenToTurnDeg && turns < 5) {
+    ++turns;
+    predict_move(b, turn_body(b.body_deg, b.vel, to_deg));
   }
-  const Vec2 to = target - (v.pos + v.vel);
-  const Vec2 body = Vec2::polar(1.0, v.body_deg);
-  const double along = to.x * body.x + to.y * body.y;
-  const double rate = params_.server.dash_power_rate * params_.server.effort;
-  return Command::dash(std::clamp(along / rate, 0.0, params_.server.max_power));
+  if (turns <= 2)
+    return turn_body(v.body_deg, v.vel, (target - (v.pos + v.vel * player_roll(2))).dir_deg());
+  return Command::dash(power_for_dash(me, v.pos, 1));
 }
 
 double Skills::nearest_opponent_distance(const View& v) const {

@@ -60,7 +60,8 @@ class Skills {
 
   Command turn_to_angle(const View& v, double abs_deg) const;
   Command turn_to_point(const View& v, Vec2 p) const;
-  // Turn if more than 7 degrees off, else dash with the power that arrives (at most 100).
+  // [UvA] moveToPos: dash if the target lies within 7 degrees of the body direction, else
+  // turn towards it, or stop first when facing it would take more than two turns.
   Command move_to(const View& v, Vec2 target) const;
   Command intercept(const View& v, InterceptMemory& memory) const;
   // Move so as to arrive at `target` in `cycles` cycles, turning only when it lies well
