@@ -13,7 +13,6 @@ ServerParams ServerParams::for_profile(Profile p) {
     s.movement_noise = MovementNoise::per_axis;
     s.kick_rand = 0.0;
     s.turnover_cycles = 5;
-    s.back_dash_rate = 1.0;
   }
   return s;
 }

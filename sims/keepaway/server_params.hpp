@@ -39,9 +39,6 @@ struct ServerParams {
   int turnover_cycles = 4;  // since 10.0.4; classic 5
   // Effort stays 1: the keepaway scripts set stamina_inc_max 3500, so nobody tires.
   double effort = 1.0;
-  // Backward dashes (negative power) push at this fraction of the power: rcssserver 14+
-  // back_dash_rate; before that, backward dashes pushed at full rate.
-  double back_dash_rate = 0.7;
 
   double kickable_distance() const { return player_size + ball_size + kickable_margin; }  // 1.085 m
 
@@ -67,8 +64,10 @@ inline KickGeometry kick_geometry(const ServerParams& s, Vec2 ball_rel, double b
 
 // Acceleration (m/cycle^2, signed along the body) of a dash with `power` in [min, max].
 inline double dash_acceleration(const ServerParams& s, double power) {
-  const double rate = power < 0.0 ? s.back_dash_rate : 1.0;
-  return s.effort * power * rate * s.dash_power_rate;
+  // A negative power pushes backwards at the full rate: rcssserver (14+) Player::dash takes
+  // the rate from the dash *direction* argument (back_dash_rate 0.7 beyond 90 degrees),
+  // and a plain (dash -P) has direction 0, rate 1; it only costs double stamina.
+  return s.effort * power * s.dash_power_rate;
 }
 
 }  // namespace testbed::keepaway

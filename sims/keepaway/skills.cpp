@@ -165,8 +165,7 @@ double Skills::power_for_dash(const BodyState& b, Vec2 target, int cycles) const
   const ServerParams& s = params_.server;
   const double along = (target - b.pos).dot(b.body);
   const double first = std::min(along / player_roll(cycles), s.player_speed_max);
-  double power = (first - b.vel.dot(b.body)) / (s.dash_power_rate * s.effort);
-  if (power < 0.0) power /= s.back_dash_rate;  // backward dashes push at back_dash_rate
+  const double power = (first - b.vel.dot(b.body)) / (s.dash_power_rate * s.effort);
   return std::clamp(power, s.min_power, s.max_power);
 }
 

@@ -56,6 +56,20 @@ TEST(KeepawayWorld, DashTerminalSpeedIsOneMetrePerCycle) {
   EXPECT_NEAR(step, 1.0, 1e-4);
 }
 
+
+TEST(KeepawayWorld, ANegativeDashPushesBackwardsAtTheFullRate) {
+  // rcssserver's Player::dash takes back_dash_rate from the dash direction argument; a
+  // plain (dash -P) has direction 0, so it accelerates by P * 0.006 backwards.
+  World w(quiet());
+  park_all(w);
+  w.place_player(0, {0.0, -5.0}, 0.0);
+  w.place_ball({5.0, 5.0});
+  Rng rng(0);
+  w.dash(0, -50.0);
+  w.step(rng);
+  EXPECT_NEAR(w.player(0).pos.x, -50.0 * 0.006, kPosTol);
+  EXPECT_NEAR(w.player(0).vel.x, -50.0 * 0.006 * 0.4, 1e-9);
+}
 TEST(KeepawayWorld, KickEffectivePowerFollowsTheFormula) {
   struct Case {
     double dir_deg, gap;  // ball direction relative to the body, distance beyond touching
