@@ -59,9 +59,9 @@ bool in_cell(const View& self, const Seen& seen, Vec2 p) {
 }
 }  // namespace
 
-bool opponent_controls_ball(const View& v, Vec2 ball, const Params& params) {
+bool opponent_controls_ball(const View& v, Vec2 ball, const Params& params, bool unless_mine) {
   const double reach = params.server.kickable_distance();
-  if (v.pos.dist(ball) <= reach) return false;
+  if (unless_mine && v.pos.dist(ball) <= reach) return false;
   for (int id = 0; id < params.num_players(); ++id) {
     const Belief& o = v.players[static_cast<std::size_t>(id)];
     if ((id < params.keepers) != (v.self < params.keepers) &&
@@ -73,7 +73,7 @@ bool opponent_controls_ball(const View& v, Vec2 ball, const Params& params) {
 
 void full_view(const World& truth, int self, long cycle, View& view) {
   true_view(truth, self, cycle, view);
-  if (opponent_controls_ball(view, view.ball.pos, truth.params())) view.ball.vel = Vec2{};
+  if (opponent_controls_ball(view, view.ball.pos, truth.params(), true)) view.ball.vel = Vec2{};
 }
 
 double quantise_distance(double d) { return quantise(std::exp(log_step(d) * 0.1), 0.1); }
@@ -97,12 +97,23 @@ void WorldModel::reset(int self, int see_phase) {
   view_.self = self;
   see_phase_ = see_phase;
   own_kick_ = Vec2{};
+  kicked_ = false;
+  own_vel_ = Vec2{};
 }
 
 void WorldModel::act(const Command& c, const Params& params) {
-  own_kick_ = Vec2{};
-  if (c.kind != Command::Kind::kick) return;
   const ServerParams& s = params.server;
+  // The velocity this command should leave us with next cycle, as the server moves us
+  // without noise: what the next body sense is compared with to detect a collision.
+  own_vel_ = view_.vel;
+  if (c.kind == Command::Kind::dash) {
+    own_vel_ += Vec2::polar(dash_acceleration(s, std::clamp(c.power, s.min_power, s.max_power)), view_.body_deg);
+    if (own_vel_.norm() > s.player_speed_max) own_vel_ = own_vel_.with_norm(s.player_speed_max);
+  }
+  own_vel_ *= s.player_decay;
+  own_kick_ = Vec2{};
+  kicked_ = c.kind == Command::Kind::kick;
+  if (!kicked_) return;
   const Vec2 rel = view_.ball.pos - view_.pos;
   if (rel.norm() > s.kickable_distance()) return;  // the server will ignore it
   const double power = std::clamp(c.power, 0.0, s.max_power);
@@ -117,13 +128,45 @@ void WorldModel::sense(const World& truth, long cycle, const Params& params) {
   view_.vel = me.vel;
   view_.body_deg = me.body_deg;
   view_.players[static_cast<std::size_t>(view_.self)] = Belief{me.pos, me.vel, me.body_deg, cycle};
-  // Sees every 150 ms: in each window of 3 cycles, two carry a see.
-  const bool sees = (cycle + see_phase_) % 3 != 2;
-  if (sees) {
-    see(truth, params);
-  } else {
-    predict(params);
+  // [UvA] updateAgentAndBallAfterSense: everything predicted a cycle on, the ball
+  // corrected when the body sense shows we ran into it; then, on 2 cycles of 3 (a see
+  // every 150 ms), the see.
+  predict(params);
+  if (collided_with_ball(params)) {
+    Belief& ball = view_.ball;
+    // [UvA] updateBallForCollision: the ball 0.2 m from us on its side, velocity * -0.1.
+    ball.pos = view_.pos + (ball.pos - view_.pos).with_norm(0.2);
+    ball.vel *= -0.1;
   }
+  if ((cycle + see_phase_) % 3 != 2) see(truth, params);
+}
+
+bool WorldModel::collided_with_ball(const Params& params) const {
+  // [UvA] updateAgentAndBallAfterSense's test: the sensed velocity (speed quantised to
+  // 0.01, as sense_body reports it) is nil where we should be moving, or nil with the
+  // ball inside our body, or, the ball near, it has turned back on both axes (or is
+  // small) and shrunk below a quarter of what we expected; and the ball is nearer than
+  // any player (else we hit a player).
+  const ServerParams& s = params.server;
+  constexpr double kEpsilon = 1e-4;  // [UvA] EPSILON
+  const double sensed = std::rint(view_.vel.norm() / 0.01) * 0.01;
+  const double ball_dist = view_.pos.dist(view_.ball.pos);
+  const auto turned = [](double expected, double got) {
+    return (expected < 0.0) != (got < 0.0) || std::abs(expected) < 0.08;
+  };
+  const bool hit = (sensed < kEpsilon && own_vel_.norm() > 0.01 && ball_dist < 0.8) ||
+                   (ball_dist < s.player_size + s.ball_size && sensed < kEpsilon) ||
+                   (ball_dist < s.kickable_distance() + 0.5 && sensed > kEpsilon &&
+                    turned(own_vel_.x, view_.vel.x) && turned(own_vel_.y, view_.vel.y) &&
+                    sensed < 0.25 * own_vel_.norm());
+  if (!hit) return false;
+  for (int id = 0; id < params.num_players(); ++id) {
+    const Belief& b = view_.players[static_cast<std::size_t>(id)];
+    if (id != view_.self && view_.confidence(b) >= kPlayerConfidenceThreshold &&
+        b.pos.dist(view_.pos) <= ball_dist)
+      return false;
+  }
+  return true;
 }
 
 void WorldModel::see(const World& truth, const Params& params) {
@@ -132,11 +175,10 @@ void WorldModel::see(const World& truth, const Params& params) {
   // The rand values the server announces: its own, as this world's noise scales them.
   const double ball_rand = s.ball_rand * params.noise.movement;
   const double player_rand = s.player_rand * params.noise.movement;
-  // The prediction from the last cycle is kept where it is consistent with what the see
+  // The prediction (made by sense) is kept where it is consistent with what the see
   // reports (it falls in the same quantisation cell): it is more precise than the cell.
   // (Predicting keeps each belief's time, so "recently known" is read from the predicted
   // beliefs themselves.)
-  predict(params);
   auto fuse = [&](const Seen& seen, const Belief& predicted) {
     Belief b = seen.belief;
     if (predicted.time > now - 3 && in_cell(view_, seen, predicted.pos)) b.pos = predicted.pos;
@@ -173,7 +215,7 @@ Belief WorldModel::see_ball(Belief seen, Vec2 predicted_vel, double ball_rand,
   if (std::abs(seen.vel.x - predicted_vel.x) <= noise && std::abs(seen.vel.y - predicted_vel.y) <= noise)
     seen.vel = (seen.vel + predicted_vel) * 0.5;
   // zero when an opponent controls it;
-  if (opponent_controls_ball(view_, seen.pos, params)) {
+  if (opponent_controls_ball(view_, seen.pos, params, true)) {
     seen.vel = Vec2{};
   } else if (seen.vel.norm() > (1.0 + ball_rand) * s.ball_speed_max) {
     // and the maximum when faster than noise allows.
@@ -190,13 +232,51 @@ void WorldModel::predict(const Params& params) {
   }
   view_.ball.pos += view_.ball.vel;
   view_.ball.vel *= params.server.ball_decay;
-  for (std::size_t i = 0; i < view_.players.size(); ++i) {
-    if (static_cast<int>(i) == view_.self) continue;
-    Belief& b = view_.players[i];
-    b.pos += b.vel;
-    b.vel *= params.server.player_decay;
-  }
+  // [UvA] updateDynamicObjectForNextCycle: unless we kicked it, a ball that ends next to
+  // an opponent stops there (he has it).
+  if (!kicked_ && opponent_controls_ball(view_, view_.ball.pos, params, false)) view_.ball.vel = Vec2{};
+  predict_players(params);
   // Predicted beliefs keep the time of their information, so confidence keeps falling.
+}
+
+void WorldModel::predict_players(const Params& params) {
+  // [UvA] updateAfterSenseMessage -> updateDynamicObjectForNextCycle, for the players
+  // believed with player confidence: teammates roll out, except uniform number 1 (the
+  // goalie slot, which the keepaway agents inherit: it is left where it was); the
+  // opponent nearest the ball (the framework asks for the fastest one) steps 0.3 m
+  // towards it; the other opponents step along the pitch with the ball, 0.25 m (0.5 m
+  // when the ball moves faster than 1 m/cycle along it) in the direction the ball moves
+  // in the player's own frame (the right-hand team sees the pitch mirrored).
+  const double decay = params.server.player_decay;
+  const bool keeper = view_.self < params.keepers;
+  const int first_mate = keeper ? 0 : params.keepers;
+  const double mirror = keeper ? 1.0 : -1.0;
+  int nearest = -1;
+  double nearest_dist = 1e300;
+  for (int id = 0; id < params.num_players(); ++id) {
+    const Belief& b = view_.players[static_cast<std::size_t>(id)];
+    if ((id < params.keepers) == keeper || view_.confidence(b) < kPlayerConfidenceThreshold) continue;
+    const double d = b.pos.dist(view_.ball.pos);
+    if (d < nearest_dist) {
+      nearest_dist = d;
+      nearest = id;
+    }
+  }
+  const double ball_vx = mirror * view_.ball.vel.x;
+  const double step = ball_vx > 0.0 ? (ball_vx > 1.0 ? 0.5 : 0.25) : (ball_vx < -1.0 ? -0.5 : -0.25);
+  for (int id = 0; id < params.num_players(); ++id) {
+    Belief& b = view_.players[static_cast<std::size_t>(id)];
+    if (id == view_.self || view_.confidence(b) < kPlayerConfidenceThreshold) continue;
+    if ((id < params.keepers) == keeper) {
+      if (id == first_mate) continue;
+      b.pos += b.vel;
+    } else if (id == nearest) {
+      b.pos += (view_.ball.pos - b.pos).with_norm(0.3);
+    } else if (std::abs(b.pos.x) <= kPenaltyX + 5.0) {
+      b.pos.x += mirror * step;
+    }
+    b.vel *= decay;
+  }
 }
 
 void WorldModel::hear(const Message& m, const Params& params) {

@@ -31,6 +31,7 @@ inline constexpr double kBallConfidenceThreshold = 0.9;  // spec section 3.5
 // [UvA] PlayerSettings player confidence threshold: beliefs below it are too old to use.
 inline constexpr double kPlayerConfidenceThreshold = 0.88;
 inline constexpr double kUnumFarLength = 20.0;     // m, rcssserver unum_far_length
+inline constexpr double kPenaltyX = 52.5 - 16.5;   // m, [RS] half pitch less penalty area
 
 struct Belief {
   Vec2 pos, vel;
@@ -81,19 +82,25 @@ class WorldModel {
   // The ball's belief after a see, from what the see reports.
   Belief see_ball(Belief seen, Vec2 predicted_vel, double ball_rand, const Params& params) const;
   void predict(const Params& params);
+  void predict_players(const Params& params);
+  // Whether the body sense shows that we ran into the ball last cycle.
+  bool collided_with_ball(const Params& params) const;
 
   View view_;
   int see_phase_ = 0;
   Vec2 own_kick_;  // acceleration our last kick gave the ball, by our own estimate
+  bool kicked_ = false;  // our last command was a kick
+  Vec2 own_vel_;   // the velocity our last command should leave us with
 };
 
 // Fills `view` with the true state.
 void true_view(const World& truth, int self, long cycle, View& view);
 
-// [UvA] calculateStateBall: the ball is taken to stand still, whatever its velocity, when
-// an opponent of v's player (believed with player confidence) can kick it and the player
-// cannot: a ball at an opponent's feet goes where the opponent kicks it next.
-bool opponent_controls_ball(const View& v, Vec2 ball, const Params& params);
+// [UvA] calculateStateBall, updateDynamicObjectForNextCycle: the ball is taken to stand
+// still, whatever its velocity, when an opponent of v's player (believed with player
+// confidence) can kick it (and, with unless_mine, the player cannot): a ball at an
+// opponent's feet goes where the opponent kicks it next.
+bool opponent_controls_ball(const View& v, Vec2 ball, const Params& params, bool unless_mine);
 
 // Full perception: the true state, read by the world model's rule above (the other rules
 // of a see are void with exact information). Without it, takers facing a holder chase

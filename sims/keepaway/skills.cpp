@@ -232,7 +232,6 @@ std::optional<Command> Skills::intercept_close(const View& v) const {
   if (v.pos.dist(v.ball.pos) >
       3.0 * s.player_speed_max + (1.0 + s.ball_decay) * s.ball_speed_max + max_kick)
     return std::nullopt;
-  constexpr double kPenaltyX = 52.5 - 16.5;  // [RS] pitch half length - penalty area length
   constexpr double kAngleThreshold = 25.0;
   const double desired = v.pos.x > kPenaltyX - 5.0 ? (opponent_goal(v) - v.pos).dir_deg() : 0.0;
   const std::optional<Command> dash = one_dash_intercept(v);
