@@ -8,18 +8,16 @@
 namespace testbed::keepaway {
 
 namespace {
-// True when `who` lies in the cone from `from` towards `to`: nearer to `from` than `to`
-// is, and within 0.3 x its distance along the line of the axis (spec section 6).
+// True when `who` lies in the cone from `from` towards `to` ([UvA] getNrInSetInCone with
+// width 0.3): nearer to `from` than `to` is, its foot on the axis between the two, and
+// closer to the axis than 0.3 times the foot's distance from `from`. Without a square
+// root: with a = to - from and r = who - from, the foot lies r.a / |a| along the axis
+// and |r x a| / |a| off it.
 bool in_cone(Vec2 from, Vec2 to, Vec2 who) {
   const Vec2 axis = to - from;
-  const double len = axis.norm();
-  if (len <= 0.0) return false;
-  const Vec2 u = axis * (1.0 / len);
   const Vec2 rel = who - from;
-  const double along = rel.x * u.x + rel.y * u.y;
-  if (along <= 0.0 || along >= len) return false;
-  const double across = std::abs(rel.x * -u.y + rel.y * u.x);
-  return across <= 0.3 * along;
+  const double along = rel.dot(axis);  // times |a|
+  return along > 0.0 && rel.norm2() < axis.norm2() && std::abs(rel.cross(axis)) < 0.3 * along;
 }
 }  // namespace
 
@@ -59,19 +57,20 @@ Vec2 Behaviours::get_open_point(const View& v, Vec2 pass_from) const {
   for (int ix = 0; ix < 5; ++ix) {
     for (int iy = 0; iy < 5; ++iy) {
       const Vec2 point{params_.length * 0.35 * (ix - 2) / 2.0, params_.width * 0.35 * (iy - 2) / 2.0};
+      // The score only grows, so a point stops counting once it reaches the best so far;
+      // the cone test is left for the points that beat it.
+      double score = 0.0;
+      for (int id = 0; id < params_.num_players() && score < best_score; ++id) {
+        if (id != v.self) score += 1.0 / std::max(v.players[static_cast<std::size_t>(id)].pos.dist(point), 1e-6);
+      }
+      if (score >= best_score) continue;
       bool blocked = false;
       for (int t = params_.keepers; t < params_.num_players() && !blocked; ++t) {
         blocked = in_cone(pass_from, point, v.players[static_cast<std::size_t>(t)].pos);
       }
       if (blocked) continue;
-      double score = 0.0;
-      for (int id = 0; id < params_.num_players(); ++id) {
-        if (id != v.self) score += 1.0 / std::max(v.players[static_cast<std::size_t>(id)].pos.dist(point), 1e-6);
-      }
-      if (score < best_score) {
-        best_score = score;
-        best = point;
-      }
+      best_score = score;
+      best = point;
     }
   }
   return best;  // the centre when every point is blocked

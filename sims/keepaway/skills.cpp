@@ -19,6 +19,9 @@ Skills::Skills(const Params& params) : params_(params) {
     vel *= s.player_decay;
     run_distance_[n] = covered;
   }
+  const double reach = s.kickable_distance() - kReachSlack;
+  for (std::size_t n = 0; n < reach_run2_.size(); ++n)
+    reach_run2_[n] = (run_distance_[n] + reach) * (run_distance_[n] + reach);
   // Powers of the decays as tables: std::pow in the prediction loops cost more than all
   // the rest of a cycle's behaviours.
   double pp = 1.0, pb = 1.0;
@@ -28,6 +31,7 @@ Skills::Skills(const Params& params) : params_(params) {
     pp *= s.player_decay;
     pb *= s.ball_decay;
   }
+  for (std::size_t n = 1; n < rolls_sum_.size(); ++n) rolls_sum_[n] = rolls_sum_[n - 1] + player_roll_[n];
 }
 
 bool Skills::is_opponent(const View& v, int id) const {
@@ -59,19 +63,31 @@ struct Runner {
 };
 }  // namespace
 
-static int cycles_for(const Runner& r, Vec2 target, double reach,
-                      const std::array<double, 64>& run_distance) {
+static int cycles_for(const Runner& r, Vec2 target, const std::array<double, 64>& reach_run2) {
+  // reach_run2[n]: (metres run in n cycles + reach)^2, so no square root is needed.
   const Vec2 to = target - r.from;
-  const double len = to.norm();
-  const double dist = len - reach;
-  if (dist <= 0.0) return 0;
+  const double len2 = to.norm2();
+  if (len2 <= reach_run2[0]) return 0;
   // More than 7 degrees off the body direction costs a turn (a dot-product test).
-  static const double cos_turn = std::cos(kWhenToTurnDeg * kDegToRad);
-  const int turn = to.dot(r.body) < cos_turn * len ? 1 : 0;
-  const auto it = std::lower_bound(run_distance.begin() + 1, run_distance.end(), dist);
-  const int run = it == run_distance.end() ? static_cast<int>(run_distance.size())
-                                           : static_cast<int>(it - run_distance.begin());
+  static const double cos2_turn = std::pow(std::cos(kWhenToTurnDeg * kDegToRad), 2);
+  const double along = to.dot(r.body);
+  const int turn = along < 0.0 || along * along < cos2_turn * len2 ? 1 : 0;
+  const auto it = std::lower_bound(reach_run2.begin() + 1, reach_run2.end(), len2);
+  const int run = it == reach_run2.end() ? static_cast<int>(reach_run2.size())
+                                         : static_cast<int>(it - reach_run2.begin());
   return turn + run;
+}
+
+double Skills::reach_bound(int n, double excess) const {
+  // A dash changes the velocity by at most dash_acceleration(max_power) and the speed
+  // limit only takes away (a projection onto a disc), so n commands can move a player at
+  // most (that + excess) * sum_{j <= n} roll(j) from where it would roll without them;
+  // within reach of the ball means within max_kick of that. Squared.
+  const ServerParams& s = params_.server;
+  const double r = s.kickable_distance() +
+                   (dash_acceleration(s, s.max_power) + excess) * rolls_sum_[static_cast<std::size_t>(std::min(n, 63))] +
+                   1e-9;
+  return r * r;
 }
 
 Skills::Interception Skills::fastest_to_ball(const View& v, int first, int last) const {
@@ -81,12 +97,11 @@ Skills::Interception Skills::fastest_to_ball(const View& v, int first, int last)
     const Belief& p = v.players[static_cast<std::size_t>(id)];
     runners[static_cast<std::size_t>(id)] = Runner{p.pos + p.vel, Vec2::polar(1.0, p.body_deg)};
   }
-  const double reach = params_.server.kickable_distance() - kReachSlack;
   const double decay = params_.server.ball_decay;
   Vec2 ball = v.ball.pos, vel = v.ball.vel;
   for (int n = 0; n <= kPredictionCycles; ++n) {
     for (int id = first; id < last; ++id) {
-      if (cycles_for(runners[static_cast<std::size_t>(id)], ball, reach, run_distance_) <= n) {
+      if (cycles_for(runners[static_cast<std::size_t>(id)], ball, reach_run2_) <= n) {
         best.player = id;
         best.cycles = n;
         best.point = ball;
@@ -276,6 +291,8 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
   if (v.now - memory.time > 2) memory.point = Vec2{1e9, 1e9};
   memory.time = v.now;
   const BodyState me{v.pos, v.vel, v.body_deg};
+  // Over the speed limit (noise can put us there) a dash may also lose what the limit cuts.
+  const double excess = std::max(0.0, v.vel.norm() - s.player_speed_max);
   int first = -1, best = -1, old = -1;
   double old_gap = 100.0, safest = 10.0;
   Vec2 ball = v.ball.pos, ball_vel = v.ball.vel, prev = v.ball.pos;
@@ -291,14 +308,16 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
     const Vec2 speed = n == 0 ? v.ball.vel : ball - prev;
     const Vec2 rolled = rolled_out(v.pos, v.vel, n);
     if (rolled.dist(ball) / s.player_speed_max > n + max_kick) continue;
-    // Skip the simulation where its result could change nothing below: past the first
-    // point, only a point near the remembered one, or one within 3 cycles of the best or
-    // remembered one, can be chosen.
+    // Skip the simulations whose result could change nothing below: where no n dashes
+    // can bring the player within reach, and past the first point all but a point near
+    // the remembered one or, while the best is not yet safe, one within 3 cycles of the
+    // best or remembered one.
+    if ((v.pos + v.vel * player_roll(n)).dist2(ball) >= reach_bound(n, excess)) continue;
     const bool may_be_old = speed.norm() > 0.6 && ball.dist(memory.point) < std::min(1.0, old_gap);
-    const bool may_be_best = first < 0 || n <= best + 3 || (old >= 0 && n <= old + 3);
+    const bool may_be_best = first < 0 || ((n <= best + 3 || (old >= 0 && n <= old + 3)) && safest > 0.5 * max_kick);
     if (!may_be_old && !may_be_best) continue;
     BodyState sim = me;
-    for (int i = 0; i < n; ++i) predict_move(sim, move_to_in(sim, ball, n - i, 2.5));
+    for (int i = 0; i < n; ++i) simulate_move_to_in(sim, ball, n - i, 2.5);
     const double gap = sim.pos.dist(ball);
     if (gap >= max_kick) continue;
     if (first < 0) first = best = n;
@@ -326,23 +345,48 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
   return move_to_in(me, point, std::max(1, chosen), 2.5);
 }
 
-Command Skills::move_to_in(const BodyState& b, Vec2 target, int cycles, double dist_back) const {
+bool Skills::move_turns(const BodyState& b, Vec2 target, int cycles, double dist_back, Vec2& to) const {
   // [FW] WorldModel::predictCommandToMoveToPos / predictCommandTurnTowards: turn only when
   // the target lies farther than 0.9 (2 beyond 10 m, 3 beyond 20 m) kickable distances
   // from the body line, seen from where the player will have rolled to after
-  // min(cycles, 4) cycles, or behind and farther than dist_back; otherwise dash with the
-  // power that arrives in `cycles` cycles.
-  const ServerParams& s = params_.server;
-  const Vec2 rolled = rolled_out(b.pos, b.vel, cycles);
-  const Vec2 to = target - rolled;
-  const Vec2 body = b.body;
-  const double off_line = std::abs(body.x * to.y - body.y * to.x);
-  const double dist = b.pos.dist(target);
-  const double ratio = dist > 20.0 ? 3.0 : dist > 10.0 ? 2.0 : 0.9;
-  if (off_line > ratio * s.kickable_distance() || (to.norm() > dist_back && to.dot(body) < 0.0)) {
-    return turn_body(b.body_deg, b.vel, to.dir_deg());
-  }
+  // min(cycles, 4) cycles, or behind and farther than dist_back.
+  to = target - rolled_out(b.pos, b.vel, cycles);
+  const double dist2 = b.pos.dist2(target);
+  const double ratio = dist2 > 400.0 ? 3.0 : dist2 > 100.0 ? 2.0 : 0.9;
+  return std::abs(b.body.cross(to)) > ratio * params_.server.kickable_distance() ||
+         (to.norm2() > dist_back * dist_back && to.dot(b.body) < 0.0);
+}
+
+Command Skills::move_to_in(const BodyState& b, Vec2 target, int cycles, double dist_back) const {
+  // Turn as move_turns says, else dash with the power that arrives in `cycles` cycles.
+  Vec2 to;
+  if (move_turns(b, target, cycles, dist_back, to)) return turn_body(b.body_deg, b.vel, to.dir_deg());
   return Command::dash(power_for_dash(b, target, cycles));
+}
+
+void Skills::simulate_move_to_in(BodyState& b, Vec2 target, int cycles, double dist_back) const {
+  // predict_move(b, move_to_in(b, ...)) without the round trip through degrees: a turn
+  // that the moment limit does not cut short leaves the body facing `to` exactly.
+  const ServerParams& s = params_.server;
+  Vec2 to;
+  if (!move_turns(b, target, cycles, dist_back, to)) {
+    b.vel += b.body * dash_acceleration(s, power_for_dash(b, target, cycles));
+    if (b.vel.norm2() > s.player_speed_max * s.player_speed_max) b.vel = b.vel.with_norm(s.player_speed_max);
+    b.pos += b.vel;
+    b.vel *= s.player_decay;
+    return;
+  }
+  const double want = std::atan2(b.body.cross(to), b.body.dot(to)) * kRadToDeg;
+  const double inertia = 1.0 + s.inertia_moment * b.vel.norm();
+  const double moment = std::clamp(want * inertia, s.min_moment, s.max_moment);
+  b.body_deg = norm_deg(b.body_deg + moment / inertia);
+  if (moment == want * inertia && to.norm2() > 0.0) {
+    b.body = to * (1.0 / to.norm());
+  } else {
+    b.body = Vec2::polar(1.0, b.body_deg);
+  }
+  b.pos += b.vel;
+  b.vel *= s.player_decay;
 }
 
 void Skills::predict_move(BodyState& b, const Command& c) const {
@@ -352,7 +396,7 @@ void Skills::predict_move(BodyState& b, const Command& c) const {
     b.body = Vec2::polar(1.0, b.body_deg);
   } else if (c.kind == Command::Kind::dash) {
     b.vel += b.body * dash_acceleration(s, c.power);
-    if (b.vel.norm() > s.player_speed_max) b.vel = b.vel.with_norm(s.player_speed_max);
+    if (b.vel.norm2() > s.player_speed_max * s.player_speed_max) b.vel = b.vel.with_norm(s.player_speed_max);
   }
   b.pos += b.vel;
   b.vel *= s.player_decay;

@@ -67,6 +67,8 @@ class Skills {
   // Move so as to arrive at `target` in `cycles` cycles, turning only when it lies well
   // off the body line (or behind, farther than dist_back).
   Command move_to_in(const BodyState& b, Vec2 target, int cycles, double dist_back) const;
+  // b after move_to_in's command, as predict_move would have it.
+  void simulate_move_to_in(BodyState& b, Vec2 target, int cycles, double dist_back) const;
   // The server's effect of `c` on a player's body, without noise (prediction).
   void predict_move(BodyState& b, const Command& c) const;
   // [UvA] interceptClose: a command that gets the ball within reach in one or two cycles.
@@ -112,10 +114,17 @@ class Skills {
     return pos + vel * player_roll(std::min(cycles, 4));
   }
   Command turn_body(double body_deg, Vec2 vel, double abs_deg) const;
+  // Whether move_to_in turns (towards `to`, which it sets) rather than dashes.
+  bool move_turns(const BodyState& b, Vec2 target, int cycles, double dist_back, Vec2& to) const;
 
   Params params_;
   std::array<double, 64> run_distance_{};  // metres covered in n cycles of dashing from rest
+  std::array<double, 64> reach_run2_{};    // (run_distance_ + reach for arriving)^2
   std::array<double, 64> player_roll_{};
+  std::array<double, 64> rolls_sum_{};  // sum of player_roll_[1..n]
+  // Squared distance from its no-command path beyond which n commands cannot bring a
+  // player within kicking reach.
+  double reach_bound(int n, double excess) const;
   std::array<double, 64> ball_roll_{};  // the same for the ball
 };
 

@@ -32,8 +32,12 @@ struct Vec2 {
   // sqrt rather than std::hypot: glibc's hypot guards against overflow at several times
   // the cost, and nothing here comes near it.
   double norm() const { return std::sqrt(x * x + y * y); }
+  // Squared length and distance: comparisons against a fixed radius need no sqrt.
+  double norm2() const { return x * x + y * y; }
   double dot(Vec2 o) const { return x * o.x + y * o.y; }
+  double cross(Vec2 o) const { return x * o.y - y * o.x; }
   double dist(Vec2 o) const { return (*this - o).norm(); }
+  double dist2(Vec2 o) const { return (*this - o).norm2(); }
   // Direction in degrees, (-180, 180]; 0 for the zero vector.
   double dir_deg() const { return (x == 0.0 && y == 0.0) ? 0.0 : std::atan2(y, x) * kRadToDeg; }
   static Vec2 polar(double r, double deg) {
