@@ -1,6 +1,7 @@
 #include "sims/keepaway/perception.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "sims/keepaway/world.hpp"
@@ -13,6 +14,23 @@ double quantise(double v, double q) { return std::rint(v / q) * q; }
 // The log-distance step of the server's distance quantisation (quantize_step 0.1).
 double log_step(double d) { return std::rint(std::log(d + 1e-10) / 0.1); }
 
+// The server's quantised distances for whole log steps and the unit vectors of whole
+// degrees, computed once: exp and sincos per object per see were a tenth of a cycle.
+struct QuantTables {
+  static constexpr int kSteps = 100;  // log steps -100..100: 4.5e-5 m to 22 km
+  std::array<double, 2 * kSteps + 1> dist{};
+  std::array<Vec2, 361> unit{};  // -180..180 degrees
+  QuantTables() {
+    for (int k = -kSteps; k <= kSteps; ++k)
+      dist[static_cast<std::size_t>(k + kSteps)] = quantise(std::exp(k * 0.1), 0.1);
+    for (int deg = -180; deg <= 180; ++deg) unit[static_cast<std::size_t>(deg + 180)] = Vec2::polar(1.0, deg);
+  }
+};
+const QuantTables& tables() {
+  static const QuantTables t;
+  return t;
+}
+
 // What one see reports about an object, turned back into a global belief, plus the
 // quantisation cell it fell in (log step and the unit vector of the reported direction).
 struct Seen {
@@ -21,16 +39,23 @@ struct Seen {
   Vec2 dir;
 };
 
-Seen observe(const View& self, const Mover& obj, bool with_velocity, double body_deg, bool with_body,
-             long now) {
+// `body` is the unit vector of self.body_deg.
+Seen observe(const View& self, Vec2 body, const Mover& obj, bool with_velocity, double body_deg,
+             bool with_body, long now) {
+  const QuantTables& q = tables();
   const Vec2 rel = obj.pos - self.pos;
   const double d = rel.norm();
   Seen seen;
   seen.step = log_step(d);
   // rcssserver visualsenderplayer.cpp: Quantize(exp(Quantize(log(d + EPS), 0.1)), 0.1).
-  const double dq = quantise(std::exp(seen.step * 0.1), 0.1);
-  const double dir_q = quantise(norm_deg(rel.dir_deg() - self.body_deg), 1.0);
-  seen.dir = Vec2::polar(1.0, self.body_deg + dir_q);
+  const double dq = std::abs(seen.step) <= QuantTables::kSteps
+                        ? q.dist[static_cast<std::size_t>(seen.step + QuantTables::kSteps)]
+                        : quantise(std::exp(seen.step * 0.1), 0.1);
+  // The direction relative to the body, to the degree; the reported one is the body's
+  // turned by that many degrees.
+  const double dir_q = quantise(std::atan2(body.cross(rel), body.dot(rel)) * kRadToDeg, 1.0);
+  const Vec2 turn = q.unit[static_cast<std::size_t>(dir_q + 180.0)];
+  seen.dir = Vec2{body.x * turn.x - body.y * turn.y, body.x * turn.y + body.y * turn.x};
   Belief& b = seen.belief;
   b.time = now;
   b.pos = self.pos + seen.dir * dq;
@@ -172,6 +197,7 @@ bool WorldModel::collided_with_ball(const Params& params) const {
 void WorldModel::see(const World& truth, const Params& params) {
   const long now = view_.now;
   const ServerParams& s = params.server;
+  const Vec2 body = Vec2::polar(1.0, view_.body_deg);
   // The rand values the server announces: its own, as this world's noise scales them.
   const double ball_rand = s.ball_rand * params.noise.movement;
   const double player_rand = s.player_rand * params.noise.movement;
@@ -190,7 +216,7 @@ void WorldModel::see(const World& truth, const Params& params) {
     const Player& p = truth.player(i);
     Belief& slot = view_.players[static_cast<std::size_t>(i)];
     const bool close = p.pos.dist(view_.pos) <= kUnumFarLength;
-    Belief b = fuse(observe(view_, p, close, p.body_deg, close, now), slot);
+    Belief b = fuse(observe(view_, body, p, close, p.body_deg, close, now), slot);
     if (!close) {
       // Beyond unum_far_length the server sends no velocity or body direction: keep the
       // old body estimate and assume the player stands.
@@ -201,7 +227,7 @@ void WorldModel::see(const World& truth, const Params& params) {
       b.vel = b.vel.with_norm(s.player_speed_max);
     slot = b;
   }
-  view_.ball = see_ball(fuse(observe(view_, truth.ball(), true, 0.0, false, now), view_.ball),
+  view_.ball = see_ball(fuse(observe(view_, body, truth.ball(), true, 0.0, false, now), view_.ball),
                         view_.ball.vel, ball_rand, params);
 }
 
