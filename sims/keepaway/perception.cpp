@@ -64,7 +64,9 @@ Seen observe(const View& self, Vec2 body, const Mover& obj, bool with_velocity, 
     const Vec2 e = rel * (1.0 / d);
     const double dist_chng = rv.dot(e);
     const double dir_chng = rv.dot(Vec2{-e.y, e.x}) / d * kRadToDeg;
-    const double dist_chng_q = quantise(dist_chng, 0.02 * dq);
+    // rcssserver QuantizeObservation::calcVel: the relative change to 0.02, times the
+    // reported distance.
+    const double dist_chng_q = dq * quantise(dist_chng / d, 0.02);
     const double dir_chng_q = quantise(dir_chng, 0.1);
     const Vec2 perp_q{-seen.dir.y, seen.dir.x};
     b.vel = self.vel + seen.dir * dist_chng_q + perp_q * (dir_chng_q * kDegToRad * dq);
