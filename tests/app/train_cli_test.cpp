@@ -27,11 +27,13 @@ test_games = 20
 other_fields = []
 )";
 
-// Sarsa on keepaway: 8 generations of 60 learning episodes (about 1.5 simulated hours).
+// Sarsa on keepaway: 16 generations of 60 learning episodes (about 1.6 simulated hours;
+// 8 were too few to clear Random by three standard errors once the keepers controlled
+// passes as the framework's do).
 const char* kTinySarsa = R"([train]
 task = "keepaway"
 algorithm = "sarsa"
-generations = 8
+generations = 16
 [sarsa]
 episodes_per_generation = 60
 [protocol]
