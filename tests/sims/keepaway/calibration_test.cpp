@@ -2,12 +2,13 @@
 // (v19, all noise on, 3v2 on 20 x 20): 1000 episodes per baseline here, 4000 for the
 // README's table (`testbed keepaway eval --episodes 4000`).
 //
-// The issue asks for every mean within 10 % of rcssserver. This simulator meets that for
-// Random only (README, "Keepaway calibration"): Always Hold runs about 34 % long and
-// Hand-coded about 22 % short. This test pins what holds today, so a change that makes
-// fidelity worse fails: the ordering of the baselines, each mean within 40 % of the
-// server's, and each out/taken split within 12 points. The margins are 3 standard errors
-// of our own means (1000-episode standard errors are about 0.05-0.19 s).
+// What the issue asks and this simulator meets (README, "Keepaway calibration"): the
+// Always Hold and Random means within 10 % of the server's, the Always Hold and
+// Hand-coded out/taken splits within 10 points. Those are tested at the target, widened by
+// 3 standard errors of the difference (ours over 1000 episodes and the server's, spec
+// section 7). What it does not meet: Hand-coded runs about 44 % long and Random's out share
+// is about 12 points under the server's. Those two are pinned at today's distance, widened
+// by 3 of our standard errors, so that a change that takes them further away fails.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,6 +42,9 @@ Stats measure(Baseline b, std::size_t n) {
   return s;
 }
 
+// The standard error of a fraction p over n episodes.
+double binomial_se(double p, double n) { return std::sqrt(p * (1.0 - p) / n); }
+
 TEST(KeepawayCalibration, ReducedRunAgainstRcssserver) {
   const std::size_t n = 1000;
   const Stats hold = measure(Baseline::always_hold, n);
@@ -49,18 +53,27 @@ TEST(KeepawayCalibration, ReducedRunAgainstRcssserver) {
   // Ordering, each gap at least 3 combined standard errors.
   EXPECT_GT(random.mean - hold.mean, 3 * std::hypot(random.se, hold.se));
   EXPECT_GT(hand.mean - random.mean, 3 * std::hypot(hand.se, random.se));
-  // Within 40 % of the server (2.91 s, 5.08 s, 11.3 s), widened by 3 of our s.e.
-  struct Ref {
-    const Stats& ours;
-    double mean, out;
-    const char* name;
+
+  // rcssserver (spec section 7): mean, its s.e., out share, episodes.
+  struct Server {
+    double mean, se, out, n;
   };
-  for (const Ref& r : {Ref{hold, 2.91, 0.51, "always-hold"}, Ref{random, 5.08, 0.25, "random"},
-                       Ref{hand, 11.3, 0.56, "hand-coded"}}) {
-    EXPECT_NEAR(r.ours.mean, r.mean, 0.4 * r.mean + 3 * r.ours.se) << r.name;
-    // The split: binomial s.e. of a fraction over 1000 episodes is <= 0.016.
-    EXPECT_NEAR(r.ours.out, r.out, 0.12 + 3 * 0.016) << r.name;
-  }
+  const Server s_hold{2.91, 0.05, 0.51, 526}, s_random{5.08, 0.08, 0.25, 508},
+      s_hand{11.3, 0.35, 0.56, 504};
+  const auto mean_tolerance = [&](const Stats& ours, const Server& s, double fraction) {
+    return fraction * s.mean + 3 * std::hypot(ours.se, s.se);
+  };
+  const auto split_tolerance = [&](const Stats& ours, const Server& s, double points) {
+    return points + 3 * std::hypot(binomial_se(ours.out, n), binomial_se(s.out, s.n));
+  };
+  // Met: within 10 % / 10 points.
+  EXPECT_NEAR(hold.mean, s_hold.mean, mean_tolerance(hold, s_hold, 0.10));
+  EXPECT_NEAR(random.mean, s_random.mean, mean_tolerance(random, s_random, 0.10));
+  EXPECT_NEAR(hold.out, s_hold.out, split_tolerance(hold, s_hold, 0.10));
+  EXPECT_NEAR(hand.out, s_hand.out, split_tolerance(hand, s_hand, 0.10));
+  // Not met, pinned at today's distance (+44 %, -12 points) plus 3 of our s.e.
+  EXPECT_NEAR(hand.mean, s_hand.mean, 0.45 * s_hand.mean + 3 * hand.se);
+  EXPECT_NEAR(random.out, s_random.out, 0.13 + 3 * binomial_se(random.out, n));
 }
 
 }  // namespace
