@@ -36,6 +36,7 @@ add_executable(testbed_tests
   sims/keepaway/episode_test.cpp
   sims/keepaway/perception_test.cpp
   sims/keepaway/referee_test.cpp
+  sims/keepaway/skills_test.cpp
   sims/keepaway/state_vars_test.cpp
   sims/keepaway/trajectory_test.cpp
   sims/keepaway/world_test.cpp)

@@ -41,7 +41,8 @@ Command Behaviours::keeper_with_ball(const View& v, int action) const {
   const auto mates = teammates_by_distance(v, params_);
   const int target = mates[static_cast<std::size_t>(std::min(action, params_.keepers - 1) - 1)];
   // No lead: the target is the receiver's current position (spec section 6).
-  return skills_.kick_to(v, v.players[static_cast<std::size_t>(target)].pos, params_.pass_end_speed);
+  return skills_.kick_to(v, v.players[static_cast<std::size_t>(target)].pos,
+                         params_.pass_end_speed);
 }
 
 Command Behaviours::keeper_without_ball(const View& v, InterceptMemory& memory) const {
@@ -56,12 +57,14 @@ Vec2 Behaviours::get_open_point(const View& v, Vec2 pass_from) const {
   double best_score = 1e300;
   for (int ix = 0; ix < 5; ++ix) {
     for (int iy = 0; iy < 5; ++iy) {
-      const Vec2 point{params_.length * 0.35 * (ix - 2) / 2.0, params_.width * 0.35 * (iy - 2) / 2.0};
+      const Vec2 point{params_.length * 0.35 * (ix - 2) / 2.0,
+                       params_.width * 0.35 * (iy - 2) / 2.0};
       // The score only grows, so a point stops counting once it reaches the best so far;
       // the cone test is left for the points that beat it.
       double score = 0.0;
       for (int id = 0; id < params_.num_players() && score < best_score; ++id) {
-        if (id != v.self) score += 1.0 / std::max(v.players[static_cast<std::size_t>(id)].pos.dist(point), 1e-6);
+        if (id != v.self)
+          score += 1.0 / std::max(v.players[static_cast<std::size_t>(id)].pos.dist(point), 1e-6);
       }
       if (score >= best_score) continue;
       bool blocked = false;
@@ -92,7 +95,8 @@ Command Behaviours::taker(const View& v, InterceptMemory& memory) const {
     const double db = v.players[static_cast<std::size_t>(b)].pos.dist(v.ball.pos);
     return da != db ? da < db : a < b;
   });
-  if (skills_.kickable(v) && order[0] == v.self) return skills_.hold_ball(v, 0.3);  // [FW] holdBall(0.3)
+  if (skills_.kickable(v) && order[0] == v.self)
+    return skills_.hold_ball(v, 0.3);  // [FW] holdBall(0.3)
   // (order[0] is the taker closest to the ball: the framework's "closest teammate".)
   if (params_.takers > 2 && order[0] != v.self && order[1] != v.self) return mark(v, memory);
   // A teammate has it (it is the player closest to the ball, within kicking distance):
@@ -106,7 +110,8 @@ Command Behaviours::taker(const View& v, InterceptMemory& memory) const {
       closest = id;
     }
   }
-  if (closest >= params_.keepers && closest != v.self && closest_dist < params_.server.kickable_distance()) {
+  if (closest >= params_.keepers && closest != v.self &&
+      closest_dist < params_.server.kickable_distance()) {
     return skills_.turn_to_point(v, skills_.ball_after(v, 1));  // [UvA] turnBodyToObject(ball)
   }
   return skills_.intercept(v, memory);
@@ -132,7 +137,8 @@ Command Behaviours::mark(const View& v, InterceptMemory& memory) const {
     int count = 0;
     for (int t = 0; t < params_.takers; ++t) {
       const int id = params_.keepers + t;
-      if (id != v.self && in_cone(v.ball.pos, kp, v.players[static_cast<std::size_t>(id)].pos)) ++count;
+      if (id != v.self && in_cone(v.ball.pos, kp, v.players[static_cast<std::size_t>(id)].pos))
+        ++count;
     }
     const double d = kp.dist(v.pos);
     if (count < fewest || (count == fewest && d < target_dist)) {

@@ -23,7 +23,8 @@ struct QuantTables {
   QuantTables() {
     for (int k = -kSteps; k <= kSteps; ++k)
       dist[static_cast<std::size_t>(k + kSteps)] = quantise(std::exp(k * 0.1), 0.1);
-    for (int deg = -180; deg <= 180; ++deg) unit[static_cast<std::size_t>(deg + 180)] = Vec2::polar(1.0, deg);
+    for (int deg = -180; deg <= 180; ++deg)
+      unit[static_cast<std::size_t>(deg + 180)] = Vec2::polar(1.0, deg);
   }
 };
 const QuantTables& tables() {
@@ -134,7 +135,8 @@ void WorldModel::act(const Command& c, const Params& params) {
   // without noise: what the next body sense is compared with to detect a collision.
   own_vel_ = view_.vel;
   if (c.kind == Command::Kind::dash) {
-    own_vel_ += Vec2::polar(dash_acceleration(s, std::clamp(c.power, s.min_power, s.max_power)), view_.body_deg);
+    own_vel_ += Vec2::polar(dash_acceleration(s, std::clamp(c.power, s.min_power, s.max_power)),
+                            view_.body_deg);
     if (own_vel_.norm() > s.player_speed_max) own_vel_ = own_vel_.with_norm(s.player_speed_max);
   }
   own_vel_ *= s.player_decay;
@@ -144,7 +146,8 @@ void WorldModel::act(const Command& c, const Params& params) {
   const Vec2 rel = view_.ball.pos - view_.pos;
   if (rel.norm() > s.kickable_distance()) return;  // the server will ignore it
   const double power = std::clamp(c.power, 0.0, s.max_power);
-  own_kick_ = Vec2::polar(kick_geometry(s, rel, view_.body_deg).rate * power, view_.body_deg + c.dir_deg);
+  own_kick_ =
+      Vec2::polar(kick_geometry(s, rel, view_.body_deg).rate * power, view_.body_deg + c.dir_deg);
   if (own_kick_.norm() > s.ball_accel_max) own_kick_ = own_kick_.with_norm(s.ball_accel_max);
 }
 
@@ -240,7 +243,8 @@ Belief WorldModel::see_ball(Belief seen, Vec2 predicted_vel, double ball_rand,
   // averaged with the predicted velocity unless they differ by more than noise explains
   // (a kick, a collision);
   const double noise = 2.0 * ball_rand * predicted_vel.norm();
-  if (std::abs(seen.vel.x - predicted_vel.x) <= noise && std::abs(seen.vel.y - predicted_vel.y) <= noise)
+  if (std::abs(seen.vel.x - predicted_vel.x) <= noise &&
+      std::abs(seen.vel.y - predicted_vel.y) <= noise)
     seen.vel = (seen.vel + predicted_vel) * 0.5;
   // zero when an opponent controls it;
   if (opponent_controls_ball(view_, seen.pos, params, true)) {
@@ -262,7 +266,8 @@ void WorldModel::predict(const Params& params) {
   view_.ball.vel *= params.server.ball_decay;
   // [UvA] updateDynamicObjectForNextCycle: unless we kicked it, a ball that ends next to
   // an opponent stops there (he has it).
-  if (!kicked_ && opponent_controls_ball(view_, view_.ball.pos, params, false)) view_.ball.vel = Vec2{};
+  if (!kicked_ && opponent_controls_ball(view_, view_.ball.pos, params, false))
+    view_.ball.vel = Vec2{};
   predict_players(params);
   // Predicted beliefs keep the time of their information, so confidence keeps falling.
 }
@@ -283,7 +288,8 @@ void WorldModel::predict_players(const Params& params) {
   double nearest_dist = 1e300;
   for (int id = 0; id < params.num_players(); ++id) {
     const Belief& b = view_.players[static_cast<std::size_t>(id)];
-    if ((id < params.keepers) == keeper || view_.confidence(b) < kPlayerConfidenceThreshold) continue;
+    if ((id < params.keepers) == keeper || view_.confidence(b) < kPlayerConfidenceThreshold)
+      continue;
     const double d = b.pos.dist(view_.ball.pos);
     if (d < nearest_dist) {
       nearest_dist = d;
@@ -291,7 +297,8 @@ void WorldModel::predict_players(const Params& params) {
     }
   }
   const double ball_vx = mirror * view_.ball.vel.x;
-  const double step = ball_vx > 0.0 ? (ball_vx > 1.0 ? 0.5 : 0.25) : (ball_vx < -1.0 ? -0.5 : -0.25);
+  const double step =
+      ball_vx > 0.0 ? (ball_vx > 1.0 ? 0.5 : 0.25) : (ball_vx < -1.0 ? -0.5 : -0.25);
   for (int id = 0; id < params.num_players(); ++id) {
     Belief& b = view_.players[static_cast<std::size_t>(id)];
     if (id == view_.self || view_.confidence(b) < kPlayerConfidenceThreshold) continue;

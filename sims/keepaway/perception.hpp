@@ -26,12 +26,12 @@ namespace testbed::keepaway {
 
 class World;
 
-inline constexpr double kConfidenceDecay = 0.01;   // per cycle [FW/UvA WorldModel]
+inline constexpr double kConfidenceDecay = 0.01;         // per cycle [FW/UvA WorldModel]
 inline constexpr double kBallConfidenceThreshold = 0.9;  // spec section 3.5
 // [UvA] PlayerSettings player confidence threshold: beliefs below it are too old to use.
 inline constexpr double kPlayerConfidenceThreshold = 0.88;
-inline constexpr double kUnumFarLength = 20.0;     // m, rcssserver unum_far_length
-inline constexpr double kPenaltyX = 52.5 - 16.5;   // m, [RS] half pitch less penalty area
+inline constexpr double kUnumFarLength = 20.0;    // m, rcssserver unum_far_length
+inline constexpr double kPenaltyX = 52.5 - 16.5;  // m, [RS] half pitch less penalty area
 
 struct Belief {
   Vec2 pos, vel;
@@ -88,9 +88,9 @@ class WorldModel {
 
   View view_;
   int see_phase_ = 0;
-  Vec2 own_kick_;  // acceleration our last kick gave the ball, by our own estimate
+  Vec2 own_kick_;        // acceleration our last kick gave the ball, by our own estimate
   bool kicked_ = false;  // our last command was a kick
-  Vec2 own_vel_;   // the velocity our last command should leave us with
+  Vec2 own_vel_;         // the velocity our last command should leave us with
 };
 
 // Fills `view` with the true state.

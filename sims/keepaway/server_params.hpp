@@ -58,7 +58,8 @@ inline KickGeometry kick_geometry(const ServerParams& s, Vec2 ball_rel, double b
   KickGeometry k;
   k.dir_diff = std::abs(norm_deg(ball_rel.dir_deg() - body_deg));
   k.dist_diff = std::max(0.0, ball_rel.norm() - s.player_size - s.ball_size);
-  k.rate = s.kick_power_rate * (1.0 - 0.25 * k.dir_diff / 180.0 - 0.25 * k.dist_diff / s.kickable_margin);
+  k.rate = s.kick_power_rate *
+           (1.0 - 0.25 * k.dir_diff / 180.0 - 0.25 * k.dist_diff / s.kickable_margin);
   return k;
 }
 

@@ -31,7 +31,8 @@ Skills::Skills(const Params& params) : params_(params) {
     pp *= s.player_decay;
     pb *= s.ball_decay;
   }
-  for (std::size_t n = 1; n < rolls_sum_.size(); ++n) rolls_sum_[n] = rolls_sum_[n - 1] + player_roll_[n];
+  for (std::size_t n = 1; n < rolls_sum_.size(); ++n)
+    rolls_sum_[n] = rolls_sum_[n - 1] + player_roll_[n];
 }
 
 bool Skills::is_opponent(const View& v, int id) const {
@@ -85,7 +86,8 @@ double Skills::reach_bound(int n, double excess) const {
   // within reach of the ball means within max_kick of that. Squared.
   const ServerParams& s = params_.server;
   const double r = s.kickable_distance() +
-                   (dash_acceleration(s, s.max_power) + excess) * rolls_sum_[static_cast<std::size_t>(std::min(n, 63))] +
+                   (dash_acceleration(s, s.max_power) + excess) *
+                       rolls_sum_[static_cast<std::size_t>(std::min(n, 63))] +
                    1e-9;
   return r * r;
 }
@@ -192,8 +194,8 @@ std::optional<Command> Skills::collide_with_ball(const View& v) const {
   const Vec2 ball1 = ball_after(v, 1);
   const double touch = s.ball_size + s.player_size;
   const BodyState me{v.pos, v.vel, v.body_deg};
-  for (const Command c : {turn_to_point(v, v.pos + Vec2{1.0, 0.0}),
-                          Command::dash(power_for_dash(me, ball1, 1))}) {
+  for (const Command c :
+       {turn_to_point(v, v.pos + Vec2{1.0, 0.0}), Command::dash(power_for_dash(me, ball1, 1))}) {
     BodyState after = me;
     predict_move(after, c);
     if (after.pos.dist(ball1) < touch) return c;
@@ -314,7 +316,8 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
     // best or remembered one.
     if ((v.pos + v.vel * player_roll(n)).dist2(ball) >= reach_bound(n, excess)) continue;
     const bool may_be_old = speed.norm() > 0.6 && ball.dist(memory.point) < std::min(1.0, old_gap);
-    const bool may_be_best = first < 0 || ((n <= best + 3 || (old >= 0 && n <= old + 3)) && safest > 0.5 * max_kick);
+    const bool may_be_best =
+        first < 0 || ((n <= best + 3 || (old >= 0 && n <= old + 3)) && safest > 0.5 * max_kick);
     if (!may_be_old && !may_be_best) continue;
     BodyState sim = me;
     for (int i = 0; i < n; ++i) simulate_move_to_in(sim, ball, n - i, 2.5);
@@ -345,7 +348,8 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
   return move_to_in(me, point, std::max(1, chosen), 2.5);
 }
 
-bool Skills::move_turns(const BodyState& b, Vec2 target, int cycles, double dist_back, Vec2& to) const {
+bool Skills::move_turns(const BodyState& b, Vec2 target, int cycles, double dist_back,
+                        Vec2& to) const {
   // [FW] WorldModel::predictCommandToMoveToPos / predictCommandTurnTowards: turn only when
   // the target lies farther than 0.9 (2 beyond 10 m, 3 beyond 20 m) kickable distances
   // from the body line, seen from where the player will have rolled to after
@@ -360,7 +364,8 @@ bool Skills::move_turns(const BodyState& b, Vec2 target, int cycles, double dist
 Command Skills::move_to_in(const BodyState& b, Vec2 target, int cycles, double dist_back) const {
   // Turn as move_turns says, else dash with the power that arrives in `cycles` cycles.
   Vec2 to;
-  if (move_turns(b, target, cycles, dist_back, to)) return turn_body(b.body_deg, b.vel, to.dir_deg());
+  if (move_turns(b, target, cycles, dist_back, to))
+    return turn_body(b.body_deg, b.vel, to.dir_deg());
   return Command::dash(power_for_dash(b, target, cycles));
 }
 
@@ -371,7 +376,8 @@ void Skills::simulate_move_to_in(BodyState& b, Vec2 target, int cycles, double d
   Vec2 to;
   if (!move_turns(b, target, cycles, dist_back, to)) {
     b.vel += b.body * dash_acceleration(s, power_for_dash(b, target, cycles));
-    if (b.vel.norm2() > s.player_speed_max * s.player_speed_max) b.vel = b.vel.with_norm(s.player_speed_max);
+    if (b.vel.norm2() > s.player_speed_max * s.player_speed_max)
+      b.vel = b.vel.with_norm(s.player_speed_max);
     b.pos += b.vel;
     b.vel *= s.player_decay;
     return;
@@ -396,7 +402,8 @@ void Skills::predict_move(BodyState& b, const Command& c) const {
     b.body = Vec2::polar(1.0, b.body_deg);
   } else if (c.kind == Command::Kind::dash) {
     b.vel += b.body * dash_acceleration(s, c.power);
-    if (b.vel.norm2() > s.player_speed_max * s.player_speed_max) b.vel = b.vel.with_norm(s.player_speed_max);
+    if (b.vel.norm2() > s.player_speed_max * s.player_speed_max)
+      b.vel = b.vel.with_norm(s.player_speed_max);
   }
   b.pos += b.vel;
   b.vel *= s.player_decay;
@@ -545,7 +552,8 @@ Command Skills::kick_to(const View& v, Vec2 target, double end_speed) const {
   double opponent_dist = 1e300;
   for (int id = 0; id < params_.num_players(); ++id) {
     if (is_opponent(v, id))
-      opponent_dist = std::min(opponent_dist, v.players[static_cast<std::size_t>(id)].pos.dist(v.ball.pos));
+      opponent_dist =
+          std::min(opponent_dist, v.players[static_cast<std::size_t>(id)].pos.dist(v.ball.pos));
   }
   const double needed = rate > 0.0 ? (vel - v.ball.vel).norm() / rate : 1e300;
   // 1.05: the kick cannot be exact anyway; 1.30 when an opponent is within 2 m of the ball.

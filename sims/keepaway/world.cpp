@@ -1,10 +1,10 @@
 #include "sims/keepaway/world.hpp"
 
+#include <box2d/box2d.h>
+
 #include <algorithm>
 #include <cmath>
 #include <mutex>
-
-#include <box2d/box2d.h>
 
 // Box2D 2.4.1 times each phase of every b2World::Step with b2Timer, i.e. gettimeofday:
 // perf put those calls at about 16 % of a whole keepaway cycle (60 % of the Box2D part).
@@ -79,7 +79,8 @@ World::World(const Params& params) : params_(params) {
     def.userData.pointer = static_cast<uintptr_t>(i);
     b2Body* body = world_->CreateBody(&def);
     b2CircleShape circle;
-    circle.m_radius = static_cast<float>(i < n ? params.server.player_size : params.server.ball_size);
+    circle.m_radius =
+        static_cast<float>(i < n ? params.server.player_size : params.server.ball_size);
     b2FixtureDef fixture;
     fixture.shape = &circle;
     fixture.density = 1.0f;
@@ -96,7 +97,8 @@ World::World(const Params& params) : params_(params) {
 World::~World() = default;
 
 Mover& World::mover(int index) {
-  return index < num_players() ? static_cast<Mover&>(players_[static_cast<std::size_t>(index)]) : ball_;
+  return index < num_players() ? static_cast<Mover&>(players_[static_cast<std::size_t>(index)])
+                               : ball_;
 }
 
 void World::sync_body(int index) {
@@ -144,7 +146,8 @@ void World::turn(int id, double moment_deg, Rng& rng) {
   const double moment = std::clamp(moment_deg, s.min_moment, s.max_moment);
   const double r = s.player_rand * params_.noise.turn;
   const double noise = r > 0.0 ? rng.uniform(-r, r) : 0.0;
-  p.body_deg = norm_deg(p.body_deg + (1.0 + noise) * moment / (1.0 + s.inertia_moment * p.vel.norm()));
+  p.body_deg =
+      norm_deg(p.body_deg + (1.0 + noise) * moment / (1.0 + s.inertia_moment * p.vel.norm()));
 }
 
 bool World::kick(int id, double power, double dir_deg, Rng& rng) {
@@ -197,7 +200,8 @@ void World::integrate() {
   }
   // Zero damping, no gravity, sensors only: each substep is exactly x += h v.
   for (int k = 0; k < kSubsteps; ++k) world_->Step(static_cast<float>(kCycleS / kSubsteps), 1, 1);
-  for (int i = 0; i <= n; ++i) mover(i).pos = from_b2(bodies_[static_cast<std::size_t>(i)]->GetPosition());
+  for (int i = 0; i <= n; ++i)
+    mover(i).pos = from_b2(bodies_[static_cast<std::size_t>(i)]->GetPosition());
 }
 
 void World::gather_candidates(bool from_contacts) {
@@ -280,7 +284,8 @@ void World::resolve_overlaps() {
 void World::step(Rng& rng) {
   const ServerParams& s = params_.server;
   const double move_scale = params_.noise.movement;
-  for (Player& p : players_) move(p, s.player_accel_max, s.player_speed_max, s.player_rand * move_scale, rng);
+  for (Player& p : players_)
+    move(p, s.player_accel_max, s.player_speed_max, s.player_rand * move_scale, rng);
   move(ball_, s.ball_accel_max, s.ball_speed_max, s.ball_rand * move_scale, rng);
   integrate();
   resolve_overlaps();

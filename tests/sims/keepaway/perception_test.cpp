@@ -23,7 +23,8 @@ TEST(KeepawayPerception, DistancesAreQuantisedAsTheServerDoes) {
 class PerceptionWorld : public ::testing::Test {
  protected:
   PerceptionWorld() : world_(params_) {
-    for (int i = 0; i < world_.num_players(); ++i) world_.place_player(i, {-8.0 + 3.0 * i, 2.0 * i - 4.0}, 10.0 * i);
+    for (int i = 0; i < world_.num_players(); ++i)
+      world_.place_player(i, {-8.0 + 3.0 * i, 2.0 * i - 4.0}, 10.0 * i);
     world_.place_ball({1.0, 1.0}, {0.5, -0.2});
   }
   Params params_;
@@ -81,6 +82,64 @@ TEST_F(PerceptionWorld, OwnKickIsPredictedOnCyclesWithoutASee) {
   m.sense(w, 2, params_);  // (2 + 0) % 3 = 2: no see, so a prediction with our kick
   EXPECT_EQ(m.view().ball.time, 1);
   EXPECT_GT(m.view().ball.vel.x, 0.5);  // 50 x 0.027 x (efficiency about 0.9)
+}
+
+TEST(KeepawayPerceptionRules, ABallAtAnOpponentsFeetIsSeenStanding) {
+  // [UvA] calculateStateBall: the see's velocity is dropped when an opponent can kick the
+  // ball and we cannot; with the opponent away the see's (quantised) velocity stands.
+  const Params params;
+  for (const double taker_x : {5.5, 0.0}) {
+    World w(params);
+    for (int i = 0; i < w.num_players(); ++i) w.place_player(i, {-8.0 + 3.0 * i, 8.0}, 0.0);
+    w.place_player(0, {0.0, 0.0}, 0.0);
+    w.place_player(3, {taker_x, taker_x == 0.0 ? -6.0 : 0.5}, 0.0);  // taker 3
+    w.place_ball({5.0, 0.0}, {1.0, 0.0});
+    WorldModel m;
+    m.reset(0, 0);
+    m.sense(w, 0, params);  // a see
+    ASSERT_EQ(m.view().ball.time, 0);
+    if (taker_x == 5.5) {
+      EXPECT_EQ(m.view().ball.vel, Vec2{}) << "taker next to the ball";
+    } else {
+      EXPECT_NEAR(m.view().ball.vel.x, 1.0, 0.1) << "taker far from the ball";
+    }
+  }
+}
+
+TEST(KeepawayPerceptionRules, RunningIntoTheBallShowsInTheBodySense) {
+  // Keeper 0 dashes along +x into a ball rolling towards it; the server bounces both at
+  // -0.1 (noiseless world, so the bounce cycle repeats). On the next cycle without a see
+  // the world model must not believe the ball still runs through the player.
+  const Params params = Params{}.noiseless();
+  const auto setup = [](World& w) {
+    for (int i = 0; i < w.num_players(); ++i) w.place_player(i, {-8.0 + 3.0 * i, 8.0}, 0.0);
+    w.place_player(0, {-5.0, 0.0}, 0.0);
+    w.place_ball({-2.0, 0.0}, {-0.3, 0.0});
+  };
+  World probe(params);
+  setup(probe);
+  Rng rng(0);
+  long bounce = -1;
+  for (long c = 1; c < 10 && bounce < 0; ++c) {
+    probe.dash(0, 100.0);
+    probe.step(rng);
+    if (probe.ball().vel.x > 0.0) bounce = c;
+  }
+  ASSERT_GT(bounce, 0);
+  World w(params);
+  setup(w);
+  WorldModel m;
+  m.reset(0, static_cast<int>(((2 - bounce) % 3 + 3) % 3));  // no see at cycle `bounce`
+  for (long c = 0; c < bounce; ++c) {
+    m.sense(w, c, params);
+    m.act(Command::dash(100.0), params);
+    w.dash(0, 100.0);
+    w.step(rng);
+  }
+  m.sense(w, bounce, params);
+  ASSERT_LT(m.view().ball.time, bounce);                            // a prediction, not a see
+  EXPECT_GT(m.view().ball.vel.x, 0.0);                              // bounced back, as in the world
+  EXPECT_NEAR(m.view().ball.pos.dist(w.player(0).pos), 0.2, 1e-9);  // [UvA] updateBallForCollision
 }
 
 }  // namespace
