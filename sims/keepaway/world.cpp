@@ -7,12 +7,12 @@
 #include <mutex>
 
 // Box2D 2.4.1 times each phase of every b2World::Step with b2Timer, i.e. gettimeofday:
-// perf put those calls at about 16 % of a whole keepaway cycle (60 % of the Box2D part).
+// perf put those calls at about 16 % of a whole keepaway cycle (73 % of the Box2D part).
 // The package cannot switch the profiler off; defining its three members here, in the
 // executable, takes precedence over the shared library's (which calls them through the
 // PLT), as specs/platform.md "timer overhead" describes. b2World::GetProfile() then
-// reports zeros; nothing here reads it. The physics is unchanged (the tests' episodes
-// and the benchmark's checksums are identical with and without).
+// reports zeros; nothing here reads it. The physics is unchanged (episodes are
+// byte-identical with and without).
 b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {}
 void b2Timer::Reset() {}
 float b2Timer::GetMilliseconds() const { return 0.0f; }
