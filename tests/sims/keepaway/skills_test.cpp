@@ -29,34 +29,33 @@ TEST(KeepawaySkills, PassSpeedIsTheGeometricSeriesCutToWholeCycles) {
   // 10 m at end speed 1.2: ln(10 (1/0.94 - 1) / 1.2 + 1) / ln(1/0.94) = 6.89 -> 7 terms,
   // so 1.2 / 0.94^7 = 1.851 m/cycle (the continuous 1.2 + 10 x 0.06 would be 1.8).
   EXPECT_NEAR(skills.kick_speed_to_travel(10.0, 1.2), 1.2 / std::pow(0.94, 7), 1e-12);
-  // 3 m: 2.30 -> 2 terms.
+  // 3 m: 2.39 -> 2 terms.
   EXPECT_NEAR(skills.kick_speed_to_travel(3.0, 1.2), 1.2 / std::pow(0.94, 2), 1e-12);
   // End speed 0: the infinite series, d (1 - decay).
   EXPECT_NEAR(skills.kick_speed_to_travel(10.0, 0.0), 10.0 * 0.06, 1e-12);
 }
 
-TEST(KeepawaySkills, InterceptCloseDashesOnceWhenAnOpponentIsNear) {
+TEST(KeepawaySkills, InterceptCloseTurnsToTheHeadingUnlessAnOpponentIsNear) {
+  // Facing +y with the ball at (0.6, 0.3): a dash of 50 along the body brings it within
+  // reach, and so does turning on the spot. With nobody within 3 m the framework turns to
+  // its desired heading, 0 degrees (at rest the moment is the angle itself); with a
+  // taker 2.7 m away it dashes.
   const Params params;
   const Skills skills{params};
-  View v = view_with_ball({1.5, 0.0});
-  v.players[3].pos = {2.5, 1.0};  // a taker 2.7 m away: under interceptClose's 3 m
-  const std::optional<Command> c = skills.intercept_close(v);
-  ASSERT_TRUE(c.has_value());
-  ASSERT_EQ(c->kind, Command::Kind::dash);
-  BodyState me{v.pos, v.vel, v.body_deg};
-  skills.predict_move(me, *c);
-  EXPECT_LT(me.pos.dist(v.ball.pos), 0.95 * params.server.kickable_distance());
-}
+  View v = view_with_ball({0.6, 0.3}, 90.0);
+  const std::optional<Command> alone = skills.intercept_close(v);
+  ASSERT_TRUE(alone.has_value());
+  ASSERT_EQ(alone->kind, Command::Kind::turn);
+  EXPECT_NEAR(alone->moment, -90.0, 1e-9);
 
-TEST(KeepawaySkills, InterceptCloseTurnsToTheDesiredHeadingWhenNobodyIsNear) {
-  // The ball sits within reach whatever the player does; facing +y, no opponent within
-  // 3 m: the framework turns towards its desired heading, 0 degrees.
-  const Skills skills{Params{}};
-  const View v = view_with_ball({0.6, 0.0}, 90.0);
-  const std::optional<Command> c = skills.intercept_close(v);
-  ASSERT_TRUE(c.has_value());
-  ASSERT_EQ(c->kind, Command::Kind::turn);
-  EXPECT_NEAR(c->moment, -90.0, 1e-9);  // at rest the moment is the angle itself
+  v.players[3].pos = {2.5, 1.0};
+  const std::optional<Command> pressed = skills.intercept_close(v);
+  ASSERT_TRUE(pressed.has_value());
+  ASSERT_EQ(pressed->kind, Command::Kind::dash);
+  EXPECT_NEAR(pressed->power, 0.3 / 0.006, 1e-9);
+  BodyState me{v.pos, v.vel, v.body_deg};
+  skills.predict_move(me, *pressed);
+  EXPECT_LT(me.pos.dist(v.ball.pos), 0.95 * params.server.kickable_distance());
 }
 
 TEST(KeepawaySkills, InterceptCloseGivesNothingForAFarBall) {
