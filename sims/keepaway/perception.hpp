@@ -1,20 +1,26 @@
 #pragma once
 // What each player believes about the world (spec section 3.5). In `full` perception a
-// player's view is the true state every cycle. In `noisy` perception every player keeps a
+// player's view is the true state every cycle, read by the world model's rule that a
+// ball at an opponent's feet stands still. In `noisy` perception every player keeps a
 // world model in the style of the framework's (UvA Trilearn) agents:
+//  - every cycle begins with a prediction ([UvA] updateAgentAndBallAfterSense): the
+//    server's decays, our own kick, a ball next to an opponent stopped, a bounce off our
+//    own body read from the body sense; teammates roll out, opponents move as UvA moves
+//    them;
 //  - visual information arrives every 150 ms (on 2 cycles out of 3, with a per-player
 //    phase), 360 degrees wide, quantised as the server quantises it: distances as
-//    round_0.1(exp(round_0.1(ln d))), directions to 1 degree, the radial and angular
-//    velocity components to 0.02 d and 0.1 degree/cycle, body directions to 1 degree;
-//    velocities and body directions only within unum_far_length (20 m) for players;
-//  - between sees, beliefs are predicted forward with the server's decays;
+//    round_0.1(exp(round_0.1(ln d))), directions to 1 degree, the relative distance
+//    change to 0.02 (times the reported distance) and the angular one to 0.1
+//    degree/cycle, body directions to 1 degree; velocities and body directions only
+//    within unum_far_length (20 m) for players; the ball's velocity is then read as
+//    [UvA] calculateStateBall reads it;
 //  - teammates' say messages (their ball and nearest-taker beliefs) are heard a cycle
 //    later, at most one per cycle (hear capacity 1), and replace older beliefs;
 //  - confidence in a belief falls by 0.01 per cycle since its information was current;
 //    below 0.9 for the ball the player searches for it.
 // Simplifications, documented in the README: a player knows its own position, velocity
-// and body direction exactly (the server's body sense plus flag-based self-localisation
-// are accurate to a few centimetres), and it always knows which player it sees.
+// and body direction exactly, always knows which player it sees and always gets the
+// ball's velocity.
 #include <array>
 
 #include "core/rng.hpp"
