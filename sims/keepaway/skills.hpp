@@ -116,16 +116,16 @@ class Skills {
   Command turn_body(double body_deg, Vec2 vel, double abs_deg) const;
   // Whether move_to_in turns (towards `to`, which it sets) rather than dashes.
   bool move_turns(const BodyState& b, Vec2 target, int cycles, double dist_back, Vec2& to) const;
+  // Squared distance from its no-command path beyond which n commands cannot bring a
+  // player within kicking reach (`excess`: its speed over the limit).
+  double reach_bound(int n, double excess) const;
 
   Params params_;
   std::array<double, 64> run_distance_{};  // metres covered in n cycles of dashing from rest
   std::array<double, 64> reach_run2_{};    // (run_distance_ + reach for arriving)^2
   std::array<double, 64> player_roll_{};
-  std::array<double, 64> rolls_sum_{};  // sum of player_roll_[1..n]
-  // Squared distance from its no-command path beyond which n commands cannot bring a
-  // player within kicking reach.
-  double reach_bound(int n, double excess) const;
   std::array<double, 64> ball_roll_{};  // the same for the ball
+  std::array<double, 64> rolls_sum_{};  // sum of player_roll_[1..n]
 };
 
 }  // namespace testbed::keepaway
