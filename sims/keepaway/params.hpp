@@ -44,6 +44,8 @@ struct Params {
   long max_cycles = 36000;
 
   int num_players() const { return keepers + takers; }
+  // Players a and b play for different teams (keepers are 0 .. keepers - 1).
+  bool opponents(int a, int b) const { return (a < keepers) != (b < keepers); }
   int num_state_vars() const { return 4 * keepers + 2 * takers - 3; }
   int num_end_state_vars() const { return 2 * keepers - 1; }
 

@@ -92,8 +92,8 @@ bool opponent_controls_ball(const View& v, Vec2 ball, const Params& params, bool
   if (unless_mine && v.pos.dist(ball) <= reach) return false;
   for (int id = 0; id < params.num_players(); ++id) {
     const Belief& o = v.players[static_cast<std::size_t>(id)];
-    if ((id < params.keepers) != (v.self < params.keepers) &&
-        v.confidence(o) >= kPlayerConfidenceThreshold && o.pos.dist(ball) < reach)
+    if (params.opponents(v.self, id) && v.confidence(o) >= kPlayerConfidenceThreshold &&
+        o.pos.dist(ball) < reach)
       return true;
   }
   return false;
@@ -288,7 +288,7 @@ void WorldModel::predict_players(const Params& params) {
   double nearest_dist = 1e300;
   for (int id = 0; id < params.num_players(); ++id) {
     const Belief& b = view_.players[static_cast<std::size_t>(id)];
-    if ((id < params.keepers) == keeper || view_.confidence(b) < kPlayerConfidenceThreshold)
+    if (!params.opponents(view_.self, id) || view_.confidence(b) < kPlayerConfidenceThreshold)
       continue;
     const double d = b.pos.dist(view_.ball.pos);
     if (d < nearest_dist) {
@@ -302,7 +302,7 @@ void WorldModel::predict_players(const Params& params) {
   for (int id = 0; id < params.num_players(); ++id) {
     Belief& b = view_.players[static_cast<std::size_t>(id)];
     if (id == view_.self || view_.confidence(b) < kPlayerConfidenceThreshold) continue;
-    if ((id < params.keepers) == keeper) {
+    if (!params.opponents(view_.self, id)) {
       if (id == first_mate) continue;
       b.pos += b.vel;
     } else if (id == nearest) {

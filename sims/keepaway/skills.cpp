@@ -35,9 +35,7 @@ Skills::Skills(const Params& params) : params_(params) {
     rolls_sum_[n] = rolls_sum_[n - 1] + player_roll_[n];
 }
 
-bool Skills::is_opponent(const View& v, int id) const {
-  return (v.self < params_.keepers) != (id < params_.keepers);
-}
+bool Skills::is_opponent(const View& v, int id) const { return params_.opponents(v.self, id); }
 
 Vec2 Skills::opponent_goal(const View& v) const {
   constexpr double kHalfPitch = 52.5;  // [RS] pitch_length 105
@@ -163,16 +161,21 @@ Command Skills::move_to(const View& v, Vec2 target) const {
   return Command::dash(power_for_dash(me, v.pos, 1));
 }
 
-double Skills::nearest_opponent_distance(const View& v) const {
-  // [UvA] getClosestInSetTo(OBJECT_SET_OPPONENTS, agent, ..., PlayerConfThr): opponents
+Skills::Nearest Skills::nearest_opponent(const View& v, Vec2 p, bool believed_only) const {
+  // [UvA] getClosestInSetTo(OBJECT_SET_OPPONENTS, ...); with believed_only, opponents
   // believed with less than the player confidence threshold do not count.
-  double nearest = 1e300;
+  Nearest n;
   for (int id = 0; id < params_.num_players(); ++id) {
     const Belief& b = v.players[static_cast<std::size_t>(id)];
-    if (is_opponent(v, id) && v.confidence(b) >= kPlayerConfidenceThreshold)
-      nearest = std::min(nearest, b.pos.dist(v.pos));
+    if (!is_opponent(v, id) || (believed_only && v.confidence(b) < kPlayerConfidenceThreshold))
+      continue;
+    const double d = b.pos.dist(p);
+    if (d < n.dist) {
+      n.dist = d;
+      n.id = id;
+    }
   }
-  return nearest;
+  return n;
 }
 
 double Skills::power_for_dash(const BodyState& b, Vec2 target, int cycles) const {
@@ -252,7 +255,7 @@ std::optional<Command> Skills::intercept_close(const View& v) const {
   constexpr double kAngleThreshold = 25.0;
   const double desired = v.pos.x > kPenaltyX - 5.0 ? (opponent_goal(v) - v.pos).dir_deg() : 0.0;
   const std::optional<Command> dash = one_dash_intercept(v);
-  if (dash && nearest_opponent_distance(v) < 3.0) return dash;
+  if (dash && nearest_opponent(v, v.pos, true).dist < 3.0) return dash;
 
   // A turn towards the desired heading, and a second one: acceptable if the ball stays
   // well within reach, taken at once if the heading is then within 25 degrees of it.
@@ -438,20 +441,10 @@ Command Skills::accelerate_ball_to(const View& v, Vec2 vel) const {
 
 Command Skills::hold_ball(const View& v, double margin_fraction) const {
   const ServerParams& s = params_.server;
-  // The opponent nearest the ball.
-  int opp = -1;
-  double opp_dist = 1e300;
-  for (int id = 0; id < params_.num_players(); ++id) {
-    if (!is_opponent(v, id)) continue;
-    const double d = v.players[static_cast<std::size_t>(id)].pos.dist(v.ball.pos);
-    if (d < opp_dist) {
-      opp_dist = d;
-      opp = id;
-    }
-  }
+  const Nearest opp = nearest_opponent(v, v.ball.pos, false);
   double angle = v.body_deg;
-  if (opp >= 0 && opp_dist < kHoldOpponentRadius) {
-    const Belief& o = v.players[static_cast<std::size_t>(opp)];
+  if (opp.id >= 0 && opp.dist < kHoldOpponentRadius) {
+    const Belief& o = v.players[static_cast<std::size_t>(opp.id)];
     // From the opponent through us, turned 45 degrees away from where it is heading.
     angle = (v.pos - o.pos).dir_deg();
     angle += norm_deg(angle - o.body_deg) >= 0.0 ? 45.0 : -45.0;
@@ -549,12 +542,7 @@ Command Skills::kick_to(const View& v, Vec2 target, double end_speed) const {
     if (rate > kWhenToKick * s.kick_power_rate) return freeze_ball(v);
     return kick_ball_to_spot(v, v.body_deg, kCloseKickRatio);
   }
-  double opponent_dist = 1e300;
-  for (int id = 0; id < params_.num_players(); ++id) {
-    if (is_opponent(v, id))
-      opponent_dist =
-          std::min(opponent_dist, v.players[static_cast<std::size_t>(id)].pos.dist(v.ball.pos));
-  }
+  const double opponent_dist = nearest_opponent(v, v.ball.pos, false).dist;
   const double needed = rate > 0.0 ? (vel - v.ball.vel).norm() / rate : 1e300;
   // 1.05: the kick cannot be exact anyway; 1.30 when an opponent is within 2 m of the ball.
   if (needed <= 1.05 * s.max_power || (opponent_dist < 2.0 && needed <= 1.30 * s.max_power))

@@ -97,7 +97,13 @@ class Skills {
   // keepaway region shares: keepers play from the left (+x), takers from the right.
   Vec2 opponent_goal(const View& v) const;
   Command accelerate_ball_to(const View& v, Vec2 vel) const;
-  double nearest_opponent_distance(const View& v) const;
+  struct Nearest {
+    int id = -1;
+    double dist = 1e300;
+  };
+  // The opponent of v's player nearest to p (with believed_only, among those believed
+  // with player confidence).
+  Nearest nearest_opponent(const View& v, Vec2 p, bool believed_only) const;
   // Dash power that covers the distance to `target` along the body in `cycles` cycles.
   double power_for_dash(const BodyState& b, Vec2 target, int cycles) const;
   std::optional<Command> collide_with_ball(const View& v) const;
