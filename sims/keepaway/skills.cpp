@@ -292,7 +292,6 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
   // first reachable point, or a safer or the remembered one close to it.
   const ServerParams& s = params_.server;
   const double max_kick = s.kickable_distance();
-  const std::optional<Command> close = intercept_close(v);
   if (v.now - memory.time > 2) memory.point = Vec2{1e9, 1e9};
   memory.time = v.now;
   const BodyState me{v.pos, v.vel, v.body_deg};
@@ -343,7 +342,11 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
       (old >= 0 && !(best > old + 2)) ? old : (first >= 0 ? first : kPredictionCycles);
   const Vec2 point = ball_after(v, chosen);
   memory.point = point;
-  if (chosen < 3 && close) return *close;
+  // The close intercept only matters for a point under 3 cycles away (the framework
+  // computes it first; it depends on the view alone).
+  if (chosen < 3) {
+    if (const std::optional<Command> close = intercept_close(v)) return *close;
+  }
   const Vec2 rolled = rolled_out(v.pos, v.vel, chosen);
   // Already where the ball will be: do not move; [FW] intercept then turns to the point
   // 1 m up the x axis from the player.
