@@ -22,18 +22,15 @@ bool in_cone(Vec2 from, Vec2 to, Vec2 who) {
 }  // namespace
 
 bool Behaviours::state_computable(const View& v) const {
-  int closest = -1;
-  double best = 1e300;
+  // [FW] keeperStateVars -> sortClosestTo: every keeper and taker believed with player
+  // confidence (the keeper nearest the ball, from whose place the state is seen, then
+  // always exists: at worst it is the viewer).
   for (int id = 0; id < params_.num_players(); ++id) {
-    const Belief& b = v.players[static_cast<std::size_t>(id)];
-    if (id != v.self && v.confidence(b) < kPlayerConfidenceThreshold) return false;
-    const double d = b.pos.dist(v.ball.pos);
-    if (d < best) {
-      best = d;
-      closest = id;
-    }
+    if (id != v.self &&
+        v.confidence(v.players[static_cast<std::size_t>(id)]) < kPlayerConfidenceThreshold)
+      return false;
   }
-  return closest >= 0 && closest < params_.keepers;
+  return true;
 }
 
 Command Behaviours::keeper_with_ball(const View& v, int action) const {

@@ -53,7 +53,11 @@ void KeepawayEpisode::reset(std::span<const double> start, Rng rng) {
   place_start();
   referee_.reset();
   for (int i = 0; i < params_.num_players(); ++i) {
-    models_[static_cast<std::size_t>(i)].reset(i, static_cast<int>(rng_.below(3)));
+    // Each player's tick phase (one in four is the late one) and where in the server's
+    // 300 ms window the episode starts, in one draw.
+    const auto draw = static_cast<int>(rng_.below(12));
+    models_[static_cast<std::size_t>(i)].reset(i, SeeSchedule{draw % 3, draw / 3 == 0},
+                                               Rng(rng_.next()));
   }
   for (Message& m : said_) m = Message{};
   for (InterceptMemory& m : intercepts_) m = InterceptMemory{};
@@ -171,9 +175,19 @@ void KeepawayEpisode::advance() {
 void KeepawayEpisode::finish_cycle() {
   kickers_.clear();
   const bool noisy = params_.noise.perception == Perception::noisy;
+  if (noisy) {
+    for (int i = 0; i < params_.num_players(); ++i) {
+      WorldModel& m = models_[static_cast<std::size_t>(i)];
+      m.act(commands_[static_cast<std::size_t>(i)], params_);
+      if (i < params_.keepers) said_[static_cast<std::size_t>(i)] = m.say(params_);
+    }
+    // Sees that come after the decisions show the world before the commands act.
+    for (WorldModel& m : models_) {
+      if (m.late_see_due()) m.late_see(world_, params_);
+    }
+  }
   for (int i = 0; i < params_.num_players(); ++i) {
     const Command& c = commands_[static_cast<std::size_t>(i)];
-    if (noisy) models_[static_cast<std::size_t>(i)].act(c, params_);
     switch (c.kind) {
       case Command::Kind::dash: world_.dash(i, c.power); break;
       case Command::Kind::turn: world_.turn(i, c.moment, rng_); break;
@@ -189,11 +203,6 @@ void KeepawayEpisode::finish_cycle() {
   if (end_ == EndCause::none && params_.max_cycles > 0 && cycle_ >= params_.max_cycles) end_ = EndCause::limit;
   if (recording_ != nullptr) record_frame();
   pass_from_ = pass_to_ = -1;
-  if (noisy) {
-    for (int k = 0; k < params_.keepers; ++k) {
-      said_[static_cast<std::size_t>(k)] = models_[static_cast<std::size_t>(k)].say(params_);
-    }
-  }
   perceived_ = false;
 }
 

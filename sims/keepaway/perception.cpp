@@ -32,34 +32,26 @@ const QuantTables& tables() {
   return t;
 }
 
-// What one see reports about an object, turned back into a global belief, plus the
-// quantisation cell it fell in (log step and the unit vector of the reported direction).
-struct Seen {
-  Belief belief;
-  double step = 0.0;
-  Vec2 dir;
-};
-
-// `body` is the unit vector of self.body_deg.
-Seen observe(const View& self, Vec2 body, const Mover& obj, bool with_velocity, double body_deg,
-             bool with_body, long now) {
+// What one see reports about an object, turned back into a global belief. `body` is the
+// unit vector of self.body_deg.
+Belief observe(const View& self, Vec2 body, const Mover& obj, bool with_velocity, double body_deg,
+               bool with_body, long now) {
   const QuantTables& q = tables();
   const Vec2 rel = obj.pos - self.pos;
   const double d = rel.norm();
-  Seen seen;
-  seen.step = log_step(d);
+  const double step = log_step(d);
   // rcssserver visualsenderplayer.cpp: Quantize(exp(Quantize(log(d + EPS), 0.1)), 0.1).
-  const double dq = std::abs(seen.step) <= QuantTables::kSteps
-                        ? q.dist[static_cast<std::size_t>(seen.step + QuantTables::kSteps)]
-                        : quantise(std::exp(seen.step * 0.1), 0.1);
+  const double dq = std::abs(step) <= QuantTables::kSteps
+                        ? q.dist[static_cast<std::size_t>(step + QuantTables::kSteps)]
+                        : quantise(std::exp(step * 0.1), 0.1);
   // The direction relative to the body, to the degree; the reported one is the body's
   // turned by that many degrees.
   const double dir_q = quantise(std::atan2(body.cross(rel), body.dot(rel)) * kRadToDeg, 1.0);
   const Vec2 turn = q.unit[static_cast<std::size_t>(dir_q + 180.0)];
-  seen.dir = Vec2{body.x * turn.x - body.y * turn.y, body.x * turn.y + body.y * turn.x};
-  Belief& b = seen.belief;
+  const Vec2 dir{body.x * turn.x - body.y * turn.y, body.x * turn.y + body.y * turn.x};
+  Belief b;
   b.time = now;
-  b.pos = self.pos + seen.dir * dq;
+  b.pos = self.pos + dir * dq;
   if (with_velocity && d > 0.0) {
     const Vec2 rv = obj.vel - self.vel;
     const Vec2 e = rel * (1.0 / d);
@@ -69,22 +61,13 @@ Seen observe(const View& self, Vec2 body, const Mover& obj, bool with_velocity, 
     // reported distance.
     const double dist_chng_q = dq * quantise(dist_chng / d, 0.02);
     const double dir_chng_q = quantise(dir_chng, 0.1);
-    const Vec2 perp_q{-seen.dir.y, seen.dir.x};
-    b.vel = self.vel + seen.dir * dist_chng_q + perp_q * (dir_chng_q * kDegToRad * dq);
+    const Vec2 perp_q{-dir.y, dir.x};
+    b.vel = self.vel + dir * dist_chng_q + perp_q * (dir_chng_q * kDegToRad * dq);
   }
   if (with_body) b.body_deg = quantise(norm_deg(body_deg), 1.0);
-  return seen;
+  return b;
 }
 
-// True when `p` falls in the cell `seen` reports: the same log-distance step and within
-// half a degree of the reported direction (tested without atan2).
-bool in_cell(const View& self, const Seen& seen, Vec2 p) {
-  static const double sin_half_degree = std::sin(0.5 * kDegToRad);
-  const Vec2 r = p - self.pos;
-  const double len = r.norm();
-  return log_step(len) == seen.step && r.dot(seen.dir) > 0.0 &&
-         std::abs(seen.dir.x * r.y - seen.dir.y * r.x) <= sin_half_degree * len;
-}
 }  // namespace
 
 bool opponent_controls_ball(const View& v, Vec2 ball, const Params& params, bool unless_mine) {
@@ -120,13 +103,16 @@ void true_view(const World& truth, int self, long cycle, View& view) {
   }
 }
 
-void WorldModel::reset(int self, int see_phase) {
+void WorldModel::reset(int self, SeeSchedule schedule, Rng rng) {
   view_ = View{};
   view_.self = self;
-  see_phase_ = see_phase;
+  schedule_ = schedule;
+  rng_ = rng;
   own_kick_ = Vec2{};
   kicked_ = false;
   own_vel_ = Vec2{};
+  turned_deg_ = 0.0;
+  body_known_ = false;
 }
 
 void WorldModel::act(const Command& c, const Params& params) {
@@ -140,6 +126,11 @@ void WorldModel::act(const Command& c, const Params& params) {
     if (own_vel_.norm() > s.player_speed_max) own_vel_ = own_vel_.with_norm(s.player_speed_max);
   }
   own_vel_ *= s.player_decay;
+  // [UvA] predictStateAfterTurn: the turn as commanded, without the server's turn noise
+  // (the body sense does not report the body direction; only the next see corrects it).
+  turned_deg_ = c.kind == Command::Kind::turn ? std::clamp(c.moment, s.min_moment, s.max_moment) /
+                                                    (1.0 + s.inertia_moment * view_.vel.norm())
+                                              : 0.0;
   own_kick_ = Vec2{};
   kicked_ = c.kind == Command::Kind::kick;
   if (!kicked_) return;
@@ -156,8 +147,14 @@ void WorldModel::sense(const World& truth, long cycle, const Params& params) {
   const Player& me = truth.player(view_.self);
   view_.pos = me.pos;
   view_.vel = me.vel;
-  view_.body_deg = me.body_deg;
-  view_.players[static_cast<std::size_t>(view_.self)] = Belief{me.pos, me.vel, me.body_deg, cycle};
+  // Our body direction: on a cycle with a see, what the lines and flags give ([UvA]
+  // calculateStateAgent: within a fraction of a degree, taken as exact); in between, the
+  // last one turned as we commanded, so a noisy turn misleads us until the next see.
+  const bool sees = schedule_.at(cycle) == SeeSchedule::At::fresh;
+  view_.body_deg = sees || !body_known_ ? me.body_deg : norm_deg(view_.body_deg + turned_deg_);
+  body_known_ = true;
+  view_.players[static_cast<std::size_t>(view_.self)] =
+      Belief{me.pos, me.vel, view_.body_deg, cycle};
   // [UvA] updateAgentAndBallAfterSense: everything predicted a cycle on, the ball
   // corrected when the body sense shows we ran into it; then, on 2 cycles of 3 (a see
   // every 150 ms), the see.
@@ -168,7 +165,15 @@ void WorldModel::sense(const World& truth, long cycle, const Params& params) {
     ball.pos = view_.pos + (ball.pos - view_.pos).with_norm(0.2);
     ball.vel *= -0.1;
   }
-  if ((cycle + see_phase_) % 3 != 2) see(truth, params);
+  if (sees) see(truth, params);
+}
+
+void WorldModel::late_see(const World& truth, const Params& params) {
+  // The see shows us as we were when we decided: our body direction before this cycle's
+  // turn, which the next cycle's prediction adds.
+  view_.body_deg = truth.player(view_.self).body_deg;
+  view_.players[static_cast<std::size_t>(view_.self)].body_deg = view_.body_deg;
+  see(truth, params);
 }
 
 bool WorldModel::collided_with_ball(const Params& params) const {
@@ -206,25 +211,28 @@ void WorldModel::see(const World& truth, const Params& params) {
   // The rand values the server announces: its own, as this world's noise scales them.
   const double ball_rand = s.ball_rand * params.noise.movement;
   const double player_rand = s.player_rand * params.noise.movement;
-  // The prediction (made by sense) is kept where it is consistent with what the see
-  // reports (it falls in the same quantisation cell): it is more precise than the cell.
-  // (Predicting keeps each belief's time, so "recently known" is read from the predicted
-  // beliefs themselves.)
-  auto fuse = [&](const Seen& seen, const Belief& predicted) {
-    Belief b = seen.belief;
-    if (predicted.time > now - 3 && in_cell(view_, seen, predicted.pos)) b.pos = predicted.pos;
-    return b;
+  // [RS] VisualSenderPlayerV1 calcNoVelProb: beyond unum_far_length an object comes
+  // without its velocity (a player also without its number and body direction) with a
+  // probability growing linearly with the reported distance to 1 at unum_too_far_length.
+  const auto without_velocity = [&](double d) {
+    // The reported distance is at most d e^0.05 + 0.05 (a log step, then 0.1 m): it
+    // cannot pass unum_far_length below 18.9 m.
+    if (d < 18.9) return false;
+    const double p = (quantise_distance(d) - kUnumFarLength) / (kUnumTooFarLength - kUnumFarLength);
+    return p >= 1.0 || (p > 0.0 && rng_.bernoulli(p));
   };
   // [UvA] updateAfterSeeMessage: the players first, then the ball.
   for (int i = 0; i < truth.num_players(); ++i) {
     if (i == view_.self) continue;
     const Player& p = truth.player(i);
     Belief& slot = view_.players[static_cast<std::size_t>(i)];
-    const bool close = p.pos.dist(view_.pos) <= kUnumFarLength;
-    Belief b = fuse(observe(view_, body, p, close, p.body_deg, close, now), slot);
-    if (!close) {
-      // Beyond unum_far_length the server sends no velocity or body direction: keep the
-      // old body estimate and assume the player stands.
+    const bool full = !without_velocity(p.pos.dist(view_.pos));
+    Belief b = observe(view_, body, p, full, p.body_deg, full, now);
+    if (!full) {
+      // [UvA] calculateStatePlayer: no change information, so the predicted velocity
+      // stays, and so does the body direction. (A player seen without its number is
+      // matched to the nearest belief by [UvA] mapUnknownPlayers; we match it rightly.)
+      b.vel = slot.vel;
       b.body_deg = slot.body_deg;
     }
     // [UvA] calculateStatePlayer: a speed beyond what noise allows is the maximum.
@@ -232,18 +240,21 @@ void WorldModel::see(const World& truth, const Params& params) {
       b.vel = b.vel.with_norm(s.player_speed_max);
     slot = b;
   }
-  view_.ball = see_ball(fuse(observe(view_, body, truth.ball(), true, 0.0, false, now), view_.ball),
-                        view_.ball.vel, ball_rand, params);
+  const bool ball_velocity = !without_velocity(truth.ball().pos.dist(view_.pos));
+  Belief seen_ball = observe(view_, body, truth.ball(), ball_velocity, 0.0, false, now);
+  if (!ball_velocity) seen_ball.vel = view_.ball.vel;
+  view_.ball = see_ball(seen_ball, view_.ball.vel, ball_velocity, ball_rand, params);
 }
 
-Belief WorldModel::see_ball(Belief seen, Vec2 predicted_vel, double ball_rand,
+Belief WorldModel::see_ball(Belief seen, Vec2 predicted_vel, bool with_velocity, double ball_rand,
                             const Params& params) const {
-  // [UvA] calculateStateBall, the velocity from the see's change information:
+  // [UvA] calculateStateBall, the velocity from the see's change information (without
+  // it, far away, the predicted one):
   const ServerParams& s = params.server;
   // averaged with the predicted velocity unless they differ by more than noise explains
   // (a kick, a collision);
   const double noise = 2.0 * ball_rand * predicted_vel.norm();
-  if (std::abs(seen.vel.x - predicted_vel.x) <= noise &&
+  if (with_velocity && std::abs(seen.vel.x - predicted_vel.x) <= noise &&
       std::abs(seen.vel.y - predicted_vel.y) <= noise)
     seen.vel = (seen.vel + predicted_vel) * 0.5;
   // zero when an opponent controls it;

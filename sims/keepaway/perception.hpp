@@ -7,20 +7,24 @@
 //    server's decays, our own kick, a ball next to an opponent stopped, a bounce off our
 //    own body read from the body sense; teammates roll out, opponents move as UvA moves
 //    them;
-//  - visual information arrives every 150 ms (on 2 cycles out of 3, with a per-player
-//    phase), 360 degrees wide, quantised as the server quantises it: distances as
-//    round_0.1(exp(round_0.1(ln d))), directions to 1 degree, the relative distance
+//  - visual information arrives every 150 ms as the server's synchronous timer sends it
+//    (SeeSchedule: on 2 cycles out of 3; for one player in four, one of the two after
+//    the decision), 360 degrees wide, quantised as the server quantises it: distances
+//    as round_0.1(exp(round_0.1(ln d))), directions to 1 degree, the relative distance
 //    change to 0.02 (times the reported distance) and the angular one to 0.1
-//    degree/cycle, body directions to 1 degree; velocities and body directions only
-//    within unum_far_length (20 m) for players; the ball's velocity is then read as
-//    [UvA] calculateStateBall reads it;
+//    degree/cycle, body directions to 1 degree; beyond unum_far_length (20 m) velocities
+//    (and players' body directions) are left out as often as the server leaves them
+//    out; the ball's velocity is then read as [UvA] calculateStateBall reads it;
+//  - our own body direction comes from the see; between sees it is the last one turned
+//    as we commanded (the body sense does not report it), so turn noise misleads us;
 //  - teammates' say messages (their ball and nearest-taker beliefs) are heard a cycle
 //    later, at most one per cycle (hear capacity 1), and replace older beliefs;
 //  - confidence in a belief falls by 0.01 per cycle since its information was current;
 //    below 0.9 for the ball the player searches for it.
-// Simplifications, documented in the README: a player knows its own position, velocity
-// and body direction exactly, always knows which player it sees and always gets the
-// ball's velocity.
+// Simplifications, documented in the README: a player knows its own position and
+// velocity exactly (the framework's particle filter on some 50 flags gets within
+// centimetres), and a player the server sends without its number is taken to be the
+// one it is (the framework matches it to the nearest belief).
 #include <array>
 
 #include "core/rng.hpp"
@@ -36,8 +40,9 @@ inline constexpr double kConfidenceDecay = 0.01;         // per cycle [FW/UvA Wo
 inline constexpr double kBallConfidenceThreshold = 0.9;  // spec section 3.5
 // [UvA] PlayerSettings player confidence threshold: beliefs below it are too old to use.
 inline constexpr double kPlayerConfidenceThreshold = 0.88;
-inline constexpr double kUnumFarLength = 20.0;    // m, rcssserver unum_far_length
-inline constexpr double kPenaltyX = 52.5 - 16.5;  // m, [RS] half pitch less penalty area
+inline constexpr double kUnumFarLength = 20.0;     // m, rcssserver unum_far_length
+inline constexpr double kUnumTooFarLength = 40.0;  // m, rcssserver unum_too_far_length
+inline constexpr double kPenaltyX = 52.5 - 16.5;   // m, [RS] half pitch less penalty area
 
 struct Belief {
   Vec2 pos, vel;
@@ -67,16 +72,39 @@ struct Message {
   Belief taker_belief;
 };
 
+// When a player's visual information arrives. [RS] SyncTimer::run (synch mode, the
+// framework's synch_offset of 80 ms): within each 300 ms window the server steps at 0,
+// 100 and 200 ms, sends visuals on the 10 ms tick at or after each 37.5 ms mark (40, 80,
+// 120, 150, 190, 230, 270, 300), each player on every fourth of them (150 ms, normal
+// width and high quality), and asks for commands at 80, 180 and 280 ms. Of the four
+// tick phases, three give sees in two cycles of three, before the decision; the fourth
+// (40 and 190 ms) brings its second see at 90 ms, after the decision: the player acts
+// without it and knows it only in the next cycle.
+struct SeeSchedule {
+  enum class At { none, fresh, late };
+  int rotation = 0;   // the window's cycle the episode starts in, {0, 1, 2}
+  bool late = false;  // the 40/190 ms phase
+  At at(long cycle) const {
+    const long p = (cycle + rotation) % 3;
+    if (!late) return p == 2 ? At::none : At::fresh;
+    return p == 0 ? At::fresh : p == 1 ? At::late : At::none;
+  }
+};
+
 class WorldModel {
  public:
-  // Starts an episode: nothing known, see phase in {0, 1, 2}.
-  void reset(int self, int see_phase);
+  // Starts an episode: nothing known.
+  void reset(int self, SeeSchedule schedule, Rng rng);
   // Start of a cycle: body sense, then a see (if this cycle has one) or a prediction.
   void sense(const World& truth, long cycle, const Params& params);
   // The body command this player sent this cycle: a kick changes what it expects of the
   // ball next cycle, as the framework's world model predicts the effect of its own
   // commands ([UvA] predictBallInfoAfterCommand).
   void act(const Command& c, const Params& params);
+  // A see that arrives after this cycle's decision (truth still as the cycle saw it):
+  // called after act, before the world moves, on the cycles late_see_due says.
+  bool late_see_due() const { return schedule_.at(view_.now) == SeeSchedule::At::late; }
+  void late_see(const World& truth, const Params& params);
   // A teammate's message said at m.time, heard now.
   void hear(const Message& m, const Params& params);
   // What this player says this cycle: its ball belief and its nearest taker's.
@@ -86,17 +114,21 @@ class WorldModel {
  private:
   void see(const World& truth, const Params& params);
   // The ball's belief after a see, from what the see reports.
-  Belief see_ball(Belief seen, Vec2 predicted_vel, double ball_rand, const Params& params) const;
+  Belief see_ball(Belief seen, Vec2 predicted_vel, bool with_velocity, double ball_rand,
+                  const Params& params) const;
   void predict(const Params& params);
   void predict_players(const Params& params);
   // Whether the body sense shows that we ran into the ball last cycle.
   bool collided_with_ball(const Params& params) const;
 
   View view_;
-  int see_phase_ = 0;
-  Vec2 own_kick_;        // acceleration our last kick gave the ball, by our own estimate
-  bool kicked_ = false;  // our last command was a kick
-  Vec2 own_vel_;         // the velocity our last command should leave us with
+  SeeSchedule schedule_;
+  Rng rng_{0};               // what the server leaves out of sees of far objects
+  Vec2 own_kick_;            // acceleration our last kick gave the ball, by our own estimate
+  bool kicked_ = false;      // our last command was a kick
+  Vec2 own_vel_;             // the velocity our last command should leave us with
+  double turned_deg_ = 0.0;  // how far our last command turns us, by our own estimate
+  bool body_known_ = false;  // whether we have had a body direction yet this episode
 };
 
 // Fills `view` with the true state.

@@ -14,14 +14,27 @@ double angle_at(Vec2 at, Vec2 a, Vec2 b) {
 }
 
 template <std::size_t N>
-void sort_by_distance(std::array<int, N>& ids, int count, const View& v) {
+void sort_by_distance(std::array<int, N>& ids, int count, const View& v, Vec2 from) {
   std::sort(ids.begin(), ids.begin() + count, [&](int a, int b) {
-    const double da = v.players[static_cast<std::size_t>(a)].pos.dist(v.pos);
-    const double db = v.players[static_cast<std::size_t>(b)].pos.dist(v.pos);
+    const double da = v.players[static_cast<std::size_t>(a)].pos.dist(from);
+    const double db = v.players[static_cast<std::size_t>(b)].pos.dist(from);
     return da != db ? da < db : a < b;
   });
 }
 }  // namespace
+
+int keeper_nearest_ball(const View& v, const Params& p) {
+  int best = v.self;
+  double best_dist = v.pos.dist(v.ball.pos);
+  for (int k = 0; k < p.keepers; ++k) {
+    const double d = v.players[static_cast<std::size_t>(k)].pos.dist(v.ball.pos);
+    if (k != v.self && d < best_dist) {
+      best_dist = d;
+      best = k;
+    }
+  }
+  return best;
+}
 
 StateLayout::StateLayout(const Params& p)
     : dist_to_takers(p.keepers),
@@ -36,21 +49,31 @@ std::array<int, kMaxKeepers> teammates_by_distance(const View& v, const Params& 
   for (int k = 0; k < p.keepers; ++k) {
     if (k != v.self) ids[static_cast<std::size_t>(n++)] = k;
   }
-  sort_by_distance(ids, n, v);
+  sort_by_distance(ids, n, v, v.pos);
   return ids;
 }
 
 void keeper_state(const View& v, const Params& p, std::span<double> out) {
-  const auto mates = teammates_by_distance(v, p);
+  // [FW] keeperStateVars: seen from the keeper nearest the ball (usually the one deciding).
+  const int holder = keeper_nearest_ball(v, p);
+  auto pos = [&](int id) {
+    return id == v.self ? v.pos : v.players[static_cast<std::size_t>(id)].pos;
+  };
+  const Vec2 from = pos(holder);
+  std::array<int, kMaxKeepers> mates{};
+  int n = 0;
+  for (int k = 0; k < p.keepers; ++k) {
+    if (k != holder) mates[static_cast<std::size_t>(n++)] = k;
+  }
+  sort_by_distance(mates, n, v, from);
   std::array<int, kMaxTakers> takers{};
   for (int t = 0; t < p.takers; ++t) takers[static_cast<std::size_t>(t)] = p.keepers + t;
-  sort_by_distance(takers, p.takers, v);
-  auto pos = [&](int id) { return v.players[static_cast<std::size_t>(id)].pos; };
+  sort_by_distance(takers, p.takers, v, from);
   const int K = p.keepers, T = p.takers;
   std::size_t i = 0;
-  out[i++] = v.pos.dist(kCenter);
-  for (int k = 0; k < K - 1; ++k) out[i++] = v.pos.dist(pos(mates[k]));
-  for (int t = 0; t < T; ++t) out[i++] = v.pos.dist(pos(takers[t]));
+  out[i++] = from.dist(kCenter);
+  for (int k = 0; k < K - 1; ++k) out[i++] = from.dist(pos(mates[k]));
+  for (int t = 0; t < T; ++t) out[i++] = from.dist(pos(takers[t]));
   for (int k = 0; k < K - 1; ++k) out[i++] = pos(mates[k]).dist(kCenter);
   for (int t = 0; t < T; ++t) out[i++] = pos(takers[t]).dist(kCenter);
   for (int k = 0; k < K - 1; ++k) {
@@ -61,7 +84,7 @@ void keeper_state(const View& v, const Params& p, std::span<double> out) {
   for (int k = 0; k < K - 1; ++k) {
     double best = 1e300;
     for (int t = 0; t < T; ++t)
-      best = std::min(best, angle_at(v.pos, pos(mates[k]), pos(takers[t])));
+      best = std::min(best, angle_at(from, pos(mates[k]), pos(takers[t])));
     out[i++] = best;
   }
 }

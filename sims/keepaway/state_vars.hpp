@@ -17,7 +17,12 @@ inline constexpr int kMaxStateVars = 4 * kMaxKeepers + 2 * kMaxTakers - 3;
 // targets, action a >= 1 passing to sorted[a - 1].
 std::array<int, kMaxKeepers> teammates_by_distance(const View& v, const Params& p);
 
-// Writes num_state_vars() values into `out`.
+// The keeper the view believes nearest the ball (the viewer on ties): [FW]
+// keeperStateVars' "PB", from whose place the state is seen.
+int keeper_nearest_ball(const View& v, const Params& p);
+
+// Writes num_state_vars() values into `out`, seen from keeper_nearest_ball (the
+// framework's order: that keeper, then the others by their distance from it).
 void keeper_state(const View& v, const Params& p, std::span<double> out);
 
 // Index of each group in the state vector, for policies that read it.

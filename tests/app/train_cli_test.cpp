@@ -303,9 +303,12 @@ TEST_F(TrainCli, NeatRunsUnderTheSameHarnessDeterministicallyAndResumes) {
 }
 
 TEST_F(TrainCli, ATinyNeatKeepawayRunBeatsTheRandomBaseline) {
+  // 25 generations of 30 (about a second): 15 left the champion within 3 standard errors
+  // of Random once keepers decided with a taker nearer the ball, as the framework's do;
+  // with 25, seeds 1-3 gave 8.9, 12.5 and 8.5 s against Random's 5.4 s.
   write("learn.toml",
         std::regex_replace(
-            std::regex_replace(kTinyNeat, std::regex("generations = 5"), "generations = 15"),
+            std::regex_replace(kTinyNeat, std::regex("generations = 5"), "generations = 25"),
             std::regex("population = 16"), "population = 30"));
   ASSERT_EQ(run("train learn.toml --out run --threads 2 --quiet").code, 0);
   expect_beats_random("run/champion.json");

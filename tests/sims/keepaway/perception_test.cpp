@@ -42,7 +42,7 @@ TEST_F(PerceptionWorld, FullPerceptionIsTheTruth) {
 
 TEST_F(PerceptionWorld, SeesArriveOnTwoCyclesOutOfThreeAndConfidenceDecays) {
   WorldModel m;
-  m.reset(0, 0);
+  m.reset(0, SeeSchedule{}, Rng(1));
   int sees = 0;
   for (long cycle = 0; cycle < 30; ++cycle) {
     m.sense(world_, cycle, params_);
@@ -55,7 +55,7 @@ TEST_F(PerceptionWorld, SeesArriveOnTwoCyclesOutOfThreeAndConfidenceDecays) {
 
 TEST_F(PerceptionWorld, BeliefsAreWithinTheQuantisationOfTheTruth) {
   WorldModel m;
-  m.reset(0, 0);
+  m.reset(0, SeeSchedule{}, Rng(1));
   m.sense(world_, 0, params_);
   const View& v = m.view();
   for (int i = 1; i < world_.num_players(); ++i) {
@@ -74,7 +74,7 @@ TEST_F(PerceptionWorld, OwnKickIsPredictedOnCyclesWithoutASee) {
   w.place_player(0, {0.0, 0.0}, 0.0);
   w.place_ball({0.7, 0.0});
   WorldModel m;
-  m.reset(0, 0);
+  m.reset(0, SeeSchedule{}, Rng(1));
   m.sense(w, 1, params_);  // (1 + 0) % 3 = 1: a see
   ASSERT_EQ(m.view().ball.time, 1);
   const Command kick = Command::kick(50.0, 0.0);
@@ -82,6 +82,95 @@ TEST_F(PerceptionWorld, OwnKickIsPredictedOnCyclesWithoutASee) {
   m.sense(w, 2, params_);  // (2 + 0) % 3 = 2: no see, so a prediction with our kick
   EXPECT_EQ(m.view().ball.time, 1);
   EXPECT_GT(m.view().ball.vel.x, 0.5);  // 50 x 0.027 x (efficiency about 0.9)
+}
+
+TEST(KeepawayPerceptionRules, SeesFollowTheSynchTimer) {
+  // [RS] SyncTimer with synch_offset 80: two sees in three cycles; the 40/190 ms phase has
+  // one before its decision, one after it, and a cycle without.
+  for (int rotation = 0; rotation < 3; ++rotation) {
+    for (const bool late : {false, true}) {
+      const SeeSchedule s{rotation, late};
+      for (long window = 0; window < 10; ++window) {
+        int fresh = 0, after = 0;
+        for (long c = 3 * window; c < 3 * window + 3; ++c) {
+          fresh += s.at(c) == SeeSchedule::At::fresh;
+          after += s.at(c) == SeeSchedule::At::late;
+        }
+        EXPECT_EQ(fresh + after, 2) << rotation << late << window;
+        EXPECT_EQ(after, late ? 1 : 0) << rotation << late << window;
+      }
+    }
+  }
+  // The late see follows the fresh one.
+  const SeeSchedule s{0, true};
+  EXPECT_EQ(s.at(0), SeeSchedule::At::fresh);
+  EXPECT_EQ(s.at(1), SeeSchedule::At::late);
+  EXPECT_EQ(s.at(2), SeeSchedule::At::none);
+}
+
+TEST_F(PerceptionWorld, ASeeAfterTheDecisionIsKnownNextCycle) {
+  WorldModel m;
+  m.reset(0, SeeSchedule{0, true}, Rng(1));
+  m.sense(world_, 0, params_);
+  ASSERT_EQ(m.view().ball.time, 0);
+  m.act(Command{}, params_);
+  // Something the prediction cannot know: the ball moved elsewhere.
+  world_.place_ball({-3.0, 4.0});
+  m.sense(world_, 1, params_);
+  EXPECT_EQ(m.view().ball.time, 0);  // decided on the prediction
+  ASSERT_TRUE(m.late_see_due());
+  m.late_see(world_, params_);
+  m.act(Command{}, params_);
+  Rng rng(0);
+  world_.step(rng);
+  m.sense(world_, 2, params_);  // no see: the late one, a cycle on
+  EXPECT_EQ(m.view().ball.time, 1);
+  const double d = world_.ball().pos.dist(world_.player(0).pos);
+  EXPECT_LE(m.view().ball.pos.dist(world_.ball().pos),
+            d * (std::exp(0.05) - 1.0) + 0.05 + d * std::sin(0.5 * kDegToRad) + 1e-9);
+}
+
+TEST_F(PerceptionWorld, OurBodyDirectionIsTheCommandedTurnUntilTheNextSee) {
+  // The body sense does not report the body direction: after a noisy turn the player
+  // believes the turn it commanded until a see (lines and flags) shows the truth.
+  WorldModel m;
+  m.reset(0, SeeSchedule{}, Rng(1));  // sees on cycles 0 and 1, none on 2
+  const Vec2 pos = world_.player(0).pos;
+  world_.place_player(0, pos, 0.0);
+  m.sense(world_, 1, params_);
+  ASSERT_DOUBLE_EQ(m.view().body_deg, 0.0);
+  m.act(Command::turn(60.0), params_);  // standing still: the full 60 degrees
+  world_.place_player(0, pos, 66.0);    // the server's turn noise gave 10 % more
+  m.sense(world_, 2, params_);
+  EXPECT_DOUBLE_EQ(m.view().body_deg, 60.0);
+  m.act(Command{}, params_);
+  m.sense(world_, 3, params_);  // a see
+  EXPECT_DOUBLE_EQ(m.view().body_deg, 66.0);
+}
+
+TEST(KeepawayPerceptionRules, FarObjectsComeWithoutVelocityAsOftenAsTheServerSays) {
+  // [RS] calcNoVelProb: (reported distance - 20) / (40 - 20): never within 18.9 m, always
+  // from 40 m, half the time at 30 m (reported as 30.0). Without it the belief keeps its
+  // predicted velocity: nil, for a first see.
+  const Params params;
+  const auto share_without = [&](double x, int n) {
+    int without = 0;
+    for (int i = 0; i < n; ++i) {
+      World w(params);
+      for (int j = 0; j < w.num_players(); ++j) w.place_player(j, {-8.0 + 3.0 * j, -60.0}, 0.0);
+      w.place_player(0, {0.0, 0.0}, 0.0);
+      w.place_ball({x, 0.0}, {0.0, 1.0});
+      WorldModel m;
+      m.reset(0, SeeSchedule{}, Rng::stream(11, {static_cast<std::uint64_t>(i)}));
+      m.sense(w, 0, params);
+      if (m.view().ball.vel == Vec2{}) ++without;
+    }
+    return static_cast<double>(without) / n;
+  };
+  EXPECT_EQ(share_without(15.0, 50), 0.0);
+  EXPECT_EQ(share_without(45.0, 50), 1.0);
+  // Binomial(600, 0.5): standard deviation 0.02; 4 of them.
+  EXPECT_NEAR(share_without(30.0, 600), 0.5, 0.08);
 }
 
 TEST(KeepawayPerceptionRules, ABallAtAnOpponentsFeetIsSeenStanding) {
@@ -95,7 +184,7 @@ TEST(KeepawayPerceptionRules, ABallAtAnOpponentsFeetIsSeenStanding) {
     w.place_player(3, {taker_x, taker_x == 0.0 ? -6.0 : 0.5}, 0.0);  // taker 3
     w.place_ball({5.0, 0.0}, {1.0, 0.0});
     WorldModel m;
-    m.reset(0, 0);
+    m.reset(0, SeeSchedule{}, Rng(1));
     m.sense(w, 0, params);  // a see
     ASSERT_EQ(m.view().ball.time, 0);
     if (taker_x == 5.5) {
@@ -129,7 +218,8 @@ TEST(KeepawayPerceptionRules, RunningIntoTheBallShowsInTheBodySense) {
   World w(params);
   setup(w);
   WorldModel m;
-  m.reset(0, static_cast<int>(((2 - bounce) % 3 + 3) % 3));  // no see at cycle `bounce`
+  m.reset(0, SeeSchedule{static_cast<int>(((2 - bounce) % 3 + 3) % 3), false},
+          Rng(1));  // no see at cycle `bounce`
   for (long c = 0; c < bounce; ++c) {
     m.sense(w, c, params);
     m.act(Command::dash(100.0), params);
