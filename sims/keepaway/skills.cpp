@@ -161,13 +161,13 @@ Command Skills::move_to(const View& v, Vec2 target) const {
   return Command::dash(power_for_dash(me, v.pos, 1));
 }
 
-Skills::Nearest Skills::nearest_opponent(const View& v, Vec2 p, bool believed_only) const {
-  // [UvA] getClosestInSetTo(OBJECT_SET_OPPONENTS, ...); with believed_only, opponents
-  // believed with less than the player confidence threshold do not count.
+Skills::Nearest Skills::nearest_opponent(const View& v, Vec2 p) const {
+  // [UvA] getClosestInSetTo(OBJECT_SET_OPPONENTS, ...): opponents believed with less than
+  // the player confidence threshold do not count.
   Nearest n;
   for (int id = 0; id < params_.num_players(); ++id) {
     const Belief& b = v.players[static_cast<std::size_t>(id)];
-    if (!is_opponent(v, id) || (believed_only && v.confidence(b) < kPlayerConfidenceThreshold))
+    if (!is_opponent(v, id) || v.confidence(b) < kPlayerConfidenceThreshold)
       continue;
     const double d = b.pos.dist(p);
     if (d < n.dist) {
@@ -255,7 +255,7 @@ std::optional<Command> Skills::intercept_close(const View& v) const {
   constexpr double kAngleThreshold = 25.0;
   const double desired = v.pos.x > kPenaltyX - 5.0 ? (opponent_goal(v) - v.pos).dir_deg() : 0.0;
   const std::optional<Command> dash = one_dash_intercept(v);
-  if (dash && nearest_opponent(v, v.pos, true).dist < 3.0) return dash;
+  if (dash && nearest_opponent(v, v.pos).dist < 3.0) return dash;
 
   // A turn towards the desired heading, and a second one: acceptable if the ball stays
   // well within reach, taken at once if the heading is then within 25 degrees of it.
@@ -444,7 +444,7 @@ Command Skills::accelerate_ball_to(const View& v, Vec2 vel) const {
 
 Command Skills::hold_ball(const View& v, double margin_fraction) const {
   const ServerParams& s = params_.server;
-  const Nearest opp = nearest_opponent(v, v.ball.pos, false);
+  const Nearest opp = nearest_opponent(v, v.ball.pos);
   double angle = v.body_deg;
   if (opp.id >= 0 && opp.dist < kHoldOpponentRadius) {
     const Belief& o = v.players[static_cast<std::size_t>(opp.id)];
@@ -545,7 +545,7 @@ Command Skills::kick_to(const View& v, Vec2 target, double end_speed) const {
     if (rate > kWhenToKick * s.kick_power_rate) return freeze_ball(v);
     return kick_ball_to_spot(v, v.body_deg, kCloseKickRatio);
   }
-  const double opponent_dist = nearest_opponent(v, v.ball.pos, false).dist;
+  const double opponent_dist = nearest_opponent(v, v.ball.pos).dist;
   const double needed = rate > 0.0 ? (vel - v.ball.vel).norm() / rate : 1e300;
   // 1.05: the kick cannot be exact anyway; 1.30 when an opponent is within 2 m of the ball.
   if (needed <= 1.05 * s.max_power || (opponent_dist < 2.0 && needed <= 1.30 * s.max_power))

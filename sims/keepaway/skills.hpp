@@ -101,9 +101,8 @@ class Skills {
     int id = -1;
     double dist = 1e300;
   };
-  // The opponent of v's player nearest to p (with believed_only, among those believed
-  // with player confidence).
-  Nearest nearest_opponent(const View& v, Vec2 p, bool believed_only) const;
+  // The opponent of v's player nearest to p among those believed with player confidence.
+  Nearest nearest_opponent(const View& v, Vec2 p) const;
   // Dash power that covers the distance to `target` along the body in `cycles` cycles.
   double power_for_dash(const BodyState& b, Vec2 target, int cycles) const;
   std::optional<Command> collide_with_ball(const View& v) const;
