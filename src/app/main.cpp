@@ -91,10 +91,10 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   const int code = run(args, cluster.get());
   // A rank that failed cannot leave the others waiting for it: the whole job stops. Bad
-  // input fails every rank alike, and rank 0 reports it: the others give it a moment to
-  // print and abort the job itself before they would.
+  // input fails every rank alike, and rank 0 reports it: the others give it time to print
+  // and abort the job itself (well under a second, more on a loaded machine) before they would.
   if (cluster && code != 0 && code != testbed::cli::kStoppedExit) {
-    if (!cluster->root() && code == 2) std::this_thread::sleep_for(std::chrono::seconds(2));
+    if (!cluster->root() && code == 2) std::this_thread::sleep_for(std::chrono::seconds(10));
     cluster->abort(code);
   }
   return code;
