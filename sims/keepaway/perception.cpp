@@ -68,6 +68,16 @@ Belief observe(const View& self, Vec2 body, const Mover& obj, bool with_velocity
   return b;
 }
 
+Vec2 sensed_velocity(const Player& me, double believed_body_deg) {
+  // [RS] BodySenderPlayerV6::sendVelocity: the speed to 0.01 m/cycle, its direction to the
+  // degree relative to the body (these agents never turn the neck); the player turns it
+  // into a global velocity with the body direction it believes in.
+  const double speed = quantise(me.vel.norm(), 0.01);
+  if (speed == 0.0) return Vec2{};
+  return Vec2::polar(speed,
+                     believed_body_deg + quantise(norm_deg(me.vel.dir_deg() - me.body_deg), 1.0));
+}
+
 }  // namespace
 
 bool opponent_controls_ball(const View& v, Vec2 ball, const Params& params, bool unless_mine) {
@@ -111,21 +121,28 @@ void WorldModel::reset(int self, SeeSchedule schedule, Rng rng) {
   own_kick_ = Vec2{};
   kicked_ = false;
   own_vel_ = Vec2{};
+  own_step_ = Vec2{};
   turned_deg_ = 0.0;
   body_known_ = false;
 }
 
 void WorldModel::act(const Command& c, const Params& params) {
   const ServerParams& s = params.server;
-  // The velocity this command should leave us with next cycle, as the server moves us
-  // without noise: what the next body sense is compared with to detect a collision.
+  // The step and the velocity this command should leave us with, as the server moves us
+  // without noise: what the next body sense is compared with to detect a collision. [UvA]
+  // updateAgentAndBallAfterSense predicts only the commands that move us (a dash, a turn:
+  // predictStateAfterDash / Turn roll us a cycle on); after a kick, or no command, it keeps
+  // our last position and velocity as they were.
   own_vel_ = view_.vel;
-  if (c.kind == Command::Kind::dash) {
-    own_vel_ += Vec2::polar(dash_acceleration(s, std::clamp(c.power, s.min_power, s.max_power)),
-                            view_.body_deg);
+  own_step_ = Vec2{};
+  if (c.kind == Command::Kind::dash || c.kind == Command::Kind::turn) {
+    if (c.kind == Command::Kind::dash)
+      own_vel_ += Vec2::polar(dash_acceleration(s, std::clamp(c.power, s.min_power, s.max_power)),
+                              view_.body_deg);
     if (own_vel_.norm() > s.player_speed_max) own_vel_ = own_vel_.with_norm(s.player_speed_max);
+    own_step_ = own_vel_;
+    own_vel_ *= s.player_decay;
   }
-  own_vel_ *= s.player_decay;
   // [UvA] predictStateAfterTurn: the turn as commanded, without the server's turn noise
   // (the body sense does not report the body direction; only the next see corrects it).
   turned_deg_ = c.kind == Command::Kind::turn ? std::clamp(c.moment, s.min_moment, s.max_moment) /
@@ -145,46 +162,64 @@ void WorldModel::act(const Command& c, const Params& params) {
 void WorldModel::sense(const World& truth, long cycle, const Params& params) {
   view_.now = cycle;
   const Player& me = truth.player(view_.self);
-  view_.pos = me.pos;
-  view_.vel = me.vel;
   // Our body direction: on a cycle with a see, what the lines and flags give ([UvA]
   // calculateStateAgent: within a fraction of a degree, taken as exact); in between, the
   // last one turned as we commanded, so a noisy turn misleads us until the next see.
   const bool sees = schedule_.at(cycle) == SeeSchedule::At::fresh;
-  view_.body_deg = sees || !body_known_ ? me.body_deg : norm_deg(view_.body_deg + turned_deg_);
+  const bool first = !body_known_;
+  view_.body_deg = sees || first ? me.body_deg : norm_deg(view_.body_deg + turned_deg_);
   body_known_ = true;
-  view_.players[static_cast<std::size_t>(view_.self)] =
-      Belief{me.pos, me.vel, view_.body_deg, cycle};
-  // [UvA] updateAgentAndBallAfterSense: everything predicted a cycle on, the ball
-  // corrected when the body sense shows we ran into it; then, on 2 cycles of 3 (a see
-  // every 150 ms), the see.
+  // [UvA] updateAgentAndBallAfterSense: our velocity is the body sense's; our position is
+  // first predicted from our commands (what the collision test compares with), then, unless
+  // we collided, moved on by what the sensed velocity says we travelled last cycle (speed
+  // over player_decay), so the server's movement noise reaches our belief only through the
+  // quantised body sense. A see then places us by the flags ([UvA] particle filter: within
+  // centimetres, taken as exact; so is our place at the start of an episode).
+  const Vec2 last_pos = view_.pos;
+  const Vec2 sensed = sensed_velocity(me, view_.body_deg);
+  view_.vel = first ? me.vel : sensed;
+  view_.pos = first ? me.pos : last_pos + own_step_;
+  // Then everything else predicted a cycle on, the ball corrected when the body sense shows
+  // we ran into it; then, on 2 cycles of 3 (a see every 150 ms), the see.
   predict(params);
-  if (collided_with_ball(params)) {
+  if (!first && collided_with_ball(params)) {
     Belief& ball = view_.ball;
     // [UvA] updateBallForCollision: the ball 0.2 m from us on its side, velocity * -0.1.
     ball.pos = view_.pos + (ball.pos - view_.pos).with_norm(0.2);
     ball.vel *= -0.1;
+  } else if (!first) {
+    view_.pos = last_pos + sensed * (1.0 / params.server.player_decay);
   }
+  if (sees) view_.pos = me.pos;
+  view_.players[static_cast<std::size_t>(view_.self)] =
+      Belief{view_.pos, view_.vel, view_.body_deg, cycle};
   if (sees) see(truth, params);
 }
 
 void WorldModel::late_see(const World& truth, const Params& params) {
-  // The see shows us as we were when we decided: our body direction before this cycle's
-  // turn, which the next cycle's prediction adds.
-  view_.body_deg = truth.player(view_.self).body_deg;
-  view_.players[static_cast<std::size_t>(view_.self)].body_deg = view_.body_deg;
+  // The see shows us as we were when we decided: our place, and our body direction before
+  // this cycle's turn, which the next cycle's prediction adds; the body sense's velocity
+  // turns with it.
+  const Player& me = truth.player(view_.self);
+  view_.body_deg = me.body_deg;
+  view_.pos = me.pos;
+  view_.vel = sensed_velocity(me, view_.body_deg);
+  Belief& self = view_.players[static_cast<std::size_t>(view_.self)];
+  self.pos = view_.pos;
+  self.vel = view_.vel;
+  self.body_deg = view_.body_deg;
   see(truth, params);
 }
 
 bool WorldModel::collided_with_ball(const Params& params) const {
-  // [UvA] updateAgentAndBallAfterSense's test: the sensed velocity (speed quantised to
-  // 0.01, as sense_body reports it) is nil where we should be moving, or nil with the
-  // ball inside our body, or, the ball near, it has turned back on both axes (or is
-  // small) and shrunk below a quarter of what we expected; and the ball is nearer than
-  // any player (else we hit a player).
+  // [UvA] updateAgentAndBallAfterSense's test: the sensed velocity (view_.vel, as the
+  // body sense reports it) is nil where we should be moving, or nil with the ball inside
+  // our body, or, the ball near, it has turned back on both axes (or is small) and shrunk
+  // below a quarter of what we expected; and the ball is nearer than any player (else we
+  // hit a player).
   const ServerParams& s = params.server;
   constexpr double kEpsilon = 1e-4;  // [UvA] EPSILON
-  const double sensed = std::rint(view_.vel.norm() / 0.01) * 0.01;
+  const double sensed = view_.vel.norm();
   const double ball_dist = view_.pos.dist(view_.ball.pos);
   const auto turned = [](double expected, double got) {
     return (expected < 0.0) != (got < 0.0) || std::abs(expected) < 0.08;

@@ -127,6 +127,7 @@ class WorldModel {
   Vec2 own_kick_;            // acceleration our last kick gave the ball, by our own estimate
   bool kicked_ = false;      // our last command was a kick
   Vec2 own_vel_;             // the velocity our last command should leave us with
+  Vec2 own_step_;            // how far it should move us
   double turned_deg_ = 0.0;  // how far our last command turns us, by our own estimate
   bool body_known_ = false;  // whether we have had a body direction yet this episode
 };

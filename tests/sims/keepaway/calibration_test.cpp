@@ -6,7 +6,7 @@
 // Always Hold and Random means within 10 % of the server's, the three out/taken splits
 // within 10 points. Those are tested at the target, widened by 3 standard errors of the
 // difference (ours over 1000 episodes and the server's, spec section 7). What it does not
-// meet: Hand-coded runs about 51 % long. That is pinned at today's distance, widened by 3
+// meet: Hand-coded runs about 46 % long. That is pinned at today's distance, widened by 3
 // of our standard errors, so that a change that takes it further away fails.
 #include <gtest/gtest.h>
 
@@ -71,8 +71,8 @@ TEST(KeepawayCalibration, ReducedRunAgainstRcssserver) {
   EXPECT_NEAR(hold.out, s_hold.out, split_tolerance(hold, s_hold, 0.10));
   EXPECT_NEAR(random.out, s_random.out, split_tolerance(random, s_random, 0.10));
   EXPECT_NEAR(hand.out, s_hand.out, split_tolerance(hand, s_hand, 0.10));
-  // Not met, pinned at today's distance (+51 %) plus 3 of our s.e.
-  EXPECT_NEAR(hand.mean, s_hand.mean, 0.51 * s_hand.mean + 3 * hand.se);
+  // Not met, pinned at today's distance (+46 %) plus 3 of our s.e.
+  EXPECT_NEAR(hand.mean, s_hand.mean, 0.46 * s_hand.mean + 3 * hand.se) << hand.mean;
 }
 
 }  // namespace

@@ -64,7 +64,41 @@ TEST_F(PerceptionWorld, BeliefsAreWithinTheQuantisationOfTheTruth) {
     const double bound = d * (std::exp(0.05) - 1.0) + 0.05 + d * std::sin(0.5 * kDegToRad) + 1e-9;
     EXPECT_LE(v.players[static_cast<std::size_t>(i)].pos.dist(world_.player(i).pos), bound) << i;
   }
-  EXPECT_EQ(v.pos, world_.player(0).pos);  // own state is exact (a documented simplification)
+  EXPECT_EQ(v.pos, world_.player(0).pos);  // a see places us exactly (a documented simplification)
+}
+
+TEST_F(PerceptionWorld, BetweenSeesWeKnowOurPlaceFromTheBodySense) {
+  // Keeper 0 runs with the server's movement noise; on the cycles without a see its
+  // position is the last one moved on by the sensed velocity, which the body sense gives to
+  // 0.01 m/cycle and the degree ([RS] BodySenderPlayerV6): within that of the truth, but
+  // not the truth. (Running into a player it would believe its commands instead, as [UvA]
+  // does when the body sense shows a collision.)
+  WorldModel m;
+  m.reset(0, SeeSchedule{}, Rng(1));          // sees on cycles 0 and 1 of every 3
+  world_.place_player(0, {-8.0, -9.0}, 0.0);  // along y = -9, where nobody is in the way
+  Rng rng(5);
+  const double decay = params_.server.player_decay;
+  int inexact = 0;
+  for (long c = 0; c < 30; ++c) {
+    m.sense(world_, c, params_);
+    const Player& me = world_.player(0);
+    const View& v = m.view();
+    if (c % 3 != 2) {
+      EXPECT_EQ(v.pos, me.pos) << c;  // a see
+    } else {
+      // The last see was exact, so the error is one cycle's quantisation of speed (half of
+      // 0.01) and direction (half a degree), over player_decay.
+      const double speed = me.vel.norm();
+      EXPECT_LE(v.pos.dist(me.pos), (0.005 + speed * std::sin(0.5 * kDegToRad)) / decay + 1e-6)
+          << c;
+      EXPECT_NEAR(v.vel.norm(), speed, 0.005 + 1e-9) << c;
+      inexact += v.pos != me.pos;
+    }
+    m.act(Command::dash(100.0), params_);
+    world_.dash(0, 100.0);
+    world_.step(rng);
+  }
+  EXPECT_GT(inexact, 5);  // of the 10 cycles without a see
 }
 
 TEST_F(PerceptionWorld, OwnKickIsPredictedOnCyclesWithoutASee) {
@@ -227,9 +261,11 @@ TEST(KeepawayPerceptionRules, RunningIntoTheBallShowsInTheBodySense) {
     w.step(rng);
   }
   m.sense(w, bounce, params);
-  ASSERT_LT(m.view().ball.time, bounce);                            // a prediction, not a see
-  EXPECT_GT(m.view().ball.vel.x, 0.0);                              // bounced back, as in the world
-  EXPECT_NEAR(m.view().ball.pos.dist(w.player(0).pos), 0.2, 1e-9);  // [UvA] updateBallForCollision
+  ASSERT_LT(m.view().ball.time, bounce);  // a prediction, not a see
+  EXPECT_GT(m.view().ball.vel.x, 0.0);    // bounced back, as in the world
+  // [UvA] updateBallForCollision: 0.2 m from where we believe we are (our commands'
+  // prediction, since the body sense shows we were stopped).
+  EXPECT_NEAR(m.view().ball.pos.dist(m.view().pos), 0.2, 1e-9);
 }
 
 }  // namespace
