@@ -182,17 +182,18 @@ void WorldModel::sense(const World& truth, long cycle, const Params& params) {
   // Then everything else predicted a cycle on, the ball corrected when the body sense shows
   // we ran into it; then, on 2 cycles of 3 (a see every 150 ms), the see.
   predict(params);
-  if (!first && collided_with_ball(params)) {
-    Belief& ball = view_.ball;
-    // [UvA] updateBallForCollision: the ball 0.2 m from us on its side, velocity * -0.1.
-    ball.pos = view_.pos + (ball.pos - view_.pos).with_norm(0.2);
-    ball.vel *= -0.1;
-  } else if (!first) {
-    view_.pos = last_pos + sensed * (1.0 / params.server.player_decay);
+  if (!first) {
+    if (collided_with_ball(params)) {
+      Belief& ball = view_.ball;
+      // [UvA] updateBallForCollision: the ball 0.2 m from us on its side, velocity * -0.1.
+      ball.pos = view_.pos + (ball.pos - view_.pos).with_norm(0.2);
+      ball.vel *= -0.1;
+    } else {
+      view_.pos = last_pos + sensed * (1.0 / params.server.player_decay);
+    }
   }
   if (sees) view_.pos = me.pos;
-  view_.players[static_cast<std::size_t>(view_.self)] =
-      Belief{view_.pos, view_.vel, view_.body_deg, cycle};
+  store_own_belief();
   if (sees) see(truth, params);
 }
 
@@ -204,11 +205,13 @@ void WorldModel::late_see(const World& truth, const Params& params) {
   view_.body_deg = me.body_deg;
   view_.pos = me.pos;
   view_.vel = sensed_velocity(me, view_.body_deg);
-  Belief& self = view_.players[static_cast<std::size_t>(view_.self)];
-  self.pos = view_.pos;
-  self.vel = view_.vel;
-  self.body_deg = view_.body_deg;
+  store_own_belief();
   see(truth, params);
+}
+
+void WorldModel::store_own_belief() {
+  view_.players[static_cast<std::size_t>(view_.self)] =
+      Belief{view_.pos, view_.vel, view_.body_deg, view_.now};
 }
 
 bool WorldModel::collided_with_ball(const Params& params) const {

@@ -113,6 +113,8 @@ class WorldModel {
 
  private:
   void see(const World& truth, const Params& params);
+  // Our own slot among the players: what we believe of our own state, as of now.
+  void store_own_belief();
   // The ball's belief after a see, from what the see reports.
   Belief see_ball(Belief seen, Vec2 predicted_vel, bool with_velocity, double ball_rand,
                   const Params& params) const;
