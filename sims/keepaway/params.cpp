@@ -17,10 +17,11 @@ Params read_params(ConfigReader& config) {
   p.width = config.real("keepaway.width", 20.0, 5.0, 100.0);
   p.keepers = static_cast<int>(config.integer("keepaway.keepers", 3, 2, kMaxKeepers));
   p.takers = static_cast<int>(config.integer("keepaway.takers", 2, 1, kMaxTakers));
-  p.profile = config.choice("keepaway.profile", "v19", {"v19", "classic"}) == "classic"
-                  ? Profile::classic
-                  : Profile::v19;
+  p.profile =
+      *profile_from_name(config.choice("keepaway.profile", "v19", {"v19", "v15", "classic"}));
   p.server = ServerParams::for_profile(p.profile);
+  p.server.min_dash_power =
+      config.real("keepaway.min_dash_power", p.server.min_dash_power, -100.0, 0.0);
   const bool noise_on = config.choice("keepaway.noise", "on", {"on", "off"}) == "on";
   const char* scales[] = {"keepaway.movement_noise", "keepaway.kick_noise", "keepaway.turn_noise",
                           "keepaway.perception"};
@@ -28,7 +29,8 @@ Params read_params(ConfigReader& config) {
     for (const char* key : scales) {
       if (config.given(key)) {
         throw ConfigError(std::string("keepaway.noise = \"off\" turns every noise source off; "
-                                      "remove '") + key + "' or set keepaway.noise = \"on\"");
+                                      "remove '") +
+                          key + "' or set keepaway.noise = \"on\"");
       }
     }
     p.noise = NoiseParams{0.0, 0.0, 0.0, Perception::full};
@@ -36,8 +38,9 @@ Params read_params(ConfigReader& config) {
     p.noise.movement = config.real(scales[0], 1.0, 0.0, 10.0);
     p.noise.kick = config.real(scales[1], 1.0, 0.0, 10.0);
     p.noise.turn = config.real(scales[2], 1.0, 0.0, 10.0);
-    p.noise.perception =
-        config.choice(scales[3], "noisy", {"noisy", "full"}) == "full" ? Perception::full : Perception::noisy;
+    p.noise.perception = config.choice(scales[3], "noisy", {"noisy", "full"}) == "full"
+                             ? Perception::full
+                             : Perception::noisy;
   }
   p.pass_end_speed = config.real("keepaway.pass_end_speed", 1.2, 0.1, 3.0);
   p.max_cycles = config.integer("keepaway.max_cycles", 36000, 0, 1000000000);

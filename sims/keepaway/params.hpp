@@ -53,7 +53,8 @@ struct Params {
   Params noiseless() const;
 };
 
-// Reads keepaway.length, .width, .keepers, .takers, .profile, .noise ("on" | "off"),
+// Reads keepaway.length, .width, .keepers, .takers, .profile ("v19" | "v15" | "classic"),
+// .min_dash_power (the profile's by default), .noise ("on" | "off"),
 // .movement_noise, .kick_noise, .turn_noise, .perception ("noisy" | "full"),
 // .pass_end_speed and .max_cycles.
 Params read_params(ConfigReader& config);

@@ -1,17 +1,24 @@
 #pragma once
 // The soccer server's physical parameters in its own units (metres, cycles of 100 ms,
-// m/cycle, degrees), for the two profiles of specs/keepaway.md section 3.2. These are
+// m/cycle, degrees), for the server versions of specs/keepaway.md section 3.2. These are
 // the only place server units appear; everything the task exposes is SI.
+//
+// Profiles: v19 is rcssserver 19.0.0's defaults; v15 is rcssserver 15.1 (seed 000's
+// server), which differs from v19 in nothing these agents touch but the dash (NEWS
+// 17.0.0: min_dash_power -100 -> 0); classic is the keepaway era (<= v11).
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string_view>
 
 #include "sims/keepaway/vec2.hpp"
 
 namespace testbed::keepaway {
 
-enum class Profile { v19, classic };
+enum class Profile { v19, v15, classic };
 std::string_view profile_name(Profile p);
+// Reads a profile name; nullopt when it is none of "v19", "v15", "classic".
+std::optional<Profile> profile_from_name(std::string_view name);
 
 enum class MovementNoise { polar, per_axis };
 
@@ -33,7 +40,12 @@ struct ServerParams {
   MovementNoise movement_noise = MovementNoise::polar;  // v19 (12.0); classic per-axis
   double kick_rand = 0.1;                               // v19 (12.0); classic 0
   double max_power = 100.0;
+  // server::minpower, which the server announces and the agents' own models use
+  // (UvA ServerSettings reads it); the dash itself is clamped by min_dash_power.
   double min_power = -100.0;
+  // server::min_dash_power: the server clamps a dash's power into [this, max_power].
+  // 0 since rcssserver 17 (a (dash -100) then does nothing), -100 before.
+  double min_dash_power = 0.0;
   double max_moment = 180.0;
   double min_moment = -180.0;
   int turnover_cycles = 4;  // since 10.0.4; classic 5
@@ -63,11 +75,13 @@ inline KickGeometry kick_geometry(const ServerParams& s, Vec2 ball_rel, double b
   return k;
 }
 
-// Acceleration (m/cycle^2, signed along the body) of a dash with `power` in [min, max].
+// Acceleration (m/cycle^2, signed along the body) of a dash with an already clamped power.
 inline double dash_acceleration(const ServerParams& s, double power) {
-  // A negative power pushes backwards at the full rate: rcssserver (14+) Player::dash takes
-  // the rate from the dash *direction* argument (back_dash_rate 0.7 beyond 90 degrees),
-  // and a plain (dash -P) has direction 0, rate 1; it only costs double stamina.
+  // Where the clamp lets a negative power through, it pushes backwards at the full rate:
+  // rcssserver takes back_dash_rate from the dash *direction* argument only (leg.cpp
+  // calcDashAccel, and Player::dash before v19: the rate is 1 at direction 0), and a plain
+  // (dash -P) has direction 0; it only costs double stamina. These agents never give a
+  // direction, so back_dash_rate (0.6 before v17, 0.7 since) never acts here.
   return s.effort * power * s.dash_power_rate;
 }
 

@@ -42,6 +42,10 @@ Vec2 Skills::opponent_goal(const View& v) const {
   return Vec2{v.self < params_.keepers ? kHalfPitch : -kHalfPitch, 0.0};
 }
 
+Vec2 Skills::forward(const View& v) const {
+  return Vec2{v.self < params_.keepers ? 1.0 : -1.0, 0.0};
+}
+
 bool Skills::kickable(const View& v) const {
   return v.pos.dist(v.ball.pos) <= params_.server.kickable_distance();
 }
@@ -167,8 +171,7 @@ Skills::Nearest Skills::nearest_opponent(const View& v, Vec2 p) const {
   Nearest n;
   for (int id = 0; id < params_.num_players(); ++id) {
     const Belief& b = v.players[static_cast<std::size_t>(id)];
-    if (!is_opponent(v, id) || v.confidence(b) < kPlayerConfidenceThreshold)
-      continue;
+    if (!is_opponent(v, id) || v.confidence(b) < kPlayerConfidenceThreshold) continue;
     const double d = b.pos.dist(p);
     if (d < n.dist) {
       n.dist = d;
@@ -198,7 +201,7 @@ std::optional<Command> Skills::collide_with_ball(const View& v) const {
   const double touch = s.ball_size + s.player_size;
   const BodyState me{v.pos, v.vel, v.body_deg};
   for (const Command c :
-       {turn_to_point(v, v.pos + Vec2{1.0, 0.0}), Command::dash(power_for_dash(me, ball1, 1))}) {
+       {turn_to_point(v, v.pos + forward(v)), Command::dash(power_for_dash(me, ball1, 1))}) {
     BodyState after = me;
     predict_move(after, c);
     if (after.pos.dist(ball1) < touch) return c;
@@ -228,7 +231,10 @@ std::optional<Command> Skills::one_dash_intercept(const View& v) const {
   if (disc >= 0.0) {
     const double root = std::sqrt(disc);
     Vec2 first = from + me.body * (-half_b + root), second = from + me.body * (-half_b - root);
-    if (second.x > first.x || (second.x == first.x && second.y > first.y)) std::swap(first, second);
+    // "Farther up the x axis" in the player's own frame (ties: up its y axis).
+    const Vec2 up = forward(v);
+    const double gain_x = (second.x - first.x) * up.x, gain_y = (second.y - first.y) * up.x;
+    if (gain_x > 0.0 || (gain_x == 0.0 && gain_y > 0.0)) std::swap(first, second);
     for (const Vec2 point : {first, second}) {
       const double power = power_for_dash(me, point, 1);
       if (reaches(std::trunc(power))) return Command::dash(power);
@@ -243,8 +249,8 @@ std::optional<Command> Skills::one_dash_intercept(const View& v) const {
 
 std::optional<Command> Skills::intercept_close(const View& v) const {
   // [UvA] interceptClose: a command that brings the ball within reach in one or two
-  // cycles, preferring to end up facing the desired heading (0 degrees; the opponents'
-  // goal when far up the pitch) unless an opponent is within 3 m.
+  // cycles, preferring to end up facing the desired heading (0 degrees in its own frame; the
+  // opponents' goal when far up the pitch) unless an opponent is within 3 m.
   const ServerParams& s = params_.server;
   const double max_kick = s.kickable_distance();
   // "bReady": beyond this distance the framework returns no command (the branches it
@@ -253,7 +259,11 @@ std::optional<Command> Skills::intercept_close(const View& v) const {
       3.0 * s.player_speed_max + (1.0 + s.ball_decay) * s.ball_speed_max + max_kick)
     return std::nullopt;
   constexpr double kAngleThreshold = 25.0;
-  const double desired = v.pos.x > kPenaltyX - 5.0 ? (opponent_goal(v) - v.pos).dir_deg() : 0.0;
+  // Both tests in the player's own frame (see forward()): heading 0 there, and "far up
+  // the pitch" measured along its own x axis.
+  const Vec2 up = forward(v);
+  const double desired =
+      v.pos.x * up.x > kPenaltyX - 5.0 ? (opponent_goal(v) - v.pos).dir_deg() : up.dir_deg();
   const std::optional<Command> dash = one_dash_intercept(v);
   if (dash && nearest_opponent(v, v.pos).dist < 3.0) return dash;
 
@@ -349,8 +359,8 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
   }
   const Vec2 rolled = rolled_out(v.pos, v.vel, chosen);
   // Already where the ball will be: do not move; [FW] intercept then turns to the point
-  // 1 m up the x axis from the player.
-  if (rolled.dist(point) < 0.5) return turn_to_point(v, v.pos + Vec2{1.0, 0.0});
+  // 1 m up its own x axis from the player.
+  if (rolled.dist(point) < 0.5) return turn_to_point(v, v.pos + forward(v));
   return move_to_in(me, point, std::max(1, chosen), 2.5);
 }
 

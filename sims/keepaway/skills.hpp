@@ -96,6 +96,11 @@ class Skills {
   // The goal the player's team attacks on the server's 105 m pitch, whose centre the
   // keepaway region shares: keepers play from the left (+x), takers from the right.
   Vec2 opponent_goal(const View& v) const;
+  // The framework's agents reason in their own side's frame (UvA's WorldModel mirrors
+  // every position for the team on the right: x -> -x, y -> -y), so a rule written as
+  // "up the x axis" or "heading 0" means global +x for keepers and -x for takers.
+  // `forward` is the unit vector of that own-frame +x axis, in global coordinates.
+  Vec2 forward(const View& v) const;
   Command accelerate_ball_to(const View& v, Vec2 vel) const;
   struct Nearest {
     int id = -1;

@@ -134,7 +134,7 @@ void World::dash(int id, double power) {
   Player& p = players_[static_cast<std::size_t>(id)];
   if (p.acted) return;
   p.acted = true;
-  const double pw = std::clamp(power, params_.server.min_power, params_.server.max_power);
+  const double pw = std::clamp(power, params_.server.min_dash_power, params_.server.max_power);
   p.accel += Vec2::polar(dash_acceleration(params_.server, pw), p.body_deg);
 }
 

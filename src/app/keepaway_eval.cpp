@@ -23,7 +23,7 @@ void KeepawayEvalOptions::add_to(ArgParser& parser, TaskOptions& task) {
              "square region side, 5 to 100 m (default 20)");
   task.alias(parser, "--keepers", {"keepaway.keepers"}, "K", "keepers, 2 to 11 (default 3)");
   task.alias(parser, "--takers", {"keepaway.takers"}, "T", "takers, 1 to 11 (default 2)");
-  task.alias(parser, "--profile", {"keepaway.profile"}, "v19|classic",
+  task.alias(parser, "--profile", {"keepaway.profile"}, "v19|v15|classic",
              "server profile (default v19)");
   task.alias(parser, "--noise", {"keepaway.noise"}, "on|off", "all noise sources (default on)");
   parser.option("--seed", "S", "run seed (default 1)",
@@ -34,8 +34,13 @@ void KeepawayEvalOptions::add_to(ArgParser& parser, TaskOptions& task) {
   parser.option("--episodes-out", "FILE",
                 "write one JSON line per episode (index, duration, end cause, end state)",
                 [this](const std::string& v) { episodes_out = v; });
-  parser.option("--record", "FILE", "write the first episode's trajectory (JSON, versioned)",
+  parser.option("--record", "FILE", "write one episode's trajectory (JSON, versioned)",
                 [this](const std::string& v) { record = v; });
+  parser.option("--record-episode", "I", "the episode --record writes (default 0, the first)",
+                [this](const std::string& v) {
+                  record_episode =
+                      static_cast<std::size_t>(parse_integer("--record-episode", v, 0, 100000000));
+                });
   parser.flag("--json", "print one JSON object instead of text", &json);
 }
 
@@ -44,8 +49,9 @@ namespace {
 std::string describe(const Params& p) {
   char buf[256];
   std::snprintf(
-      buf, sizeof buf, "%dv%d on %g x %g m, profile %s, %s", p.keepers, p.takers, p.length, p.width,
-      std::string(profile_name(p.profile)).c_str(),
+      buf, sizeof buf, "%dv%d on %g x %g m, profile %s (min dash power %g), %s", p.keepers,
+      p.takers, p.length, p.width, std::string(profile_name(p.profile)).c_str(),
+      p.server.min_dash_power,
       p.noise.perception == Perception::noisy ? "noisy perception" : "full-state perception");
   std::string s = buf;
   if (p.noise.movement == 0 && p.noise.kick == 0 && p.noise.turn == 0) s += ", no actuator noise";
@@ -104,7 +110,8 @@ int run_keepaway_eval(const Params& params, const std::string& policy_name,
     write_file_atomic(o.episodes_out, lines);
   }
   if (!o.record.empty()) {
-    save_trajectory(o.record, record_keepaway_episode(params, make_policy, o.seed, 0, policy_name));
+    save_trajectory(o.record, record_keepaway_episode(params, make_policy, o.seed, o.record_episode,
+                                                      policy_name));
   }
   const double hours = s.simulated_s / 3600.0;
   if (o.json) {
@@ -125,6 +132,7 @@ int run_keepaway_eval(const Params& params, const std::string& policy_name,
                              {"length", params.length},
                              {"width", params.width},
                              {"profile", profile_name(params.profile)},
+                             {"min_dash_power", params.server.min_dash_power},
                              {"provenance", provenance()}}
                             .dump(2)
                             .c_str());
@@ -138,7 +146,8 @@ int run_keepaway_eval(const Params& params, const std::string& policy_name,
   std::printf("        %.3f simulated hours in %.2f s wall: %.0fx real time\n", hours, wall,
               s.simulated_s / wall);
   if (!o.episodes_out.empty()) std::printf("episodes written to %s\n", o.episodes_out.c_str());
-  if (!o.record.empty()) std::printf("trajectory of episode 0 written to %s\n", o.record.c_str());
+  if (!o.record.empty())
+    std::printf("trajectory of episode %zu written to %s\n", o.record_episode, o.record.c_str());
   return 0;
 }
 

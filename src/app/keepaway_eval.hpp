@@ -20,9 +20,10 @@ struct KeepawayEvalOptions {
   std::uint64_t seed = 1;
   int threads = 1;
   std::string episodes_out, record;
+  std::size_t record_episode = 0;
   bool json = false;
   // Adds --field --keepers --takers --profile --noise (to `task`), --episodes --seed
-  // --threads --episodes-out --record --json.
+  // --threads --episodes-out --record --record-episode --json.
   void add_to(ArgParser& parser, TaskOptions& task);
 };
 

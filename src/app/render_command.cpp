@@ -124,7 +124,7 @@ int render_command(std::span<const std::string> args) {
              "keepaway: square region side, 5 to 100 m (default 20)");
   task.alias(parser, "--keepers", {"keepaway.keepers"}, "K", "keepaway: keepers (default 3)");
   task.alias(parser, "--takers", {"keepaway.takers"}, "T", "keepaway: takers (default 2)");
-  task.alias(parser, "--profile", {"keepaway.profile"}, "v19|classic", "keepaway: server profile");
+  task.alias(parser, "--profile", {"keepaway.profile"}, "v19|v15|classic", "keepaway: server profile");
   task.alias(parser, "--noise", {"keepaway.noise"}, "on|off", "keepaway: all noise sources");
   task.alias(parser, "--engine", {"acrobot.engine"}, "ode|rk4", "acrobot: physics engine");
   task.alias(parser, "--case", {"acrobot.case"}, "1|2", "acrobot: update case");

@@ -176,7 +176,7 @@ TEST_F(Cli, KeepawayBadInputExitsTwo) {
       {"keepaway eval --policy best",
        "unknown policy 'best' (allowed: random, always-hold, hand-coded, or a policy file "
        "FILE.json)"},
-      {"keepaway eval --profile v20", "must be one of \"v19\", \"classic\""},
+      {"keepaway eval --profile v20", "must be one of \"v19\", \"v15\", \"classic\""},
       {"keepaway eval --noise maybe", "must be one of \"on\", \"off\""},
       {"keepaway eval --set keepaway.speed=2", "unknown key 'keepaway.speed'"},
       {"keepaway eval --noise off --set keepaway.kick_noise=1", "turns every noise source off"},

@@ -303,13 +303,13 @@ TEST_F(TrainCli, NeatRunsUnderTheSameHarnessDeterministicallyAndResumes) {
 }
 
 TEST_F(TrainCli, ATinyNeatKeepawayRunBeatsTheRandomBaseline) {
-  // 25 generations of 30 (about a second): 15 left the champion within 3 standard errors
-  // of Random once keepers decided with a taker nearer the ball, as the framework's do;
-  // with 25, seeds 1-3 gave 8.9, 12.5 and 8.5 s against Random's 5.4 s.
+  // 25 generations of 40 (about two seconds). Since the v19 dash fix (a negative dash does
+  // nothing) 25 generations of 30 left seed 1's champion at 5.7 s, within 3 standard
+  // errors of Random's 5.0 s; with 40, seeds 1-3 gave 8.8, 6.1 and 6.4 s (400 episodes).
   write("learn.toml",
         std::regex_replace(
             std::regex_replace(kTinyNeat, std::regex("generations = 5"), "generations = 25"),
-            std::regex("population = 16"), "population = 30"));
+            std::regex("population = 16"), "population = 40"));
   ASSERT_EQ(run("train learn.toml --out run --threads 2 --quiet").code, 0);
   expect_beats_random("run/champion.json");
 }

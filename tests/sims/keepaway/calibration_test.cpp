@@ -1,13 +1,19 @@
-// A reduced calibration against the rcssserver measurements of specs/keepaway.md section 7
-// (v19, all noise on, 3v2 on 20 x 20): 1000 episodes per baseline here, 4000 for the
-// README's table (`testbed keepaway eval --episodes 4000`).
+// A reduced calibration against rcssserver 19 (3v2 on 20 x 20, all noise on): 1000
+// episodes per baseline and profile here, 4000 for the README's table (`testbed keepaway
+// eval --episodes 4000 [--profile v15]`). The reference is the framework's sayfix build
+// (shared/reference/keepaway-rcss, README "What was found"): on the server's v19 defaults
+// for the v19 profile, and with server::min_dash_power=-100 (the pre-17 dash) for v15.
 //
-// What the issue asks and this simulator meets (README, "Keepaway calibration"): the
-// Always Hold and Random means within 10 % of the server's, the three out/taken splits
-// within 10 points. Those are tested at the target, widened by 3 standard errors of the
-// difference (ours over 1000 episodes and the server's, spec section 7). What it does not
-// meet: Hand-coded runs about 46 % long. That is pinned at today's distance, widened by 3
-// of our standard errors, so that a change that takes it further away fails.
+// Targets (the cross-validation issue): each mean within 10 % of the server's, each
+// out/taken split within 10 points, both widened by 3 standard errors of the difference
+// (ours over 1000 episodes and the server's). One target is not met and is pinned
+// instead, so that a change that takes it further away fails:
+//  - v15 Always Hold ends out of bounds 50 % of the time, against the server's 63 %.
+// And one defect is pinned: a few Always Hold episodes on v19 never end (two takers
+// facing away from a held ball within 2.5 m dash backwards, which does nothing since
+// rcssserver 17; README "Keepaway calibration"). They run to the one-hour cap
+// (keepaway.max_cycles), so means are taken over the other episodes and the capped ones
+// are counted: at most 2 in 1000 (0.075 % measured over 4000 at seed 1).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,59 +26,101 @@ namespace testbed::keepaway {
 namespace {
 
 struct Stats {
-  double mean = 0, se = 0, out = 0;
+  double mean = 0, se = 0, out = 0;  // over the episodes that ended by the referee
+  int capped = 0;                    // episodes cut at keepaway.max_cycles
 };
 
-Stats measure(Baseline b, std::size_t n) {
-  const Params p;
+Stats measure(Profile profile, Baseline b, std::size_t n) {
+  Params p;
+  p.profile = profile;
+  p.server = ServerParams::for_profile(profile);
   const KeepawayTask task(p);
   auto factory = [&](std::size_t i) -> std::unique_ptr<Policy> {
     return std::make_unique<KeepawayBaselinePolicy>(b, p, Rng::stream(2026, {i, 1}));
   };
-  const auto outcomes = evaluate_episodes(task, factory, n, 2026, 2);
+  std::vector<double> durations;
   Stats s;
-  double sq = 0;
-  for (const Outcome& o : outcomes) {
-    s.mean += o.simulated_s / n;
-    s.out += (o.end_cause == "out") / static_cast<double>(n);
+  for (const Outcome& o : evaluate_episodes(task, factory, n, 2026, 2)) {
+    if (o.end_cause == "limit") {
+      ++s.capped;
+      continue;
+    }
+    durations.push_back(o.simulated_s);
+    s.out += o.end_cause == "out";
   }
-  for (const Outcome& o : outcomes) sq += (o.simulated_s - s.mean) * (o.simulated_s - s.mean);
-  s.se = std::sqrt(sq / (n - 1.0) / n);
+  const double m = static_cast<double>(durations.size());
+  for (double d : durations) s.mean += d / m;
+  double sq = 0;
+  for (double d : durations) sq += (d - s.mean) * (d - s.mean);
+  s.se = std::sqrt(sq / (m - 1.0) / m);
+  s.out /= m;
   return s;
 }
 
 // The standard error of a fraction p over n episodes.
 double binomial_se(double p, double n) { return std::sqrt(p * (1.0 - p) / n); }
 
-TEST(KeepawayCalibration, ReducedRunAgainstRcssserver) {
-  const std::size_t n = 1000;
-  const Stats hold = measure(Baseline::always_hold, n);
-  const Stats random = measure(Baseline::random, n);
-  const Stats hand = measure(Baseline::hand_coded, n);
-  // Ordering, each gap at least 3 combined standard errors.
-  EXPECT_GT(random.mean - hold.mean, 3 * std::hypot(random.se, hold.se));
-  EXPECT_GT(hand.mean - random.mean, 3 * std::hypot(hand.se, random.se));
+struct Server {
+  double mean, se, out, n;  // mean and s.e. (s), out fraction, episodes
+};
 
-  // rcssserver (spec section 7): mean, its s.e., out share, episodes.
-  struct Server {
-    double mean, se, out, n;
-  };
-  const Server s_hold{2.91, 0.05, 0.51, 526}, s_random{5.08, 0.08, 0.25, 508},
-      s_hand{11.3, 0.35, 0.56, 504};
-  const auto mean_tolerance = [&](const Stats& ours, const Server& s, double fraction) {
-    return fraction * s.mean + 3 * std::hypot(ours.se, s.se);
-  };
-  const auto split_tolerance = [&](const Stats& ours, const Server& s, double points) {
-    return points + 3 * std::hypot(binomial_se(ours.out, n), binomial_se(s.out, s.n));
-  };
-  // Met: within 10 % / 10 points.
-  EXPECT_NEAR(hold.mean, s_hold.mean, mean_tolerance(hold, s_hold, 0.10));
-  EXPECT_NEAR(random.mean, s_random.mean, mean_tolerance(random, s_random, 0.10));
-  EXPECT_NEAR(hold.out, s_hold.out, split_tolerance(hold, s_hold, 0.10));
-  EXPECT_NEAR(random.out, s_random.out, split_tolerance(random, s_random, 0.10));
-  EXPECT_NEAR(hand.out, s_hand.out, split_tolerance(hand, s_hand, 0.10));
-  // Not met, pinned at today's distance (+46 %) plus 3 of our s.e.
-  EXPECT_NEAR(hand.mean, s_hand.mean, 0.46 * s_hand.mean + 3 * hand.se) << hand.mean;
+struct Reference {
+  Server hold, random, hand;
+};
+
+constexpr std::size_t kEpisodes = 1000;
+
+double mean_tolerance(const Stats& ours, const Server& s, double fraction) {
+  return fraction * s.mean + 3 * std::hypot(ours.se, s.se);
+}
+double split_tolerance(const Stats& ours, const Server& s, double points) {
+  return points + 3 * std::hypot(binomial_se(ours.out, kEpisodes), binomial_se(s.out, s.n));
+}
+
+struct Measured {
+  Stats hold, random, hand;
+};
+
+Measured measure_all(Profile profile) {
+  return {measure(profile, Baseline::always_hold, kEpisodes),
+          measure(profile, Baseline::random, kEpisodes),
+          measure(profile, Baseline::hand_coded, kEpisodes)};
+}
+
+void expect_means_within_ten_percent(const Measured& m, const Reference& r) {
+  EXPECT_NEAR(m.hold.mean, r.hold.mean, mean_tolerance(m.hold, r.hold, 0.10));
+  EXPECT_NEAR(m.random.mean, r.random.mean, mean_tolerance(m.random, r.random, 0.10));
+  EXPECT_NEAR(m.hand.mean, r.hand.mean, mean_tolerance(m.hand, r.hand, 0.10));
+  // Ordering, each gap at least 3 combined standard errors.
+  EXPECT_GT(m.random.mean - m.hold.mean, 3 * std::hypot(m.random.se, m.hold.se));
+  EXPECT_GT(m.hand.mean - m.random.mean, 3 * std::hypot(m.hand.se, m.random.se));
+}
+
+TEST(KeepawayCalibration, V19AgainstRcssserver19) {
+  // data/sayfix-{hold,rand,hand}-20: 3.04 +- 0.07 s (45 % out, 351 episodes), 5.29 +- 0.09
+  // (29 %, 352), 12.19 +- 0.34 (54 %, 600).
+  const Reference r{{3.04, 0.07, 0.45, 351}, {5.29, 0.09, 0.29, 352}, {12.19, 0.34, 0.54, 600}};
+  const Measured m = measure_all(Profile::v19);
+  expect_means_within_ten_percent(m, r);
+  EXPECT_NEAR(m.hold.out, r.hold.out, split_tolerance(m.hold, r.hold, 0.10));
+  EXPECT_NEAR(m.random.out, r.random.out, split_tolerance(m.random, r.random, 0.10));
+  EXPECT_NEAR(m.hand.out, r.hand.out, split_tolerance(m.hand, r.hand, 0.10));
+  // The defect pinned (header): never-ending Always Hold episodes; none for the others.
+  EXPECT_LE(m.hold.capped, 2);
+  EXPECT_EQ(m.random.capped + m.hand.capped, 0);
+}
+
+TEST(KeepawayCalibration, V15AgainstRcssserverWithThePre17Dash) {
+  // data/sayfix-mindash-{hold,rand,hand}-20: 3.02 +- 0.06 s (63 % out, 354 episodes),
+  // 5.63 +- 0.10 (8 %, 350), 17.44 +- 0.53 (60 %, 600).
+  const Reference r{{3.02, 0.06, 0.63, 354}, {5.63, 0.10, 0.08, 350}, {17.44, 0.53, 0.60, 600}};
+  const Measured m = measure_all(Profile::v15);
+  expect_means_within_ten_percent(m, r);
+  EXPECT_NEAR(m.random.out, r.random.out, split_tolerance(m.random, r.random, 0.10));
+  EXPECT_NEAR(m.hand.out, r.hand.out, split_tolerance(m.hand, r.hand, 0.10));
+  // Not met, pinned at today's distance (13 points short over 4000 episodes).
+  EXPECT_NEAR(m.hold.out, r.hold.out, split_tolerance(m.hold, r.hold, 0.14)) << m.hold.out;
+  EXPECT_EQ(m.hold.capped + m.random.capped + m.hand.capped, 0);
 }
 
 }  // namespace

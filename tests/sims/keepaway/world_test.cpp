@@ -6,6 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+
+#include "core/config.hpp"
+#include "core/error.hpp"
 
 namespace testbed::keepaway {
 namespace {
@@ -56,20 +60,49 @@ TEST(KeepawayWorld, DashTerminalSpeedIsOneMetrePerCycle) {
   EXPECT_NEAR(step, 1.0, 1e-4);
 }
 
-
-TEST(KeepawayWorld, ANegativeDashPushesBackwardsAtTheFullRate) {
-  // rcssserver's Player::dash takes back_dash_rate from the dash direction argument; a
-  // plain (dash -P) has direction 0, so it accelerates by P * 0.006 backwards.
-  World w(quiet());
+// One (dash -50) from rest on a world with the given server profile: the x it ends at.
+double after_negative_dash(Profile profile) {
+  Params p = quiet();
+  p.profile = profile;
+  p.server = ServerParams::for_profile(profile);
+  World w(p);
   park_all(w);
   w.place_player(0, {0.0, -5.0}, 0.0);
   w.place_ball({5.0, 5.0});
   Rng rng(0);
   w.dash(0, -50.0);
   w.step(rng);
-  EXPECT_NEAR(w.player(0).pos.x, -50.0 * 0.006, kPosTol);
-  EXPECT_NEAR(w.player(0).vel.x, -50.0 * 0.006 * 0.4, 1e-9);
+  return w.player(0).pos.x;
 }
+
+TEST(KeepawayWorld, ANegativeDashDoesNothingOnV19) {
+  // rcssserver 17+ clamps a dash's power into [min_dash_power = 0, 100] (leg.cpp
+  // normalize_dash_power): the framework's (dash -P) is counted and has no effect.
+  EXPECT_EQ(after_negative_dash(Profile::v19), 0.0);
+}
+
+TEST(KeepawayWorld, ANegativeDashPushesBackwardsAtTheFullRateBeforeV17) {
+  // min_dash_power -100 (v15, classic): back_dash_rate is taken from the dash direction
+  // argument only, and a plain (dash -P) has direction 0, so it accelerates by P * 0.006
+  // backwards.
+  for (Profile profile : {Profile::v15, Profile::classic})
+    EXPECT_NEAR(after_negative_dash(profile), -50.0 * 0.006, kPosTol) << profile_name(profile);
+}
+
+TEST(KeepawayWorld, MinDashPowerIsAConfigKeyWithTheProfileAsDefault) {
+  const auto read = [](const std::string& toml) {
+    const Config config = Config::parse(toml, "test");
+    ConfigReader reader(config);
+    return read_params(reader).server.min_dash_power;
+  };
+  EXPECT_EQ(read(""), 0.0);
+  EXPECT_EQ(read("[keepaway]\nprofile = \"v15\""), -100.0);
+  EXPECT_EQ(read("[keepaway]\nprofile = \"classic\""), -100.0);
+  EXPECT_EQ(read("[keepaway]\nmin_dash_power = -100"), -100.0);
+  EXPECT_EQ(read("[keepaway]\nprofile = \"v15\"\nmin_dash_power = -40"), -40.0);
+  EXPECT_THROW(read("[keepaway]\nmin_dash_power = 10"), ConfigError);
+}
+
 TEST(KeepawayWorld, KickEffectivePowerFollowsTheFormula) {
   struct Case {
     double dir_deg, gap;  // ball direction relative to the body, distance beyond touching
