@@ -26,6 +26,8 @@ endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode>=0.16)
+# xz-compressed rcssserver logs, the keepaway cross-validation's reference (Debian liblzma-dev)
+pkg_check_modules(LZMA REQUIRED IMPORTED_TARGET liblzma)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(box2d 2.4 REQUIRED CONFIG)
 find_package(tomlplusplus 3 REQUIRED)

@@ -19,20 +19,26 @@ add_library(testbed_sims
   acrobot/params.cpp
   acrobot/rk4_engine.cpp
   acrobot/start_states.cpp
+  check.cpp
   keepaway/baselines.cpp
   keepaway/benchmark.cpp
   keepaway/behaviours.cpp
+  keepaway/crossval.cpp
   keepaway/episode.cpp
+  keepaway/episode_stats.cpp
   keepaway/params.cpp
   keepaway/perception.cpp
+  keepaway/rcss_log.cpp
+  keepaway/rcss_writer.cpp
   keepaway/referee.cpp
   keepaway/server_params.cpp
   keepaway/skills.cpp
   keepaway/state_vars.cpp
+  keepaway/transition_replay.cpp
   keepaway/world.cpp
   library_versions.cpp)
 target_include_directories(testbed_sims PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_sims
   PUBLIC testbed_core testbed_trajectory Eigen3::Eigen
-  PRIVATE PkgConfig::ODE box2d::box2d)
+  PRIVATE PkgConfig::ODE PkgConfig::LZMA box2d::box2d)
 target_compile_definitions(testbed_sims PRIVATE TESTBED_ODE_VERSION="${ODE_VERSION}")

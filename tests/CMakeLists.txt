@@ -33,6 +33,7 @@ add_executable(testbed_tests
   sims/acrobot/start_states_test.cpp
   sims/acrobot/trajectory_test.cpp
   sims/keepaway/calibration_test.cpp
+  sims/keepaway/crossval_test.cpp
   sims/keepaway/episode_test.cpp
   sims/keepaway/perception_test.cpp
   sims/keepaway/referee_test.cpp

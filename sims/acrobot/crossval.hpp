@@ -7,24 +7,12 @@
 #include <vector>
 
 #include "core/json_file.hpp"
+#include "sims/check.hpp"
 
 namespace testbed::acrobot {
 
-struct Check {
-  enum class Op { at_most, at_least, within, exceeds };
-  std::string name;
-  double value = 0.0;
-  Op op = Op::at_most;
-  double bound = 0.0;     // at_most, at_least, exceeds; lower end for within
-  double bound_hi = 0.0;  // upper end for within
-  std::string source;     // where the bound comes from
-  std::string detail;     // the numbers behind the value, for people
-
-  bool pass() const;
-  std::string bound_text() const;  // e.g. "<= 1e-09", "in [14, 18]"
-};
-
-Json to_json(const Check& c);
+using testbed::Check;
+using testbed::to_json;
 
 // Groups of the suite, each independent and deterministic.
 std::vector<Check> equation_checks();      // golden values, mass matrix, RK4 order

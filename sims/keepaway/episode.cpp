@@ -31,10 +31,18 @@ void KeepawayEpisode::place_start() {
     const double u = rng_.uniform(0.0, 3.0), v = rng_.uniform(0.0, 3.0);
     Vec2 pos;
     switch (slot) {
-      case 0: pos = {-hl + u, -hw + v}; break;
-      case 1: pos = {hl - u, -hw + v}; break;
-      case 2: pos = {hl - u, hw - v}; break;
-      default: pos = {rng_.uniform(-1.0, 1.0), rng_.uniform(-1.0, 1.0)}; break;
+      case 0:
+        pos = {-hl + u, -hw + v};
+        break;
+      case 1:
+        pos = {hl - u, -hw + v};
+        break;
+      case 2:
+        pos = {hl - u, hw - v};
+        break;
+      default:
+        pos = {rng_.uniform(-1.0, 1.0), rng_.uniform(-1.0, 1.0)};
+        break;
     }
     // The server carries body angles over from the previous episode; episodes here are
     // independent, so each draws its own (issue 3).
@@ -83,11 +91,17 @@ void KeepawayEpisode::reset(std::span<const double> start, Rng rng) {
     recording_->profile = std::string(profile_name(params_.profile));
     record_frame();
   }
+  if (server_log_ != nullptr) {
+    server_log_->frames.clear();
+    server_bodies_.assign(static_cast<std::size_t>(params_.num_players()), ServerFrame::Body{});
+    server_log_frame();
+  }
   advance();
 }
 
 void KeepawayEpisode::step(int action) {
-  if (decider_ < 0) throw std::logic_error("keepaway step() with no decision pending (episode over?)");
+  if (decider_ < 0)
+    throw std::logic_error("keepaway step() with no decision pending (episode over?)");
   if (action < 0 || action >= params_.keepers) {
     throw std::out_of_range("keepaway action must be in [0, " + std::to_string(params_.keepers) +
                             "), got " + std::to_string(action));
@@ -189,19 +203,37 @@ void KeepawayEpisode::finish_cycle() {
   for (int i = 0; i < params_.num_players(); ++i) {
     const Command& c = commands_[static_cast<std::size_t>(i)];
     switch (c.kind) {
-      case Command::Kind::dash: world_.dash(i, c.power); break;
-      case Command::Kind::turn: world_.turn(i, c.moment, rng_); break;
+      case Command::Kind::dash:
+        world_.dash(i, c.power);
+        break;
+      case Command::Kind::turn:
+        world_.turn(i, c.moment, rng_);
+        break;
       case Command::Kind::kick:
         if (world_.kick(i, c.power, c.dir_deg, rng_)) kickers_.push_back(i);
         break;
-      case Command::Kind::none: break;
+      case Command::Kind::none:
+        break;
     }
+  }
+  if (server_log_ != nullptr) {
+    // The server counts every dash and turn it executes, and only kicks that reached the ball.
+    for (int i = 0; i < params_.num_players(); ++i) {
+      ServerFrame::Body& b = server_bodies_[static_cast<std::size_t>(i)];
+      const Command::Kind kind = commands_[static_cast<std::size_t>(i)].kind;
+      b.dashes += kind == Command::Kind::dash;
+      b.turns += kind == Command::Kind::turn;
+      b.flags = kind == Command::Kind::kick ? 0x3u : 0x1u;
+    }
+    for (int i : kickers_) ++server_bodies_[static_cast<std::size_t>(i)].kicks;
   }
   world_.step(rng_);
   ++cycle_;
   end_ = referee_.analyse(world_);
-  if (end_ == EndCause::none && params_.max_cycles > 0 && cycle_ >= params_.max_cycles) end_ = EndCause::limit;
+  if (end_ == EndCause::none && params_.max_cycles > 0 && cycle_ >= params_.max_cycles)
+    end_ = EndCause::limit;
   if (recording_ != nullptr) record_frame();
+  if (server_log_ != nullptr) server_log_frame();
   pass_from_ = pass_to_ = -1;
   perceived_ = false;
 }
@@ -228,6 +260,31 @@ void KeepawayEpisode::record_frame() {
   recording_->frames.push_back(std::move(f));
   recording_->end_cause = std::string(end_cause_name(end_));
   recording_->duration_s = duration_s();
+}
+
+void KeepawayEpisode::server_log_frame() {
+  ServerFrame f;
+  const int n = params_.num_players();
+  const Mover& ball = world_.ball();
+  f.ball_pos = ball.pos;
+  f.ball_vel = ball.vel;
+  const double touch = params_.server.player_size + params_.server.ball_size + 1e-6;
+  for (int i = 0; i < n; ++i) {
+    const Player& p = world_.player(i);
+    ServerFrame::Body b = server_bodies_[static_cast<std::size_t>(i)];
+    b.pos = p.pos;
+    b.vel = p.vel;
+    b.body_deg = p.body_deg;
+    if (!server_log_->frames.empty() && world_.collided(i)) {
+      // The overlap rule does not say with whom; a player next to a ball that collided too
+      // ran into the ball, else into a player.
+      const bool with_ball = world_.collided(n) && p.pos.dist(ball.pos) <= touch;
+      b.flags |= with_ball ? 0x400u : 0x800u;
+    }
+    f.players.push_back(b);
+  }
+  server_log_->frames.push_back(std::move(f));
+  server_log_->out = end_ == EndCause::out;
 }
 
 Outcome KeepawayEpisode::outcome() const {

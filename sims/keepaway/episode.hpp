@@ -11,6 +11,7 @@
 
 #include "sims/keepaway/behaviours.hpp"
 #include "sims/keepaway/perception.hpp"
+#include "sims/keepaway/rcss_writer.hpp"
 #include "sims/keepaway/referee.hpp"
 #include "sims/keepaway/state_vars.hpp"
 #include "sims/keepaway/trajectory.hpp"
@@ -48,6 +49,9 @@ class KeepawayEpisode final : public Episode {
 
   // Records every cycle into `t` from the next reset on (nullptr: off, and free).
   void record_to(KeepawayTrajectory* t) { recording_ = t; }
+  // Records every cycle as rcssserver logs it (state, velocities, command counters) into
+  // `e` from the next reset on (nullptr: off).
+  void server_log_to(ServerEpisode* e) { server_log_ = e; }
 
  private:
   void place_start();
@@ -55,6 +59,7 @@ class KeepawayEpisode final : public Episode {
   void perceive();
   void finish_cycle();
   void record_frame();
+  void server_log_frame();
 
   Params params_;
   World world_;
@@ -81,6 +86,8 @@ class KeepawayEpisode final : public Episode {
   int pending_action_ = -1;
 
   KeepawayTrajectory* recording_ = nullptr;
+  ServerEpisode* server_log_ = nullptr;
+  std::vector<ServerFrame::Body> server_bodies_;  // counters and flags of the cycle
   std::vector<int> kickers_;
   int pass_from_ = -1, pass_to_ = -1;
 };

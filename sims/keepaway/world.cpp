@@ -90,6 +90,7 @@ World::World(const Params& params) : params_(params) {
     bodies_.push_back(body);
   }
   collided_.assign(static_cast<std::size_t>(n + 1), 0);
+  moved_to_.assign(static_cast<std::size_t>(n + 1), Vec2{});
   moved_sum_.assign(static_cast<std::size_t>(n + 1), Vec2{});
   moved_count_.assign(static_cast<std::size_t>(n + 1), 0);
 }
@@ -117,6 +118,11 @@ void World::place_player(int id, Vec2 pos, double body_deg) {
   p.body_deg = norm_deg(body_deg);
   p.acted = false;
   sync_body(id);
+}
+
+void World::set_player(int id, Vec2 pos, Vec2 vel, double body_deg) {
+  place_player(id, pos, body_deg);
+  players_[static_cast<std::size_t>(id)].vel = vel;
 }
 
 void World::place_ball(Vec2 pos, Vec2 vel) {
@@ -288,6 +294,7 @@ void World::step(Rng& rng) {
     move(p, s.player_accel_max, s.player_speed_max, s.player_rand * move_scale, rng);
   move(ball_, s.ball_accel_max, s.ball_speed_max, s.ball_rand * move_scale, rng);
   integrate();
+  for (int i = 0; i <= num_players(); ++i) moved_to_[static_cast<std::size_t>(i)] = mover(i).pos;
   resolve_overlaps();
   for (Player& p : players_) {
     p.vel *= s.player_decay;

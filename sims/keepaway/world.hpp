@@ -46,6 +46,13 @@ class World {
   // Places at rest (velocity and acceleration zeroed, as Player::place does).
   void place_player(int id, Vec2 pos, double body_deg);
   void place_ball(Vec2 pos, Vec2 vel = {});
+  // Puts a player into a given state (a logged one, for the transition replay).
+  void set_player(int id, Vec2 pos, Vec2 vel, double body_deg);
+  // Whether player `index` (or the ball, at index num_players()) took part in a collision
+  // in the last step.
+  bool collided(int index) const { return collided_[static_cast<std::size_t>(index)] != 0; }
+  // Where object `index` was after the last step's move, before the overlap rule.
+  Vec2 moved_to(int index) const { return moved_to_[static_cast<std::size_t>(index)]; }
 
   bool kickable(int id) const;
 
@@ -76,11 +83,12 @@ class World {
   std::vector<Player> players_;
   Mover ball_;
   std::unique_ptr<b2World> world_;
-  std::vector<b2Body*> bodies_;  // players, then the ball
+  std::vector<b2Body*> bodies_;                  // players, then the ball
   std::vector<std::pair<int, int>> candidates_;  // reused scratch for the broad phase
   std::vector<int> hits_;
   std::vector<char> collided_;
-  std::vector<Vec2> moved_sum_;   // new positions of this pass, summed per object
+  std::vector<Vec2> moved_to_;
+  std::vector<Vec2> moved_sum_;  // new positions of this pass, summed per object
   std::vector<int> moved_count_;
 };
 

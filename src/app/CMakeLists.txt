@@ -22,6 +22,9 @@ add_library(testbed_cli
   train_command.cpp)
 target_include_directories(testbed_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(testbed_cli PUBLIC testbed_evolve testbed_render)
+# Where `crossval keepaway` looks for the rcssserver reference when --reference is not given.
+target_compile_definitions(testbed_cli PRIVATE
+  TESTBED_DEFAULT_REFERENCE="${PROJECT_SOURCE_DIR}/../shared/reference/keepaway-rcss/data")
 
 add_executable(testbed main.cpp)
 target_link_libraries(testbed PRIVATE testbed_cli)

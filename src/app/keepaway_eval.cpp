@@ -2,8 +2,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 
 #include "core/atomic_file.hpp"
+#include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "evolve/baseline_policies.hpp"
 #include "evolve/episode_stats.hpp"
@@ -41,6 +43,10 @@ void KeepawayEvalOptions::add_to(ArgParser& parser, TaskOptions& task) {
                   record_episode =
                       static_cast<std::size_t>(parse_integer("--record-episode", v, 0, 100000000));
                 });
+  parser.option("--rcg", "DIR",
+                "also write the episodes as rcssserver logs them: DIR/ka.rcg (game log v5) and "
+                "DIR/ka.kwy",
+                [this](const std::string& v) { rcg = v; });
   parser.flag("--json", "print one JSON object instead of text", &json);
 }
 
@@ -80,9 +86,41 @@ KeepawayTrajectory record_keepaway_episode(const Params& params,
   return trajectory;
 }
 
+namespace {
+
+// The episodes played again (episode i on the stream (seed, i), as evaluated) with the
+// server-log recorder on; episodes cut at keepaway.max_cycles are left out (the server
+// has no such end). Returns how many were left out.
+long write_server_logs(const Params& params, const EpisodePolicyFactory& make_policy,
+                       const KeepawayEvalOptions& o) {
+  std::vector<ServerEpisode> episodes;
+  long cut = 0;
+  for (long i = 0; i < o.episodes; ++i) {
+    KeepawayEpisode e(params);
+    ServerEpisode log;
+    e.server_log_to(&log);
+    const std::unique_ptr<Policy> policy = make_policy(static_cast<std::size_t>(i));
+    rollout(e, *policy, {}, Rng::stream(o.seed, {static_cast<std::uint64_t>(i)}));
+    if (e.end_cause() == EndCause::limit) {
+      ++cut;
+      continue;
+    }
+    episodes.push_back(std::move(log));
+  }
+  write_rcssserver_logs(o.rcg, params, episodes);
+  return cut;
+}
+
+}  // namespace
+
 int run_keepaway_eval(const Params& params, const std::string& policy_name,
                       const EpisodePolicyFactory& make_policy, const KeepawayEvalOptions& o) {
   const KeepawayTask keepaway(params);
+  if (!o.rcg.empty()) {
+    std::error_code ec;
+    if (std::filesystem::exists(o.rcg, ec) && !std::filesystem::is_directory(o.rcg, ec))
+      throw FileError("--rcg " + o.rcg + ": exists and is not a folder");
+  }
   if (!o.json) {
     std::printf("keepaway eval: %s, policy %s, %ld episodes, seed %llu, %d thread%s\n",
                 describe(params).c_str(), policy_name.c_str(), o.episodes,
@@ -109,6 +147,7 @@ int run_keepaway_eval(const Params& params, const std::string& policy_name,
     }
     write_file_atomic(o.episodes_out, lines);
   }
+  const long rcg_cut = o.rcg.empty() ? 0 : write_server_logs(params, make_policy, o);
   if (!o.record.empty()) {
     save_trajectory(o.record, record_keepaway_episode(params, make_policy, o.seed, o.record_episode,
                                                       policy_name));
@@ -148,6 +187,11 @@ int run_keepaway_eval(const Params& params, const std::string& policy_name,
   if (!o.episodes_out.empty()) std::printf("episodes written to %s\n", o.episodes_out.c_str());
   if (!o.record.empty())
     std::printf("trajectory of episode %zu written to %s\n", o.record_episode, o.record.c_str());
+  if (!o.rcg.empty()) {
+    std::printf("rcssserver logs written to %s/ka.rcg and %s/ka.kwy", o.rcg.c_str(), o.rcg.c_str());
+    if (rcg_cut > 0) std::printf(" (%ld episodes cut at max_cycles left out)", rcg_cut);
+    std::printf("\n");
+  }
   return 0;
 }
 

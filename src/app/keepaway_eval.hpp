@@ -19,11 +19,11 @@ struct KeepawayEvalOptions {
   long episodes = 500;
   std::uint64_t seed = 1;
   int threads = 1;
-  std::string episodes_out, record;
+  std::string episodes_out, record, rcg;
   std::size_t record_episode = 0;
   bool json = false;
   // Adds --field --keepers --takers --profile --noise (to `task`), --episodes --seed
-  // --threads --episodes-out --record --record-episode --json.
+  // --threads --episodes-out --record --record-episode --rcg --json.
   void add_to(ArgParser& parser, TaskOptions& task);
 };
 

@@ -1,4 +1,6 @@
 // End-to-end tests of the `testbed` executable: what a user types and sees.
+#include <sstream>
+
 #include "app/cli_fixture.hpp"
 #include "core/json_file.hpp"
 #include "sims/acrobot/trajectory.hpp"
@@ -122,6 +124,45 @@ TEST_F(Cli, CrossvalJsonPassesWithAtLeastEightChecks) {
     has_discriminates = has_discriminates || c["name"] == "discriminates";
   }
   EXPECT_TRUE(has_discriminates);
+}
+
+TEST_F(Cli, CrossvalKeepawayAgainstTheReferenceSlice) {
+  // The reduced reference (tests/data/keepaway-rcss); the full one is the default.
+  const std::string slice = "--reference '" TESTBED_SOURCE_DIR "/tests/data/keepaway-rcss'";
+  const Result r = run("crossval keepaway " + slice + " --episodes 40 --json");
+  // Exit 1: the three-body collision and the onset ambiguity listed in the README fail it.
+  ASSERT_EQ(r.code, 1) << r.err;
+  const Json j = Json::parse(r.out);
+  EXPECT_FALSE(j["pass"].get<bool>());
+  EXPECT_GT(j["transition_cycles"].get<long>(), 3000);
+  for (const Json& c : j["checks"])
+    for (const char* key : {"name", "value", "bound", "pass"}) EXPECT_TRUE(c.contains(key)) << key;
+  EXPECT_EQ(j["violations"].get<long>(), static_cast<long>(j["violation_list"].size()));
+  EXPECT_FALSE(j["statistics"].empty());
+  // Fails on the pre-17 dash, naming it with its cycle.
+  const Result dash = run("crossval keepaway " + slice +
+                          " --no-statistics --set keepaway.min_dash_power=-100 --transitions 2000");
+  EXPECT_EQ(dash.code, 1);
+  EXPECT_NE(dash.out.find("negative dash violations"), std::string::npos) << dash.out;
+  EXPECT_NE(dash.out.find("negative dash     x"), std::string::npos) << dash.out;
+  expect_bad_input({{"crossval keepaway --reference nowhere", "nowhere: no reference folder"},
+                    {"crossval keepaway --reference " + dir_.string(), "ka.kwy"},
+                    {"crossval acrobot --profile v15", "takes no --set"},
+                    {"crossval keepaway --episodes 1", "--episodes"}});
+}
+
+TEST_F(Cli, KeepawayEvalWritesRcssserverLogs) {
+  const Result r = run("keepaway eval --policy hand-coded --episodes 5 --rcg logs");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string kwy = file("logs/ka.kwy");
+  EXPECT_NE(kwy.find("# Keepers: 3"), std::string::npos);
+  int episodes = 0;
+  std::istringstream lines(kwy);
+  for (std::string line; std::getline(lines, line);) episodes += !line.empty() && line[0] != '#';
+  EXPECT_EQ(episodes, 5) << kwy;
+  EXPECT_EQ(file("logs/ka.rcg").rfind("ULG5\n", 0), 0u);
+  write("plain", "x");
+  expect_bad_input({{"keepaway eval --episodes 2 --rcg plain", "not a folder"}});
 }
 
 TEST_F(Cli, BenchRunsAndReportsRatios) {

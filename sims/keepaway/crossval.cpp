@@ -1,0 +1,235 @@
+#include "sims/keepaway/crossval.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/error.hpp"
+#include "core/rank_tests.hpp"
+#include "core/stats.hpp"
+
+namespace testbed::keepaway {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Op = Check::Op;
+
+constexpr const char* kNoiseFreeRun = "sayfix-nonoise-hand-20";
+constexpr const char* kNoisyRun = "sayfix-hand-20";
+constexpr double kFamilyAlpha = 0.01;
+
+Check check(std::string name, double value, Op op, double bound, std::string source,
+            std::string detail = "") {
+  return Check{std::move(name), value, op, bound, 0.0, std::move(source), std::move(detail)};
+}
+
+std::string fmt(const char* f, double a, double b = 0, double c = 0) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, f, a, b, c);
+  return buf;
+}
+
+long last_command_time(const rcss::CommandLog& log) {
+  return log.by_time.empty() ? -1 : log.by_time.rbegin()->first;
+}
+
+// The run's episodes up to the last cycle its command log covers.
+rcss::ReferenceRun within_commands(rcss::ReferenceRun run) {
+  const long last = last_command_time(run.commands);
+  auto& eps = run.episodes.episodes;
+  eps.erase(std::remove_if(eps.begin(), eps.end(),
+                           [&](const rcss::EpisodeRecord& e) { return e.end > last + 1; }),
+            eps.end());
+  return run;
+}
+
+void add_replay_checks(std::vector<Check>& checks, const std::string& label, const ReplayResult& r,
+                       bool noisy) {
+  const std::string source =
+      noisy ? "rcssserver's noise model (player_rand 0.1, ball_rand 0.05, kick_rand 0.1) plus "
+              "the log's rounding carried through the transition"
+            : "the log's rounding (1e-4 m, m/cycle; 1e-3 deg) carried through the transition";
+  checks.push_back(check(label + ": transitions replayed", static_cast<double>(r.transitions),
+                         Op::at_least, 1, "a replay must replay something",
+                         fmt("%.0f skipped (a command counter rose with no such command logged)",
+                             static_cast<double>(r.skipped))));
+  const double ambiguous = r.transitions > 0 ? static_cast<double>(r.ambiguous) / r.transitions : 0;
+  checks.push_back(
+      check(label + ": ambiguous fraction", ambiguous, Op::at_most, 0.001,
+            "the cross-validation issue: at most 0.1 % of cycles within rounding of a "
+            "threshold (an overlap's onset, the kickable distance)",
+            fmt("%.0f of %.0f cycles; %.0f cycles with three or more bodies in contact "
+                "(compared)",
+                static_cast<double>(r.ambiguous), static_cast<double>(r.transitions),
+                static_cast<double>(r.crowded)) +
+                (noisy ? fmt("; %.0f cycles whose collision or kick onset the noise moved "
+                             "(not compared)",
+                             static_cast<double>(r.onset_moved_by_noise))
+                       : std::string())));
+  for (const auto& [name, cat] : r.categories) {
+    checks.push_back(check(label + ": " + name + " violations", static_cast<double>(cat.violations),
+                           Op::at_most, 0, source,
+                           fmt("%.0f objects compared, worst residual / bound %.3g",
+                               static_cast<double>(cat.checks), cat.worst)));
+  }
+  for (const auto& [name, sample] : r.noise) {
+    checks.push_back(check(
+        label + ": noise distribution, " + name + " (KS p)", sample.ks_p, Op::at_least, 0.01,
+        "Kolmogorov-Smirnov test of the normalised residual against "
+        "U(0, 1), rcssserver's noise model",
+        fmt("D = %.4f over %.0f residuals", sample.ks_d, static_cast<double>(sample.u.size()))));
+  }
+}
+
+double normal_two_sided_p(double z) { return std::erfc(std::abs(z) / std::sqrt(2.0)); }
+
+StatisticRow compare(const std::string& policy, const StatisticValue& ref,
+                     const StatisticValue& ours) {
+  StatisticRow row;
+  row.policy = policy;
+  row.name = ref.name;
+  row.unit = ref.unit;
+  row.ref = ref.ratio.mean();
+  row.ref_se = ref.ratio.se();
+  row.ours = ours.ratio.mean();
+  row.ours_se = ours.ratio.se();
+  const double se = std::hypot(row.ref_se, row.ours_se);
+  row.z = se > 0 ? (row.ours - row.ref) / se : 0.0;
+  row.p = se > 0 ? normal_two_sided_p(row.z) : 1.0;
+  return row;
+}
+
+std::vector<double> durations(const std::vector<EpisodeFrames>& eps) {
+  std::vector<double> d;
+  for (const EpisodeFrames& e : eps) d.push_back(static_cast<double>(e.cycles()) * 0.1);
+  return d;
+}
+
+double sd(const std::vector<double>& v) {
+  if (v.size() < 2) return 0;
+  double m = 0;
+  for (double x : v) m += x / static_cast<double>(v.size());
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+}  // namespace
+
+bool CrossvalReport::pass() const {
+  return std::all_of(checks.begin(), checks.end(), [](const Check& c) { return c.pass(); });
+}
+
+CrossvalReport run_keepaway_crossval(const CrossvalOptions& o, const OurEpisodes& ours) {
+  std::error_code ec;
+  if (!fs::is_directory(o.reference, ec))
+    throw FileError(o.reference.string() +
+                    ": no reference folder (give --reference DIR, a folder of rcssserver runs "
+                    "such as shared/reference/keepaway-rcss/data)");
+  CrossvalReport report;
+  {
+    const rcss::ReferenceRun run = rcss::read_reference_run(o.reference / kNoiseFreeRun, true);
+    report.noise_free = replay_transitions(run, o.params, false, o.max_transitions);
+    add_replay_checks(report.checks, std::string("replay ") + kNoiseFreeRun, report.noise_free,
+                      false);
+  }
+  {
+    const rcss::ReferenceRun run =
+        within_commands(rcss::read_reference_run(o.reference / kNoisyRun, true));
+    report.noisy = replay_transitions(run, o.params, true, o.max_transitions);
+    add_replay_checks(report.checks, std::string("replay ") + kNoisyRun, report.noisy, true);
+  }
+  if (!o.statistics) return report;
+  const std::pair<const char*, const char*> policies[] = {{"always-hold", "sayfix-hold-20"},
+                                                          {"random", "sayfix-rand-20"},
+                                                          {"hand-coded", "sayfix-hand-20"}};
+  for (const auto& [policy, folder] : policies) {
+    const std::vector<EpisodeFrames> ref =
+        episodes_from_log(rcss::read_reference_run(o.reference / folder, false));
+    if (ref.size() < 2)
+      throw FileError((o.reference / folder).string() + ": fewer than 2 complete episodes");
+    const std::vector<EpisodeFrames> mine = ours(policy, o.our_episodes);
+    const std::vector<StatisticValue> a = episode_statistics(ref), b = episode_statistics(mine);
+    for (std::size_t i = 0; i < a.size(); ++i)
+      report.statistics.push_back(compare(policy, a[i], b[i]));
+    // The distribution of durations (its median and spread), by the rank-sum test.
+    const std::vector<double> da = durations(ref), db = durations(mine);
+    const RankSumResult w = wilcoxon_rank_sum(db, da);
+    StatisticRow row;
+    row.policy = policy;
+    row.name = "duration median (rank-sum test)";
+    row.unit = "s";
+    row.ref = median(da);
+    row.ours = median(db);
+    row.z = w.z;
+    row.p = w.p;
+    row.note = fmt("sd %.2f s (rcssserver) and %.2f s (ours)", sd(da), sd(db));
+    report.statistics.push_back(row);
+  }
+  std::vector<double> p;
+  for (const StatisticRow& r : report.statistics) p.push_back(r.p);
+  const std::vector<double> adjusted = holm_adjust(p);
+  long failing = 0, large_z = 0;
+  std::string listed;
+  for (std::size_t i = 0; i < report.statistics.size(); ++i) {
+    StatisticRow& r = report.statistics[i];
+    r.p_holm = adjusted[i];
+    failing += r.p_holm < kFamilyAlpha;
+    if (std::abs(r.z) > 3) {
+      ++large_z;
+      listed += (listed.empty() ? "" : "; ") + r.policy + " " + r.name + fmt(" z = %+.1f", r.z);
+    }
+  }
+  report.checks.push_back(check(
+      "episode statistics failing Holm's correction", static_cast<double>(failing), Op::at_most, 0,
+      "Holm (1979) over every statistic of the three baselines, family-wise "
+      "alpha 0.01; z from each side's standard error (episodes as clusters)",
+      fmt("%.0f statistics, %.0f with |z| > 3", static_cast<double>(report.statistics.size()),
+          static_cast<double>(large_z)) +
+          (listed.empty() ? "" : ": " + listed)));
+  return report;
+}
+
+Json to_json(const CrossvalReport& r) {
+  Json checks = Json::array();
+  for (const Check& c : r.checks) checks.push_back(to_json(c));
+  Json violations = Json::array();
+  long count = 0;
+  for (const ReplayResult* rr : {&r.noise_free, &r.noisy}) {
+    for (const TransitionViolation& v : rr->violations) {
+      ++count;
+      violations.push_back({{"log", rr == &r.noise_free ? kNoiseFreeRun : kNoisyRun},
+                            {"cycle", v.cycle},
+                            {"object", v.object},
+                            {"category", v.category},
+                            {"quantity", v.quantity},
+                            {"residual", v.residual},
+                            {"bound", v.bound}});
+    }
+  }
+  Json stats = Json::array();
+  for (const StatisticRow& s : r.statistics)
+    stats.push_back({{"policy", s.policy},
+                     {"name", s.name},
+                     {"unit", s.unit},
+                     {"rcssserver", s.ref},
+                     {"rcssserver_se", s.ref_se},
+                     {"ours", s.ours},
+                     {"ours_se", s.ours_se},
+                     {"z", s.z},
+                     {"p", s.p},
+                     {"p_holm", s.p_holm},
+                     {"note", s.note}});
+  return Json{{"suite", "keepaway"},
+              {"checks", checks},
+              {"transition_cycles", r.noise_free.transitions},
+              {"noisy_transition_cycles", r.noisy.transitions},
+              {"violations", count},
+              {"violation_list", violations},
+              {"statistics", stats},
+              {"pass", r.pass()}};
+}
+
+}  // namespace testbed::keepaway

@@ -1,0 +1,53 @@
+#pragma once
+// The keepaway cross-validation suite against rcssserver 19 (`testbed crossval keepaway`):
+// the transition replay of the noise-free and the noisy reference logs (physics, cycle by
+// cycle; transition_replay.hpp) and the episode statistics of the three baselines computed
+// from the reference game logs and from our own episodes (episode_stats.hpp).
+//
+// The reference folder holds one folder per run, as shared/reference/keepaway-rcss/data
+// does: sayfix-nonoise-hand-20 (no movement, kick or turn noise; .rcl), sayfix-hand-20
+// (v19 noise; .rcl), and sayfix-{hold,rand,hand}-20 for the statistics.
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sims/check.hpp"
+#include "sims/keepaway/episode_stats.hpp"
+#include "sims/keepaway/params.hpp"
+#include "sims/keepaway/transition_replay.hpp"
+
+namespace testbed::keepaway {
+
+struct CrossvalOptions {
+  std::filesystem::path reference;  // the folder of run folders
+  Params params;                    // our task: profile, min_dash_power, ... (3v2, 20 x 20)
+  long max_transitions = 0;         // per replayed log; 0 = all
+  long our_episodes = 1000;         // our episodes per baseline for the statistics
+  bool statistics = true;
+  int threads = 1;
+};
+
+struct StatisticRow {
+  std::string policy, name, unit;
+  double ref = 0, ref_se = 0, ours = 0, ours_se = 0;
+  double z = 0, p = 1, p_holm = 1;
+  std::string note;
+};
+
+struct CrossvalReport {
+  std::vector<Check> checks;
+  ReplayResult noise_free, noisy;
+  std::vector<StatisticRow> statistics;
+  bool pass() const;
+};
+
+// Our own episodes of a baseline ("always-hold", "random", "hand-coded"), recorded: the
+// caller plays them (the behaviours' policies live above this library).
+using OurEpisodes = std::function<std::vector<EpisodeFrames>(const std::string& policy, long n)>;
+
+CrossvalReport run_keepaway_crossval(const CrossvalOptions& options, const OurEpisodes& ours);
+
+Json to_json(const CrossvalReport& report);
+
+}  // namespace testbed::keepaway

@@ -1,0 +1,371 @@
+#include "sims/keepaway/rcss_log.hpp"
+
+#include <lzma.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace testbed::keepaway::rcss {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+[[noreturn]] void fail(const fs::path& path, long line, const std::string& what) {
+  throw FileError(path.string() + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
+                  what);
+}
+
+std::string decompress_xz(const std::string& packed, const fs::path& path,
+                          std::uint64_t max_bytes) {
+  lzma_stream z = LZMA_STREAM_INIT;
+  if (lzma_stream_decoder(&z, UINT64_MAX, LZMA_CONCATENATED) != LZMA_OK)
+    fail(path, 0, "cannot start the xz decoder");
+  std::string out;
+  char buf[1 << 16];
+  z.next_in = reinterpret_cast<const std::uint8_t*>(packed.data());
+  z.avail_in = packed.size();
+  lzma_ret r = LZMA_OK;
+  while (r == LZMA_OK) {
+    z.next_out = reinterpret_cast<std::uint8_t*>(buf);
+    z.avail_out = sizeof buf;
+    r = lzma_code(&z, LZMA_FINISH);
+    out.append(buf, sizeof buf - z.avail_out);
+    if (out.size() > max_bytes) {
+      lzma_end(&z);
+      fail(path, 0, "more than " + std::to_string(max_bytes) + " bytes once decompressed");
+    }
+  }
+  lzma_end(&z);
+  if (r != LZMA_STREAM_END)
+    fail(path, 0, "not a complete xz stream (lzma error " + std::to_string(r) + ")");
+  return out;
+}
+
+// Cursor over one line: numbers and fixed tokens, failing with the file and line.
+class Cursor {
+ public:
+  Cursor(const char* p, const char* end, const fs::path& path, long line)
+      : p_(p), end_(end), path_(path), line_(line) {}
+
+  void skip_spaces() {
+    while (p_ < end_ && (*p_ == ' ' || *p_ == '\t')) ++p_;
+  }
+  bool at(const char* token) const {
+    const std::size_t n = std::strlen(token);
+    return static_cast<std::size_t>(end_ - p_) >= n && std::memcmp(p_, token, n) == 0;
+  }
+  void expect(const char* token) {
+    skip_spaces();
+    if (!at(token)) fail(path_, line_, std::string("expected '") + token + "'");
+    p_ += std::strlen(token);
+  }
+  double number() {
+    skip_spaces();
+    char* stop = nullptr;
+    errno = 0;
+    const double v = std::strtod(p_, &stop);
+    if (stop == p_ || stop > end_ || errno == ERANGE || !std::isfinite(v))
+      fail(path_, line_, "expected a finite number");
+    p_ = stop;
+    return v;
+  }
+  long integer(int base = 10) {
+    skip_spaces();
+    char* stop = nullptr;
+    errno = 0;
+    const long v = std::strtol(p_, &stop, base);
+    if (stop == p_ || stop > end_ || errno == ERANGE) fail(path_, line_, "expected an integer");
+    p_ = stop;
+    return v;
+  }
+  // Moves to just after the next occurrence of `token`; false (unmoved) if none.
+  bool seek(const char* token) {
+    const std::size_t n = std::strlen(token);
+    for (const char* q = p_; q + n <= end_; ++q) {
+      if (std::memcmp(q, token, n) == 0) {
+        p_ = q + n;
+        return true;
+      }
+    }
+    return false;
+  }
+  const char* pos() const { return p_; }
+  void set(const char* p) { p_ = p; }
+  bool done() const { return p_ >= end_; }
+
+ private:
+  const char* p_;
+  const char* end_;
+  const fs::path& path_;
+  long line_;
+};
+
+// Calls f(line_number, begin, end) for every line of `text`.
+template <class F>
+void for_each_line(const std::string& text, F&& f) {
+  long number = 0;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t stop = text.find('\n', start);
+    if (stop == std::string::npos) stop = text.size();
+    ++number;
+    std::size_t e = stop;
+    if (e > start && text[e - 1] == '\r') --e;
+    f(number, text.data() + start, text.data() + e);
+    start = stop + 1;
+  }
+}
+
+int player_index(char side, long unum, int keepers, int takers) {
+  if (side == 'l' && unum >= 1 && unum <= keepers) return static_cast<int>(unum - 1);
+  if (side == 'r' && unum >= 1 && unum <= takers) return keepers + static_cast<int>(unum - 1);
+  return -1;
+}
+
+Show parse_show(Cursor& c, int keepers, int takers, const fs::path& path, long line) {
+  Show s;
+  s.time = c.integer();
+  c.expect("((b)");
+  s.ball = {c.number(), c.number(), c.number(), c.number()};
+  c.expect(")");
+  s.players.assign(static_cast<std::size_t>(keepers + takers), LoggedPlayer{});
+  std::vector<char> seen(s.players.size(), 0);
+  while (c.seek("((")) {
+    c.skip_spaces();
+    const char side = *c.pos();
+    if (side != 'l' && side != 'r') fail(path, line, "expected a player '((l N)' or '((r N)'");
+    c.set(c.pos() + 1);
+    const long unum = c.integer();
+    c.expect(")");
+    const int index = player_index(side, unum, keepers, takers);
+    if (index < 0) continue;
+    LoggedPlayer& p = s.players[static_cast<std::size_t>(index)];
+    c.integer();  // player type
+    p.state = static_cast<unsigned>(c.integer(16));
+    p.x = c.number();
+    p.y = c.number();
+    p.vx = c.number();
+    p.vy = c.number();
+    p.body_deg = c.number();
+    if (!c.seek("(c ")) fail(path, line, "player without command counters '(c ...)'");
+    p.kicks = c.integer();
+    p.dashes = c.integer();
+    p.turns = c.integer();
+    seen[static_cast<std::size_t>(index)] = 1;
+  }
+  if (std::find(seen.begin(), seen.end(), 0) != seen.end())
+    fail(path, line,
+         "a show without every one of the " + std::to_string(keepers) + " keepers and " +
+             std::to_string(takers) + " takers");
+  return s;
+}
+
+BodyCommand parse_body_command(const std::string& name, Cursor& c) {
+  BodyCommand b;
+  if (name == "dash") {
+    b.kind = BodyCommand::Kind::dash;
+    b.a = c.number();
+    c.skip_spaces();
+    if (!c.at(")")) b.b = c.number();
+  } else if (name == "turn") {
+    b.kind = BodyCommand::Kind::turn;
+    b.a = c.number();
+  } else if (name == "kick") {
+    b.kind = BodyCommand::Kind::kick;
+    b.a = c.number();
+    b.b = c.number();
+  }
+  return b;
+}
+
+}  // namespace
+
+std::string read_log_text(const fs::path& path, std::uint64_t max_bytes) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) fail(path, 0, "not a regular file (or missing)");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, 0, "cannot open");
+  const std::uint64_t size = fs::file_size(path, ec);
+  if (ec || size > max_bytes) fail(path, 0, "larger than " + std::to_string(max_bytes) + " bytes");
+  std::string raw(static_cast<std::size_t>(size), '\0');
+  if (!in.read(raw.data(), static_cast<std::streamsize>(size))) fail(path, 0, "read error");
+  if (path.extension() == ".xz") return decompress_xz(raw, path, max_bytes);
+  return raw;
+}
+
+const Show* GameLog::at(long t) const {
+  auto it = std::lower_bound(shows.begin(), shows.end(), t,
+                             [](const Show& s, long time) { return s.time < time; });
+  return it != shows.end() && it->time == t ? &*it : nullptr;
+}
+
+GameLog read_rcg(const fs::path& path, int keepers, int takers) {
+  const std::string text = read_log_text(path);
+  GameLog log;
+  log.keepers = keepers;
+  log.takers = takers;
+  bool header = false;
+  std::string pending_error;  // a malformed show, an error unless no show follows it
+  for_each_line(text, [&](long number, const char* b, const char* e) {
+    if (!header) {
+      if (e - b < 4 || std::memcmp(b, "ULG5", 4) != 0)
+        fail(path, number, "not a version 5 game log (its first line must be 'ULG5')");
+      header = true;
+      return;
+    }
+    Cursor c(b, e, path, number);
+    if (!c.at("(show ")) return;  // server_param, player_type, playmode, team, msg lines
+    if (!pending_error.empty()) throw FileError(pending_error);
+    c.set(b + 6);
+    Show s;
+    try {
+      s = parse_show(c, keepers, takers, path, number);
+    } catch (const FileError& err) {
+      // A server stopped mid-write leaves its last show cut short: tolerated only there.
+      pending_error = err.what();
+      return;
+    }
+    if (!log.shows.empty() && s.time < log.shows.back().time)
+      fail(path, number,
+           "show time " + std::to_string(s.time) + " after " +
+               std::to_string(log.shows.back().time));
+    if (!log.shows.empty() && s.time == log.shows.back().time)
+      log.shows.back() = std::move(s);
+    else
+      log.shows.push_back(std::move(s));
+  });
+  if (!header) fail(path, 0, "empty file");
+  if (log.shows.empty()) fail(path, 0, "no (show ...) line");
+  return log;
+}
+
+const std::vector<BodyCommand>* CommandLog::at(long t) const {
+  const auto it = by_time.find(t);
+  return it == by_time.end() ? nullptr : &it->second;
+}
+
+CommandLog read_rcl(const fs::path& path, int keepers, int takers) {
+  const std::string text = read_log_text(path);
+  CommandLog log;
+  log.keepers = keepers;
+  log.takers = takers;
+  const std::size_t n = static_cast<std::size_t>(keepers + takers);
+  for_each_line(text, [&](long number, const char* b, const char* e) {
+    if (b == e) return;
+    Cursor c(b, e, path, number);
+    const long time = c.integer();
+    c.expect(",");
+    const long sub = c.integer();
+    c.skip_spaces();
+    if (!c.at("Recv ")) return;  // the server's own lines (referee messages)
+    c.expect("Recv");
+    c.skip_spaces();
+    const char* name = c.pos();
+    if (!c.seek(": ")) fail(path, number, "expected 'Recv TEAM_UNUM: (...)'");
+    const std::string who(name, c.pos() - 2);
+    const std::size_t us = who.rfind('_');
+    if (us == std::string::npos) fail(path, number, "expected TEAM_UNUM, got '" + who + "'");
+    const std::string team = who.substr(0, us);
+    char* stop = nullptr;
+    const long unum = std::strtol(who.c_str() + us + 1, &stop, 10);
+    const int index = player_index(team == "keepers"  ? 'l'
+                                   : team == "takers" ? 'r'
+                                                      : '?',
+                                   unum, keepers, takers);
+    if (index < 0 || sub != 0) return;  // another team, or before play started
+    std::vector<BodyCommand>& cycle = log.by_time[time];
+    if (cycle.empty()) cycle.assign(n, BodyCommand{});
+    BodyCommand& slot = cycle[static_cast<std::size_t>(index)];
+    // Top-level commands "(name args...)", skipping quoted say messages.
+    while (c.seek("(")) {
+      const char* start = c.pos();
+      const char* q = start;
+      while (q < e && *q != ' ' && *q != ')') ++q;
+      const std::string cmd(start, q);
+      c.set(q);
+      if (slot.kind == BodyCommand::Kind::none && (cmd == "dash" || cmd == "turn" || cmd == "kick"))
+        slot = parse_body_command(cmd, c);
+      // Skip to this command's closing parenthesis.
+      bool quoted = false;
+      const char* r = c.pos();
+      while (r < e && (quoted || *r != ')')) {
+        if (*r == '"') quoted = !quoted;
+        ++r;
+      }
+      c.set(r < e ? r + 1 : e);
+    }
+  });
+  return log;
+}
+
+EpisodeLog read_kwy(const fs::path& path) {
+  const std::string text = read_log_text(path);
+  EpisodeLog log;
+  for_each_line(text, [&](long number, const char* b, const char* e) {
+    const std::string line(b, e);
+    if (line.empty()) return;
+    if (line[0] == '#') {
+      int v = 0;
+      double l = 0, w = 0;
+      if (std::sscanf(line.c_str(), "# Keepers: %d", &v) == 1) log.keepers = v;
+      if (std::sscanf(line.c_str(), "# Takers: %d", &v) == 1) log.takers = v;
+      if (std::sscanf(line.c_str(), "# Region: %lf x %lf", &l, &w) == 2) {
+        log.length = l;
+        log.width = w;
+      }
+      return;
+    }
+    std::istringstream in(line);
+    EpisodeRecord r;
+    std::string cause;
+    if (!(in >> r.index >> r.start >> r.end >> r.duration >> cause) || cause.size() != 1 ||
+        (cause[0] != 'o' && cause[0] != 't') || r.end - r.start != r.duration || r.duration <= 0)
+      fail(path, number,
+           "expected 'EPISODE START END DURATION o|t' with END - START = DURATION > 0");
+    if (!log.episodes.empty() && r.start < log.episodes.back().end)
+      fail(path, number, "episode starts before the previous one ended");
+    r.cause = cause[0];
+    log.episodes.push_back(r);
+  });
+  if (log.keepers < 1 || log.takers < 1 || log.keepers + log.takers > 22)
+    fail(path, 0, "no '# Keepers: K' and '# Takers: T' header lines");
+  if (log.length <= 0 || log.width <= 0) fail(path, 0, "no '# Region: L x W' header line");
+  if (log.episodes.empty()) fail(path, 0, "no episode lines");
+  return log;
+}
+
+namespace {
+fs::path find_log(const fs::path& folder, const std::string& stem, bool required) {
+  for (const char* ext : {"", ".xz"}) {
+    const fs::path p = folder / (stem + ext);
+    std::error_code ec;
+    if (fs::exists(p, ec)) return p;
+  }
+  if (required) fail(folder / stem, 0, "missing (looked for " + stem + " and " + stem + ".xz)");
+  return {};
+}
+}  // namespace
+
+ReferenceRun read_reference_run(const fs::path& folder, bool need_commands) {
+  ReferenceRun run;
+  run.folder = folder;
+  run.episodes = read_kwy(find_log(folder, "ka.kwy", true));
+  const int k = run.episodes.keepers, t = run.episodes.takers;
+  run.game = read_rcg(find_log(folder, "ka.rcg", true), k, t);
+  const fs::path rcl = find_log(folder, "ka.rcl", need_commands);
+  if (!rcl.empty()) {
+    run.commands = read_rcl(rcl, k, t);
+    run.has_commands = true;
+  }
+  return run;
+}
+
+}  // namespace testbed::keepaway::rcss

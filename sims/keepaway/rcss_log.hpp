@@ -1,0 +1,95 @@
+#pragma once
+// Readers for rcssserver's logs of a keepaway run, the reference the keepaway
+// cross-validation compares with: the game log (.rcg, version 5: every cycle's positions,
+// velocities, body angles and command counters), the command log (.rcl: every command the
+// server received) and the keepaway episode log (.kwy). Files may be plain or xz
+// compressed (.xz). Units are the server's (m, m/cycle, degrees). A malformed file throws
+// FileError naming the file and line.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace testbed::keepaway::rcss {
+
+// The text of a log file, decompressed when its name ends in .xz. At most `max_bytes`
+// of text (FileError beyond), read only from a regular file.
+std::string read_log_text(const std::filesystem::path& path,
+                          std::uint64_t max_bytes = std::uint64_t{4} << 30);
+
+struct LoggedBall {
+  double x = 0, y = 0, vx = 0, vy = 0;
+};
+
+struct LoggedPlayer {
+  double x = 0, y = 0, vx = 0, vy = 0;
+  double body_deg = 0;
+  unsigned state = 0;                     // the server's state flags
+  long kicks = 0, dashes = 0, turns = 0;  // command counters (executed commands)
+};
+
+// One cycle's show: the ball and the K keepers (left side, unums 1..K), then the T takers
+// (right side, unums 1..T); the other 22 - K - T players of the log are ignored.
+struct Show {
+  long time = 0;
+  LoggedBall ball;
+  std::vector<LoggedPlayer> players;
+};
+
+struct GameLog {
+  int keepers = 0, takers = 0;
+  std::vector<Show> shows;  // ascending time; the last show of each time (the server logs
+                            // time 0 repeatedly before play starts)
+  // The show of cycle t, or nullptr.
+  const Show* at(long t) const;
+};
+
+// A malformed show line is an error, except the file's last one, which a server stopped
+// mid-write leaves cut short: that one is dropped.
+GameLog read_rcg(const std::filesystem::path& path, int keepers, int takers);
+
+// A body command as the server received it (dash POWER [DIR], turn MOMENT, kick POWER DIR).
+struct BodyCommand {
+  enum class Kind { none, dash, turn, kick };
+  Kind kind = Kind::none;
+  double a = 0;  // dash, kick: power; turn: moment (degrees)
+  double b = 0;  // kick: direction relative to the body (degrees); dash: direction
+};
+
+// The first body command each player sent in each cycle (the server executes only the
+// first), keyed by cycle; players indexed as in Show.
+struct CommandLog {
+  int keepers = 0, takers = 0;
+  std::map<long, std::vector<BodyCommand>> by_time;
+  const std::vector<BodyCommand>* at(long t) const;
+};
+
+CommandLog read_rcl(const std::filesystem::path& path, int keepers, int takers);
+
+struct EpisodeRecord {
+  long index = 0, start = 0, end = 0, duration = 0;
+  char cause = '?';  // 'o' out of bounds, 't' taken
+};
+
+struct EpisodeLog {
+  int keepers = 0, takers = 0;
+  double length = 0, width = 0;
+  std::vector<EpisodeRecord> episodes;
+};
+
+EpisodeLog read_kwy(const std::filesystem::path& path);
+
+// A reference run folder: ka.kwy and ka.rcg (plain or .xz), ka.rcl when present.
+struct ReferenceRun {
+  std::filesystem::path folder;
+  EpisodeLog episodes;
+  GameLog game;
+  bool has_commands = false;
+  CommandLog commands;
+};
+
+// `need_commands`: FileError when the folder has no .rcl.
+ReferenceRun read_reference_run(const std::filesystem::path& folder, bool need_commands);
+
+}  // namespace testbed::keepaway::rcss
