@@ -6,7 +6,7 @@
 namespace testbed::keepaway {
 
 KeepawayEpisode::KeepawayEpisode(const Params& params)
-    : params_(params), world_(params), referee_(params), behaviours_(params) {
+    : params_(params), world_(params), drop_ball_(params), referee_(params), behaviours_(params) {
   const auto n = static_cast<std::size_t>(params.num_players());
   const auto k = static_cast<std::size_t>(params.keepers);
   models_.resize(n);
@@ -60,6 +60,7 @@ void KeepawayEpisode::reset(std::span<const double> start, Rng rng) {
   rng_ = rng;
   place_start();
   referee_.reset();
+  drop_ball_.reset(world_);
   for (int i = 0; i < params_.num_players(); ++i) {
     // Each player's tick phase (one in four is the late one) and where in the server's
     // 300 ms window the episode starts, in one draw.
@@ -229,6 +230,7 @@ void KeepawayEpisode::finish_cycle() {
   }
   world_.step(rng_);
   ++cycle_;
+  drop_ball_.analyse(world_);  // [RS] BallStuckRef runs before KeepawayRef
   end_ = referee_.analyse(world_);
   if (end_ == EndCause::none && params_.max_cycles > 0 && cycle_ >= params_.max_cycles)
     end_ = EndCause::limit;

@@ -63,6 +63,7 @@ class KeepawayEpisode final : public Episode {
 
   Params params_;
   World world_;
+  DropBallReferee drop_ball_;
   Referee referee_;
   Behaviours behaviours_;
   Rng rng_{0};

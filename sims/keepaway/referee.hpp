@@ -10,6 +10,28 @@ namespace testbed::keepaway {
 enum class EndCause { none, out, taken, limit };
 std::string_view end_cause_name(EndCause c);
 
+// rcssserver's drop-ball rule, which runs before the keepaway referee every cycle
+// ([RS] BallStuckRef::analyse, Referee::awardDropBall, clearPlayersFromBall): when the
+// ball has stayed within ball_stuck_area of where it was for drop_ball_time cycles, it is
+// stopped where it lies and every player within kick_off_clear_distance + player_size
+// of it is put on that circle (velocity zero, body direction kept, on the line from the
+// ball), and overlaps are resolved. The server keeps its counter across keepaway's
+// resets; ours starts each episode afresh (the reset moves the ball more than 3 m from
+// where the last episode ended, which clears the server's counter, but for a ball that
+// ended near the start corner).
+class DropBallReferee {
+ public:
+  explicit DropBallReferee(const Params& params) : params_(params) {}
+  void reset(const World& world);
+  // Returns true when it dropped the ball this cycle.
+  bool analyse(World& world);
+
+ private:
+  Params params_;
+  Vec2 last_ball_;
+  int counter_ = 0;
+};
+
 class Referee {
  public:
   explicit Referee(const Params& params) : params_(params) {}

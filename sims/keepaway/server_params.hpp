@@ -49,6 +49,12 @@ struct ServerParams {
   double max_moment = 180.0;
   double min_moment = -180.0;
   int turnover_cycles = 4;  // since 10.0.4; classic 5
+  // The drop-ball rule ([RS] BallStuckRef): after drop_ball_time cycles in which the ball
+  // stays within ball_stuck_area of where it was, a drop ball clears every player from
+  // within kick_off_clear_distance of it.
+  double ball_stuck_area = 3.0;           // m
+  int drop_ball_time = 100;               // cycles
+  double kick_off_clear_distance = 9.15;  // m, the centre circle's radius
   // Effort stays 1: the keepaway scripts set stamina_inc_max 3500, so nobody tires.
   double effort = 1.0;
 

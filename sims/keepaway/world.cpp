@@ -242,7 +242,7 @@ void World::gather_candidates(bool from_contacts) {
   candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
 }
 
-void World::resolve_overlaps() {
+void World::resolve_overlaps(bool after_step) {
   const int n = num_players();
   const ServerParams& s = params_.server;
   std::fill(collided_.begin(), collided_.end(), 0);
@@ -251,7 +251,7 @@ void World::resolve_overlaps() {
   // pair gets new positions symmetric about its midpoint, (r_a + r_b) / 2 from it; an
   // object in several pairs moves to the mean of its new positions; up to 10 passes.
   for (int pass = 0; pass < 10; ++pass) {
-    gather_candidates(pass == 0);
+    gather_candidates(after_step && pass == 0);
     std::fill(moved_sum_.begin(), moved_sum_.end(), Vec2{});
     std::fill(moved_count_.begin(), moved_count_.end(), 0);
     bool any = false;
@@ -295,7 +295,7 @@ void World::step(Rng& rng) {
   move(ball_, s.ball_accel_max, s.ball_speed_max, s.ball_rand * move_scale, rng);
   integrate();
   for (int i = 0; i <= num_players(); ++i) moved_to_[static_cast<std::size_t>(i)] = mover(i).pos;
-  resolve_overlaps();
+  resolve_overlaps(true);
   for (Player& p : players_) {
     p.vel *= s.player_decay;
     p.acted = false;

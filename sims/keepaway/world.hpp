@@ -55,6 +55,9 @@ class World {
   Vec2 moved_to(int index) const { return moved_to_[static_cast<std::size_t>(index)]; }
 
   bool kickable(int id) const;
+  // The overlap rule on the bodies as they are (after players were placed), as rcssserver's
+  // Stadium::collisions runs it after a referee moves players.
+  void resolve_collisions() { resolve_overlaps(false); }
 
   // Body commands; at most one per player per cycle (a second one is ignored, as the
   // server ignores it). Power and moment are clamped to the server's ranges.
@@ -75,7 +78,9 @@ class World {
   void move(Mover& m, double accel_max, double speed_max, double rand, Rng& rng);
   void integrate();
   void gather_candidates(bool from_contacts);
-  void resolve_overlaps();
+  // `after_step`: Box2D's contact list is current (right after a step); else the bodies
+  // were moved and the candidates come from a fresh query.
+  void resolve_overlaps(bool after_step);
   Mover& mover(int index);    // players 0..n-1, the ball at n
   void sync_body(int index);  // pushes our position into Box2D and takes back its value
 

@@ -9,13 +9,12 @@
 // (ours over 1000 episodes and the server's). One target is not met and is pinned
 // instead, so that a change that takes it further away fails:
 //  - v15 Always Hold ends out of bounds 50 % of the time, against the server's 63 %.
-// And one defect is pinned: a few Always Hold episodes on v19 never end (two takers
-// facing away from a held ball within 2.5 m dash backwards, which does nothing since
-// rcssserver 17; README "Keepaway calibration"). They run to the one-hour cap
-// (keepaway.max_cycles), so means are taken over the other episodes and the capped ones
-// are counted: at most 2 in 1000 (0.075 % measured over 4000 at seed 1).
+// No episode may last longer than 300 s (the reference's longest of about 8 000 is
+// 58.5 s): without rcssserver's drop-ball rule a few Always Hold episodes on v19 never
+// ended (README "Keepaway calibration").
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "evolve/baseline_policies.hpp"
@@ -26,8 +25,8 @@ namespace testbed::keepaway {
 namespace {
 
 struct Stats {
-  double mean = 0, se = 0, out = 0;  // over the episodes that ended by the referee
-  int capped = 0;                    // episodes cut at keepaway.max_cycles
+  double mean = 0, se = 0, out = 0;
+  double longest = 0;  // s
 };
 
 Stats measure(Profile profile, Baseline b, std::size_t n) {
@@ -41,12 +40,9 @@ Stats measure(Profile profile, Baseline b, std::size_t n) {
   std::vector<double> durations;
   Stats s;
   for (const Outcome& o : evaluate_episodes(task, factory, n, 2026, 2)) {
-    if (o.end_cause == "limit") {
-      ++s.capped;
-      continue;
-    }
     durations.push_back(o.simulated_s);
     s.out += o.end_cause == "out";
+    s.longest = std::max(s.longest, o.simulated_s);
   }
   const double m = static_cast<double>(durations.size());
   for (double d : durations) s.mean += d / m;
@@ -105,9 +101,7 @@ TEST(KeepawayCalibration, V19AgainstRcssserver19) {
   EXPECT_NEAR(m.hold.out, r.hold.out, split_tolerance(m.hold, r.hold, 0.10));
   EXPECT_NEAR(m.random.out, r.random.out, split_tolerance(m.random, r.random, 0.10));
   EXPECT_NEAR(m.hand.out, r.hand.out, split_tolerance(m.hand, r.hand, 0.10));
-  // The defect pinned (header): never-ending Always Hold episodes; none for the others.
-  EXPECT_LE(m.hold.capped, 2);
-  EXPECT_EQ(m.random.capped + m.hand.capped, 0);
+  for (const Stats* b : {&m.hold, &m.random, &m.hand}) EXPECT_LE(b->longest, 300.0);
 }
 
 TEST(KeepawayCalibration, V15AgainstRcssserverWithThePre17Dash) {
@@ -120,7 +114,7 @@ TEST(KeepawayCalibration, V15AgainstRcssserverWithThePre17Dash) {
   EXPECT_NEAR(m.hand.out, r.hand.out, split_tolerance(m.hand, r.hand, 0.10));
   // Not met, pinned at today's distance (13 points short over 4000 episodes).
   EXPECT_NEAR(m.hold.out, r.hold.out, split_tolerance(m.hold, r.hold, 0.14)) << m.hold.out;
-  EXPECT_EQ(m.hold.capped + m.random.capped + m.hand.capped, 0);
+  for (const Stats* b : {&m.hold, &m.random, &m.hand}) EXPECT_LE(b->longest, 300.0);
 }
 
 }  // namespace

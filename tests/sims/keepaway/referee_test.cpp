@@ -13,7 +13,8 @@ class RefereeScript : public ::testing::Test {
     params_.server = ServerParams::for_profile(profile);
     params_ = params_.noiseless();
     world_ = std::make_unique<World>(params_);
-    for (int i = 0; i < world_->num_players(); ++i) world_->place_player(i, {-9.0 + 2.0 * i, 9.0}, 0.0);
+    for (int i = 0; i < world_->num_players(); ++i)
+      world_->place_player(i, {-9.0 + 2.0 * i, 9.0}, 0.0);
     world_->place_ball({0.0, 0.0});
   }
   // Who stands within kicking distance of the ball this cycle.
@@ -69,6 +70,57 @@ TEST(RefereeClassic, NeedsFiveCycles) {
   Referee r(p);
   for (int i = 0; i < 5; ++i) ASSERT_EQ(r.analyse(w), EndCause::none) << i;
   EXPECT_EQ(r.analyse(w), EndCause::taken);
+}
+
+}  // namespace
+}  // namespace testbed::keepaway
+
+namespace testbed::keepaway {
+namespace {
+
+// The drop-ball rule ([RS] BallStuckRef, clearPlayersFromBall): a ball that stays within
+// 3 m of where it was for 100 cycles is dropped and the players near it cleared.
+TEST(DropBallReferee, ClearsPlayersFromABallStuckFor100Cycles) {
+  const Params p = Params{}.noiseless();
+  World w(p);
+  for (int i = 0; i < w.num_players(); ++i) w.place_player(i, {-9.0 + 4.0 * i, 9.0}, 30.0 * i);
+  w.place_player(0, {0.5, 0.0}, 10.0);    // next to the ball
+  w.place_player(3, {-0.6, 0.1}, 170.0);  // a taker behind it
+  w.place_player(4, {-0.6, 0.45}, 0.0);   // and another beside that one
+  w.place_ball({0.0, 0.0}, {0.02, 0.0});
+  DropBallReferee referee(p);
+  referee.reset(w);
+  for (int c = 1; c < 100; ++c) {
+    w.place_ball(w.ball().pos, {0.02, 0.0});  // creeping, 2 m in 99 cycles: still "stuck"
+    w.place_ball(w.ball().pos + Vec2{0.02, 0.0}, {0.02, 0.0});
+    ASSERT_FALSE(referee.analyse(w)) << c;
+  }
+  ASSERT_TRUE(referee.analyse(w));
+  EXPECT_EQ(w.ball().vel.x, 0.0);  // stopped where it lies
+  const Vec2 ball = w.ball().pos;
+  for (int id : {0, 3, 4}) {
+    // On (or, pushed apart by the overlap rule, just outside) the 9.15 + 0.3 m circle.
+    EXPECT_GE(w.player(id).pos.dist(ball), 9.45 - 1e-4) << id;
+    EXPECT_LE(w.player(id).pos.dist(ball), 9.45 + 0.6) << id;
+    EXPECT_EQ(w.player(id).vel.norm(), 0.0) << id;
+  }
+  EXPECT_NEAR(w.player(0).body_deg, 10.0, 1e-9);                 // body direction kept
+  EXPECT_GE(w.player(3).pos.dist(w.player(4).pos), 0.6 - 1e-6);  // no overlap left
+  // Players already farther away stay where they were.
+  EXPECT_NEAR(w.player(2).pos.x, -1.0, 1e-5);
+}
+
+TEST(DropBallReferee, ABallThatMovesOutOfThreeMetresRestartsTheCount) {
+  const Params p = Params{}.noiseless();
+  World w(p);
+  w.place_ball({0.0, 0.0});
+  DropBallReferee referee(p);
+  referee.reset(w);
+  for (int c = 0; c < 99; ++c) ASSERT_FALSE(referee.analyse(w));
+  w.place_ball({3.1, 0.0});
+  EXPECT_FALSE(referee.analyse(w));  // left the 3 m area: the count starts again
+  for (int c = 0; c < 99; ++c) ASSERT_FALSE(referee.analyse(w)) << c;
+  EXPECT_TRUE(referee.analyse(w));
 }
 
 }  // namespace
