@@ -171,230 +171,290 @@ void ks_uniform(std::vector<double>& u, double& d, double& p) {
   p = std::clamp(2.0 * sum, 0.0, 1.0);
 }
 
+namespace {
+
+// What the rounding of a cycle's logged inputs does to our transition.
+struct Sensitivity {
+  std::vector<State> bound;         // per output: the summed larger change under +- each input
+  std::vector<double> moved_bound;  // of each position after the move, before the overlap rule
+  // velocity_change[j][o]: how much object o's outputs move when object j's velocity moves
+  // by kPosHalf along x plus along y (to carry velocity noise through a collision).
+  std::vector<std::vector<State>> velocity_change;
+  bool outcome_flips = false;  // some perturbation changed a collision or a kick
+};
+
+// One cycle of the replay: the logged state at T, the commands the server executed, our
+// prediction, and everything the comparison with the logged state at T + 1 needs.
+class CycleReplay {
+ public:
+  CycleReplay(Stepper& stepper, const rcss::Show& now, const rcss::Show& next,
+              std::vector<rcss::BodyCommand> executed, bool noisy)
+      : stepper_(stepper),
+        p_(stepper.params()),
+        players_(p_.num_players()),
+        objects_(static_cast<std::size_t>(players_ + 1)),
+        next_(next),
+        in_(logged_state(now)),
+        logged_(logged_state(next)),
+        executed_(std::move(executed)),
+        noisy_(noisy),
+        base_(stepper.run(in_, executed_)),
+        s_(carry_rounding()) {}
+
+  void run(long t, ReplayResult& result) {
+    if (three_in_contact(base_, p_)) ++result.crowded;
+    const std::string differs = outcome_differences();
+    if (!differs.empty()) {
+      // Near a threshold, rounding may explain it; on a noisy log, the noise may.
+      if (s_.outcome_flips || near_threshold()) {
+        ++result.ambiguous;
+      } else if (noisy_) {
+        ++result.onset_moved_by_noise;
+      } else {
+        result.violations.push_back({t, differs, "collision or kick onset", "onset", 0.0, 0.0});
+        ++result.categories["collision or kick onset"].violations;
+      }
+      return;
+    }
+    for (std::size_t o = 0; o < objects_; ++o) compare(o, t, result);
+  }
+
+ private:
+  bool is_ball(std::size_t o) const { return o + 1 == objects_; }
+  double radius(std::size_t o) const {
+    return is_ball(o) ? p_.server.ball_size : p_.server.player_size;
+  }
+  double decay(std::size_t o) const {
+    return is_ball(o) ? p_.server.ball_decay : p_.server.player_decay;
+  }
+  double rand(std::size_t o) const {
+    return is_ball(o) ? p_.server.ball_rand : p_.server.player_rand;
+  }
+  rcss::BodyCommand::Kind kind(std::size_t o) const {
+    return is_ball(o) ? rcss::BodyCommand::Kind::none : executed_[o].kind;
+  }
+  std::string name(std::size_t o) const {
+    return object_name(static_cast<int>(o), p_.keepers, players_);
+  }
+
+  Sensitivity carry_rounding() {
+    Sensitivity s{std::vector<State>(objects_, State{}), std::vector<double>(objects_, 0.0),
+                  std::vector<std::vector<State>>(objects_, std::vector<State>(objects_, State{})),
+                  false};
+    for (std::size_t o = 0; o < objects_; ++o) {
+      for (int q = 0; q < (is_ball(o) ? 4 : 5); ++q) {
+        const double half = q == 4 ? kAngleHalf : kPosHalf;
+        std::array<Outcome, 2> moved;
+        for (int sgn = 0; sgn < 2; ++sgn) {
+          std::vector<State> shifted = in_;
+          shifted[o][static_cast<std::size_t>(q)] += sgn == 0 ? half : -half;
+          moved[static_cast<std::size_t>(sgn)] = stepper_.run(shifted, executed_);
+          const Outcome& m = moved[static_cast<std::size_t>(sgn)];
+          s.outcome_flips |= m.collided != base_.collided || m.kicked != base_.kicked;
+        }
+        for (std::size_t j = 0; j < objects_; ++j) {
+          double moved_change = 0.0;
+          for (const Outcome& m : moved)
+            moved_change = std::max(moved_change, m.moved[j].dist(base_.moved[j]));
+          s.moved_bound[j] += moved_change;
+          for (int k = 0; k < 5; ++k) {
+            double change = 0.0;
+            for (const Outcome& m : moved)
+              change =
+                  std::max(change, std::abs(component_diff(m.objects[j], base_.objects[j], k)));
+            s.bound[j][static_cast<std::size_t>(k)] += change;
+            if (q == 2 || q == 3) s.velocity_change[o][j][static_cast<std::size_t>(k)] += change;
+          }
+        }
+      }
+    }
+    return s;
+  }
+
+  // An overlap's onset (the distance after the move against the touching distance) or a
+  // kicker's distance to the ball within the propagated rounding of its threshold.
+  bool near_threshold() const {
+    for (std::size_t i = 0; i < objects_; ++i) {
+      for (std::size_t j = i + 1; j < objects_; ++j) {
+        const double gap = base_.moved[i].dist(base_.moved[j]) - radius(i) - radius(j);
+        if (std::abs(gap) <= s_.moved_bound[i] + s_.moved_bound[j] + 2 * kFloatSlack) return true;
+      }
+    }
+    const Vec2 ball{in_[objects_ - 1][0], in_[objects_ - 1][1]};
+    for (std::size_t i = 0; i + 1 < objects_; ++i) {
+      if (kind(i) != rcss::BodyCommand::Kind::kick) continue;
+      const double d = Vec2{in_[i][0], in_[i][1]}.dist(ball);
+      if (std::abs(d - p_.server.kickable_distance()) <= 4 * kPosHalf) return true;
+    }
+    return false;
+  }
+
+  // Where our collisions and kicks differ from the server's (its state flags, rcssserver
+  // types.h BALL_COLLIDE 0x400, PLAYER_COLLIDE 0x800; its kick counters), in words.
+  std::string outcome_differences() const {
+    std::vector<char> server_collided(objects_, 0);
+    for (std::size_t i = 0; i + 1 < objects_; ++i) {
+      const unsigned flags = next_.players[i].state;
+      if (flags & (kBallCollide | kPlayerCollide)) server_collided[i] = 1;
+      if (flags & kBallCollide) server_collided[objects_ - 1] = 1;
+    }
+    std::string differs;
+    const auto add = [&](const std::string& what) {
+      differs += (differs.empty() ? "" : ", ") + what;
+    };
+    for (std::size_t o = 0; o < objects_; ++o) {
+      if (base_.collided[o] != server_collided[o])
+        add(name(o) +
+            (server_collided[o] ? " collided on the server only" : " collided in ours only"));
+    }
+    for (std::size_t i = 0; i + 1 < objects_; ++i) {
+      if (kind(i) == rcss::BodyCommand::Kind::kick && !base_.kicked[i])
+        add(name(i) + " kicked on the server, out of reach in ours");
+    }
+    return differs;
+  }
+
+  std::string category(std::size_t o) const {
+    if (base_.collided[o]) return "collision";
+    if (is_ball(o)) {
+      const bool kicked =
+          std::find(base_.kicked.begin(), base_.kicked.end(), 1) != base_.kicked.end();
+      return kicked ? "kick" : "free ball travel";
+    }
+    switch (kind(o)) {
+      case rcss::BodyCommand::Kind::dash:
+        return executed_[o].a < 0.0 ? "negative dash" : "dash";
+      case rcss::BodyCommand::Kind::turn:
+        return "turn";
+      case rcss::BodyCommand::Kind::kick:
+        return "kick";
+      case rcss::BodyCommand::Kind::none:
+        break;
+    }
+    return "free player";
+  }
+
+  // The server's noise range of each quantity of object o on a noisy log.
+  State noise_range(std::size_t o, const std::string& cat) const {
+    State range{};
+    const State& pred = base_.objects[o];
+    const double turned = std::abs(angle_diff(pred[4], in_[o][4]));
+    if (cat == "collision") {
+      // Movement noise is a velocity change before the move: carried through our own
+      // transition (its sensitivity to each velocity times each object's range), to first
+      // order.
+      for (std::size_t j = 0; j < objects_; ++j) {
+        const double bounce = base_.collided[j] ? 0.1 : 1.0;
+        const double range_j =
+            rand(j) * std::hypot(base_.objects[j][2], base_.objects[j][3]) / (bounce * decay(j));
+        for (int k = 0; k < 5; ++k)
+          range[static_cast<std::size_t>(k)] +=
+              range_j * s_.velocity_change[j][o][static_cast<std::size_t>(k)] / kPosHalf;
+      }
+      if (kind(o) == rcss::BodyCommand::Kind::turn) range[4] += p_.server.player_rand * turned;
+      return range;
+    }
+    double move = move_range(o);
+    // v12+ kick noise: at most kick_rand (pos_rate + speed_rate) <= 2 kick_rand per unit
+    // of power fraction; bounded by its largest value.
+    if (cat == "kick" && is_ball(o)) move += 2.0 * p_.server.kick_rand * p_.server.ball_accel_max;
+    range = {move, move, move * decay(o), move * decay(o), 0.0};
+    if (cat == "turn") range[4] = p_.server.player_rand * turned;
+    return range;
+  }
+
+  // rand |v| of the velocity before the noise (our prediction undone of its decay).
+  double move_range(std::size_t o) const {
+    const State& pred = base_.objects[o];
+    return rand(o) * std::hypot(pred[2], pred[3]) / decay(o);
+  }
+
+  void compare(std::size_t o, long t, ReplayResult& result) const {
+    const std::string cat = category(o);
+    ResidualCategory& c = result.categories[cat];
+    ++c.checks;
+    const State noise = noisy_ ? noise_range(o, cat) : State{};
+    const State& pred = base_.objects[o];
+    bool bad = false;
+    for (int q = 0; q < (is_ball(o) ? 4 : 5); ++q) {
+      const auto k = static_cast<std::size_t>(q);
+      const double b = (q == 4 ? kAngleHalf : kPosHalf) + s_.bound[o][k] +
+                       (q < 2 ? kFloatSlack : 0.0) + noise[k];
+      const double r = std::abs(component_diff(logged_[o], pred, q));
+      c.worst = std::max(c.worst, r / b);
+      if (r > b) {
+        bad = true;
+        result.violations.push_back({t, name(o), cat, kQuantity[q], r, b});
+      }
+    }
+    if (bad) ++c.violations;
+    if (!noisy_ || cat == "collision" || cat == "kick") return;
+    // The normalised noise, where it is far above the rounding.
+    const double rounding = 2.0 * (kPosHalf + s_.bound[o][2] + s_.bound[o][3]) / decay(o);
+    if (move_range(o) > 50.0 * rounding) {
+      const double nx = (logged_[o][2] - pred[2]) / decay(o),
+                   ny = (logged_[o][3] - pred[3]) / decay(o);
+      add_noise_sample(result, is_ball(o) ? "ball movement" : "player movement",
+                       std::hypot(nx, ny) / move_range(o));
+    }
+    if (cat == "turn" && noise[4] > 50.0 * (kAngleHalf + s_.bound[o][4]))
+      add_noise_sample(result, "turn", std::abs(angle_diff(logged_[o][4], pred[4])) / noise[4]);
+  }
+
+  Stepper& stepper_;
+  const Params& p_;
+  const int players_;
+  const std::size_t objects_;
+  const rcss::Show& next_;
+  const std::vector<State> in_, logged_;
+  const std::vector<rcss::BodyCommand> executed_;
+  const bool noisy_;
+  const Outcome base_;
+  const Sensitivity s_;
+};
+
+// The body commands the server executed in cycle t (its counters rose), with their
+// parameters from the command log; false when a counter rose with no such command logged.
+bool executed_commands(const rcss::Show& now, const rcss::Show& next,
+                       const std::vector<rcss::BodyCommand>* received,
+                       std::vector<rcss::BodyCommand>& executed) {
+  for (std::size_t i = 0; i < executed.size(); ++i) {
+    const rcss::LoggedPlayer& a = now.players[i];
+    const rcss::LoggedPlayer& b = next.players[i];
+    const rcss::BodyCommand::Kind kind = b.kicks > a.kicks     ? rcss::BodyCommand::Kind::kick
+                                         : b.dashes > a.dashes ? rcss::BodyCommand::Kind::dash
+                                         : b.turns > a.turns   ? rcss::BodyCommand::Kind::turn
+                                                               : rcss::BodyCommand::Kind::none;
+    if (kind == rcss::BodyCommand::Kind::none) continue;
+    const rcss::BodyCommand c = received ? (*received)[i] : rcss::BodyCommand{};
+    if (c.kind != kind) return false;
+    executed[i] = c;
+  }
+  return true;
+}
+
+}  // namespace
+
 ReplayResult replay_transitions(const rcss::ReferenceRun& run, const Params& params, bool noisy,
                                 long max_cycles) {
   ReplayResult result;
   Stepper stepper(params);
-  const Params& p = stepper.params();
-  const int players = p.num_players();
-  const std::size_t objects = static_cast<std::size_t>(players + 1);
-  bool full = false;
+  const std::size_t players = static_cast<std::size_t>(stepper.params().num_players());
   for (const rcss::EpisodeRecord& e : run.episodes.episodes) {
-    if (full) break;
     // The show of the cycle an episode ends in is the next reset (the server logs after
     // its referee), so the last transition is into end - 1.
     for (long t = e.start; t + 1 <= e.end - 1; ++t) {
-      if (max_cycles > 0 && result.transitions >= max_cycles) {
-        full = true;
-        break;
-      }
+      if (max_cycles > 0 && result.transitions >= max_cycles) break;
       const rcss::Show* now = run.game.at(t);
       const rcss::Show* next = run.game.at(t + 1);
       if (now == nullptr || next == nullptr) continue;
-      const std::vector<rcss::BodyCommand>* received = run.commands.at(t);
-      // What the server executed: the command counters that rose.
-      std::vector<rcss::BodyCommand> executed(static_cast<std::size_t>(players));
-      bool consistent = true;
-      for (int i = 0; i < players; ++i) {
-        const rcss::LoggedPlayer& a = now->players[static_cast<std::size_t>(i)];
-        const rcss::LoggedPlayer& b = next->players[static_cast<std::size_t>(i)];
-        const rcss::BodyCommand::Kind kind = b.kicks > a.kicks     ? rcss::BodyCommand::Kind::kick
-                                             : b.dashes > a.dashes ? rcss::BodyCommand::Kind::dash
-                                             : b.turns > a.turns   ? rcss::BodyCommand::Kind::turn
-                                                                   : rcss::BodyCommand::Kind::none;
-        if (kind == rcss::BodyCommand::Kind::none) continue;
-        const rcss::BodyCommand c =
-            received ? (*received)[static_cast<std::size_t>(i)] : rcss::BodyCommand{};
-        if (c.kind != kind) consistent = false;
-        executed[static_cast<std::size_t>(i)] = c;
-      }
-      if (!consistent) {
+      std::vector<rcss::BodyCommand> executed(players);
+      if (!executed_commands(*now, *next, run.commands.at(t), executed)) {
         ++result.skipped;
         continue;
       }
       ++result.transitions;
-      const std::vector<State> in = logged_state(*now);
-      const std::vector<State> logged = logged_state(*next);
-      const Outcome base = stepper.run(in, executed);
-
-      // Rounding carried through: the larger change of each output under +- each input.
-      std::vector<State> bound(objects, State{});
-      std::vector<double> moved_bound(objects, 0.0);  // of the position after the move
-      // velocity_change[j][o]: how much object o's outputs move when object j's velocity
-      // moves by kPosHalf along x plus along y (for the noise carried through collisions).
-      std::vector<std::vector<State>> velocity_change(objects,
-                                                      std::vector<State>(objects, State{}));
-      bool threshold = false;
-      for (std::size_t o = 0; o < objects; ++o) {
-        for (int q = 0; q < (o + 1 < objects ? 5 : 4); ++q) {
-          const double half = q == 4 ? kAngleHalf : kPosHalf;
-          std::array<Outcome, 2> moved;
-          for (int sgn = 0; sgn < 2; ++sgn) {
-            std::vector<State> shifted = in;
-            shifted[o][static_cast<std::size_t>(q)] += sgn == 0 ? half : -half;
-            moved[static_cast<std::size_t>(sgn)] = stepper.run(shifted, executed);
-            const Outcome& m = moved[static_cast<std::size_t>(sgn)];
-            if (m.collided != base.collided || m.kicked != base.kicked) threshold = true;
-          }
-          for (std::size_t j = 0; j < objects; ++j) {
-            double moved_change = 0.0;
-            for (const Outcome& m : moved)
-              moved_change = std::max(moved_change, m.moved[j].dist(base.moved[j]));
-            moved_bound[j] += moved_change;
-            for (int k = 0; k < 5; ++k) {
-              double change = 0.0;
-              for (const Outcome& m : moved)
-                change =
-                    std::max(change, std::abs(component_diff(m.objects[j], base.objects[j], k)));
-              bound[j][static_cast<std::size_t>(k)] += change;
-              if (q == 2 || q == 3) velocity_change[o][j][static_cast<std::size_t>(k)] += change;
-            }
-          }
-        }
-      }
-      // Within rounding of a threshold: an overlap's onset (the distance after the move
-      // against the touching distance) or the kickable distance of a kick.
-      const auto radius = [&](std::size_t i) {
-        return i + 1 < objects ? p.server.player_size : p.server.ball_size;
-      };
-      for (std::size_t i = 0; i < objects && !threshold; ++i) {
-        for (std::size_t j = i + 1; j < objects && !threshold; ++j) {
-          const double gap = base.moved[i].dist(base.moved[j]) - radius(i) - radius(j);
-          threshold = std::abs(gap) <= moved_bound[i] + moved_bound[j] + 2 * kFloatSlack;
-        }
-      }
-      const Vec2 ball_at{in[objects - 1][0], in[objects - 1][1]};
-      for (int i = 0; i < players && !threshold; ++i) {
-        if (executed[static_cast<std::size_t>(i)].kind != rcss::BodyCommand::Kind::kick) continue;
-        const double d =
-            Vec2{in[static_cast<std::size_t>(i)][0], in[static_cast<std::size_t>(i)][1]}.dist(
-                ball_at);
-        threshold = std::abs(d - p.server.kickable_distance()) <= 4 * kPosHalf;
-      }
-      const bool crowded = three_in_contact(base, p);
-      if (crowded) ++result.crowded;
-      // The server's collisions, from its state flags (rcssserver types.h: BALL_COLLIDE
-      // 0x400, PLAYER_COLLIDE 0x800); the ball collided when a player collided with it.
-      std::vector<char> server_collided(objects, 0);
-      for (int i = 0; i < players; ++i) {
-        const unsigned flags = next->players[static_cast<std::size_t>(i)].state;
-        if (flags & (kBallCollide | kPlayerCollide))
-          server_collided[static_cast<std::size_t>(i)] = 1;
-        if (flags & kBallCollide) server_collided[objects - 1] = 1;
-      }
-      std::string differs;
-      for (std::size_t o = 0; o < objects; ++o) {
-        if (base.collided[o] != server_collided[o])
-          differs +=
-              (differs.empty() ? "" : ", ") + object_name(static_cast<int>(o), p.keepers, players) +
-              (server_collided[o] ? " collided on the server only" : " collided in ours only");
-      }
-      for (int i = 0; i < players; ++i) {
-        const bool server_kicked =
-            executed[static_cast<std::size_t>(i)].kind == rcss::BodyCommand::Kind::kick;
-        if (server_kicked && !base.kicked[static_cast<std::size_t>(i)])
-          differs += (differs.empty() ? "" : ", ") + object_name(i, p.keepers, players) +
-                     " kicked on the server, out of reach in ours";
-      }
-      if (!differs.empty()) {
-        // Near a threshold, rounding may explain it; on a noisy log, the noise may.
-        if (threshold) {
-          ++result.ambiguous;
-        } else if (noisy) {
-          ++result.onset_moved_by_noise;
-        } else {
-          result.violations.push_back({t, differs, "collision or kick onset", "onset", 0.0, 0.0});
-          ++result.categories["collision or kick onset"].violations;
-        }
-        continue;
-      }
-      bool ball_kicked = false;
-      for (int i = 0; i < players; ++i)
-        ball_kicked |= base.kicked[static_cast<std::size_t>(i)] != 0;
-      for (std::size_t o = 0; o < objects; ++o) {
-        const bool is_ball = o + 1 == objects;
-        const rcss::BodyCommand::Kind kind =
-            is_ball ? rcss::BodyCommand::Kind::none : executed[o].kind;
-        std::string category;
-        if (base.collided[o]) {
-          category = "collision";
-        } else if (is_ball) {
-          category = ball_kicked ? "kick" : "free ball travel";
-        } else if (kind == rcss::BodyCommand::Kind::dash) {
-          category = executed[o].a < 0.0 ? "negative dash" : "dash";
-        } else if (kind == rcss::BodyCommand::Kind::turn) {
-          category = "turn";
-        } else if (kind == rcss::BodyCommand::Kind::kick) {
-          category = "kick";
-        } else {
-          category = "free player";
-        }
-        ResidualCategory& cat = result.categories[category];
-        ++cat.checks;
-        // The noise each quantity may carry on a noisy log (0 on a noise-free one).
-        State noise_range{};
-        const State& pred = base.objects[o];
-        const double decay = is_ball ? p.server.ball_decay : p.server.player_decay;
-        const double speed_before_decay = std::hypot(pred[2], pred[3]) / decay;
-        double move_range = 0.0;
-        if (noisy && category == "collision") {
-          // Movement noise is a velocity change before the move; carried through our own
-          // transition (its sensitivity to each velocity, measured above, times each
-          // object's noise range), to first order.
-          for (std::size_t j = 0; j < objects; ++j) {
-            const bool ball_j = j + 1 == objects;
-            const double rand_j = ball_j ? p.server.ball_rand : p.server.player_rand;
-            const double decay_j = ball_j ? p.server.ball_decay : p.server.player_decay;
-            const double bounce = base.collided[j] ? 0.1 : 1.0;
-            const double range_j =
-                rand_j * std::hypot(base.objects[j][2], base.objects[j][3]) / (bounce * decay_j);
-            for (int k = 0; k < 5; ++k)
-              noise_range[static_cast<std::size_t>(k)] +=
-                  range_j * velocity_change[j][o][static_cast<std::size_t>(k)] / kPosHalf;
-          }
-          if (kind == rcss::BodyCommand::Kind::turn)
-            noise_range[4] += p.server.player_rand * std::abs(angle_diff(pred[4], in[o][4]));
-        } else if (noisy) {
-          const double rand = is_ball ? p.server.ball_rand : p.server.player_rand;
-          move_range = rand * speed_before_decay;
-          if (category == "kick" && is_ball) {
-            // v12+ kick noise, at most kick_rand (pos_rate + speed_rate) <= 2 kick_rand per
-            // unit of power fraction; bounded here by its largest value.
-            move_range += 2.0 * p.server.kick_rand * p.server.ball_accel_max;
-          }
-          noise_range = {move_range, move_range, move_range * decay, move_range * decay, 0.0};
-          if (category == "turn") {
-            const double turned = angle_diff(pred[4], in[o][4]);
-            noise_range[4] = p.server.player_rand * std::abs(turned);
-          }
-        }
-        bool bad = false;
-        for (int q = 0; q < (is_ball ? 4 : 5); ++q) {
-          const double half = q == 4 ? kAngleHalf : kPosHalf;
-          const double b = half + bound[o][static_cast<std::size_t>(q)] +
-                           (q < 2 ? kFloatSlack : 0.0) + noise_range[static_cast<std::size_t>(q)];
-          const double r = std::abs(component_diff(logged[o], pred, q));
-          cat.worst = std::max(cat.worst, r / b);
-          if (r > b) {
-            bad = true;
-            result.violations.push_back({t, object_name(static_cast<int>(o), p.keepers, players),
-                                         category, kQuantity[q], r, b});
-          }
-        }
-        if (bad) ++cat.violations;
-        // The normalised noise, where it is far above the rounding.
-        if (!noisy || category == "collision" || category == "kick") continue;
-        const double rounding = 2.0 * (kPosHalf + bound[o][2] + bound[o][3]) / decay;
-        if (move_range > 50.0 * rounding) {
-          const double nx = (logged[o][2] - pred[2]) / decay, ny = (logged[o][3] - pred[3]) / decay;
-          add_noise_sample(result, is_ball ? "ball movement" : "player movement",
-                           std::hypot(nx, ny) / move_range);
-        }
-        if (category == "turn" && noise_range[4] > 50.0 * (kAngleHalf + bound[o][4])) {
-          add_noise_sample(result, "turn",
-                           std::abs(angle_diff(logged[o][4], pred[4])) / noise_range[4]);
-        }
-      }
+      CycleReplay(stepper, *now, *next, std::move(executed), noisy).run(t, result);
     }
   }
   for (auto& [name, sample] : result.noise) ks_uniform(sample.u, sample.ks_d, sample.ks_p);
