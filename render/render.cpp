@@ -22,11 +22,11 @@ void check_render_settings(const RenderSettings& s) {
                      " is not allowed (even width 16 to 7680 and even height 16 to 4320: "
                      "H.264 in yuv420p needs even sides)");
   }
-  if (s.fps && !(*s.fps > 0.0 && *s.fps <= kMaxFps)) {
-    throw UsageError("--fps: must be greater than 0 and at most 240");
+  if (s.fps && !(*s.fps >= kMinFps && *s.fps <= kMaxFps)) {
+    throw UsageError("--fps: must be from 0.01 to 240");
   }
-  if (!(s.speed > 0.0 && s.speed <= kMaxSpeed)) {
-    throw UsageError("--speed: must be greater than 0 and at most 1000");
+  if (!(s.speed >= kMinSpeed && s.speed <= kMaxSpeed)) {
+    throw UsageError("--speed: must be from 0.001 to 1000");
   }
 }
 
@@ -76,6 +76,24 @@ Image render_frame(const Scene& scene, std::size_t frame, int width, int height)
   return image;
 }
 
+void check_frame_budget(const std::vector<std::unique_ptr<Scene>>& scenes,
+                        const RenderSettings& settings) {
+  if (scenes.empty()) return;
+  const double rate = scenes.front()->frame_rate();
+  const double fps = settings.fps.value_or(default_fps(rate, settings.speed));
+  double planned = 0.0;
+  for (const auto& s : scenes)
+    planned += output_frame_count(s->frames(), rate, fps, settings.speed);
+  if (planned > kMaxOutputFrames) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "--fps %g with --speed %g would draw %.3g frames (at most %.0f): raise --speed "
+                  "or lower --fps",
+                  fps, settings.speed, planned, kMaxOutputFrames);
+    throw UsageError(buf);
+  }
+}
+
 RenderResult render_scenes(const std::vector<std::unique_ptr<Scene>>& scenes,
                            const RenderSettings& settings, const RenderProgress& progress) {
   check_render_settings(settings);
@@ -87,6 +105,7 @@ RenderResult render_scenes(const std::vector<std::unique_ptr<Scene>>& scenes,
       throw std::logic_error("render_scenes: scenes of different frame rates");
   }
   result.fps = settings.fps.value_or(default_fps(rate, settings.speed));
+  check_frame_budget(scenes, settings);
   std::vector<std::vector<std::size_t>> plan;
   std::size_t total = 0;
   for (const auto& s : scenes) {

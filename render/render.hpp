@@ -15,7 +15,10 @@
 namespace testbed::render {
 
 inline constexpr int kMinSide = 16, kMaxWidth = 7680, kMaxHeight = 4320;
-inline constexpr double kMaxFps = 240.0, kMaxSpeed = 1000.0;
+inline constexpr double kMinFps = 0.01, kMaxFps = 240.0, kMinSpeed = 0.001, kMaxSpeed = 1000.0;
+// More output frames than this (55 minutes of video at 60 fps) is a mistake in --fps or
+// --speed, not a video.
+inline constexpr double kMaxOutputFrames = 2e5;
 
 struct RenderSettings {
   int width = 1280, height = 720;
@@ -27,6 +30,11 @@ struct RenderSettings {
 
 // Throws UsageError naming the flag (--size, --fps, --speed) and what is allowed.
 void check_render_settings(const RenderSettings& s);
+// Throws UsageError (naming --fps and --speed) when the scenes would take more than
+// kMaxOutputFrames frames; render_scenes checks it too, but a caller can before touching
+// the output directory.
+void check_frame_budget(const std::vector<std::unique_ptr<Scene>>& scenes,
+                        const RenderSettings& settings);
 // Creates the directory if needed. Throws FileError when it cannot be created or written,
 // or already holds frames (frame_*.png), which a new render would mix with its own.
 void prepare_output_dir(const std::filesystem::path& dir);

@@ -11,6 +11,9 @@ namespace testbed::render {
 inline constexpr double kMaxDefaultFps = 60.0;
 
 double default_fps(double recorded_rate, double speed);
+// How many frames sample_frames returns, computed without building them (as a double, so
+// that an absurd fps or speed shows as a huge count rather than overflowing).
+double output_frame_count(std::size_t recorded, double recorded_rate, double fps, double speed);
 std::vector<std::size_t> sample_frames(std::size_t recorded, double recorded_rate, double fps,
                                        double speed);
 

@@ -117,8 +117,12 @@ Json SbbLearner::generation(GenerationContext& ctx) {
 
 void SbbLearner::next_level() {
   libraries_.push_back(std::move(population_));
-  population_ = sbb::Population{};
   ++level_;
+  // Empty until the level's first generation fills it, but already of the new level: a
+  // checkpoint written at the boundary must read back as this level's population.
+  population_ = sbb::Population{};
+  population_.level = level_;
+  population_.num_actions = static_cast<int>(libraries_.back().hosts.size());
   compile_libraries();
 }
 

@@ -124,7 +124,8 @@ int render_command(std::span<const std::string> args) {
              "keepaway: square region side, 5 to 100 m (default 20)");
   task.alias(parser, "--keepers", {"keepaway.keepers"}, "K", "keepaway: keepers (default 3)");
   task.alias(parser, "--takers", {"keepaway.takers"}, "T", "keepaway: takers (default 2)");
-  task.alias(parser, "--profile", {"keepaway.profile"}, "v19|v15|classic", "keepaway: server profile");
+  task.alias(parser, "--profile", {"keepaway.profile"}, "v19|v15|classic",
+             "keepaway: server profile");
   task.alias(parser, "--noise", {"keepaway.noise"}, "on|off", "keepaway: all noise sources");
   task.alias(parser, "--engine", {"acrobot.engine"}, "ode|rk4", "acrobot: physics engine");
   task.alias(parser, "--case", {"acrobot.case"}, "1|2", "acrobot: update case");
@@ -208,6 +209,7 @@ int render_command(std::span<const std::string> args) {
     }
   }
   // Only now, with everything valid, touch the output directory.
+  render::check_frame_budget(scenes, settings);
   render::prepare_output_dir(settings.out_dir);
   const bool terminal = isatty(fileno(stdout));
   const render::RenderResult r =

@@ -1,6 +1,7 @@
 #include "core/json_file.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <string>
 
@@ -23,6 +24,26 @@ Json read_json_file(const std::filesystem::path& path) {
   }
 }
 
+namespace {
+// The integer `v` holds, when it is one within [lo, hi]: nlohmann keeps integers above
+// INT64_MAX unsigned, and get<int>/get<long> would wrap them (4294967297 read as 1).
+bool integer_within(const Json& v, long lo, long hi, long& out) {
+  if (v.is_number_unsigned()) {
+    const std::uint64_t u = v.get<std::uint64_t>();
+    if (hi < 0 || u > static_cast<std::uint64_t>(hi) ||
+        (lo > 0 && u < static_cast<std::uint64_t>(lo)))
+      return false;
+    out = static_cast<long>(u);
+    return true;
+  }
+  if (!v.is_number_integer()) return false;
+  const std::int64_t i = v.get<std::int64_t>();
+  if (i < lo || i > hi) return false;
+  out = static_cast<long>(i);
+  return true;
+}
+}  // namespace
+
 int check_format(const Json& doc, std::string_view format, int max_version,
                  std::string_view source) {
   const std::string where(source);
@@ -32,13 +53,13 @@ int check_format(const Json& doc, std::string_view format, int max_version,
     throw FileError(where + ": key 'format' must be \"" + std::string(format) + "\"");
   }
   const auto v = doc.find("version");
-  if (v == doc.end() || !v->is_number_integer() || v->get<int>() < 1 ||
-      v->get<int>() > max_version) {
+  long version = 0;
+  if (v == doc.end() || !integer_within(*v, 1, max_version, version)) {
     throw FileError(where + ": key 'version' must be an integer from 1 to " +
                     std::to_string(max_version) + " (this build reads up to version " +
                     std::to_string(max_version) + ")");
   }
-  return v->get<int>();
+  return static_cast<int>(version);
 }
 
 void json_error(std::string_view source, const std::string& what) {
@@ -65,11 +86,12 @@ double json_number(const Json& v, std::string_view source, const std::string& wh
 
 long json_integer(const Json& v, std::string_view source, const std::string& what, long lo,
                   long hi) {
-  if (!v.is_number_integer() || v.get<long>() < lo || v.get<long>() > hi) {
+  long out = 0;
+  if (!integer_within(v, lo, hi, out)) {
     json_error(source, what + " must be an integer from " + std::to_string(lo) + " to " +
                            std::to_string(hi));
   }
-  return v.get<long>();
+  return out;
 }
 
 bool json_boolean(const Json& v, std::string_view source, const std::string& what) {

@@ -106,6 +106,8 @@ TEST_F(RenderCli, RejectsBadInput) {
       {"render hand-coded --out o --size 8x8", "--size"},
       {"render hand-coded --out o --fps 0", "--fps"},
       {"render hand-coded --out o --speed 0", "--speed"},
+      {"render hand-coded --out o --fps 1e-300", "--fps: must be from 0.01 to 240"},
+      {"render hand-coded --out o --speed 0.001 --fps 240 --size 160x120", "would draw"},
       {"render hand-coded --task soccer --out o", "unknown task 'soccer'"},
       {"render pump --task keepaway --out o", "pump"},
       {"render hand-coded", "--out"},

@@ -143,6 +143,18 @@ TEST_F(TrainCli, AResumedRunEqualsAnUninterruptedOne) {
   EXPECT_EQ(log_without_wall("whole"), log_without_wall("parts"));
 }
 
+TEST_F(TrainCli, ARunStoppedAtThePhaseBoundaryResumes) {
+  // Stopped after phase 1's last generation, the checkpoint holds phase 2's empty
+  // population; it used to be written as phase 1's, and --resume refused it (issue 16).
+  write("tiny.toml", kTinyKeepaway);
+  ASSERT_EQ(run("train tiny.toml --out whole --quiet").code, 0);
+  ASSERT_EQ(run("train tiny.toml --out parts --stop-after 4 --quiet").code, 130);
+  const Result resumed = run("train --resume parts --quiet");
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(file("whole/champion.json"), file("parts/champion.json"));
+  EXPECT_EQ(log_without_wall("whole"), log_without_wall("parts"));
+}
+
 TEST_F(TrainCli, SigintStopsAtAGenerationEndAndTheRunResumesExactly) {
   write("tiny.toml",
         std::regex_replace(kTinyKeepaway, std::regex("generations = 4"), "generations = 12"));

@@ -21,6 +21,20 @@ TEST(JsonFile, CheckFormatRejectsOthers) {
   EXPECT_THROW(check_format(Json{{"format", "x"}, {"version", 3}}, "x", 2, "f"), FileError);
   EXPECT_THROW(check_format(Json{{"format", "x"}, {"version", "1"}}, "x", 2, "f"), FileError);
   EXPECT_THROW(check_format(Json{{"format", "x"}}, "x", 2, "f"), FileError);
+  // Integers past 32 bits were read modulo 2^32 (4294967297 as 1; issue 16).
+  EXPECT_THROW(check_format(Json::parse(R"({"format": "x", "version": 4294967297})"), "x", 2, "f"),
+               FileError);
+  EXPECT_THROW(
+      check_format(Json::parse(R"({"format": "x", "version": 18446744073709551615})"), "x", 2, "f"),
+      FileError);
+}
+
+TEST(JsonFile, IntegersOutOfRangeAreRejectedNotWrapped) {
+  EXPECT_EQ(json_integer(Json::parse("7"), "f", "n", 0, 10), 7);
+  EXPECT_THROW(json_integer(Json::parse("18446744073709551615"), "f", "n", -5, 10), FileError);
+  EXPECT_THROW(json_integer(Json::parse("4294967297"), "f", "n", 0, 10), FileError);
+  EXPECT_EQ(json_integer(Json::parse("4294967297"), "f", "n", 0, 5000000000L), 4294967297L);
+  EXPECT_THROW(json_integer(Json::parse("-3"), "f", "n", 0, 10), FileError);
 }
 
 TEST(JsonFile, RoundTripAndSyntaxErrors) {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <tuple>
 
 #include "core/error.hpp"
 #include "render/acrobot_scene.hpp"
@@ -154,6 +155,19 @@ TEST(Timeline, OneOutputFramePerRecordedFrameAtTheDefaultRate) {
   // Half speed at the same fps: each frame twice.
   EXPECT_EQ(sample_frames(3, 10.0, 10.0, 0.5), (std::vector<std::size_t>{0, 0, 1, 1, 2}));
   EXPECT_TRUE(sample_frames(0, 10.0, 10.0, 1.0).empty());
+  // The count without the frames agrees, in every one of these cases.
+  for (auto [n, fps, speed] :
+       {std::tuple{5, 10.0, 1.0}, {6, 10.0, 2.0}, {3, 10.0, 0.5}, {1, 10.0, 1.0}})
+    EXPECT_EQ(
+        output_frame_count(static_cast<std::size_t>(n), 10.0, fps, speed),
+        static_cast<double>(sample_frames(static_cast<std::size_t>(n), 10.0, fps, speed).size()));
+}
+
+TEST(Timeline, AnAbsurdStepEndsInsteadOfOverflowing) {
+  // A step of 1e301 recorded frames per output frame once overflowed the cast to size_t
+  // and looped forever (issue 16): now the first frame and the last.
+  EXPECT_EQ(sample_frames(50, 10.0, 1e-300, 1.0), (std::vector<std::size_t>{0, 49}));
+  EXPECT_GT(output_frame_count(50, 10.0, 240.0, 1e-300), 1e300);
 }
 
 TEST(RenderSettings, RejectsOddAndOutOfRangeSizesAndRates) {
