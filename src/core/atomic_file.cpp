@@ -49,13 +49,26 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   }
 }
 
-std::string read_file(const std::filesystem::path& path) {
+std::string read_file(const std::filesystem::path& path, std::uint64_t max_bytes) {
+  // Only regular files: a FIFO would block and /dev/zero would never end.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status))
+    throw FileError("cannot read '" + path.string() + "': no such file");
+  if (!std::filesystem::is_regular_file(status))
+    throw FileError("cannot read '" + path.string() + "': not a regular file");
+  const std::uint64_t size = std::filesystem::file_size(path, ec);
+  if (ec) throw FileError("cannot read '" + path.string() + "': " + ec.message());
+  if (size > max_bytes)
+    throw FileError("cannot read '" + path.string() + "': " + std::to_string(size) +
+                    " bytes, more than the " + std::to_string(max_bytes) + " this reader accepts");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError("cannot read '" + path.string() + "': " + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw FileError("cannot read '" + path.string() + "': read failed");
-  return ss.str();
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  if (static_cast<std::uint64_t>(in.gcount()) != size)
+    throw FileError("cannot read '" + path.string() + "': read failed");
+  return text;
 }
 
 }  // namespace testbed

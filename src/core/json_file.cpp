@@ -19,7 +19,8 @@ Json read_json_file(const std::filesystem::path& path) {
   const std::string text = read_file(path);
   try {
     return Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
+    // parse_error, and out_of_range for a number such as 1e999 that no double holds.
     throw FileError("'" + path.string() + "' is not valid JSON: " + e.what());
   }
 }

@@ -1,8 +1,11 @@
 #include "core/json_file.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -27,6 +30,32 @@ TEST(JsonFile, CheckFormatRejectsOthers) {
   EXPECT_THROW(
       check_format(Json::parse(R"({"format": "x", "version": 18446744073709551615})"), "x", 2, "f"),
       FileError);
+}
+
+TEST(JsonFile, ReadersAcceptOnlyBoundedRegularFiles) {
+  // /dev/zero grew without bound, a FIFO blocked, and 1e999 escaped as an internal
+  // error (issue 16): each is now a FileError naming the file.
+  const auto message = [](const std::filesystem::path& p) {
+    try {
+      read_json_file(p);
+    } catch (const FileError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("/dev/zero").find("'/dev/zero': not a regular file"), std::string::npos);
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("json-test-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto fifo = dir / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(message(fifo).find("not a regular file"), std::string::npos);
+  const auto huge = dir / "huge.json";
+  std::ofstream(huge) << R"({"x": 1e999})";
+  EXPECT_NE(message(huge).find("huge.json' is not valid JSON"), std::string::npos);
+  EXPECT_NE(message(dir / "none.json").find("no such file"), std::string::npos);
+  EXPECT_THROW(read_file(huge, 4), FileError);  // over the size cap
+  std::filesystem::remove_all(dir);
 }
 
 TEST(JsonFile, IntegersOutOfRangeAreRejectedNotWrapped) {
