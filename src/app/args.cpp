@@ -17,13 +17,13 @@ void ArgParser::flag(const std::string& name, const std::string& help, bool* out
   options_.push_back(Option{name, "", help, nullptr, out});
 }
 
-void ArgParser::option(const std::string& name, const std::string& metavar,
-                       const std::string& help, std::function<void(const std::string&)> on_value) {
+void ArgParser::option(const std::string& name, const std::string& metavar, const std::string& help,
+                       std::function<void(const std::string&)> on_value) {
   options_.push_back(Option{name, metavar, help, std::move(on_value), nullptr});
 }
 
-void ArgParser::positional(const std::string& metavar, const std::string& help,
-                           std::string* out, bool required) {
+void ArgParser::positional(const std::string& metavar, const std::string& help, std::string* out,
+                           bool required) {
   positionals_.push_back(Positional{metavar, help, out, required});
 }
 
@@ -45,7 +45,8 @@ bool ArgParser::parse(std::span<const std::string> args) {
       }
       if (opt == nullptr) throw UsageError(command_ + ": unknown flag '" + name + "'" + see);
       if (opt->flag != nullptr) {
-        if (eq != std::string::npos) throw UsageError(command_ + ": flag '" + name + "' takes no value");
+        if (eq != std::string::npos)
+          throw UsageError(command_ + ": flag '" + name + "' takes no value");
         *opt->flag = true;
         continue;
       }
@@ -57,6 +58,11 @@ bool ArgParser::parse(std::span<const std::string> args) {
       } else {
         throw UsageError(command_ + ": flag '" + name + "' needs a value " + opt->metavar + see);
       }
+      // No option means anything by an empty value (train --out "" wrote to the default
+      // run directory, --episodes-out "" was ignored).
+      if (value.empty())
+        throw UsageError(command_ + ": flag '" + name + "' needs a value " + opt->metavar +
+                         ", got an empty one" + see);
       opt->on_value(value);
       continue;
     }
@@ -76,7 +82,8 @@ bool ArgParser::parse(std::span<const std::string> args) {
 std::string ArgParser::help() const {
   std::ostringstream s;
   s << "usage: " << command_;
-  for (const Positional& p : positionals_) s << (p.required ? " " : " [") << p.metavar << (p.required ? "" : "]");
+  for (const Positional& p : positionals_)
+    s << (p.required ? " " : " [") << p.metavar << (p.required ? "" : "]");
   if (!options_.empty()) s << " [options]";
   s << "\n\n" << summary_ << "\n";
   if (!positionals_.empty()) {
@@ -85,7 +92,8 @@ std::string ArgParser::help() const {
   }
   s << "\noptions:\n";
   for (const Option& o : options_) {
-    s << "  " << o.name << (o.metavar.empty() ? "" : " " + o.metavar) << "\n      " << o.help << "\n";
+    s << "  " << o.name << (o.metavar.empty() ? "" : " " + o.metavar) << "\n      " << o.help
+      << "\n";
   }
   s << "  --help\n      show this help and exit\n";
   return s.str();
@@ -94,7 +102,8 @@ std::string ArgParser::help() const {
 int run_subcommand(const std::string& command, std::initializer_list<Subcommand> subcommands,
                    std::span<const std::string> args) {
   std::string allowed;
-  for (const Subcommand& s : subcommands) allowed += (allowed.empty() ? "" : ", ") + std::string(s.name);
+  for (const Subcommand& s : subcommands)
+    allowed += (allowed.empty() ? "" : ", ") + std::string(s.name);
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
     std::printf("usage: %s <subcommand> [options]\n\nsubcommands:\n", command.c_str());
     for (const Subcommand& s : subcommands) {
@@ -116,7 +125,8 @@ double parse_finite(const std::string& flag, const std::string& text) {
   if (text.empty() || end != begin + text.size()) {
     throw UsageError(flag + ": '" + text + "' is not a number");
   }
-  if (!std::isfinite(v)) throw UsageError(flag + ": '" + text + "' is not finite (allowed: finite numbers)");
+  if (!std::isfinite(v))
+    throw UsageError(flag + ": '" + text + "' is not finite (allowed: finite numbers)");
   return v;
 }
 

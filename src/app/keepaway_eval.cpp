@@ -116,6 +116,9 @@ long write_server_logs(const Params& params, const EpisodePolicyFactory& make_po
 int run_keepaway_eval(const Params& params, const std::string& policy_name,
                       const EpisodePolicyFactory& make_policy, const KeepawayEvalOptions& o) {
   const KeepawayTask keepaway(params);
+  // Every output checked before the episodes are played.
+  if (!o.episodes_out.empty()) check_output_file(o.episodes_out, "--episodes-out");
+  if (!o.record.empty()) check_output_file(o.record, "--record");
   if (!o.rcg.empty()) {
     std::error_code ec;
     if (std::filesystem::exists(o.rcg, ec) && !std::filesystem::is_directory(o.rcg, ec))

@@ -15,6 +15,7 @@
 #include "app/commands.hpp"
 #include "app/keepaway_eval.hpp"
 #include "app/task_options.hpp"
+#include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
@@ -157,7 +158,10 @@ int render_command(std::span<const std::string> args) {
         "do not apply");
   }
   settings.out_dir = out;
-  if (!video.empty()) settings.video = video;
+  if (!video.empty()) {
+    check_output_file(video, "--video");  // before any frame is drawn
+    settings.video = video;
+  }
   render::check_render_settings(settings);
 
   Scenes scenes;

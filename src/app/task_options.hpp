@@ -19,6 +19,10 @@ class TaskOptions {
   // Adds `flag` VALUE meaning `--set key=VALUE` for each of `keys`.
   void alias(ArgParser& parser, const std::string& flag, const std::vector<std::string>& keys,
              const std::string& metavar, const std::string& help);
+  // Adds `--set key=value` on behalf of a flag (`source` names it in messages).
+  void assign(const std::string& assignment, const std::string& source) {
+    assignments_.emplace_back(assignment, source);
+  }
   Config build() const;
   // As build(), with `defaults` ("key=value", source) for the keys the config file does
   // not set; flags then override both.

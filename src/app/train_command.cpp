@@ -90,7 +90,11 @@ int train_command(std::span<const std::string> args, run::Cluster* cluster) {
                 [&](const std::string& v) { out = v; });
   parser.option("--resume", "DIR", "continue the run in DIR from its checkpoint",
                 [&](const std::string& v) { resume = v; });
-  task.alias(parser, "--seed", {"train.seed"}, "S", "run seed");
+  parser.option("--seed", "S", "run seed (same as --set train.seed=S; decimal, as every command)",
+                [&](const std::string& v) {
+                  task.assign("train.seed=" + std::to_string(parse_seed("--seed", v)),
+                              "--seed " + v);
+                });
   run::TrainOptions options;
   parser.option("--threads", "N", "worker threads (default 1)", [&](const std::string& v) {
     options.threads = static_cast<int>(parse_integer("--threads", v, 1, 256));

@@ -49,6 +49,20 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   }
 }
 
+void check_output_file(const std::filesystem::path& path, const std::string& flag) {
+  std::error_code ec;
+  const std::filesystem::path folder =
+      path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+  if (!std::filesystem::is_directory(folder, ec))
+    throw FileError(flag + " " + path.string() + ": the folder '" + folder.string() +
+                    "' does not exist");
+  if (std::filesystem::is_directory(path, ec))
+    throw FileError(flag + " " + path.string() + ": is a folder, not a file");
+  if (::access(folder.c_str(), W_OK) != 0)
+    throw FileError(flag + " " + path.string() + ": the folder '" + folder.string() +
+                    "' is not writable");
+}
+
 std::string read_file(const std::filesystem::path& path, std::uint64_t max_bytes) {
   // Only regular files: a FIFO would block and /dev/zero would never end.
   std::error_code ec;

@@ -222,6 +222,15 @@ TEST_F(Cli, KeepawayBadInputExitsTwo) {
       {"keepaway eval --set keepaway.speed=2", "unknown key 'keepaway.speed'"},
       {"keepaway eval --noise off --set keepaway.kick_noise=1", "turns every noise source off"},
       {"keepaway eval --episodes 0", "--episodes: '0' must be an integer from 1"},
+      // Outputs are checked before any episode is played, and no flag takes an empty value
+      // (issue 16: --episodes-out '' was ignored, nodir/ failed after 3000 episodes).
+      {"keepaway eval --episodes 3000 --episodes-out nodir/x.jsonl",
+       "the folder 'nodir' does not exist"},
+      {"keepaway eval --episodes 3000 --record nodir/t.json", "--record nodir/t.json"},
+      {"keepaway eval --episodes-out ''", "needs a value FILE, got an empty one"},
+      {"train " TESTBED_SOURCE_DIR "/assets/experiments/quick.toml --out ''", "got an empty one"},
+      {"train " TESTBED_SOURCE_DIR "/assets/experiments/quick.toml --seed 0x10 --out s",
+       "'0x10' must be an integer"},
       {"keepaway eval --threads 0", "--threads: '0' must be an integer from 1"},
       {"keepaway eval --episodes 3 --record no/dir/t.json", "no/dir/t.json"},
       {"keepaway dance", "unknown subcommand 'dance'"},

@@ -114,6 +114,10 @@ TEST_F(RenderCli, RejectsBadInput) {
       {"render --trajectory missing.json --out o", "missing.json"},
       {"render --trajectory not-json.json --out o", "not-json.json"},
       {"render hand-coded --out a-file/frames --size 160x120", "a-file"},
+      // Checked before a frame is drawn (issue 16: '.' drew every frame first, nodir/ left
+      // an empty frame folder).
+      {"render hand-coded --out o --video . --size 160x120", "--video .: is a folder"},
+      {"render hand-coded --out o --video nodir/v.mp4 --size 160x120", "'nodir' does not exist"},
   });
   // Nothing was rendered by any of them.
   EXPECT_FALSE(fs::exists(dir_ / "o"));
