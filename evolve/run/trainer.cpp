@@ -1,13 +1,19 @@
 #include "evolve/run/trainer.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <memory>
 
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
+#include "core/dir_lock.hpp"
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "core/json_file.hpp"
@@ -357,18 +363,32 @@ void send_start(const TrainOptions& options, const std::string& config_toml,
 }  // namespace
 
 TrainStatus train_new(const std::string& config_toml, const TrainOptions& options) {
-  if (fs::exists(options.dir))
-    throw UserError(
-        "run directory " + options.dir.string() +
-        " already exists; choose another --out, or continue it with: testbed train --resume " +
-        options.dir.string());
-  const fs::path config_file = options.dir / "config.toml";
+  const fs::path& dir = options.dir;
+  const auto taken = [&] {
+    return UserError("run directory " + dir.string() +
+                     " already exists; choose another --out, or continue it with: testbed "
+                     "train --resume " +
+                     dir.string());
+  };
+  if (fs::exists(dir)) throw taken();
+  const fs::path config_file = dir / "config.toml";
   ParsedConfig config = parse_config(config_toml, config_file.string());
+  // The directory is built under a temporary name beside it and renamed into place
+  // without replacing anything: it appears whole, config and lock included, or not at
+  // all, and of two runs started together one gets it (the lock follows the rename).
+  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  const fs::path tmp = parent / (dir.filename().string() + ".tmp-" + std::to_string(::getpid()));
   std::error_code ec;
-  fs::create_directories(options.dir / "champions", ec);
-  if (ec)
-    throw FileError(options.dir.string() + ": cannot create the run directory: " + ec.message());
-  write_file_atomic(config_file, config_toml);
+  fs::create_directories(tmp / "champions", ec);
+  if (ec) throw FileError(dir.string() + ": cannot create the run directory: " + ec.message());
+  write_file_atomic(tmp / "config.toml", config_toml);
+  DirLock lock(tmp);
+  if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, dir.c_str(), RENAME_NOREPLACE) != 0) {
+    const int err = errno;
+    fs::remove_all(tmp, ec);
+    if (err == EEXIST || err == ENOTEMPTY) throw taken();
+    throw FileError(dir.string() + ": cannot create the run directory: " + std::strerror(err));
+  }
   send_start(options, config_toml, nullptr);
   Trainer trainer(std::move(config), content_hash(config_toml), options);
   return trainer.run(RunState{}, true);
@@ -379,11 +399,23 @@ TrainStatus train_resume(const TrainOptions& options) {
   if (!fs::exists(config_file))
     throw FileError(config_file.string() + ": not found; is " + options.dir.string() +
                     " a run directory?");
+  DirLock lock(options.dir);
   const std::string text = read_file(config_file);
   ParsedConfig config = parse_config(text, config_file.string());
   const std::string hash = content_hash(text);
   const long generations = config.train.generations;
   const fs::path checkpoint = options.dir / "checkpoint.json";
+  if (!fs::exists(checkpoint)) {
+    // Stopped before its first checkpoint: nothing of it is kept; it starts again from
+    // its config, which gives the run it would have been.
+    trim_generation_log(options.dir, 0);
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(options.dir / "champions", ec))
+      fs::remove(entry.path(), ec);
+    send_start(options, text, nullptr);
+    Trainer trainer(std::move(config), hash, options);
+    return trainer.run(RunState{}, true);
+  }
   const Json checkpoint_doc = read_json_file(checkpoint);
   RunState s = checkpoint_state(checkpoint_doc, checkpoint.string(), hash);
   if (s.finished) throw UserError(options.dir.string() + ": the run has already finished");

@@ -13,6 +13,7 @@
 #include "app/experiment_baselines.hpp"
 #include "app/run_options.hpp"
 #include "core/atomic_file.hpp"
+#include "core/dir_lock.hpp"
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "core/json_file.hpp"
@@ -164,15 +165,15 @@ int experiment_command(std::span<const std::string> args, run::Cluster* cluster)
   const std::vector<run::PlannedRun> plan = run::plan_runs(spec, scaling);
   const fs::path dir = out;
   const Json record = experiment_record(spec, spec_text, spec_file, scaling, plan);
-  if (fs::exists(dir / "experiment.json")) {
+  if (!fs::exists(dir / "experiment.json") && fs::exists(dir) && !fs::is_empty(dir))
+    throw UserError(dir.string() +
+                    " exists and is not an experiment directory; choose another --out");
+  fs::create_directories(dir / "runs");
+  const DirLock lock(dir);  // one experiment process per directory (its runs lock their own)
+  if (fs::exists(dir / "experiment.json"))
     check_same_experiment(dir / "experiment.json", record);
-  } else {
-    if (fs::exists(dir) && !fs::is_empty(dir))
-      throw UserError(dir.string() +
-                      " exists and is not an experiment directory; choose another --out");
-    fs::create_directories(dir / "runs");
+  else
     write_json_file(dir / "experiment.json", record);
-  }
   if (!quiet) print_plan(spec, scaling, plan, dir, threads, cluster);
 
   std::size_t done = 0;

@@ -1,5 +1,6 @@
 add_library(testbed_core
   atomic_file.cpp
+  dir_lock.cpp
   config.cpp
   json_file.cpp
   parallel.cpp

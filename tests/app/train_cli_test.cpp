@@ -143,6 +143,49 @@ TEST_F(TrainCli, AResumedRunEqualsAnUninterruptedOne) {
   EXPECT_EQ(log_without_wall("whole"), log_without_wall("parts"));
 }
 
+TEST_F(TrainCli, ARunKilledBeforeItsFirstCheckpointResumesFromItsConfig) {
+  // What a run directory holds when its process dies before the first checkpoint: the
+  // config and nothing else (issue 16: --resume said "cannot read checkpoint.json" and
+  // the same --out was refused). A torn log line and a stray champion are dropped too.
+  write("tiny.toml", kTinyKeepaway);
+  ASSERT_EQ(run("train tiny.toml --out whole --quiet").code, 0);
+  fs::create_directories(dir_ / "early" / "champions");
+  write("early/config.toml", file("whole/config.toml"));
+  write("early/generations.jsonl", "{\"generation\": 1, \"be");
+  write("early/champions/phase1-gen0001.json", "{");
+  const Result r = run("train --resume early --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(file("whole/champion.json"), file("early/champion.json"));
+  EXPECT_EQ(log_without_wall("whole"), log_without_wall("early"));
+  EXPECT_EQ(file("whole/champions/phase1-gen0001.json"),
+            file("early/champions/phase1-gen0001.json"));
+}
+
+TEST_F(TrainCli, OneProcessAtATimeWritesARunDirectory) {
+  // While a run holds its directory, a --resume of it and a new run into it are refused,
+  // naming the holder (issue 16: both ran, into one directory).
+  write("long.toml",
+        std::regex_replace(kTinyKeepaway, std::regex("generations = 4"), "generations = 40"));
+  write("race.sh", "'" TESTBED_BINARY
+                   "' train long.toml --out held --quiet & p=$!\n"
+                   "n=0; while [ ! -s held/generations.jsonl ] && [ $n -lt 2000 ]; do sleep "
+                   "0.01; n=$((n+1)); done\n"
+                   "'" TESTBED_BINARY
+                   "' train --resume held --quiet 2> resume.err; echo $? > resume.rc\n"
+                   "'" TESTBED_BINARY
+                   "' train long.toml --out held --quiet 2> new.err; echo $? > new.rc\n"
+                   "echo $p > holder; kill $p; wait $p; exit 0\n");
+  ASSERT_EQ(std::system(("cd '" + dir_.string() + "' && sh race.sh").c_str()), 0);
+  const std::string holder = file("holder").substr(0, file("holder").find('\n'));
+  EXPECT_EQ(std::stoi(file("resume.rc")), 2);
+  EXPECT_NE(file("resume.err").find("held is in use by process " + holder), std::string::npos)
+      << file("resume.err");
+  EXPECT_EQ(std::stoi(file("new.rc")), 2);
+  EXPECT_NE(file("new.err").find("already exists"), std::string::npos) << file("new.err");
+  // The kernel released the lock with the process: the run resumes at once.
+  EXPECT_EQ(run("train --resume held --quiet").code, 0);
+}
+
 TEST_F(TrainCli, ARunStoppedAtThePhaseBoundaryResumes) {
   // Stopped after phase 1's last generation, the checkpoint holds phase 2's empty
   // population; it used to be written as phase 1's, and --resume refused it (issue 16).
