@@ -1,6 +1,7 @@
 add_library(testbed_core
   atomic_file.cpp
   dir_lock.cpp
+  nesting.cpp
   config.cpp
   json_file.cpp
   parallel.cpp

@@ -1,11 +1,13 @@
 #include "core/config.hpp"
 
+#include <toml++/toml.h>
+
 #include <cmath>
 #include <sstream>
 
-#include <toml++/toml.h>
-
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/nesting.hpp"
 
 namespace testbed {
 
@@ -41,7 +43,16 @@ Config::~Config() = default;
 Config::Config(Config&&) noexcept = default;
 Config& Config::operator=(Config&&) noexcept = default;
 
+namespace {
+void check_toml_nesting(std::string_view text, std::string_view source) {
+  if (const long line = toml_too_deep(text))
+    throw ConfigError(std::string(source) + ":" + std::to_string(line) +
+                      ": keys, tables or values nest deeper than " + std::to_string(kMaxNesting));
+}
+}  // namespace
+
 Config Config::parse(std::string_view text, std::string_view source) {
+  check_toml_nesting(text, source);
   Config c;
   try {
     auto doc = std::make_unique<toml::table>(toml::parse(text, source));
@@ -61,9 +72,11 @@ Config Config::load(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file, ec)) {
     throw ConfigError("config file '" + file.string() + "' does not exist or is not a file");
   }
+  const std::string text = read_file(file);
+  check_toml_nesting(text, file.string());
   try {
     Config c;
-    auto doc = std::make_unique<toml::table>(toml::parse_file(file.string()));
+    auto doc = std::make_unique<toml::table>(toml::parse(text, file.string()));
     c.impl_->flatten(*doc, "", file.string());
     c.impl_->documents.push_back(std::move(doc));
     return c;
@@ -86,7 +99,9 @@ void Config::set(std::string_view assignment, std::string_view source_label) {
   for (char ch : key) {
     const bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') ||
                     (ch >= '0' && ch <= '9') || ch == '_' || ch == '-' || ch == '.';
-    if (!ok) throw ConfigError(source + ": key '" + key + "' may hold only letters, digits, '_', '-' and '.'");
+    if (!ok)
+      throw ConfigError(source + ": key '" + key +
+                        "' may hold only letters, digits, '_', '-' and '.'");
   }
   const std::string value(assignment.substr(eq + 1));
   auto doc = std::make_unique<toml::table>();
@@ -142,8 +157,8 @@ const ConfigEntry* ConfigReader::lookup(std::string_view key) {
 
 bool ConfigReader::given(std::string_view key) { return lookup(key) != nullptr; }
 
-std::int64_t ConfigReader::integer(std::string_view key, std::int64_t fallback,
-                                   std::int64_t lo, std::int64_t hi) {
+std::int64_t ConfigReader::integer(std::string_view key, std::int64_t fallback, std::int64_t lo,
+                                   std::int64_t hi) {
   std::int64_t v = fallback;
   if (const Entry* found = lookup(key)) {
     const Entry& e = *found;
@@ -163,7 +178,8 @@ double ConfigReader::real(std::string_view key, double fallback, double lo, doub
     const std::string range = "a finite number from " + num(lo) + " to " + num(hi);
     if (!e.node->is_number()) bad(e, key, "must be " + range + " (got " + describe(*e.node) + ")");
     v = *e.node->value<double>();
-    if (!std::isfinite(v) || v < lo || v > hi) bad(e, key, "must be " + range + " (got " + num(v) + ")");
+    if (!std::isfinite(v) || v < lo || v > hi)
+      bad(e, key, "must be " + range + " (got " + num(v) + ")");
   }
   resolved_.insert_or_assign(std::string(key), v);
   return v;
@@ -186,8 +202,10 @@ std::string ConfigReader::choice(std::string_view key, std::string_view fallback
   if (const Entry* found = lookup(key)) {
     const Entry& e = *found;
     std::string list;
-    for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string("\"") + std::string(a) + "\"";
-    if (!e.node->is_string()) bad(e, key, "must be one of " + list + " (got " + describe(*e.node) + ")");
+    for (auto a : allowed)
+      list += (list.empty() ? "" : ", ") + std::string("\"") + std::string(a) + "\"";
+    if (!e.node->is_string())
+      bad(e, key, "must be one of " + list + " (got " + describe(*e.node) + ")");
     v = *e.node->value<std::string>();
     bool ok = false;
     for (auto a : allowed) ok = ok || a == v;
@@ -205,7 +223,8 @@ std::vector<double> ConfigReader::reals(std::string_view key, const std::vector<
     const std::string what = "must be an array of at least " + num(min_size) +
                              " finite numbers from " + num(lo) + " to " + num(hi);
     const toml::array* arr = e.node->as_array();
-    if (arr == nullptr || arr->size() < min_size) bad(e, key, what + " (got " + describe(*e.node) + ")");
+    if (arr == nullptr || arr->size() < min_size)
+      bad(e, key, what + " (got " + describe(*e.node) + ")");
     v.clear();
     for (const toml::node& item : *arr) {
       if (!item.is_number()) bad(e, key, what + " (got " + describe(*e.node) + ")");

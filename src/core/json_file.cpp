@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/nesting.hpp"
 #include "core/version.hpp"
 
 namespace testbed {
@@ -17,6 +18,9 @@ void write_json_file(const std::filesystem::path& path, const Json& doc) {
 
 Json read_json_file(const std::filesystem::path& path) {
   const std::string text = read_file(path);
+  if (const long line = json_too_deep(text))
+    throw FileError("'" + path.string() + "' line " + std::to_string(line) +
+                    ": arrays and objects nest deeper than " + std::to_string(kMaxNesting));
   try {
     return Json::parse(text);
   } catch (const Json::exception& e) {

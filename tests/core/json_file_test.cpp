@@ -8,7 +8,9 @@
 #include <fstream>
 
 #include "core/atomic_file.hpp"
+#include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/nesting.hpp"
 
 namespace testbed {
 namespace {
@@ -87,6 +89,28 @@ TEST(JsonFile, ProvenanceHasNoRunVaryingFields) {
   EXPECT_TRUE(p.contains("build_type"));
   EXPECT_TRUE(p.contains("testbed_version"));
   EXPECT_EQ(p.size(), 3u);
+}
+
+}  // namespace
+}  // namespace testbed
+
+namespace testbed {
+namespace {
+
+TEST(Nesting, DeepJsonAndTomlAreRefusedBeforeTheParsersRecurse) {
+  // 200 000 nested arrays and a 30 000-part dotted key overflowed the stack (issue 16).
+  const std::string deep_json =
+      "{\"a\": " + std::string(200000, '[') + std::string(200000, ']') + "}";
+  EXPECT_EQ(json_too_deep(deep_json), 1);
+  EXPECT_EQ(json_too_deep("{\"a\": [[1], {\"b\": \"[[[[\"}]}"),
+            0);  // brackets in strings don't count
+  EXPECT_EQ(json_too_deep("[[[]]]", 2), 1);
+  std::string key = "x";
+  for (int i = 0; i < 30000; ++i) key += ".x";
+  EXPECT_EQ(toml_too_deep("[train]\nseed = 1\n" + key + " = 1\n"), 3);
+  EXPECT_EQ(toml_too_deep("[a.b.c]\nv = [[1, 2], [3]] # [[[[\ns = \"a.b.c.d\"\n"), 0);
+  EXPECT_EQ(toml_too_deep("v = [[[1]]]\n", 2), 1);
+  EXPECT_THROW(Config::parse(key + " = 1\n", "t"), ConfigError);
 }
 
 }  // namespace
