@@ -383,7 +383,13 @@ TrainStatus train_new(const std::string& config_toml, const TrainOptions& option
   if (ec) throw FileError(dir.string() + ": cannot create the run directory: " + ec.message());
   write_file_atomic(tmp / "config.toml", config_toml);
   DirLock lock(tmp);
-  if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, dir.c_str(), RENAME_NOREPLACE) != 0) {
+  int renamed = ::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, dir.c_str(), RENAME_NOREPLACE);
+  if (renamed != 0 && (errno == EINVAL || errno == ENOSYS)) {
+    // A file system without RENAME_NOREPLACE: a plain rename, which still refuses a
+    // non-empty target.
+    renamed = fs::exists(dir) ? (errno = EEXIST, -1) : ::rename(tmp.c_str(), dir.c_str());
+  }
+  if (renamed != 0) {
     const int err = errno;
     fs::remove_all(tmp, ec);
     if (err == EEXIST || err == ENOTEMPTY) throw taken();
