@@ -343,12 +343,25 @@ TrainStatus Trainer::run(RunState s, bool fresh) {
 
 // generations.jsonl keeps only the generations the checkpoint holds (a crash between a
 // log line and its checkpoint would otherwise repeat lines on resume).
+// A line cut short by a kill (no newline) is never kept. Temporary files a killed
+// writer left behind (write_file_atomic's NAME.tmp-PID) are removed too.
 void trim_generation_log(const fs::path& dir, long keep) {
+  std::error_code ec;
+  for (const auto& entry : fs::recursive_directory_iterator(dir, ec))
+    if (entry.is_regular_file(ec) &&
+        entry.path().filename().string().find(".tmp-") != std::string::npos)
+      fs::remove(entry.path(), ec);
   const fs::path file = dir / "generations.jsonl";
   if (!fs::exists(file)) return;
-  std::ifstream in(file);
-  std::string line, kept;
-  for (long n = 0; n < keep && std::getline(in, line); ++n) kept += line + "\n";
+  const std::string text = read_file(file);
+  std::string kept;
+  std::size_t start = 0;
+  for (long n = 0; n < keep; ++n) {
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) break;  // the rest is a torn line
+    kept.append(text, start, end - start + 1);
+    start = end + 1;
+  }
   write_file_atomic(file, kept);
 }
 

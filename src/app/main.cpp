@@ -1,6 +1,7 @@
 // testbed: the one executable. Exit codes: 0 success, 1 a check or run failed,
 // 2 bad input (usage, config, files), 3 internal error.
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <memory>
@@ -88,6 +89,10 @@ int run(const std::vector<std::string>& args, testbed::run::Cluster* cluster) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) then makes write() fail with EFBIG, which the writers
+  // report naming the file, instead of SIGXFSZ killing the process without a word and
+  // leaving a temporary file behind.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::unique_ptr<testbed::run::Cluster> cluster = testbed::run::join_cluster(&argc, &argv);
   const std::vector<std::string> args(argv + 1, argv + argc);
   const int code = run(args, cluster.get());

@@ -186,6 +186,23 @@ TEST_F(TrainCli, OneProcessAtATimeWritesARunDirectory) {
   EXPECT_EQ(run("train --resume held --quiet").code, 0);
 }
 
+TEST_F(TrainCli, AFileSizeLimitIsAnErrorNamingTheFileAndTheRunResumes) {
+  // SIGXFSZ killed the run without a word and left checkpoint.json.tmp-PID (issue 16).
+  write("tiny.toml", kTinyKeepaway);
+  ASSERT_EQ(run("train tiny.toml --out whole --quiet").code, 0);
+  const Result limited =
+      run_shell("ulimit -f 8; '" TESTBED_BINARY "' train tiny.toml --out big --quiet");
+  EXPECT_EQ(limited.code, 2);
+  EXPECT_NE(limited.err.find("File too large"), std::string::npos) << limited.err;
+  for (const auto& entry : fs::recursive_directory_iterator(dir_ / "big"))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+  // A torn log line, as a kill mid-write leaves it, is dropped on resume.
+  std::ofstream(dir_ / "big" / "generations.jsonl", std::ios::app) << "{\"generation\": 9";
+  ASSERT_EQ(run("train --resume big --quiet").code, 0);
+  EXPECT_EQ(file("whole/champion.json"), file("big/champion.json"));
+  EXPECT_EQ(log_without_wall("whole"), log_without_wall("big"));
+}
+
 TEST_F(TrainCli, ARunStoppedAtThePhaseBoundaryResumes) {
   // Stopped after phase 1's last generation, the checkpoint holds phase 2's empty
   // population; it used to be written as phase 1's, and --resume refused it (issue 16).
