@@ -376,7 +376,9 @@ void send_start(const TrainOptions& options, const std::string& config_toml,
 }  // namespace
 
 TrainStatus train_new(const std::string& config_toml, const TrainOptions& options) {
-  const fs::path& dir = options.dir;
+  // "runs/x/" names the folder runs/x (its temporary twin must sit beside it, not in it).
+  fs::path dir = options.dir.lexically_normal();
+  if (!dir.has_filename() && dir.has_parent_path()) dir = dir.parent_path();
   const auto taken = [&] {
     return UserError("run directory " + dir.string() +
                      " already exists; choose another --out, or continue it with: testbed "

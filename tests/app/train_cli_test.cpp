@@ -203,6 +203,15 @@ TEST_F(TrainCli, AFileSizeLimitIsAnErrorNamingTheFileAndTheRunResumes) {
   EXPECT_EQ(log_without_wall("whole"), log_without_wall("big"));
 }
 
+TEST_F(TrainCli, AnOutFolderWithATrailingSlashIsThatFolder) {
+  // Its temporary twin was made inside it, and the rename then refused it as "exists".
+  write("tiny.toml", kTinyKeepaway);
+  const Result r = run("train tiny.toml --out slash/ --stop-after 1 --quiet");
+  EXPECT_EQ(r.code, 130) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "slash" / "checkpoint.json"));
+  EXPECT_EQ(run("train --resume slash/ --quiet").code, 0);
+}
+
 TEST_F(TrainCli, ARunStoppedAtThePhaseBoundaryResumes) {
   // Stopped after phase 1's last generation, the checkpoint holds phase 2's empty
   // population; it used to be written as phase 1's, and --resume refused it (issue 16).
