@@ -135,19 +135,19 @@ CrossvalReport run_keepaway_crossval(const CrossvalOptions& o, const OurEpisodes
     add_replay_checks(report.checks, std::string("replay ") + kNoiseFreeRun, report.noise_free,
                       false);
   }
-  {
-    const rcss::ReferenceRun run =
-        within_commands(rcss::read_reference_run(o.reference / kNoisyRun, true));
-    report.noisy = replay_transitions(run, o.params, true, o.max_transitions);
-    add_replay_checks(report.checks, std::string("replay ") + kNoisyRun, report.noisy, true);
-  }
+  // The noisy Hand-coded run serves the replay and the Hand-coded statistics: read once.
+  const rcss::ReferenceRun noisy = rcss::read_reference_run(o.reference / kNoisyRun, true);
+  report.noisy = replay_transitions(within_commands(noisy), o.params, true, o.max_transitions);
+  add_replay_checks(report.checks, std::string("replay ") + kNoisyRun, report.noisy, true);
   if (!o.statistics) return report;
-  const std::pair<const char*, const char*> policies[] = {{"always-hold", "sayfix-hold-20"},
-                                                          {"random", "sayfix-rand-20"},
-                                                          {"hand-coded", "sayfix-hand-20"}};
+  const std::pair<const char*, const char*> policies[] = {
+      {"always-hold", "sayfix-hold-20"}, {"random", "sayfix-rand-20"}, {"hand-coded", kNoisyRun}};
   for (const auto& [policy, folder] : policies) {
+    rcss::ReferenceRun other;
+    if (folder != std::string(kNoisyRun))
+      other = rcss::read_reference_run(o.reference / folder, false);
     const std::vector<EpisodeFrames> ref =
-        episodes_from_log(rcss::read_reference_run(o.reference / folder, false));
+        episodes_from_log(folder == std::string(kNoisyRun) ? noisy : other);
     if (ref.size() < 2)
       throw FileError((o.reference / folder).string() + ": fewer than 2 complete episodes");
     const std::vector<EpisodeFrames> mine = ours(policy, o.our_episodes);
@@ -196,10 +196,8 @@ Json to_json(const CrossvalReport& r) {
   Json checks = Json::array();
   for (const Check& c : r.checks) checks.push_back(to_json(c));
   Json violations = Json::array();
-  long count = 0;
   for (const ReplayResult* rr : {&r.noise_free, &r.noisy}) {
     for (const TransitionViolation& v : rr->violations) {
-      ++count;
       violations.push_back({{"log", rr == &r.noise_free ? kNoiseFreeRun : kNoisyRun},
                             {"cycle", v.cycle},
                             {"object", v.object},
@@ -226,7 +224,7 @@ Json to_json(const CrossvalReport& r) {
               {"checks", checks},
               {"transition_cycles", r.noise_free.transitions},
               {"noisy_transition_cycles", r.noisy.transitions},
-              {"violations", count},
+              {"violations", violations.size()},
               {"violation_list", violations},
               {"statistics", stats},
               {"pass", r.pass()}};

@@ -14,35 +14,25 @@ constexpr double kCycleS = 0.1;
 
 Vec2 vec(double x, double y) { return Vec2{x, y}; }
 
-// The player nearest the ball within reach in frame f, or -1.
-int toucher(const EpisodeFrames& e, long f) {
+// Of players 0 .. count-1, the one nearest the ball within reach in frame f, or -1.
+int nearest_in_reach(const EpisodeFrames& e, long f, int count) {
   int best = -1;
   double best_d = kReach;
   const auto& ps = e.players[static_cast<std::size_t>(f)];
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const double d = ps[i].dist(e.ball[static_cast<std::size_t>(f)]);
+  for (int i = 0; i < count; ++i) {
+    const double d = ps[static_cast<std::size_t>(i)].dist(e.ball[static_cast<std::size_t>(f)]);
     if (d <= best_d) {
       best_d = d;
-      best = static_cast<int>(i);
+      best = i;
     }
   }
   return best;
 }
 
-// The keeper nearest the ball within its reach in frame f, or -1.
-int holder(const EpisodeFrames& e, long f) {
-  int best = -1;
-  double best_d = kReach;
-  for (int k = 0; k < e.keepers; ++k) {
-    const double d = e.players[static_cast<std::size_t>(f)][static_cast<std::size_t>(k)].dist(
-        e.ball[static_cast<std::size_t>(f)]);
-    if (d <= best_d) {
-      best_d = d;
-      best = k;
-    }
-  }
-  return best;
-}
+// The player nearest the ball within reach, or -1.
+int toucher(const EpisodeFrames& e, long f) { return nearest_in_reach(e, f, e.keepers + e.takers); }
+// The keeper nearest the ball within its reach, or -1.
+int holder(const EpisodeFrames& e, long f) { return nearest_in_reach(e, f, e.keepers); }
 
 struct Release {
   long frame;  // the frame just after the kick

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
 namespace testbed::keepaway::rcss {
@@ -189,14 +189,7 @@ BodyCommand parse_body_command(const std::string& name, Cursor& c) {
 }  // namespace
 
 std::string read_log_text(const fs::path& path, std::uint64_t max_bytes) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) fail(path, 0, "not a regular file (or missing)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, 0, "cannot open");
-  const std::uint64_t size = fs::file_size(path, ec);
-  if (ec || size > max_bytes) fail(path, 0, "larger than " + std::to_string(max_bytes) + " bytes");
-  std::string raw(static_cast<std::size_t>(size), '\0');
-  if (!in.read(raw.data(), static_cast<std::streamsize>(size))) fail(path, 0, "read error");
+  std::string raw = read_file(path, max_bytes);  // regular files only, at most max_bytes
   if (path.extension() == ".xz") return decompress_xz(raw, path, max_bytes);
   return raw;
 }

@@ -29,10 +29,9 @@ DirLock::DirLock(const std::filesystem::path& dir) {
     throw UserError(dir.string() + " is in use by process " + holder +
                     " (another train, --resume or experiment); wait for it to end or stop it");
   }
+  // Who holds it, for the message a second process gets; the lock holds without it.
   const std::string me = std::to_string(::getpid()) + "\n";
-  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, me.data(), me.size(), 0) < 0) {
-    // The lock holds without the note of who holds it.
-  }
+  if (::ftruncate(fd_, 0) == 0) (void)!::pwrite(fd_, me.data(), me.size(), 0);
 }
 
 DirLock::~DirLock() {

@@ -18,6 +18,7 @@
 #include <cmath>
 
 #include "evolve/baseline_policies.hpp"
+#include "evolve/episode_stats.hpp"
 #include "evolve/evaluate.hpp"
 #include "sims/keepaway/episode.hpp"
 
@@ -37,19 +38,10 @@ Stats measure(Profile profile, Baseline b, std::size_t n) {
   auto factory = [&](std::size_t i) -> std::unique_ptr<Policy> {
     return std::make_unique<KeepawayBaselinePolicy>(b, p, Rng::stream(2026, {i, 1}));
   };
-  std::vector<double> durations;
-  Stats s;
-  for (const Outcome& o : evaluate_episodes(task, factory, n, 2026, 2)) {
-    durations.push_back(o.simulated_s);
-    s.out += o.end_cause == "out";
-    s.longest = std::max(s.longest, o.simulated_s);
-  }
-  const double m = static_cast<double>(durations.size());
-  for (double d : durations) s.mean += d / m;
-  double sq = 0;
-  for (double d : durations) sq += (d - s.mean) * (d - s.mean);
-  s.se = std::sqrt(sq / (m - 1.0) / m);
-  s.out /= m;
+  const std::vector<Outcome> outcomes = evaluate_episodes(task, factory, n, 2026, 2);
+  const EpisodeStats summary = summarise(outcomes);
+  Stats s{summary.mean, summary.se, summary.out};
+  for (const Outcome& o : outcomes) s.longest = std::max(s.longest, o.simulated_s);
   return s;
 }
 
