@@ -18,6 +18,7 @@ add_library(testbed_render
   bitmap_font.cpp
   image.cpp
   keepaway_scene.cpp
+  mp4_check.cpp
   osmesa_context.cpp
   painter.cpp
   render.cpp

@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "core/error.hpp"
+#include "render/mp4_check.hpp"
 
 namespace testbed::render {
 
@@ -89,6 +90,7 @@ void VideoWriter::write(const std::uint8_t* rgba) {
   if (std::fwrite(rgba, 1, frame_bytes_, pipe_) != frame_bytes_) {
     throw FileError(target_.string() + ": ffmpeg stopped reading frames (see its message above)");
   }
+  ++frames_;
 }
 
 void VideoWriter::finish() {
@@ -99,6 +101,20 @@ void VideoWriter::finish() {
     std::filesystem::remove(temporary_, ec);
     throw FileError(target_.string() + ": ffmpeg failed (exit status " + std::to_string(status) +
                     ")");
+  }
+  // ffmpeg exits 0 after "Error writing trailer" on a full disk: the file must be a whole
+  // MP4 holding every frame sent.
+  const auto samples = mp4_sample_count(temporary_);
+  std::string fault;
+  if (const auto* why = std::get_if<std::string>(&samples))
+    fault = "the file ffmpeg wrote " + *why;
+  else if (std::get<std::uint64_t>(samples) != frames_)
+    fault = "the file ffmpeg wrote holds " + std::to_string(std::get<std::uint64_t>(samples)) +
+            " of the " + std::to_string(frames_) + " frames sent";
+  if (!fault.empty()) {
+    std::filesystem::remove(temporary_, ec);
+    throw FileError(target_.string() + ": no video written: " + fault +
+                    " (a full disk? see ffmpeg's message above)");
   }
   std::filesystem::rename(temporary_, target_, ec);
   if (ec) {

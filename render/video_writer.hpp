@@ -22,13 +22,15 @@ class VideoWriter {
   VideoWriter& operator=(const VideoWriter&) = delete;
 
   void write(const std::uint8_t* rgba);
-  // Closes the pipe, waits for ffmpeg and renames the file into place; throws FileError
-  // naming the target when ffmpeg failed.
+  // Closes the pipe, waits for ffmpeg, checks that the file is a whole MP4 of every frame
+  // written (mp4_check.hpp) and renames it into place; throws FileError naming the target
+  // when ffmpeg failed or its file is not that.
   void finish();
 
  private:
   std::filesystem::path target_, temporary_;
   std::size_t frame_bytes_;
+  std::uint64_t frames_ = 0;  // written to the pipe
   std::FILE* pipe_ = nullptr;
 };
 

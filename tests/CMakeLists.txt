@@ -24,6 +24,7 @@ add_executable(testbed_tests
   evolve/sbb_variation_test.cpp
   evolve/sharing_test.cpp
   evolve/train_config_test.cpp
+  render/mp4_check_test.cpp
   render/render_scene_test.cpp
   sims/acrobot/crossval_test.cpp
   sims/acrobot/dynamics_test.cpp

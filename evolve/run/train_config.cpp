@@ -62,9 +62,32 @@ void read_sarsa(ConfigReader& c, TrainConfig& t) {
   }
 }
 
+// Run directories written before this check carry a [sarsa] table whatever the algorithm
+// (it was read for every one and ignored but by Sarsa). Accepted there when every value is
+// Sarsa's default, so those runs still resume; in a user's config it is an error.
+void accept_default_sarsa_table(ConfigReader& c, const TrainConfig& t) {
+  ConfigReader scratch_reader(c.config());
+  TrainConfig scratch;
+  scratch.task = t.task;
+  read_sarsa(scratch_reader, scratch);
+  const TrainConfig defaults;
+  const bool all_default = scratch.sarsa == defaults.sarsa &&
+                           scratch.sarsa_episodes == defaults.sarsa_episodes &&
+                           scratch.sarsa_max_hours == defaults.sarsa_max_hours &&
+                           scratch.sarsa_converge_tolerance == defaults.sarsa_converge_tolerance &&
+                           scratch.sarsa_converge_episodes == defaults.sarsa_converge_episodes;
+  for (const auto& entry : scratch_reader.resolved()) {
+    const std::string& key = entry.first;
+    if (c.given(key) && !all_default)
+      throw ConfigError(key + " is a Sarsa key, but train.algorithm = \"" +
+                        std::string(algorithm_name(t.algorithm)) +
+                        "\" (this run directory's [sarsa] table is not Sarsa's defaults)");
+  }
+}
+
 }  // namespace
 
-TrainConfig read_train_config(ConfigReader& c) {
+TrainConfig read_train_config(ConfigReader& c, ConfigSource source) {
   TrainConfig t;
   t.task = c.choice("train.task", "keepaway", {"keepaway", "acrobot"}) == "keepaway"
                ? TaskKind::keepaway
@@ -91,8 +114,10 @@ TrainConfig read_train_config(ConfigReader& c) {
     throw ConfigError(
         "neat.inputs = \"sincos\" is for train.task = \"acrobot\" (it encodes the two joint "
         "angles)");
-  else
+  if (t.algorithm == Algorithm::sarsa)
     read_sarsa(c, t);
+  else if (source == ConfigSource::run_directory)
+    accept_default_sarsa_table(c, t);
   if (t.task == TaskKind::keepaway) {
     t.keepaway = keepaway::read_params(c);
     if (t.algorithm != Algorithm::sarsa) read_keepaway_fitness(c, t.keepaway_fitness, sbb);

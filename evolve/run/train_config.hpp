@@ -70,8 +70,12 @@ struct TrainConfig {
 std::string_view task_name(TaskKind t);
 std::string_view algorithm_name(Algorithm a);
 
+// Where a config comes from: a user's file (with --set), or a run directory's saved
+// config.toml, which may carry tables older builds wrote (see accept_default_sarsa_table).
+enum class ConfigSource { user, run_directory };
+
 // Reads and validates every key (ConfigError names the key and what is allowed); the
 // caller calls finish() to reject unknown keys.
-TrainConfig read_train_config(ConfigReader& config);
+TrainConfig read_train_config(ConfigReader& config, ConfigSource source = ConfigSource::user);
 
 }  // namespace testbed::run

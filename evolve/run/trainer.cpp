@@ -40,7 +40,7 @@ struct ParsedConfig {
 ParsedConfig parse_config(const std::string& text, const std::string& source) {
   const Config config = Config::parse(text, source);
   ConfigReader reader(config);
-  ParsedConfig p{read_train_config(reader), Json::object()};
+  ParsedConfig p{read_train_config(reader, ConfigSource::run_directory), Json::object()};
   reader.finish();
   const std::string prefix = std::string(task_name(p.train.task)) + ".";
   for (const auto& [key, value] : reader.resolved())

@@ -26,6 +26,8 @@ struct Params {
   int tilings = 32;             // per variable, for the one-dimensional (keepaway) coder
   int memory_bits = 20;
   bool shared = false;  // one weight set for every agent ("hive mind")
+
+  bool operator==(const Params&) const = default;
 };
 
 inline constexpr double kMinimumTrace = 0.01;

@@ -7,9 +7,16 @@
 namespace testbed::keepaway {
 
 namespace {
-// A finite number, as the file must hold for every coordinate.
+// A finite number of at most 1 km: the recorded pitch is at most 100 m, and the painter maps
+// metres to pixels in int (a coordinate of 1e300 would overflow it).
 double number(const Json& v, std::string_view source, const std::string& what) {
-  return json_number(v, source, what, -1e300, 1e300);
+  return json_number(v, source, what, -1000.0, 1000.0);
+}
+
+// Body radii: positive, and small against the 5 m smallest region.
+double radius(const Json& doc, const char* key, std::string_view source) {
+  return json_number(json_field(doc, key, source), source, std::string("key '") + key + "'", 1e-3,
+                     2.5);
 }
 
 int integer(const Json& v, std::string_view source, const std::string& what, long lo, long hi) {
@@ -52,15 +59,15 @@ KeepawayTrajectory keepaway_trajectory_from_json(const Json& doc, std::string_vi
   if (t.length < 5 || t.length > 100 || t.width < 5 || t.width > 100) json_error(source, "region sizes must be 5 to 100 m");
   t.keepers = integer(json_field(doc, "keepers", source), source, "key 'keepers'", 2, 11);
   t.takers = integer(json_field(doc, "takers", source), source, "key 'takers'", 1, 11);
-  t.player_radius = number(json_field(doc, "player_radius", source), source, "key 'player_radius'");
-  t.ball_radius = number(json_field(doc, "ball_radius", source), source, "key 'ball_radius'");
+  t.player_radius = radius(doc, "player_radius", source);
+  t.ball_radius = radius(doc, "ball_radius", source);
   for (auto [key, dest] : {std::pair{"profile", &t.profile}, std::pair{"policy", &t.policy},
                            std::pair{"end_cause", &t.end_cause}}) {
     const Json& v = json_field(doc, key, source);
     if (!v.is_string()) json_error(source, std::string("key '") + key + "' must be a string");
     *dest = v.get<std::string>();
   }
-  t.duration_s = number(json_field(doc, "duration_s", source), source, "key 'duration_s'");
+  t.duration_s = json_number(json_field(doc, "duration_s", source), source, "key 'duration_s'", 0.0, 1e9);
   const Json& frames = json_field(doc, "frames", source);
   if (!frames.is_array() || frames.empty()) json_error(source, "key 'frames' must be a non-empty array");
   const int n = t.keepers + t.takers;

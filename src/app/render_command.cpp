@@ -109,18 +109,31 @@ int render_command(std::span<const std::string> args) {
       "  testbed render --trajectory FILE --out DIR [...]");
   TaskOptions task;
   std::string policy_name, task_name, trajectory, out, video;
+  std::string play_flag;  // the first flag that only applies to played episodes
+  const auto playing = [&](const char* flag) {
+    if (play_flag.empty()) play_flag = flag;
+  };
   parser.positional("POLICY", "policy file (testbed train) or baseline name", &policy_name, false);
   parser.option("--task", "keepaway|acrobot",
                 "task (default: the policy file's, acrobot for pump|zero, else keepaway)",
-                [&](const std::string& v) { task_name = v; });
+                [&](const std::string& v) {
+                  task_name = v;
+                  playing("--task");
+                });
   parser.option("--trajectory", "FILE", "render a trajectory saved with --record instead",
                 [&](const std::string& v) { trajectory = v; });
   long episodes = 1;
   parser.option("--episodes", "N", "episodes to play and render (default 1)",
-                [&](const std::string& v) { episodes = parse_integer("--episodes", v, 1, 1000); });
+                [&](const std::string& v) {
+                  episodes = parse_integer("--episodes", v, 1, 1000);
+                  playing("--episodes");
+                });
   std::uint64_t seed = 1;
   parser.option("--seed", "S", "run seed (default 1; keepaway episode i as keepaway eval's)",
-                [&](const std::string& v) { seed = parse_seed("--seed", v); });
+                [&](const std::string& v) {
+                  seed = parse_seed("--seed", v);
+                  playing("--seed");
+                });
   task.alias(parser, "--field", {"keepaway.length", "keepaway.width"}, "M",
              "keepaway: square region side, 5 to 100 m (default 20)");
   task.alias(parser, "--keepers", {"keepaway.keepers"}, "K", "keepaway: keepers (default 3)");
@@ -152,10 +165,11 @@ int render_command(std::span<const std::string> args) {
     throw UsageError(
         "testbed render: give a POLICY (file or baseline name) or --trajectory FILE, not both");
   }
-  if (!trajectory.empty() && !task.empty()) {
+  if (!trajectory.empty() && (!task.empty() || !play_flag.empty())) {
     throw UsageError(
-        "testbed render: --trajectory renders the file as recorded; task flags, --config and --set "
-        "do not apply");
+        "testbed render: --trajectory renders the file as recorded (one episode); " +
+        (play_flag.empty() ? std::string("task flags, --config and --set") : play_flag) +
+        " do not apply");
   }
   settings.out_dir = out;
   if (!video.empty()) {

@@ -73,6 +73,7 @@ class ConfigReader {
   // Every value read, as a TOML document (what the run actually used).
   std::string resolved_toml() const;
   const std::map<std::string, Value>& resolved() const { return resolved_; }
+  const Config& config() const { return config_; }
 
  private:
   // Marks `key` known and returns its entry, or nullptr when it was not given.

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "app/cli_fixture.hpp"
+#include "core/json_file.hpp"
 #include "render/image.hpp"
 #include "sims/keepaway/trajectory.hpp"
 
@@ -94,6 +95,32 @@ TEST_F(RenderCli, MissingFfmpegIsAnErrorButTheFramesAreWritten) {
   EXPECT_FALSE(fs::exists(dir_ / "v.mp4"));
 }
 
+// Issue 16: ffmpeg exits 0 after "Error writing trailer" on a full disk. A stand-in that
+// does the same (reads every frame, leaves 8 KB of no MP4, exits 0) must not pass.
+TEST_F(RenderCli, AnFfmpegThatExitsZeroWithABrokenFileIsAFailure) {
+  const fs::path bin = dir_ / "bin";
+  fs::create_directories(bin);
+  {
+    std::FILE* f = std::fopen((bin / "ffmpeg").c_str(), "w");
+    std::fputs(
+        "#!/bin/sh\n/bin/cat >/dev/null\nfor last; do :; done\n"
+        "/usr/bin/head -c 8192 /dev/zero >\"$last\"\nexit 0\n",
+        f);
+    std::fclose(f);
+  }
+  fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
+  const std::string saved = std::getenv("PATH") != nullptr ? std::getenv("PATH") : "";
+  setenv("PATH", (bin.string() + ":" + saved).c_str(), 1);
+  const Result r = run("render pump --out frames --video v.mp4 --size 160x120");
+  setenv("PATH", saved.c_str(), 1);
+  EXPECT_EQ(r.code, 2);  // a FileError, as for any file that cannot be written
+  EXPECT_NE(r.err.find("v.mp4: no video written: the file ffmpeg wrote"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "v.mp4"));
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".partial."), std::string::npos);
+}
+
 TEST_F(RenderCli, RejectsBadInput) {
   std::FILE* f = std::fopen((dir_ / "not-json.json").c_str(), "w");
   std::fputs("{\"format\": \"testbed-trajectory\", \"version\": 1, \"task\": \"keepaway\"}", f);
@@ -120,6 +147,31 @@ TEST_F(RenderCli, RejectsBadInput) {
       {"render hand-coded --out o --video nodir/v.mp4 --size 160x120", "'nodir' does not exist"},
   });
   // Nothing was rendered by any of them.
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+}
+
+// Issue 16: --episodes was ignored with --trajectory, and a radius of -1 or 1e300 was drawn.
+TEST_F(RenderCli, TrajectoryFlagsAndBodiesAreChecked) {
+  ASSERT_EQ(run("keepaway eval --policy always-hold --episodes 1 --record ep.json").code, 0);
+  const Json recorded = read_json_file(dir_ / "ep.json");
+  const auto variant = [&](const std::string& name, const char* key, const Json& value) {
+    Json doc = recorded;
+    doc[key] = value;
+    write_json_file(dir_ / name, doc);
+  };
+  variant("negative.json", "player_radius", -1.0);
+  variant("huge.json", "ball_radius", 1e300);
+  Json far = recorded;
+  far["frames"][0]["ball"][0] = 1e300;
+  write_json_file(dir_ / "far.json", far);
+  expect_bad_input({
+      {"render --trajectory ep.json --out o --episodes 3", "--episodes do not apply"},
+      {"render --trajectory ep.json --out o --seed 2", "--seed do not apply"},
+      {"render --trajectory ep.json --out o --task acrobot", "--task do not apply"},
+      {"render --trajectory negative.json --out o", "negative.json: key 'player_radius'"},
+      {"render --trajectory huge.json --out o", "huge.json: key 'ball_radius'"},
+      {"render --trajectory far.json --out o", "far.json: frame 0: 'ball' x"},
+  });
   EXPECT_FALSE(fs::exists(dir_ / "o"));
 }
 

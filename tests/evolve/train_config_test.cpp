@@ -125,11 +125,12 @@ TEST(ExperimentConfigs, QuickIsAKeepawayRun) {
   EXPECT_EQ(t.levels, 2);
 }
 
-void expect_rejected(const std::string& text, const std::string& expect) {
+void expect_rejected(const std::string& text, const std::string& expect,
+                     ConfigSource source = ConfigSource::user) {
   const Config c = Config::parse(text, "test.toml");
   ConfigReader r(c);
   try {
-    read_train_config(r);
+    read_train_config(r, source);
     r.finish();
     ADD_FAILURE() << "accepted: " << text;
   } catch (const ConfigError& e) {
@@ -154,6 +155,34 @@ TEST(TrainConfig, ImpossibleParametersNameTheirKey) {
   expect_rejected("[protocol]\nreport_at = [1.5]\n", "protocol.report_at");
   expect_rejected("[protocol]\nother_fields = [3]\n", "protocol.other_fields");
   expect_rejected("[train]\ntask = 'acrobot'\n[keepaway]\nkeepers = 3\n", "keepaway.keepers");
+}
+
+// Issue 16: every SBB and NEAT config.toml used to carry a [sarsa] table that the run
+// ignored; a user's sarsa.* key under another algorithm is now an unknown key.
+TEST(TrainConfig, SarsaKeysBelongToSarsa) {
+  expect_rejected("[sarsa]\nalpha = 0.5\n", "sarsa.alpha");
+  expect_rejected("[train]\nalgorithm = 'neat'\n[sarsa]\nepsilon = 0.2\n", "sarsa.epsilon");
+  const Config sarsa = Config::parse("[train]\nalgorithm = 'sarsa'\n[sarsa]\nalpha = 0.5\n", "t");
+  ConfigReader r(sarsa);
+  EXPECT_DOUBLE_EQ(read_train_config(r).sarsa.alpha, 0.5);
+  r.finish();
+}
+
+// A run directory written before that carries the defaults' table, which must still resume;
+// a table with other values there is refused, naming the key.
+TEST(TrainConfig, OldRunDirectoriesDefaultSarsaTableIsAccepted) {
+  const std::string old_table =
+      "[sarsa]\nalpha = 0.125\ngamma = 1.0\nlambda = 0.0\nepsilon = 0.01\ntilings = 32\n"
+      "memory_bits = 20\nshared = false\nepisodes_per_generation = 100\n"
+      "max_simulated_hours = 0.0\n";
+  const Config c = Config::parse("[train]\nalgorithm = 'sbb'\n" + old_table, "config.toml");
+  ConfigReader r(c);
+  read_train_config(r, ConfigSource::run_directory);
+  EXPECT_NO_THROW(r.finish());
+  EXPECT_EQ(r.resolved_toml().find("sarsa"), std::string::npos) << r.resolved_toml();
+  expect_rejected("[sarsa]\nalpha = 0.25\n", "sarsa.alpha is a Sarsa key",
+                  ConfigSource::run_directory);
+  expect_rejected(old_table, "unknown", ConfigSource::user);
 }
 
 }  // namespace
