@@ -42,7 +42,7 @@ target_include_directories(testbed_evolve PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_evolve PUBLIC testbed_sims PRIVATE tomlplusplus::tomlplusplus)
 
 if(MPI_CXX_FOUND)
-  target_sources(testbed_evolve PRIVATE run/mpi_cluster.cpp)
+  target_sources(testbed_evolve PRIVATE run/mpi_cluster.cpp run/rank_supervisor.cpp)
   target_link_libraries(testbed_evolve PRIVATE MPI::MPI_CXX)
 else()
   target_sources(testbed_evolve PRIVATE run/no_cluster.cpp)

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "evolve/run/cluster.hpp"
+#include "evolve/run/rank_supervisor.hpp"
 
 namespace testbed::run {
 
@@ -159,6 +160,7 @@ bool cluster_support() { return true; }
 
 std::unique_ptr<Cluster> join_cluster(int* argc, char*** argv) {
   if (!started_by_launcher()) return nullptr;
+  supervise_rank(*argc, *argv);  // from here on this is the worker
   int provided = 0;
   // Only the main thread calls MPI; game threads never do.
   MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided);

@@ -107,11 +107,13 @@ class MpiFailure : public MpiCli {
         << out
         << "/generations.jsonl 2>/dev/null || echo 0)\" -lt 3 ] && [ $n -lt 3000 ]; do sleep "
            "0.01; n=$((n+1)); done\n"
+           "rank2() { tr '\\0' '\\n' < /proc/$1/environ 2>/dev/null | "
+           "grep -Eq '^(PMI_RANK|OMPI_COMM_WORLD_RANK)=2$'; }\n"
            "for p in $(pgrep -f 'out "
         << out
         << "'); do\n"
-           "  if tr '\\0' '\\n' < /proc/$p/environ 2>/dev/null | "
-           "grep -Eq '^(PMI_RANK|OMPI_COMM_WORLD_RANK)=2$'; then kill -"
+           // The worker: rank 2's process whose parent (its supervisor) is rank 2's too.
+           "  if rank2 $p && rank2 $(awk '/^PPid:/{print $2}' /proc/$p/status); then kill -"
         << signal
         << " $p; echo $p > struck.pid; fi\n"
            "done\n"
@@ -149,6 +151,14 @@ TEST_F(MpiFailure, ADeadRankStopsTheJobAndTheRunResumes) {
   const Struck s = strike("killed", "KILL");
   ASSERT_TRUE(s.found) << "rank 2 was not found";
   EXPECT_NE(s.code, 0);
+  // Named by its supervisor (issue 16: only the launcher's message, with another rank's PID).
+  EXPECT_NE(file("job.err").find("MPI rank 2 of 3 (PID " +
+                                 file("struck.pid").substr(0, file("struck.pid").size() - 1) +
+                                 ") was killed by signal 9"),
+            std::string::npos)
+      << file("job.err");
+  EXPECT_NE(file("job.err").find("continue it with: testbed train --resume killed"),
+            std::string::npos);
   EXPECT_LT(s.seconds, 60.0);
   expect_resumable("killed");
 }
