@@ -5,6 +5,7 @@ add_executable(testbed_tests
   app/args_test.cpp
   app/cli_test.cpp
   app/experiment_cli_test.cpp
+  app/kill_resume_test.cpp
   app/mpi_cli_test.cpp
   app/render_cli_test.cpp
   app/train_cli_test.cpp

@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -373,6 +374,22 @@ void send_start(const TrainOptions& options, const std::string& config_toml,
   options.cluster->broadcast(Json{{"config", config_toml}, {"checkpoint", checkpoint}}.dump());
 }
 
+// The temporary twins `prefix`PID of runs killed before their rename: a twin is removed
+// when no process PID is alive (a live one may be building its directory right now).
+void remove_dead_twins(const fs::path& parent, const std::string& prefix) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(parent, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.starts_with(prefix)) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.empty() || digits.size() > 9 ||
+        digits.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    if (::kill(static_cast<pid_t>(std::stol(digits)), 0) != 0 && errno == ESRCH)
+      fs::remove_all(entry.path(), ec);
+  }
+}
+
 }  // namespace
 
 TrainStatus train_new(const std::string& config_toml, const TrainOptions& options) {
@@ -392,6 +409,7 @@ TrainStatus train_new(const std::string& config_toml, const TrainOptions& option
   // without replacing anything: it appears whole, config and lock included, or not at
   // all, and of two runs started together one gets it (the lock follows the rename).
   const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  remove_dead_twins(parent, dir.filename().string() + ".tmp-");
   const fs::path tmp = parent / (dir.filename().string() + ".tmp-" + std::to_string(::getpid()));
   std::error_code ec;
   fs::create_directories(tmp / "champions", ec);
