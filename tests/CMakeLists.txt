@@ -62,3 +62,17 @@ if(TESTBED_SANITIZE)
   set(test_environment "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endif()
 gtest_discover_tests(testbed_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 ENVIRONMENT "${test_environment}")
+
+# The fuzz stage (issue 16): at least 300 malformed inputs per reader, each of which must
+# end with exit 2 and a message naming the file, within 10 s, by no signal. One test per
+# reader; each runs two testbed processes at a time (PROCESSORS 2).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(reader config spec sbb-policy neat-policy sarsa-policy checkpoint keepaway-trajectory
+               acrobot-trajectory rcss-game-log rcss-command-log rcss-episode-log)
+  add_test(NAME fuzz.${reader}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_readers.py
+                   --testbed $<TARGET_FILE:testbed> --source ${PROJECT_SOURCE_DIR}
+                   --reader ${reader} --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz/${reader})
+  set_tests_properties(fuzz.${reader} PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS fuzz
+                       ENVIRONMENT "${test_environment}")
+endforeach()

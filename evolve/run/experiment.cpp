@@ -172,6 +172,7 @@ int scaled_count(double x, double scale) {
 
 ExperimentSpec parse_experiment_spec(const std::string& text, const std::string& source,
                                      const fs::path& spec_dir) {
+  check_toml_nesting(text, source);
   toml::table doc;
   try {
     doc = toml::parse(text, source);

@@ -457,6 +457,11 @@ TrainStatus train_resume(const TrainOptions& options) {
   }
   const Json checkpoint_doc = read_json_file(checkpoint);
   RunState s = checkpoint_state(checkpoint_doc, checkpoint.string(), hash);
+  if (s.level >= config.train.levels || s.generation > generations)
+    throw FileError(checkpoint.string() + ": level " + std::to_string(s.level + 1) +
+                    ", generation " + std::to_string(s.generation) +
+                    " lies past the run's train.levels = " + std::to_string(config.train.levels) +
+                    " x train.generations = " + std::to_string(generations));
   if (s.finished) throw UserError(options.dir.string() + ": the run has already finished");
   trim_generation_log(options.dir, static_cast<long>(s.level) * generations + s.generation);
   send_start(options, text, checkpoint_doc);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
@@ -130,6 +131,64 @@ int player_index(char side, long unum, int keepers, int takers) {
   return -1;
 }
 
+// One player of a show with every field checked, in rcssserver 19's v5 order: ((SIDE UNUM)
+// TYPE STATE X Y VX VY BODY NECK [POINT_DIST POINT_DIR] (v h|l WIDTH) (s STAMINA EFFORT
+// RECOVERY CAPACITY) [(f SIDE UNUM)] (c KICK DASH TURN CATCH MOVE TURN_NECK CHANGE_VIEW SAY
+// TACKLE POINTTO ATTENTIONTO)). The "((" is read already.
+LoggedPlayer parse_player(Cursor& c, char* side, long* unum, const fs::path& path, long line) {
+  const auto read_side = [&] {
+    c.skip_spaces();
+    if (c.done() || (*c.pos() != 'l' && *c.pos() != 'r'))
+      fail(path, line, "expected a side 'l' or 'r'");
+    const char s = *c.pos();
+    c.set(c.pos() + 1);
+    return s;
+  };
+  *side = read_side();
+  *unum = c.integer();
+  c.expect(")");
+  LoggedPlayer p;
+  c.integer();      // player type
+  c.skip_spaces();  // the state flags: "0x..." in hexadecimal, or "0"
+  p.state = static_cast<unsigned>(c.at("0x") ? c.integer(16) : c.integer(10));
+  p.x = c.number();
+  p.y = c.number();
+  p.vx = c.number();
+  p.vy = c.number();
+  p.body_deg = c.number();
+  c.number();  // neck
+  c.skip_spaces();
+  if (!c.at("(")) {  // pointing: distance and direction
+    c.number();
+    c.number();
+  }
+  c.expect("(v");
+  c.skip_spaces();
+  if (!c.at("h") && !c.at("l")) fail(path, line, "expected view quality 'h' or 'l'");
+  c.set(c.pos() + 1);
+  c.number();
+  c.expect(")");
+  c.expect("(s");
+  for (int i = 0; i < 4; ++i) c.number();
+  c.expect(")");
+  c.skip_spaces();
+  if (c.at("(f")) {
+    c.expect("(f");
+    read_side();
+    c.integer();
+    c.expect(")");
+  }
+  c.expect("(c");
+  long counts[11];
+  for (long& n : counts) n = c.integer();
+  c.expect(")");
+  c.expect(")");
+  p.kicks = counts[0];
+  p.dashes = counts[1];
+  p.turns = counts[2];
+  return p;
+}
+
 Show parse_show(Cursor& c, int keepers, int takers, const fs::path& path, long line) {
   Show s;
   s.time = c.integer();
@@ -138,29 +197,23 @@ Show parse_show(Cursor& c, int keepers, int takers, const fs::path& path, long l
   c.expect(")");
   s.players.assign(static_cast<std::size_t>(keepers + takers), LoggedPlayer{});
   std::vector<char> seen(s.players.size(), 0);
-  while (c.seek("((")) {
+  for (;;) {
     c.skip_spaces();
-    const char side = *c.pos();
-    if (side != 'l' && side != 'r') fail(path, line, "expected a player '((l N)' or '((r N)'");
-    c.set(c.pos() + 1);
-    const long unum = c.integer();
-    c.expect(")");
+    if (c.at(")")) break;
+    c.expect("((");
+    char side = 0;
+    long unum = 0;
+    const LoggedPlayer p = parse_player(c, &side, &unum, path, line);
     const int index = player_index(side, unum, keepers, takers);
-    if (index < 0) continue;
-    LoggedPlayer& p = s.players[static_cast<std::size_t>(index)];
-    c.integer();  // player type
-    p.state = static_cast<unsigned>(c.integer(16));
-    p.x = c.number();
-    p.y = c.number();
-    p.vx = c.number();
-    p.vy = c.number();
-    p.body_deg = c.number();
-    if (!c.seek("(c ")) fail(path, line, "player without command counters '(c ...)'");
-    p.kicks = c.integer();
-    p.dashes = c.integer();
-    p.turns = c.integer();
+    if (index < 0) continue;  // a player of the log's 22 that the task does not have
+    if (seen[static_cast<std::size_t>(index)])
+      fail(path, line, std::string("player (") + side + " " + std::to_string(unum) + ") twice");
+    s.players[static_cast<std::size_t>(index)] = p;
     seen[static_cast<std::size_t>(index)] = 1;
   }
+  c.expect(")");
+  c.skip_spaces();
+  if (!c.done()) fail(path, line, "text after the show's closing ')'");
   if (std::find(seen.begin(), seen.end(), 0) != seen.end())
     fail(path, line,
          "a show without every one of the " + std::to_string(keepers) + " keepers and " +
@@ -188,10 +241,30 @@ BodyCommand parse_body_command(const std::string& name, Cursor& c) {
 
 }  // namespace
 
+// rcssserver writes its logs as ASCII text: any other byte is damage (a binary file, a
+// flipped bit), reported where it is rather than read as part of a number or name.
+void check_ascii(const std::string& text, const fs::path& path) {
+  long line = 1;
+  std::size_t line_start = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') {
+      ++line;
+      line_start = i + 1;
+    } else if ((c < 0x20 && c != '\t' && c != '\r') || c > 0x7e) {
+      char what[96];
+      std::snprintf(what, sizeof what, "byte 0x%02x in column %zu: not ASCII text", c,
+                    i - line_start + 1);
+      fail(path, line, what);
+    }
+  }
+}
+
 std::string read_log_text(const fs::path& path, std::uint64_t max_bytes) {
-  std::string raw = read_file(path, max_bytes);  // regular files only, at most max_bytes
-  if (path.extension() == ".xz") return decompress_xz(raw, path, max_bytes);
-  return raw;
+  std::string text = read_file(path, max_bytes);  // regular files only, at most max_bytes
+  if (path.extension() == ".xz") text = decompress_xz(text, path, max_bytes);
+  check_ascii(text, path);
+  return text;
 }
 
 const Show* GameLog::at(long t) const {
@@ -247,6 +320,8 @@ const std::vector<BodyCommand>* CommandLog::at(long t) const {
 
 CommandLog read_rcl(const fs::path& path, int keepers, int takers) {
   const std::string text = read_log_text(path);
+  // The server logs every client's (init ...) first: no line at all is not a command log.
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) fail(path, 0, "empty file");
   CommandLog log;
   log.keepers = keepers;
   log.takers = takers;
@@ -258,7 +333,8 @@ CommandLog read_rcl(const fs::path& path, int keepers, int takers) {
     c.expect(",");
     const long sub = c.integer();
     c.skip_spaces();
-    if (!c.at("Recv ")) return;  // the server's own lines (referee messages)
+    if (c.at("(")) return;  // the server's own lines (referee messages)
+    if (!c.at("Recv ")) fail(path, number, "expected 'Recv TEAM_UNUM: (...)' or '(referee ...)'");
     c.expect("Recv");
     c.skip_spaces();
     const char* name = c.pos();
@@ -319,8 +395,10 @@ EpisodeLog read_kwy(const fs::path& path) {
     std::istringstream in(line);
     EpisodeRecord r;
     std::string cause;
-    if (!(in >> r.index >> r.start >> r.end >> r.duration >> cause) || cause.size() != 1 ||
-        (cause[0] != 'o' && cause[0] != 't') || r.end - r.start != r.duration || r.duration <= 0)
+    std::string rest;
+    if (!(in >> r.index >> r.start >> r.end >> r.duration >> cause) || (in >> rest) ||
+        cause.size() != 1 || (cause[0] != 'o' && cause[0] != 't') ||
+        r.end - r.start != r.duration || r.duration <= 0)
       fail(path, number,
            "expected 'EPISODE START END DURATION o|t' with END - START = DURATION > 0");
     if (!log.episodes.empty() && r.start < log.episodes.back().end)

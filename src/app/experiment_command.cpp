@@ -138,8 +138,21 @@ int experiment_command(std::span<const std::string> args, run::Cluster* cluster)
                   threads = static_cast<int>(parse_integer("--threads", v, 1, 256));
                 });
   parser.flag("--quiet", "no progress output", &quiet);
+  bool check = false;
+  parser.flag("--check",
+              "read and check SPEC and every config it names, print the planned runs and exit; "
+              "nothing is written",
+              &check);
   add_rank_timeout_option(parser, cluster);
   if (!parser.parse(args)) return 0;
+  if (check) {
+    const run::ExperimentSpec spec = run::parse_experiment_spec(read_file(spec_file), spec_file,
+                                                                fs::path(spec_file).parent_path());
+    for (const run::PlannedRun& p : run::plan_runs(spec, scaling))
+      std::printf("%s: %s on %s, seed %llu\n", p.name.c_str(), p.algorithm.c_str(), p.task.c_str(),
+                  static_cast<unsigned long long>(p.seed));
+    return 0;
+  }
   if (out.empty()) throw UsageError("testbed experiment: --out DIR is required");
 
   run::TrainOptions options;

@@ -105,9 +105,25 @@ int train_command(std::span<const std::string> args, run::Cluster* cluster) {
                   options.stop_after = parse_integer("--stop-after", v, 1, 1000000000);
                 });
   parser.flag("--quiet", "no progress output", &options.quiet);
+  bool check = false;
+  parser.flag("--check",
+              "read and check CONFIG (every key, range and combination), print the config the "
+              "run would use and exit; nothing is written",
+              &check);
   add_rank_timeout_option(parser, cluster);
   task.add_to(parser);
   if (!parser.parse(args)) return 0;
+  if (check) {
+    if (config_file.empty() || !resume.empty())
+      throw UsageError("testbed train --check: give the CONFIG to check (not --resume)");
+    task.use_config_file(config_file);
+    const Config config = task.build();
+    ConfigReader reader(config);
+    run::read_train_config(reader);
+    reader.finish();
+    std::printf("%s", reader.resolved_toml().c_str());
+    return 0;
+  }
 
   options.interrupt = install_stop_signals();
   options.cluster = cluster;

@@ -43,13 +43,11 @@ Config::~Config() = default;
 Config::Config(Config&&) noexcept = default;
 Config& Config::operator=(Config&&) noexcept = default;
 
-namespace {
 void check_toml_nesting(std::string_view text, std::string_view source) {
   if (const long line = toml_too_deep(text))
     throw ConfigError(std::string(source) + ":" + std::to_string(line) +
                       ": keys, tables or values nest deeper than " + std::to_string(kMaxNesting));
 }
-}  // namespace
 
 Config Config::parse(std::string_view text, std::string_view source) {
   check_toml_nesting(text, source);

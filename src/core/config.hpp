@@ -45,6 +45,11 @@ class Config {
   std::unique_ptr<Impl> impl_;
 };
 
+// ConfigError naming source and line when TOML `text` nests keys, tables or values deeper
+// than kMaxNesting (the parser recurses: 30 000 levels overflowed its stack). Config's
+// parse and load call it; so must any other reader of TOML.
+void check_toml_nesting(std::string_view text, std::string_view source);
+
 // Reads typed values from a Config with defaults and ranges, and remembers what it read.
 class ConfigReader {
  public:
@@ -61,8 +66,8 @@ class ConfigReader {
   std::string choice(std::string_view key, std::string_view fallback,
                      std::initializer_list<std::string_view> allowed);
   // An array of finite reals, each in [lo, hi], with at least min_size elements.
-  std::vector<double> reals(std::string_view key, const std::vector<double>& fallback,
-                            double lo, double hi, std::size_t min_size);
+  std::vector<double> reals(std::string_view key, const std::vector<double>& fallback, double lo,
+                            double hi, std::size_t min_size);
 
   // True when the key was given (by file or --set); marks it known.
   bool given(std::string_view key);

@@ -137,19 +137,25 @@ void expect_file_error(const std::function<void()>& read, const std::string& whe
   }
 }
 
+// rcssserver 19's v5 player fields, none optional here (the reader checks every one).
+constexpr const char* kRest = "(v h 360) (s 8000 1 1 130600) (c 0 0 0 0 0 0 0 0 0 0 0))";
+
 TEST(KeepawayCrossval, MalformedLogsNameTheFileAndLine) {
-  const std::string show =
-      "(show 5 ((b) 1 2 0 0) ((l 1) 0 0x1 1 1 0 0 0 0 (v h 360) (c 0 0 0)) ((r 1) 0 0x1 2 2 0 0 "
-      "0 0 (v h 360) (c 0 0 0)))\n";
+  const std::string show = std::string("(show 5 ((b) 1 2 0 0) ((l 1) 0 0x1 1 1 0 0 0 0 ") + kRest +
+                           " ((r 1) 0 0x1 2 2 0 0 0 0 " + kRest + ")\n";
+  // Every field is checked, the ones the replay does not use too (a damaged stamina).
+  std::string damaged = show;
+  damaged.replace(damaged.find("130600"), 6, "13o600");
+  expect_file_error([&] { rcss::read_rcg(write_temp("s.rcg", "ULG5\n" + damaged + show), 1, 1); },
+                    "s.rcg:2");
   const fs::path bad_number = write_temp("n.rcg", "ULG5\n(show 5 ((b) 1 x 0 0))\n" + show);
   expect_file_error([&] { rcss::read_rcg(bad_number, 1, 1); }, "n.rcg:2");
   const fs::path no_header = write_temp("h.rcg", show);
   expect_file_error([&] { rcss::read_rcg(no_header, 1, 1); }, "h.rcg:1");
   const fs::path missing = write_temp("m.rcg", "ULG5\n(show 4 ((b) 1 2 0 0))\n" + show);
   expect_file_error([&] { rcss::read_rcg(missing, 1, 1); }, "m.rcg:2");
-  const std::string earlier =
-      "(show 4 ((b) 1 2 0 0) ((l 1) 0 0x1 1 1 0 0 0 0 (v h 360) (c 0 0 0)) ((r 1) 0 0x1 2 2 0 0 "
-      "0 0 (v h 360) (c 0 0 0)))\n";
+  std::string earlier = show;
+  earlier.replace(earlier.find("show 5"), 6, "show 4");
   const fs::path backwards = write_temp("b.rcg", "ULG5\n" + show + earlier);
   expect_file_error([&] { rcss::read_rcg(backwards, 1, 1); }, "b.rcg:3");
   // The last show cut short (a stopped server) is dropped, not an error.
