@@ -161,6 +161,13 @@ TEST_F(Cli, KeepawayEvalWritesRcssserverLogs) {
   for (std::string line; std::getline(lines, line);) episodes += !line.empty() && line[0] != '#';
   EXPECT_EQ(episodes, 5) << kwy;
   EXPECT_EQ(file("logs/ka.rcg").rfind("ULG5\n", 0), 0u);
+  // The logs we write read back as the reference's do: inspect checks every field.
+  const Result g = run("inspect logs/ka.rcg");
+  ASSERT_EQ(g.code, 0) << g.err;
+  EXPECT_NE(g.out.find("rcssserver game log"), std::string::npos) << g.out;
+  const Result k = run("inspect logs/ka.kwy");
+  EXPECT_NE(k.out.find("keepaway episode log, 3v2 on 20x20 m, 5 episodes"), std::string::npos)
+      << k.out;
   write("plain", "x");
   expect_bad_input({{"keepaway eval --episodes 2 --rcg plain", "not a folder"}});
 }

@@ -102,6 +102,21 @@ TEST_F(ExperimentCli, ARerunKeepsFinishedRunsAndAStoppedRunResumesToTheSameChamp
   EXPECT_EQ(file("ex/runs/plain-run01/champion.json"), champion);
 }
 
+// --check reads the spec and every config it names, lists the runs and writes nothing.
+TEST_F(ExperimentCli, CheckListsTheRunsAndWritesNothing) {
+  const Result r = run("experiment spec.toml --check --runs 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("shared-run01: sbb on keepaway, seed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("plain-run02"), std::string::npos) << r.out;
+  const Result t = run("train tiny.toml --check --set sbb.hosts=14");
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_NE(t.out.find("hosts = 14"), std::string::npos) << t.out;
+  write("typo.toml", "[sbb]\nhostz = 3\n");
+  expect_bad_input({{"train typo.toml --check", "typo.toml:2: unknown key 'sbb.hostz'"},
+                    {"train --resume x --check", "give the CONFIG"}});
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), {}), 3);  // tiny, spec, typo
+}
+
 TEST_F(ExperimentCli, BadInputIsRejectedWithExitTwo) {
   write("missing.toml", std::regex_replace(kSpec, std::regex("file = \"tiny.toml\"\n\\[\\[config"),
                                            "file = \"nowhere.toml\"\n[[config"));
