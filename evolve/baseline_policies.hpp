@@ -1,7 +1,7 @@
 #pragma once
 // The tasks' hand-written baselines behind the Policy interface.
 #include "evolve/policy.hpp"
-#include "sims/acrobot/baseline_policies.hpp"
+#include "sims/acrobot/baselines.hpp"
 #include "sims/acrobot/state.hpp"
 #include "sims/keepaway/baselines.hpp"
 

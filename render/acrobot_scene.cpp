@@ -8,25 +8,26 @@
 
 namespace testbed::render {
 
-SceneLayout acrobot_layout(const acrobot::Trajectory& t, int width, int height) {
+SceneLayout acrobot_layout(const acrobot::AcrobotTrajectory& t, int width, int height) {
   const double reach = t.l1 + t.l2;
   return fit_scene(width, height, 2.0 * reach, 2.0 * reach, 0.04);
 }
 
-AcrobotPose acrobot_pose(const acrobot::Trajectory& t, const acrobot::TrajectoryFrame& f) {
+AcrobotPose acrobot_pose(const acrobot::AcrobotTrajectory& t, const acrobot::AcrobotFrame& f) {
   const double a1 = f.theta1, a2 = f.theta1 + f.theta2;
   const Point elbow{t.l1 * std::sin(a1), -t.l1 * std::cos(a1)};
   return {elbow, {elbow.x + t.l2 * std::sin(a2), elbow.y - t.l2 * std::cos(a2)}};
 }
 
-AcrobotScene::AcrobotScene(acrobot::Trajectory trajectory, int episode, int width, int height)
+AcrobotScene::AcrobotScene(acrobot::AcrobotTrajectory trajectory, int episode, int width,
+                           int height)
     : t_(std::move(trajectory)), episode_(episode), layout_(acrobot_layout(t_, width, height)) {}
 
 double AcrobotScene::link_width_px() const { return std::max(3.0, 0.07 * layout_.pixels_per_m); }
 
 void AcrobotScene::draw(Painter& painter, std::size_t frame) const {
   const SceneLayout& l = layout_;
-  const acrobot::TrajectoryFrame& f = t_.frames[frame];
+  const acrobot::AcrobotFrame& f = t_.frames[frame];
   painter.clear(palette::kBackground);
 
   // The goal: the tip higher than one link length above the pivot.

@@ -7,7 +7,7 @@ target_include_directories(testbed_trajectory PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_trajectory PUBLIC testbed_core)
 
 add_library(testbed_sims
-  acrobot/baseline_policies.cpp
+  acrobot/baselines.cpp
   acrobot/benchmark.cpp
   acrobot/crossval.cpp
   acrobot/crossval_checks.cpp

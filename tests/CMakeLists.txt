@@ -12,7 +12,7 @@ add_executable(testbed_tests
   core/atomic_file_test.cpp
   core/config_test.cpp
   core/json_file_test.cpp
-  core/rank_tests_test.cpp
+  core/rank_sum_test.cpp
   core/rng_test.cpp
   evolve/experiment_test.cpp
   evolve/game_result_codec_test.cpp

@@ -1,12 +1,11 @@
 #include "sims/acrobot/crossval_checks.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Eigenvalues>
-
 #include "core/rng.hpp"
-#include "sims/acrobot/baseline_policies.hpp"
+#include "sims/acrobot/baselines.hpp"
 #include "sims/acrobot/dynamics.hpp"
 #include "sims/acrobot/episode.hpp"
 #include "sims/acrobot/ode_engine.hpp"
@@ -119,8 +118,8 @@ double ode_roundtrip_error(int samples) {
     const State s = random_state(rng, 9.0 * kPi);
     e.set_state(s);
     const State r = e.state();
-    worst = std::max({worst, angle_gap(r, s), std::abs(r.dtheta1 - s.dtheta1),
-                      std::abs(r.dtheta2 - s.dtheta2)});
+    worst = std::max(
+        {worst, angle_gap(r, s), std::abs(r.dtheta1 - s.dtheta1), std::abs(r.dtheta2 - s.dtheta2)});
   }
   return worst;
 }
@@ -139,8 +138,8 @@ double ode_energy_at_placement_error(int samples) {
 }
 
 std::vector<State> energy_starts() {
-  return {State{0.0, 0, 0, 0},         State{kPi / 4, 0, 0, 0},     State{kPi / 2, 0, 0, 0},
-          State{-kPi / 4, 0, 0, 0},    State{-kPi / 2, 0, 0, 0},    State{3 * kPi / 4, 0, 0, 0},
+  return {State{0.0, 0, 0, 0},          State{kPi / 4, 0, 0, 0},  State{kPi / 2, 0, 0, 0},
+          State{-kPi / 4, 0, 0, 0},     State{-kPi / 2, 0, 0, 0}, State{3 * kPi / 4, 0, 0, 0},
           State{kPi / 2, kPi / 2, 0, 0}};
 }
 

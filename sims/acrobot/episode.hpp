@@ -40,7 +40,7 @@ class AcrobotEpisode final : public Episode {
   double max_tip_height() const { return max_height_; }
 
   // Records frames into `t` from the next reset on (nullptr stops recording).
-  void record_to(Trajectory* t) { recording_ = t; }
+  void record_to(AcrobotTrajectory* t) { recording_ = t; }
 
  private:
   void observe();
@@ -53,7 +53,7 @@ class AcrobotEpisode final : public Episode {
   int decisions_ = 0;
   bool reached_ = false;
   double max_height_ = 0.0;
-  Trajectory* recording_ = nullptr;
+  AcrobotTrajectory* recording_ = nullptr;
 };
 
 class AcrobotTask final : public Task {

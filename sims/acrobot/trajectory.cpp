@@ -11,11 +11,12 @@ constexpr const char* kColumns[] = {"t", "theta1", "theta2", "dtheta1", "dtheta2
 
 double finite_number(const Json& obj, const char* key, std::string_view source, double lo,
                      double hi) {
-  return json_number(json_field(obj, key, source), source, std::string("key '") + key + "'", lo, hi);
+  return json_number(json_field(obj, key, source), source, std::string("key '") + key + "'", lo,
+                     hi);
 }
 }  // namespace
 
-Json to_json(const Trajectory& t) {
+Json to_json(const AcrobotTrajectory& t) {
   Json frames = Json::array();
   for (const auto& f : t.frames) {
     frames.push_back({f.t, f.theta1, f.theta2, f.dtheta1, f.dtheta2, f.torque});
@@ -37,11 +38,12 @@ Json to_json(const Trajectory& t) {
               {"frames", std::move(frames)}};
 }
 
-Trajectory trajectory_from_json(const Json& doc, std::string_view source) {
+AcrobotTrajectory acrobot_trajectory_from_json(const Json& doc, std::string_view source) {
   check_format(doc, kTrajectoryFormat, kTrajectoryVersion, source);
   const Json& task = json_field(doc, "task", source);
-  if (task != "acrobot") json_error(source, "key 'task' must be \"acrobot\" for an acrobot trajectory");
-  Trajectory t;
+  if (task != "acrobot")
+    json_error(source, "key 'task' must be \"acrobot\" for an acrobot trajectory");
+  AcrobotTrajectory t;
   const Json& c = json_field(doc, "case", source);
   if (!c.is_number_integer() || c.get<int>() < 0 || c.get<int>() > 2) {
     json_error(source, "key 'case' must be 0 (custom), 1 or 2");
@@ -66,19 +68,22 @@ Trajectory trajectory_from_json(const Json& doc, std::string_view source) {
   }
   t.decisions = decisions.get<int>();
   if (json_field(doc, "columns", source) != Json(kColumns)) {
-    json_error(source, "key 'columns' must be [\"t\", \"theta1\", \"theta2\", \"dtheta1\", \"dtheta2\", \"torque\"]");
+    json_error(source,
+               "key 'columns' must be [\"t\", \"theta1\", \"theta2\", \"dtheta1\", \"dtheta2\", "
+               "\"torque\"]");
   }
   const Json& frames = json_field(doc, "frames", source);
   if (!frames.is_array()) json_error(source, "key 'frames' must be an array");
   if (frames.size() != static_cast<std::size_t>(t.decisions) + 1) {
     json_error(source, "key 'frames' must hold decisions + 1 = " + std::to_string(t.decisions + 1) +
-                    " frames (has " + std::to_string(frames.size()) + ")");
+                           " frames (has " + std::to_string(frames.size()) + ")");
   }
   t.frames.reserve(frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const Json& f = frames[i];
     const std::string where = "frame " + std::to_string(i);
-    if (!f.is_array() || f.size() != 6) json_error(source, where + " must be an array of 6 numbers");
+    if (!f.is_array() || f.size() != 6)
+      json_error(source, where + " must be an array of 6 numbers");
     double v[6];
     for (int k = 0; k < 6; ++k) {
       if (!f[k].is_number() || !std::isfinite(f[k].get<double>())) {
@@ -87,18 +92,19 @@ Trajectory trajectory_from_json(const Json& doc, std::string_view source) {
       v[k] = f[k].get<double>();
     }
     if (i > 0 && !(v[0] > t.frames.back().t)) json_error(source, where + ": times must increase");
-    if (v[5] != -1.0 && v[5] != 0.0 && v[5] != 1.0) json_error(source, where + ": torque must be -1, 0 or 1");
+    if (v[5] != -1.0 && v[5] != 0.0 && v[5] != 1.0)
+      json_error(source, where + ": torque must be -1, 0 or 1");
     t.frames.push_back({v[0], v[1], v[2], v[3], v[4], v[5]});
   }
   return t;
 }
 
-void save_trajectory(const std::filesystem::path& path, const Trajectory& t) {
+void save_trajectory(const std::filesystem::path& path, const AcrobotTrajectory& t) {
   write_json_file(path, to_json(t));
 }
 
-Trajectory load_trajectory(const std::filesystem::path& path) {
-  return trajectory_from_json(read_json_file(path), path.string());
+AcrobotTrajectory load_acrobot_trajectory(const std::filesystem::path& path) {
+  return acrobot_trajectory_from_json(read_json_file(path), path.string());
 }
 
 }  // namespace testbed::acrobot

@@ -11,13 +11,13 @@
 
 namespace testbed::acrobot {
 
-struct TrajectoryFrame {
+struct AcrobotFrame {
   double t = 0.0;  // simulated seconds since the start
   double theta1 = 0.0, theta2 = 0.0, dtheta1 = 0.0, dtheta2 = 0.0;
   double torque = 0.0;  // N m applied from this frame to the next (0 on the last frame)
 };
 
-struct Trajectory {
+struct AcrobotTrajectory {
   // What a renderer needs of the task: geometry, timing, labels.
   int case_id = 1;
   std::string engine;
@@ -26,17 +26,17 @@ struct Trajectory {
   double decision_interval_s = 0.2;
   bool reached = false;
   int decisions = 0;
-  std::vector<TrajectoryFrame> frames;
+  std::vector<AcrobotFrame> frames;
 };
 
 inline constexpr std::string_view kTrajectoryFormat = "testbed-trajectory";
 inline constexpr int kTrajectoryVersion = 1;
 
-Json to_json(const Trajectory& t);
+Json to_json(const AcrobotTrajectory& t);
 // Throws FileError naming `source` and the offending key or frame.
-Trajectory trajectory_from_json(const Json& doc, std::string_view source);
+AcrobotTrajectory acrobot_trajectory_from_json(const Json& doc, std::string_view source);
 
-void save_trajectory(const std::filesystem::path& path, const Trajectory& t);
-Trajectory load_trajectory(const std::filesystem::path& path);
+void save_trajectory(const std::filesystem::path& path, const AcrobotTrajectory& t);
+AcrobotTrajectory load_acrobot_trajectory(const std::filesystem::path& path);
 
 }  // namespace testbed::acrobot

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
-#include "core/rank_tests.hpp"
+#include "core/rank_sum.hpp"
 #include "core/stats.hpp"
 
 namespace testbed::keepaway {

@@ -7,18 +7,19 @@ namespace testbed::keepaway {
 
 Params Params::noiseless() const {
   Params p = *this;
-  p.noise = NoiseParams{0.0, 0.0, 0.0, Perception::full};
+  p.noise = NoiseParams::off();
   return p;
 }
 
+// The defaults are Params' own (one source).
 Params read_params(ConfigReader& config) {
   Params p;
-  p.length = config.real("keepaway.length", 20.0, 5.0, 100.0);
-  p.width = config.real("keepaway.width", 20.0, 5.0, 100.0);
-  p.keepers = static_cast<int>(config.integer("keepaway.keepers", 3, 2, kMaxKeepers));
-  p.takers = static_cast<int>(config.integer("keepaway.takers", 2, 1, kMaxTakers));
-  p.profile =
-      *profile_from_name(config.choice("keepaway.profile", "v19", {"v19", "v15", "classic"}));
+  p.length = config.real("keepaway.length", p.length, 5.0, 100.0);
+  p.width = config.real("keepaway.width", p.width, 5.0, 100.0);
+  p.keepers = static_cast<int>(config.integer("keepaway.keepers", p.keepers, 2, kMaxKeepers));
+  p.takers = static_cast<int>(config.integer("keepaway.takers", p.takers, 1, kMaxTakers));
+  p.profile = *profile_from_name(
+      config.choice("keepaway.profile", profile_name(p.profile), {"v19", "v15", "classic"}));
   p.server = ServerParams::for_profile(p.profile);
   p.server.min_dash_power =
       config.real("keepaway.min_dash_power", p.server.min_dash_power, -100.0, 0.0);
@@ -33,17 +34,18 @@ Params read_params(ConfigReader& config) {
                           key + "' or set keepaway.noise = \"on\"");
       }
     }
-    p.noise = NoiseParams{0.0, 0.0, 0.0, Perception::full};
+    p.noise = NoiseParams::off();
   } else {
-    p.noise.movement = config.real(scales[0], 1.0, 0.0, 10.0);
-    p.noise.kick = config.real(scales[1], 1.0, 0.0, 10.0);
-    p.noise.turn = config.real(scales[2], 1.0, 0.0, 10.0);
-    p.noise.perception = config.choice(scales[3], "noisy", {"noisy", "full"}) == "full"
+    p.noise.movement = config.real(scales[0], p.noise.movement, 0.0, 10.0);
+    p.noise.kick = config.real(scales[1], p.noise.kick, 0.0, 10.0);
+    p.noise.turn = config.real(scales[2], p.noise.turn, 0.0, 10.0);
+    const char* perception = p.noise.perception == Perception::full ? "full" : "noisy";
+    p.noise.perception = config.choice(scales[3], perception, {"noisy", "full"}) == "full"
                              ? Perception::full
                              : Perception::noisy;
   }
-  p.pass_end_speed = config.real("keepaway.pass_end_speed", 1.2, 0.1, 3.0);
-  p.max_cycles = config.integer("keepaway.max_cycles", 36000, 0, 1000000000);
+  p.pass_end_speed = config.real("keepaway.pass_end_speed", p.pass_end_speed, 0.1, 3.0);
+  p.max_cycles = config.integer("keepaway.max_cycles", p.max_cycles, 0, 1000000000);
   return p;
 }
 

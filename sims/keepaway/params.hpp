@@ -20,6 +20,9 @@ struct NoiseParams {
   double kick = 1.0;      // kick_rand
   double turn = 1.0;      // turn noise (player_rand on the moment)
   Perception perception = Perception::noisy;
+
+  // Every source off and the true state perceived: a deterministic world.
+  static constexpr NoiseParams off() { return {0.0, 0.0, 0.0, Perception::full}; }
 };
 
 inline constexpr int kMaxKeepers = 11;

@@ -21,8 +21,10 @@
 //    later, at most one per cycle (hear capacity 1), and replace older beliefs;
 //  - confidence in a belief falls by 0.01 per cycle since its information was current;
 //    below 0.9 for the ball the player searches for it.
-// Simplifications, documented in the README: a player knows its own position and
-// velocity exactly (the framework's particle filter on some 50 flags gets within
+//  - our own velocity is the body sense's (quantised speed and direction), and between
+//    sees our position moves on by the distance it says we travelled.
+// Simplifications, documented in docs/keepaway.md: at a see a player knows its own
+// position exactly (the framework's particle filter on some 50 flags gets within
 // centimetres), and a player the server sends without its number is taken to be the
 // one it is (the framework matches it to the nearest belief).
 #include <array>

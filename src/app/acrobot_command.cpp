@@ -9,7 +9,7 @@
 #include "core/json_file.hpp"
 #include "evolve/baseline_policies.hpp"
 #include "evolve/rollout.hpp"
-#include "sims/acrobot/baseline_policies.hpp"
+#include "sims/acrobot/baselines.hpp"
 #include "sims/acrobot/dynamics.hpp"
 #include "sims/acrobot/episode.hpp"
 #include "sims/acrobot/start_states.hpp"
@@ -21,7 +21,8 @@ namespace {
 using namespace testbed::acrobot;
 
 Json state_json(const State& s) {
-  return Json{{"theta1", s.theta1}, {"theta2", s.theta2}, {"dtheta1", s.dtheta1}, {"dtheta2", s.dtheta2}};
+  return Json{
+      {"theta1", s.theta1}, {"theta2", s.theta2}, {"dtheta1", s.dtheta1}, {"dtheta2", s.dtheta2}};
 }
 
 int run(std::span<const std::string> args) {
@@ -52,7 +53,8 @@ int run(std::span<const std::string> args) {
   task.add_to(parser);
   if (!parser.parse(args)) return 0;
 
-  if (theta1 && theta1_seed) throw UsageError("testbed acrobot run: give --theta1 or --theta1-seed, not both");
+  if (theta1 && theta1_seed)
+    throw UsageError("testbed acrobot run: give --theta1 or --theta1-seed, not both");
   const Baseline baseline = parse_baseline(policy_name, "--policy");
   const Config config = task.build();
   ConfigReader reader(config);
@@ -65,7 +67,7 @@ int run(std::span<const std::string> args) {
   if (theta1_seed) start.theta1 = theta1_from_seed(*theta1_seed);
 
   AcrobotEpisode episode(params);
-  Trajectory trajectory;
+  AcrobotTrajectory trajectory;
   if (!record.empty()) episode.record_to(&trajectory);
   AcrobotBaselinePolicy policy(baseline, Rng::stream(seed, {0}));
 
@@ -81,12 +83,12 @@ int run(std::span<const std::string> args) {
   // Progress every 5 s of simulated time.
   const int report_every = std::max(1, static_cast<int>(5.0 / params.decision_interval_s + 0.5));
   const auto start_array = start.as_array();
-  const Outcome outcome = rollout(
-      episode, policy, start_array, Rng::stream(seed, {1}), [&](const Episode&) {
+  const Outcome outcome =
+      rollout(episode, policy, start_array, Rng::stream(seed, {1}), [&](const Episode&) {
         if (json || episode.done() || episode.decisions() % report_every != 0) return;
         std::printf("  t %6.1f s  decision %4d  tip height %+.3f m  (max %+.3f m)\n",
-                    episode.time_s(), episode.decisions(), tip_height(params.model, episode.state()),
-                    episode.max_tip_height());
+                    episode.time_s(), episode.decisions(),
+                    tip_height(params.model, episode.state()), episode.max_tip_height());
         std::fflush(stdout);
       });
 
@@ -110,11 +112,13 @@ int run(std::span<const std::string> args) {
              {"provenance", provenance()}};
     std::printf("%s\n", out.dump(2).c_str());
   } else if (outcome.success) {
-    std::printf("result: goal reached after %lld decisions (%.2f s simulated), max tip height %.3f m\n",
-                static_cast<long long>(outcome.decisions), outcome.simulated_s, episode.max_tip_height());
+    std::printf(
+        "result: goal reached after %lld decisions (%.2f s simulated), max tip height %.3f m\n",
+        static_cast<long long>(outcome.decisions), outcome.simulated_s, episode.max_tip_height());
   } else {
-    std::printf("result: goal not reached in %lld decisions (%.2f s simulated), max tip height %.3f m\n",
-                static_cast<long long>(outcome.decisions), outcome.simulated_s, episode.max_tip_height());
+    std::printf(
+        "result: goal not reached in %lld decisions (%.2f s simulated), max tip height %.3f m\n",
+        static_cast<long long>(outcome.decisions), outcome.simulated_s, episode.max_tip_height());
   }
   if (!json && !record.empty()) std::printf("trajectory written to %s\n", record.c_str());
   return 0;
@@ -123,7 +127,8 @@ int run(std::span<const std::string> args) {
 }  // namespace
 
 int acrobot_command(std::span<const std::string> args) {
-  return run_subcommand("testbed acrobot", {{"run", "run one acrobot episode with a baseline policy", run}}, args);
+  return run_subcommand("testbed acrobot",
+                        {{"run", "run one acrobot episode with a baseline policy", run}}, args);
 }
 
 }  // namespace testbed::cli

@@ -1,4 +1,5 @@
-// testbed bench acrobot: engine costs per decision, as ratios measured in one run.
+// testbed bench acrobot|keepaway|train|render: costs as ratios against baselines measured
+// in the same run.
 #include <cstdio>
 #include <fstream>
 #include <string>

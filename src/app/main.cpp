@@ -29,7 +29,7 @@ const char* kUsage =
     "  render              draw episodes or a recorded trajectory to PNG frames and MP4\n"
     "  crossval acrobot    cross-validate the ODE acrobot against the RK4 reference\n"
     "  crossval keepaway   cross-validate keepaway against rcssserver 19's logs\n"
-    "  bench acrobot       measure engine costs per decision\n\n"
+    "  bench BENCHMARK     measure costs as ratios: acrobot, keepaway, train, render\n\n"
     "Every command takes --help. 'testbed --version' prints the version and git commit.\n";
 
 int dispatch(const std::vector<std::string>& args, testbed::run::Cluster* cluster) {

@@ -25,7 +25,7 @@
 #include "render/acrobot_scene.hpp"
 #include "render/keepaway_scene.hpp"
 #include "render/render.hpp"
-#include "sims/acrobot/baseline_policies.hpp"
+#include "sims/acrobot/baselines.hpp"
 #include "sims/acrobot/episode.hpp"
 #include "sims/acrobot/start_states.hpp"
 #include "sims/keepaway/baselines.hpp"
@@ -65,7 +65,7 @@ Scenes acrobot_scenes(const acrobot::Params& params, const std::string& label,
     const auto index = static_cast<std::size_t>(i);
     const acrobot::State start = i == 0 ? acrobot::hanging() : starts[index - 1];
     acrobot::AcrobotEpisode episode(params);
-    acrobot::Trajectory t;
+    acrobot::AcrobotTrajectory t;
     episode.record_to(&t);
     const std::unique_ptr<Policy> policy = make_policy(index);
     const auto start_array = start.as_array();
@@ -86,7 +86,7 @@ Scenes trajectory_scenes(const std::string& path, const render::RenderSettings& 
         keepaway::keepaway_trajectory_from_json(doc, path), 1, s.width, s.height));
   } else if (task == "acrobot") {
     scenes.push_back(std::make_unique<render::AcrobotScene>(
-        acrobot::trajectory_from_json(doc, path), 1, s.width, s.height));
+        acrobot::acrobot_trajectory_from_json(doc, path), 1, s.width, s.height));
   } else {
     json_error(path, "key 'task' must be \"keepaway\" or \"acrobot\"");
   }

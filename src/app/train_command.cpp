@@ -72,8 +72,8 @@ std::filesystem::path default_run_dir(const std::string& config_file, std::uint6
 int train_command(std::span<const std::string> args, run::Cluster* cluster) {
   ArgParser parser(
       "testbed train",
-      "Trains SBB or NEAT policies (specs/sbb.md, specs/neat.md) on keepaway or the\n"
-      "acrobot, or linear Sarsa on keepaway, as the config says, into a run\n"
+      "Trains SBB or NEAT policies (specs/sbb.md, specs/neat.md) or a linear Sarsa\n"
+      "value function on keepaway or the acrobot, as the config says, into a run\n"
       "directory (config, per-generation log, checkpoints, champion policies,\n"
       "summary). Same config and seed give the same results with any --threads.\n"
       "SIGINT/SIGTERM stop at the end of the generation with a\n"

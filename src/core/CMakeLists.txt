@@ -5,7 +5,7 @@ add_library(testbed_core
   config.cpp
   json_file.cpp
   parallel.cpp
-  rank_tests.cpp
+  rank_sum.cpp
   rng.cpp
   ${TESTBED_VERSION_CPP})
 add_dependencies(testbed_core testbed_version_info)

@@ -69,7 +69,7 @@ TEST_F(Cli, ConfigFileAndSetAndFlagsCompose) {
 TEST_F(Cli, RecordWritesALoadableTrajectoryRelativeToTheWorkingDirectory) {
   const Result r = run("acrobot run --case 2 --record traj.json");
   ASSERT_EQ(r.code, 0) << r.err;
-  const acrobot::Trajectory t = acrobot::load_trajectory(dir_ / "traj.json");
+  const acrobot::AcrobotTrajectory t = acrobot::load_acrobot_trajectory(dir_ / "traj.json");
   EXPECT_EQ(t.decisions, 335);
   EXPECT_EQ(t.frames.size(), 336u);
   EXPECT_EQ(t.policy, "pump");

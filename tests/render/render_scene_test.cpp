@@ -125,7 +125,7 @@ TEST(KeepawayScene, MatchesTheGoldenFrame) {
 }
 
 TEST(AcrobotScene, DrawsLinksAndJointsWhereThePoseSaysAndTheGoalLine) {
-  acrobot::Trajectory t;
+  acrobot::AcrobotTrajectory t;
   t.policy = "test";
   t.frames.push_back({0.0, 0.5, 0.7, 0.0, 0.0, 1.0});
   t.frames.push_back({0.2, 0.6, 0.8, 0.0, 0.0, 0.0});

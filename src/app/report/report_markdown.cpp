@@ -6,7 +6,7 @@
 #include <set>
 
 #include "app/report/summary_stats.hpp"
-#include "core/rank_tests.hpp"
+#include "core/rank_sum.hpp"
 
 namespace testbed::cli {
 

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sims/acrobot/baseline_policies.hpp"
+#include "sims/acrobot/baselines.hpp"
 #include "sims/acrobot/dynamics.hpp"
 #include "sims/acrobot/start_states.hpp"
 
@@ -38,7 +38,8 @@ TEST_P(PumpFromHanging, ReachesGoalInTheSpecsDecisionCount) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothEnginesBothCases, PumpFromHanging,
-                         ::testing::Values(PumpCase{1, EngineKind::rk4, 78}, PumpCase{1, EngineKind::ode, 78},
+                         ::testing::Values(PumpCase{1, EngineKind::rk4, 78},
+                                           PumpCase{1, EngineKind::ode, 78},
                                            PumpCase{2, EngineKind::rk4, 335},
                                            PumpCase{2, EngineKind::ode, 335}),
                          [](const ::testing::TestParamInfo<PumpCase>& info) {
@@ -104,7 +105,7 @@ TEST(AcrobotEpisode, GenericResetTakesStartVectorOrDefault) {
 
 TEST(AcrobotEpisode, RecordsOneFramePerDecisionInstant) {
   AcrobotEpisode e(Params::for_case(1, EngineKind::ode));
-  Trajectory t;
+  AcrobotTrajectory t;
   e.record_to(&t);
   const int decisions = run_pump(e, hanging());
   ASSERT_EQ(t.frames.size(), static_cast<std::size_t>(decisions) + 1);

@@ -9,22 +9,23 @@
 namespace testbed::acrobot {
 namespace {
 
-Trajectory sample() {
-  Trajectory t;
+AcrobotTrajectory sample() {
+  AcrobotTrajectory t;
   t.case_id = 2;
   t.engine = "ode";
   t.policy = "pump";
   t.decision_interval_s = 0.05;
   t.decisions = 2;
   t.reached = false;
-  t.frames = {{0.0, 0.1, 0.2, 0.3, 0.4, -1.0}, {0.05, 0.11, 0.21, 0.31, 0.41, 1.0},
+  t.frames = {{0.0, 0.1, 0.2, 0.3, 0.4, -1.0},
+              {0.05, 0.11, 0.21, 0.31, 0.41, 1.0},
               {0.1, 0.12, 0.22, 0.32, 0.42, 0.0}};
   return t;
 }
 
 std::string load_error(Json doc) {
   try {
-    trajectory_from_json(doc, "traj.json");
+    acrobot_trajectory_from_json(doc, "traj.json");
   } catch (const FileError& e) {
     return e.what();
   }
@@ -32,10 +33,10 @@ std::string load_error(Json doc) {
 }
 
 TEST(AcrobotTrajectory, JsonRoundTripIsExact) {
-  const Trajectory t = sample();
+  const AcrobotTrajectory t = sample();
   const auto path = std::filesystem::temp_directory_path() / "testbed_traj_test.json";
   save_trajectory(path, t);
-  const Trajectory back = load_trajectory(path);
+  const AcrobotTrajectory back = load_acrobot_trajectory(path);
   std::filesystem::remove(path);
   EXPECT_EQ(back.case_id, 2);
   EXPECT_EQ(back.engine, "ode");

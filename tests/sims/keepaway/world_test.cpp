@@ -200,7 +200,8 @@ TEST(KeepawayWorld, MovementNoiseHasTheServersShape) {
     Params p;
     p.profile = profile;
     p.server = ServerParams::for_profile(profile);
-    p.noise = NoiseParams{1.0, 0.0, 0.0, Perception::full};
+    p.noise = NoiseParams::off();
+    p.noise.movement = 1.0;  // movement noise alone
     double max_off = 0.0, mean_sq = 0.0;
     const int n = 4000;
     for (int i = 0; i < n; ++i) {

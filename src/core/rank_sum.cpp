@@ -1,4 +1,4 @@
-#include "core/rank_tests.hpp"
+#include "core/rank_sum.hpp"
 
 #include <algorithm>
 #include <cmath>

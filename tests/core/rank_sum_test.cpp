@@ -1,6 +1,6 @@
 // The rank-sum test and Holm's correction against values computed by hand from their
 // definitions (Hollander, Wolfe & Chicken, section 4.1; Holm 1979).
-#include "core/rank_tests.hpp"
+#include "core/rank_sum.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "sims/acrobot/baseline_policies.hpp"
+#include "sims/acrobot/baselines.hpp"
 
 #include <string>
 
@@ -21,9 +21,12 @@ Baseline parse_baseline(std::string_view name, std::string_view what) {
 
 std::string_view baseline_name(Baseline b) {
   switch (b) {
-    case Baseline::pump: return "pump";
-    case Baseline::zero: return "zero";
-    case Baseline::random: return "random";
+    case Baseline::pump:
+      return "pump";
+    case Baseline::zero:
+      return "zero";
+    case Baseline::random:
+      return "random";
   }
   return "?";
 }
@@ -33,8 +36,10 @@ int baseline_action(Baseline b, const State& s, Rng& rng) {
     case Baseline::pump:
       // tau = -sign(dtheta1) pumps energy in; +sign never reaches the goal (spec §7).
       return s.dtheta1 < 0.0 ? 2 : 0;  // +1 N m when moving clockwise, else -1
-    case Baseline::zero: return 1;
-    case Baseline::random: return static_cast<int>(rng.below(3));
+    case Baseline::zero:
+      return 1;
+    case Baseline::random:
+      return static_cast<int>(rng.below(3));
   }
   return 1;
 }
