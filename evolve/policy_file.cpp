@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "evolve/neat/genome_json.hpp"
 #include "evolve/neat/neat_policy.hpp"
+#include "sims/task_ids.hpp"
 
 namespace testbed {
 
@@ -14,6 +15,7 @@ void write_file(const std::filesystem::path& file, const char* algorithm, Json p
                              {"version", kPolicyFileVersion},
                              {"algorithm", algorithm},
                              {"task", task},
+                             {"task_id", std::string(task_id(task))},
                              {"observation_size", observation_size},
                              {"num_actions", num_actions},
                              {"policy", std::move(policy)},
@@ -62,6 +64,7 @@ PolicyFile read_policy_file(const std::filesystem::path& file) {
   if (task != "keepaway" && task != "acrobot")
     json_error(src, "'task' must be \"keepaway\" or \"acrobot\"");
   p.task = task.get<std::string>();
+  p.task_id = read_task_id(doc, p.task, src);  // "" in files written before task ids
   p.observation_size = static_cast<int>(
       json_integer(json_field(doc, "observation_size", src), src, "observation_size", 1, 10000));
   p.num_actions = static_cast<int>(
@@ -85,6 +88,12 @@ PolicyFile read_policy_file(const std::filesystem::path& file) {
         sarsa::model_from_json(policy, p.observation_size, p.num_actions, src, "policy: "));
   if (doc.contains("training")) p.training = doc["training"];
   return p;
+}
+
+std::string task_version_note(const PolicyFile& p, const std::string& source) {
+  if (p.task_id.empty() || p.task_id == task_id(p.task)) return "";
+  return "testbed: note: " + source + " was trained on " + p.task_id + "; this build plays " +
+         std::string(task_id(p.task)) + ", whose rules differ (see CHANGELOG.md)\n";
 }
 
 std::vector<std::pair<std::string, std::string>> training_task_keys(const PolicyFile& p,

@@ -22,6 +22,7 @@ inline constexpr int kPolicyFileVersion = 1;
 
 struct PolicyFile {
   std::string task;       // "keepaway" | "acrobot"
+  std::string task_id;    // the versioned id it was trained on; empty in older files
   std::string algorithm;  // "sbb" | "neat" | "sarsa"
   int observation_size = 0;
   int num_actions = 0;
@@ -33,6 +34,10 @@ struct PolicyFile {
 
   std::unique_ptr<Policy> make_policy() const;
 };
+
+// A note for stderr when `p` was trained on another version of its task than this build
+// plays ("" when the same, or when the file predates task ids).
+std::string task_version_note(const PolicyFile& p, const std::string& source);
 
 void write_policy_file(const std::filesystem::path& file, const sbb::PolicyModel& model,
                        const std::string& task, int observation_size, int num_actions,

@@ -42,7 +42,8 @@ add_executable(testbed_tests
   sims/keepaway/skills_test.cpp
   sims/keepaway/state_vars_test.cpp
   sims/keepaway/trajectory_test.cpp
-  sims/keepaway/world_test.cpp)
+  sims/keepaway/world_test.cpp
+  sims/task_ids_test.cpp)
 target_include_directories(testbed_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(testbed_tests PRIVATE testbed_cli GTest::gtest_main)
 # The CLI tests run the real executable.

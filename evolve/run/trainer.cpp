@@ -26,6 +26,7 @@
 #include "evolve/run/protocol.hpp"
 #include "evolve/run/run_state.hpp"
 #include "sims/library_versions.hpp"
+#include "sims/task_ids.hpp"
 
 namespace testbed::run {
 
@@ -268,6 +269,7 @@ void Trainer::write_summary(const std::string& status) const {
            {"version", 1},
            {"status", status},
            {"task", task_name(c_.task)},
+           {"task_id", std::string(task_id(task_name(c_.task)))},
            {"algorithm", algorithm_name(c_.algorithm)},
            {"seed", c_.seed},
            {"config_hash", hash_},

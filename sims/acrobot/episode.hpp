@@ -1,8 +1,16 @@
 #pragma once
-// The acrobot height task on the Task/Episode seam: 4 state variables observed, 3 actions
-// (torque -1, 0, +1 N m), the goal tested after every decision, at most max_decisions
-// decisions. The outcome's reward is the number of decisions taken (max_decisions when
-// the goal was not reached); lower is better.
+// Task card: acrobot-height-v1 (kAcrobotTaskId, sims/task_ids.hpp)
+//   Two links hanging from a fixed joint, torque at the elbow only (Sutton & Barto;
+//   Spong's equations), integrated by ODE or the RK4 reference (engine.hpp).
+//   Actions: 3; elbow torque -1, 0, +1 N m (index 0, 1, 2: Gymnasium's order).
+//   Observation: 4 state variables (theta1, theta2, their velocities).
+//   Reward: the number of decisions taken to reach the goal (max_decisions when it was
+//     not reached); lower is better.
+//   Start: hanging at rest, or a start state of the point population (start_states.hpp).
+//   End: the tip above the goal height, tested after every decision, or max_decisions.
+//   Decisions: every 0.2 s (Case 1, 5 Hz, 0.05 s steps) or 0.05 s (Case 2, 20 Hz,
+//     0.005 s steps).
+//   Versions: v1, every build so far.
 #include <array>
 #include <memory>
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "sims/task_ids.hpp"
 
 namespace testbed::acrobot {
 
@@ -24,6 +25,7 @@ Json to_json(const AcrobotTrajectory& t) {
   return Json{{"format", kTrajectoryFormat},
               {"version", kTrajectoryVersion},
               {"task", "acrobot"},
+              {"task_id", std::string(kAcrobotTaskId)},
               {"provenance", provenance()},
               {"case", t.case_id},
               {"engine", t.engine},
@@ -43,6 +45,7 @@ AcrobotTrajectory acrobot_trajectory_from_json(const Json& doc, std::string_view
   const Json& task = json_field(doc, "task", source);
   if (task != "acrobot")
     json_error(source, "key 'task' must be \"acrobot\" for an acrobot trajectory");
+  read_task_id(doc, "acrobot", source);
   AcrobotTrajectory t;
   const Json& c = json_field(doc, "case", source);
   if (!c.is_number_integer() || c.get<int>() < 0 || c.get<int>() > 2) {

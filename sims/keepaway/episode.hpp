@@ -1,10 +1,27 @@
 #pragma once
-// Keepaway on the Task/Episode seam, as an SMDP: reset() and step() run the fixed
-// behaviours of every player, cycle by cycle, until some keeper with the ball must choose
-// (it sees the ball kickable, is not in the middle of a pass, and can compute its state)
-// or the episode ends. The observation is that keeper's 4K + 2T - 3 state variables; the
-// action is 0 = HoldBall or a = pass to the a-th nearest teammate. One policy decides for
-// every keeper. The outcome's reward is the episode's duration in simulated seconds.
+// Task card: keepaway-v2 (kKeepawayTaskId, sims/task_ids.hpp)
+//   K keepers (default 3) keep the ball from T takers (default 2) in an L x W region
+//   (default 20 x 20 m), in rcssserver 19's physics and noise (Stone, Sutton & Kuhlmann 2005).
+//   Decisions: an SMDP. reset() and step() run the fixed behaviours of every player, cycle by
+//     cycle, until some keeper with the ball must choose (it sees the ball kickable, is not
+//     in the middle of a pass, and can compute its state) or the episode ends. One policy
+//     decides for every keeper.
+//   Actions: K; 0 = HoldBall, a = pass to the a-th nearest teammate.
+//   Observation: the deciding keeper's 4K + 2T - 3 state variables (state_vars.hpp), as
+//     its own world model believes them.
+//   Reward: the episode's duration in simulated seconds (10 cycles a second); higher is
+//     better.
+//   Start: as rcssserver's KeepawayRef::resetField (place_start): keepers within 3 m of
+//     three corners, starting from a random keeper (more than three: near the centre),
+//     takers within 3 m of the fourth corner, the ball at (-L/2 + 4, -W/2 + 4) m.
+//   End: "taken" when a taker has been within kickable distance of the ball for
+//     turnover_cycles cycles (4; classic 5; a keeper alone clears the count), "out" when
+//     the ball leaves the region, "limit" at keepaway.max_cycles (one simulated hour).
+//     The drop-ball rule unsticks a ball that stays put for 100 cycles.
+//   Versions: v1, builds before a05dd15: a dash of negative power moved a player
+//     backwards (rcssserver 16 and earlier) and no drop-ball rule; v2, a05dd15 and
+//     bff000a: rcssserver 17+'s dash power clamp to [0, 100] (profile v19) and its
+//     drop-ball rule.
 #include <array>
 #include <memory>
 #include <vector>

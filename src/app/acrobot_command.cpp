@@ -13,6 +13,7 @@
 #include "sims/acrobot/dynamics.hpp"
 #include "sims/acrobot/episode.hpp"
 #include "sims/acrobot/start_states.hpp"
+#include "sims/task_ids.hpp"
 
 namespace testbed::cli {
 
@@ -97,7 +98,8 @@ int run(std::span<const std::string> args) {
     save_trajectory(record, trajectory);
   }
   if (json) {
-    Json out{{"engine", engine_name(params.engine)},
+    Json out{{"task_id", std::string(kAcrobotTaskId)},
+             {"engine", engine_name(params.engine)},
              {"case", params.case_id},
              {"lc", params.model.lc1},
              {"velocity_limits", params.model.velocity_limits},

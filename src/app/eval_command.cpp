@@ -132,6 +132,7 @@ int eval_command(std::span<const std::string> args) {
   if (!parser.parse(args)) return 0;
 
   const PolicyFile file = read_policy_file(policy_path);
+  std::fputs(task_version_note(file, policy_path).c_str(), stderr);
   if (task_name.empty()) task_name = file.task;
   if (task_name != "keepaway" && task_name != "acrobot")
     throw UsageError("--task: unknown task '" + task_name + "' (allowed: keepaway, acrobot)");

@@ -18,6 +18,8 @@ namespace {
 void print_summary(const PolicyFile& f, const std::string& path) {
   std::printf("%s: %s policy for %s, %d inputs, %d actions\n", path.c_str(), f.algorithm.c_str(),
               f.task.c_str(), f.observation_size, f.num_actions);
+  std::printf("  task id: %s\n",
+              f.task_id.empty() ? "none (written before task ids)" : f.task_id.c_str());
   if (f.sbb) {
     const auto& levels = f.sbb->levels();
     std::printf("  root host %llu at level %d\n", static_cast<unsigned long long>(f.sbb->root()),

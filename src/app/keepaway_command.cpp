@@ -1,4 +1,5 @@
 // testbed keepaway eval: play N keepaway episodes with a baseline or a saved policy.
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -39,6 +40,7 @@ int eval(std::span<const std::string> args) {
   if (!baseline && (policy_name.ends_with(".json") || std::filesystem::exists(policy_name))) {
     // A saved policy: the task is set up as in its training unless flags say otherwise.
     const PolicyFile file = read_policy_file(policy_name);
+    std::fputs(task_version_note(file, policy_name).c_str(), stderr);
     const Config config = task.build(training_task_keys(file, policy_name, "keepaway"));
     ConfigReader reader(config);
     const Params params = read_params(reader);

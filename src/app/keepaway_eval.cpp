@@ -12,6 +12,7 @@
 #include "evolve/evaluate.hpp"
 #include "evolve/rollout.hpp"
 #include "sims/keepaway/episode.hpp"
+#include "sims/task_ids.hpp"
 
 namespace testbed::cli {
 
@@ -157,7 +158,8 @@ int run_keepaway_eval(const Params& params, const std::string& policy_name,
   }
   const double hours = s.simulated_s / 3600.0;
   if (o.json) {
-    std::printf("%s\n", Json{{"episodes", s.episodes},
+    std::printf("%s\n", Json{{"task_id", std::string(kKeepawayTaskId)},
+                             {"episodes", s.episodes},
                              {"mean_s", s.mean},
                              {"stderr_s", s.se},
                              {"std_s", s.sd},

@@ -185,7 +185,10 @@ int render_command(std::span<const std::string> args) {
     const bool baseline =
         keepaway::find_baseline(policy_name) || acrobot::find_baseline(policy_name);
     std::optional<PolicyFile> file;
-    if (!baseline) file = read_policy_file(policy_name);
+    if (!baseline) {
+      file = read_policy_file(policy_name);
+      std::fputs(task_version_note(*file, policy_name).c_str(), stderr);
+    }
     if (task_name.empty()) {
       task_name = file                                               ? file->task
                   : (policy_name == "pump" || policy_name == "zero") ? "acrobot"

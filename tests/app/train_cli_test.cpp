@@ -117,6 +117,39 @@ TEST_F(TrainCli, ARunWritesItsDirectoryAndItsChampionReplays) {
   EXPECT_NE(t.out.find("level 0 host"), std::string::npos);
 }
 
+// Issue 17: the champion, the summary and a recorded episode name the task's version; a
+// policy trained on an older version plays with a note, a newer one is refused, and a file
+// from before task ids still plays.
+TEST_F(TrainCli, PoliciesAndResultsNameTheTasksVersion) {
+  write("tiny.toml", kTinyKeepaway);
+  ASSERT_EQ(run("train tiny.toml --out run --quiet").code, 0);
+  Json champion = read_json_file(dir_ / "run/champion.json");
+  EXPECT_EQ(champion["task_id"], "keepaway-v2");
+  EXPECT_EQ(read_json_file(dir_ / "run/summary.json")["task_id"], "keepaway-v2");
+  ASSERT_EQ(run("keepaway eval --policy run/champion.json --episodes 2 --record ep.json").code, 0);
+  EXPECT_EQ(read_json_file(dir_ / "ep.json")["task_id"], "keepaway-v2");
+  EXPECT_NE(run("inspect run/champion.json").out.find("  task id: keepaway-v2\n"),
+            std::string::npos);
+
+  champion["task_id"] = "keepaway-v1";
+  write_json_file(dir_ / "old.json", champion);
+  const Result old = run("keepaway eval --policy old.json --episodes 2");
+  EXPECT_EQ(old.code, 0) << old.err;
+  EXPECT_NE(old.err.find("old.json was trained on keepaway-v1; this build plays keepaway-v2"),
+            std::string::npos)
+      << old.err;
+  champion.erase("task_id");
+  write_json_file(dir_ / "before.json", champion);
+  const Result before = run("keepaway eval --policy before.json --episodes 2");
+  EXPECT_EQ(before.code, 0) << before.err;
+  EXPECT_EQ(before.err, "");
+  champion["task_id"] = "keepaway-v3";
+  write_json_file(dir_ / "newer.json", champion);
+  expect_bad_input({{"keepaway eval --policy newer.json --episodes 2",
+                     "newer.json: key 'task_id' must be a version of keepaway"},
+                    {"eval newer.json", "newer.json"}});
+}
+
 TEST_F(TrainCli, ResultsAreBitIdenticalForOneAndThreeThreads) {
   write("tiny.toml", kTinyKeepaway);
   ASSERT_EQ(run("train tiny.toml --out one --threads 1 --quiet").code, 0);

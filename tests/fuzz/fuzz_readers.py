@@ -310,7 +310,8 @@ class Reader:
 def policy_keys():
     keys = format_keys()
     keys.update({"algorithm": NOT_A_STRING + ["lstm", DELETE],
-                 "task": NOT_A_STRING + ["chess", DELETE]})
+                 "task": NOT_A_STRING + ["chess", DELETE],
+                 "task_id": NOT_A_STRING + ["keepaway-v99", "keepaway-v0", "chess-v1"]})
     return keys
 
 
@@ -374,6 +375,7 @@ def readers(args):
     traj_keys = format_keys()
     traj_keys["task"] = NOT_A_STRING + ["soccer", DELETE]
     traj_keys["frames"] = [1, "x", {}, None, [], DELETE]
+    traj_keys["task_id"] = NOT_A_STRING + ["keepaway-v99", "acrobot-height-v99", "chess-v1"]
     ktraj = dict(traj_keys)
     ktraj.update({"player_radius": [-1, 0, 1e300, "x", None, DELETE],
                   "ball_radius": [-1, 0, 1e300, "x", None, DELETE],
