@@ -7,6 +7,7 @@ target_include_directories(testbed_trajectory PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_trajectory PUBLIC testbed_core)
 
 add_library(testbed_sims
+  task_registry.cpp
   acrobot/baselines.cpp
   acrobot/benchmark.cpp
   acrobot/crossval.cpp

@@ -18,6 +18,7 @@ add_library(testbed_cli
   report/report_plots.cpp
   report/summary_stats.cpp
   task_options.cpp
+  tasks_command.cpp
   train_bench.cpp
   train_command.cpp)
 target_include_directories(testbed_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)

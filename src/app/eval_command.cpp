@@ -20,6 +20,7 @@
 #include "sims/acrobot/episode.hpp"
 #include "sims/acrobot/start_states.hpp"
 #include "sims/keepaway/episode.hpp"
+#include "sims/task_registry.hpp"
 
 namespace testbed::cli {
 
@@ -134,8 +135,8 @@ int eval_command(std::span<const std::string> args) {
   const PolicyFile file = read_policy_file(policy_path);
   std::fputs(task_version_note(file, policy_path).c_str(), stderr);
   if (task_name.empty()) task_name = file.task;
-  if (task_name != "keepaway" && task_name != "acrobot")
-    throw UsageError("--task: unknown task '" + task_name + "' (allowed: keepaway, acrobot)");
+  if (find_task(task_name) == nullptr)
+    throw UsageError("--task: unknown task '" + task_name + "' (allowed: " + task_names() + ")");
   // By default the task is set up as in training (the policy file's task_config).
   const Config config = task.build(training_task_keys(file, policy_path, task_name));
   ConfigReader reader(config);

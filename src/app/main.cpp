@@ -20,6 +20,7 @@ const char* kUsage =
     "usage: testbed <command> [arguments]\n\n"
     "commands:\n"
     "  acrobot run         run one acrobot episode (engine ode|rk4, case 1|2)\n"
+    "  tasks               list the tasks, their versioned ids and config keys (--json)\n"
     "  train               train SBB, NEAT or Sarsa on keepaway or the acrobot (run directory)\n"
     "  experiment          run a batch of training runs from an experiment spec (resumable)\n"
     "  report              write report.md and plots of an experiment directory\n"
@@ -61,6 +62,7 @@ int dispatch(const std::vector<std::string>& args, testbed::run::Cluster* cluste
   if (cmd == "eval") return testbed::cli::eval_command(rest);
   if (cmd == "inspect") return testbed::cli::inspect_command(rest);
   if (cmd == "render") return testbed::cli::render_command(rest);
+  if (cmd == "tasks") return testbed::cli::tasks_command(rest);
   if (cmd == "crossval") return testbed::cli::crossval_command(rest);
   if (cmd == "bench") return testbed::cli::bench_command(rest);
   throw testbed::UsageError("unknown command '" + cmd +

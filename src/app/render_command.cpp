@@ -30,6 +30,7 @@
 #include "sims/acrobot/start_states.hpp"
 #include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/episode.hpp"
+#include "sims/task_registry.hpp"
 
 namespace testbed::cli {
 
@@ -194,8 +195,8 @@ int render_command(std::span<const std::string> args) {
                   : (policy_name == "pump" || policy_name == "zero") ? "acrobot"
                                                                      : "keepaway";
     }
-    if (task_name != "keepaway" && task_name != "acrobot")
-      throw UsageError("--task: unknown task '" + task_name + "' (allowed: keepaway, acrobot)");
+    if (find_task(task_name) == nullptr)
+      throw UsageError("--task: unknown task '" + task_name + "' (allowed: " + task_names() + ")");
     const Config config =
         file ? task.build(training_task_keys(*file, policy_name, task_name)) : task.build();
     ConfigReader reader(config);

@@ -19,11 +19,30 @@ TEST_F(Cli, VersionNamesTheCommit) {
 TEST_F(Cli, EveryCommandHasHelp) {
   for (const char* cmd :
        {"--help", "acrobot --help", "acrobot run --help", "keepaway --help", "keepaway eval --help",
-        "crossval --help", "bench --help", "train --help", "eval --help", "inspect --help"}) {
+        "crossval --help", "bench --help", "train --help", "eval --help", "inspect --help",
+        "tasks --help"}) {
     const Result r = run(cmd);
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("usage: testbed"), std::string::npos) << cmd;
   }
+}
+
+// testbed tasks lists what the registry holds: both tasks, their ids, their keys.
+TEST_F(Cli, TasksListsEveryTaskWithItsIdAndKeys) {
+  const Result r = run("tasks --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Json tasks = Json::parse(r.out);
+  ASSERT_EQ(tasks.size(), 2u);
+  EXPECT_EQ(tasks[0]["name"], "keepaway");
+  EXPECT_EQ(tasks[0]["id"], "keepaway-v2");
+  EXPECT_EQ(tasks[0]["options"]["keepaway.length"], 20.0);
+  EXPECT_EQ(tasks[0]["options"]["keepaway.profile"], "v19");
+  EXPECT_EQ(tasks[1]["name"], "acrobot");
+  EXPECT_EQ(tasks[1]["id"], "acrobot-height-v1");
+  EXPECT_EQ(tasks[1]["options"]["acrobot.engine"], "ode");
+  EXPECT_NE(run("tasks").out.find("keepaway (keepaway-v2): "), std::string::npos);
+  expect_bad_input({{"eval x.json --task chess", "x.json"},
+                    {"render hand-coded --task chess --out o", "allowed: keepaway, acrobot"}});
 }
 
 TEST_F(Cli, AcrobotRunPrintsProgressAndResult) {

@@ -1,0 +1,28 @@
+#pragma once
+// The tasks this build has, by name: id, a one-line card and the config keys each reads
+// with their defaults (`testbed tasks`). Issue 17's registry in its first part: listing
+// and name checks go through here; making episodes, arenas, protocols and scenes is still
+// chosen by the callers (see README status).
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/config.hpp"
+
+namespace testbed {
+
+struct TaskInfo {
+  std::string_view name;     // "keepaway"
+  std::string_view id;       // "keepaway-v2" (sims/task_ids.hpp)
+  std::string_view summary;  // one line
+  // Reads the task's keys from a config (defaults for the ones not given).
+  void (*read)(ConfigReader& config) = nullptr;
+};
+
+const std::vector<TaskInfo>& registered_tasks();
+// The task named `name`, or nullptr.
+const TaskInfo* find_task(std::string_view name);
+// "keepaway, acrobot": for messages that list what is allowed.
+std::string task_names();
+
+}  // namespace testbed
