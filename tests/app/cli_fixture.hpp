@@ -35,7 +35,9 @@ class Cli : public ::testing::Test {
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
 
   // Runs the binary with `args` from the test's own working directory.
   Result run(const std::string& args) { return run_shell("'" TESTBED_BINARY "' " + args); }
