@@ -24,6 +24,33 @@ namespace {
                   what);
 }
 
+// rcssserver writes its logs as ASCII text: any other byte is damage (a binary file, a
+// flipped bit), reported where it is rather than read as part of a number or name. Checked
+// as the text grows, so a binary xz stream fails at its first chunk, not after gigabytes.
+class AsciiCheck {
+ public:
+  explicit AsciiCheck(const fs::path& path) : path_(path) {}
+  void check(const std::string& text, std::size_t from) {
+    for (std::size_t i = from; i < text.size(); ++i) {
+      const unsigned char c = static_cast<unsigned char>(text[i]);
+      if (c == '\n') {
+        ++line_;
+        line_start_ = i + 1;
+      } else if ((c < 0x20 && c != '\t' && c != '\r') || c > 0x7e) {
+        char what[96];
+        std::snprintf(what, sizeof what, "byte 0x%02x in column %zu: not ASCII text", c,
+                      i - line_start_ + 1);
+        fail(path_, line_, what);
+      }
+    }
+  }
+
+ private:
+  const fs::path& path_;
+  long line_ = 1;
+  std::size_t line_start_ = 0;
+};
+
 std::string decompress_xz(const std::string& packed, const fs::path& path,
                           std::uint64_t max_bytes) {
   lzma_stream z = LZMA_STREAM_INIT;
@@ -34,11 +61,19 @@ std::string decompress_xz(const std::string& packed, const fs::path& path,
   z.next_in = reinterpret_cast<const std::uint8_t*>(packed.data());
   z.avail_in = packed.size();
   lzma_ret r = LZMA_OK;
+  AsciiCheck ascii(path);
   while (r == LZMA_OK) {
     z.next_out = reinterpret_cast<std::uint8_t*>(buf);
     z.avail_out = sizeof buf;
     r = lzma_code(&z, LZMA_FINISH);
+    const std::size_t before = out.size();
     out.append(buf, sizeof buf - z.avail_out);
+    try {
+      ascii.check(out, before);
+    } catch (...) {
+      lzma_end(&z);
+      throw;
+    }
     if (out.size() > max_bytes) {
       lzma_end(&z);
       fail(path, 0, "more than " + std::to_string(max_bytes) + " bytes once decompressed");
@@ -241,29 +276,10 @@ BodyCommand parse_body_command(const std::string& name, Cursor& c) {
 
 }  // namespace
 
-// rcssserver writes its logs as ASCII text: any other byte is damage (a binary file, a
-// flipped bit), reported where it is rather than read as part of a number or name.
-void check_ascii(const std::string& text, const fs::path& path) {
-  long line = 1;
-  std::size_t line_start = 0;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c == '\n') {
-      ++line;
-      line_start = i + 1;
-    } else if ((c < 0x20 && c != '\t' && c != '\r') || c > 0x7e) {
-      char what[96];
-      std::snprintf(what, sizeof what, "byte 0x%02x in column %zu: not ASCII text", c,
-                    i - line_start + 1);
-      fail(path, line, what);
-    }
-  }
-}
-
 std::string read_log_text(const fs::path& path, std::uint64_t max_bytes) {
   std::string text = read_file(path, max_bytes);  // regular files only, at most max_bytes
-  if (path.extension() == ".xz") text = decompress_xz(text, path, max_bytes);
-  check_ascii(text, path);
+  if (path.extension() == ".xz") return decompress_xz(text, path, max_bytes);
+  AsciiCheck(path).check(text, 0);
   return text;
 }
 

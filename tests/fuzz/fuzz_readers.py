@@ -425,7 +425,7 @@ def readers(args):
         yield "empty", b""
         yield "binary", bytes(rng.randrange(256) for _ in range(4096))
         yield "huge", None
-        yield "xz bomb", lzma.compress(b"(" * (300 << 20))  # 300 MiB of text
+        yield "xz bomb", lzma.compress(bytes(300 << 20))  # 300 MiB of zero bytes
 
     out = [
         Reader("config", ".toml", config_seeds, lambda f, d: [tb, "train", f, "--check"],
