@@ -3,7 +3,6 @@
 // machine with as many ranks as cores would take a core from a rank still playing
 // (specs/platform.md section 6), and a blocking call could not time out.
 #include <mpi.h>
-#include <sys/ioctl.h>
 
 #include <chrono>
 #include <cstdint>
@@ -25,18 +24,6 @@ bool started_by_launcher() {
   for (const char* name : {"PMI_RANK", "PMI_SIZE", "OMPI_COMM_WORLD_SIZE", "PMIX_RANK"})
     if (std::getenv(name) != nullptr) return true;
   return false;
-}
-
-// Waits (up to `limit`) until the launcher has read everything this process wrote to
-// `fd`. A launcher forwards a rank's output from a pipe, and on MPI_Abort Hydra can tear
-// the job down before it reads the pipe: the error saying why the job stopped was lost
-// about once in 150 aborts on a loaded machine. Not a pipe (a file, a terminal): no wait.
-void wait_until_read(int fd, std::chrono::milliseconds limit) {
-  const auto until = std::chrono::steady_clock::now() + limit;
-  int unread = 0;
-  while (ioctl(fd, FIONREAD, &unread) == 0 && unread > 0 &&
-         std::chrono::steady_clock::now() < until)
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
 }
 
 class MpiCluster final : public Cluster {
