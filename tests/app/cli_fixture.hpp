@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -61,6 +62,11 @@ class Cli : public ::testing::Test {
     std::ofstream(dir_ / name) << text;
   }
   std::string file(const std::string& path) { return slurp(dir_ / path); }
+  // A run's per-generation log without its wall-clock times (they differ between runs).
+  std::string log_without_wall(const std::string& run) {
+    return std::regex_replace(file(run + "/generations.jsonl"),
+                              std::regex("\"wall_s\":[0-9.e+-]+"), "");
+  }
 
   // Each command must exit 2 with a message containing `expect`.
   struct BadInput {

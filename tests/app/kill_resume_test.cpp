@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <chrono>
 #include <random>
-#include <regex>
 #include <thread>
 #include <vector>
 
@@ -35,10 +34,6 @@ struct Instant {
 std::size_t logged_lines(const fs::path& log) {
   const std::string text = slurp(log);
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-}
-
-std::string without_wall_times(const std::string& log) {
-  return std::regex_replace(log, std::regex("\"wall_s\":[0-9.e+-]+"), "");
 }
 
 TEST_F(KillResume, TwentySigkillsAtAnyInstantLeaveTheRunItWouldHaveBeen) {
@@ -121,8 +116,7 @@ TEST_F(KillResume, TwentySigkillsAtAnyInstantLeaveTheRunItWouldHaveBeen) {
   }
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "whole/champions"), {}),
             std::distance(fs::directory_iterator(dir_ / "killed/champions"), {}));
-  EXPECT_EQ(without_wall_times(file("whole/generations.jsonl")),
-            without_wall_times(file("killed/generations.jsonl")));
+  EXPECT_EQ(log_without_wall("whole"), log_without_wall("killed"));
   // Nothing of the killed writers is left: no temporary files, no temporary twin.
   for (const auto& e : fs::recursive_directory_iterator(dir_))
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();

@@ -45,11 +45,6 @@ other_fields = []
 
 class TrainCli : public Cli {
  protected:
-  // The per-generation log without its wall-clock times (they differ between runs).
-  std::string log_without_wall(const std::string& run) {
-    return std::regex_replace(slurp(dir_ / run / "generations.jsonl"),
-                              std::regex("\"wall_s\":[0-9.e+-]+"), "");
-  }
   // The policy beats Random by more than three standard errors of the difference, over
   // 400 episodes each on the same streams.
   void expect_beats_random(const std::string& policy) {

@@ -302,9 +302,9 @@ FREE_TEXT = ("name", "description")
 # Readers: seeds, the command that reads a variant, and the keys a reader must check.
 
 class Reader:
-    def __init__(self, name, suffix, seeds, command, variants, name_in_message=None):
+    def __init__(self, name, suffix, seeds, command, variants):
         self.name, self.suffix, self.seeds, self.command = name, suffix, seeds, command
-        self.variants, self.name_in_message = variants, name_in_message
+        self.variants = variants
 
 
 def policy_keys():
@@ -396,15 +396,15 @@ def readers(args):
     # stopped mid-write leaves that one torn, and it is dropped), every command line's
     # time stamp (what a client sent is logged verbatim, malformed or not), every episode.
     number_lines = {
-        "rcss-game-log": (rb"\(show [^\n]*\n", None),
-        "rcss-command-log": (rb"(?m)^\d+,\d+", None),
-        "rcss-episode-log": (rb"(?m)^\d+\t[^\n]*", None),
+        "rcss-game-log": rb"\(show [^\n]*\n",
+        "rcss-command-log": rb"(?m)^\d+,\d+",
+        "rcss-episode-log": rb"(?m)^\d+\t[^\n]*",
     }
 
     def rcss_variants(data, rng, n):
         share = max(n // 4, 20)
         yield from injections(data, rng, 2 * share)
-        pattern = number_lines[args.reader][0]
+        pattern = number_lines[args.reader]
         lines = list(re.finditer(pattern, data))
         if args.reader == "rcss-game-log":
             lines = lines[:-1]
@@ -468,8 +468,8 @@ def place(reader, index, kind, data, work, seed_path):
         command = [args_global.testbed, "train", "--resume", run_dir, "--quiet"]
     else:
         name = "case%04d%s" % (index, reader.suffix)
-        if kind.startswith("xz") or kind == "huge" and reader.name.startswith("rcss"):
-            name += ".xz" if kind.startswith("xz") else ""
+        if kind.startswith("xz"):
+            name += ".xz"
         if reader.name == "spec":
             # The spec's config files sit beside it.
             for f in os.listdir(os.path.dirname(seed_path)):
