@@ -1,5 +1,6 @@
 add_library(testbed_evolve
   acrobot_generalisation.cpp
+  doublepole_tests.cpp
   episode_stats.cpp
   evaluate.cpp
   policy_file.cpp
@@ -24,11 +25,15 @@ add_library(testbed_evolve
   sbb/team.cpp
   sbb/variation.cpp
   run/acrobot_arena.cpp
+  run/acrobot_training.cpp
   run/arena.cpp
+  run/doublepole_arena.cpp
+  run/doublepole_training.cpp
   run/game_pool.cpp
   run/experiment.cpp
   run/game_result_codec.cpp
   run/keepaway_arena.cpp
+  run/keepaway_training.cpp
   run/learner_factory.cpp
   run/neat_learner.cpp
   run/progress.cpp
@@ -37,7 +42,8 @@ add_library(testbed_evolve
   run/sarsa_learner.cpp
   run/sbb_learner.cpp
   run/train_config.cpp
-  run/trainer.cpp)
+  run/trainer.cpp
+  run/training_tasks.cpp)
 target_include_directories(testbed_evolve PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_evolve PUBLIC testbed_sims PRIVATE tomlplusplus::tomlplusplus)
 

@@ -4,6 +4,7 @@
 #include "evolve/neat/genome_json.hpp"
 #include "evolve/neat/neat_policy.hpp"
 #include "sims/task_ids.hpp"
+#include "sims/task_registry.hpp"
 
 namespace testbed {
 
@@ -27,7 +28,7 @@ void write_file(const std::filesystem::path& file, const char* algorithm, Json p
 std::unique_ptr<Policy> PolicyFile::make_policy() const {
   if (sbb) return sbb->make_policy();
   if (sarsa) return sarsa::frozen_policy(*sarsa);
-  return std::make_unique<neat::NeatPolicy>(*neat, neat_encoding);
+  return std::make_unique<neat::NeatPolicy>(*neat, neat_encoding, neat_decoding, num_actions);
 }
 
 void write_policy_file(const std::filesystem::path& file, const sbb::PolicyModel& model,
@@ -44,10 +45,12 @@ void write_policy_file(const std::filesystem::path& file, const sarsa::Model& mo
 }
 
 void write_policy_file(const std::filesystem::path& file, const neat::Genome& genome,
-                       neat::Encoding encoding, const std::string& task, int observation_size,
-                       int num_actions, const Json& training) {
+                       neat::Encoding encoding, neat::Decoding decoding, const std::string& task,
+                       int observation_size, int num_actions, const Json& training) {
   Json policy = neat::genome_to_json(genome);
   policy["input_encoding"] = neat::encoding_name(encoding);
+  // Written only when not the argmax, which files before the option meant.
+  if (decoding != neat::Decoding::argmax) policy["output_decoding"] = neat::decoding_name(decoding);
   write_file(file, "neat", std::move(policy), task, observation_size, num_actions, training);
 }
 
@@ -61,8 +64,8 @@ PolicyFile read_policy_file(const std::filesystem::path& file) {
     json_error(src, "'algorithm' must be \"sbb\", \"neat\" or \"sarsa\"");
   p.algorithm = algorithm.get<std::string>();
   const Json& task = json_field(doc, "task", src);
-  if (task != "keepaway" && task != "acrobot")
-    json_error(src, "'task' must be \"keepaway\" or \"acrobot\"");
+  if (!task.is_string() || find_task(task.get<std::string>()) == nullptr)
+    json_error(src, "'task' must be one of " + task_names());
   p.task = task.get<std::string>();
   p.task_id = read_task_id(doc, p.task, src);  // "" in files written before task ids
   p.observation_size = static_cast<int>(
@@ -80,9 +83,15 @@ PolicyFile read_policy_file(const std::filesystem::path& file) {
           src,
           "policy: 'input_encoding' must be \"raw\", or \"sincos\" for a 4-input (acrobot) policy");
     p.neat_encoding = e == "raw" ? neat::Encoding::raw : neat::Encoding::sincos;
-    p.neat = std::make_shared<const neat::Genome>(
-        neat::genome_from_json(policy, neat::encoded_size(p.neat_encoding, p.observation_size),
-                               p.num_actions, src, "policy: "));
+    if (policy.contains("output_decoding")) {
+      const Json& d = policy["output_decoding"];
+      if (d != "argmax" && d != "level")
+        json_error(src, "policy: 'output_decoding' must be \"argmax\" or \"level\"");
+      p.neat_decoding = d == "level" ? neat::Decoding::level : neat::Decoding::argmax;
+    }
+    p.neat = std::make_shared<const neat::Genome>(neat::genome_from_json(
+        policy, neat::encoded_size(p.neat_encoding, p.observation_size),
+        neat::decoded_size(p.neat_decoding, p.num_actions), src, "policy: "));
   } else
     p.sarsa = std::make_shared<const sarsa::Model>(
         sarsa::model_from_json(policy, p.observation_size, p.num_actions, src, "policy: "));

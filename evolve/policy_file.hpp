@@ -30,6 +30,7 @@ struct PolicyFile {
   std::shared_ptr<const sbb::PolicyModel> sbb;  // one of these three is set
   std::shared_ptr<const neat::Genome> neat;
   neat::Encoding neat_encoding = neat::Encoding::raw;
+  neat::Decoding neat_decoding = neat::Decoding::argmax;
   std::shared_ptr<const sarsa::Model> sarsa;  // the value function, frozen
 
   std::unique_ptr<Policy> make_policy() const;
@@ -43,8 +44,8 @@ void write_policy_file(const std::filesystem::path& file, const sbb::PolicyModel
                        const std::string& task, int observation_size, int num_actions,
                        const Json& training);
 void write_policy_file(const std::filesystem::path& file, const neat::Genome& genome,
-                       neat::Encoding encoding, const std::string& task, int observation_size,
-                       int num_actions, const Json& training);
+                       neat::Encoding encoding, neat::Decoding decoding, const std::string& task,
+                       int observation_size, int num_actions, const Json& training);
 void write_policy_file(const std::filesystem::path& file, const sarsa::Model& model,
                        const std::string& task, int observation_size, int num_actions,
                        const Json& training);

@@ -21,6 +21,12 @@ add_library(testbed_sims
   acrobot/rk4_engine.cpp
   acrobot/start_states.cpp
   check.cpp
+  doublepole/crossval.cpp
+  doublepole/dynamics.cpp
+  doublepole/engine.cpp
+  doublepole/episode.cpp
+  doublepole/ode_model.cpp
+  doublepole/params.cpp
   keepaway/baselines.cpp
   keepaway/benchmark.cpp
   keepaway/behaviours.cpp
@@ -37,7 +43,8 @@ add_library(testbed_sims
   keepaway/state_vars.cpp
   keepaway/transition_replay.cpp
   keepaway/world.cpp
-  library_versions.cpp)
+  library_versions.cpp
+  ode_world.cpp)
 target_include_directories(testbed_sims PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_sims
   PUBLIC testbed_core testbed_trajectory Eigen3::Eigen

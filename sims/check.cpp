@@ -5,6 +5,18 @@
 
 namespace testbed {
 
+Check at_most(std::string name, double value, double bound, std::string source,
+              std::string detail) {
+  return Check{std::move(name),  value, Check::Op::at_most, bound, 0.0, std::move(source),
+               std::move(detail)};
+}
+
+Check within(std::string name, double value, double lo, double hi, std::string source,
+             std::string detail) {
+  return Check{std::move(name),  value, Check::Op::within, lo, hi, std::move(source),
+               std::move(detail)};
+}
+
 bool Check::pass() const {
   if (!std::isfinite(value)) return false;
   switch (op) {

@@ -23,4 +23,10 @@ struct Check {
 
 Json to_json(const Check& c);
 
+// A check that `value` is at most `bound` / within [lo, hi].
+Check at_most(std::string name, double value, double bound, std::string source,
+              std::string detail = "");
+Check within(std::string name, double value, double lo, double hi, std::string source,
+             std::string detail = "");
+
 }  // namespace testbed

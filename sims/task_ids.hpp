@@ -2,7 +2,8 @@
 // The tasks' versioned ids (Gymnasium's "name-vN"), recorded in policy files, trajectories
 // and results. A task's version is bumped when a rule changes what an episode means, so a
 // policy or a figure names the rules it was made under; each task's card holds its
-// version history (sims/keepaway/episode.hpp, sims/acrobot/episode.hpp).
+// version history (sims/keepaway/episode.hpp, sims/acrobot/episode.hpp,
+// sims/doublepole/episode.hpp).
 #include <string>
 #include <string_view>
 
@@ -12,10 +13,14 @@ namespace testbed {
 
 inline constexpr std::string_view kKeepawayTaskId = "keepaway-v2";
 inline constexpr std::string_view kAcrobotTaskId = "acrobot-height-v1";
+inline constexpr std::string_view kDoublePoleTaskId = "doublepole-v1";
 
-// The current id of a task by its name ("keepaway" or "acrobot"); empty for another name.
+// The current id of a task by its name; empty for another name.
 constexpr std::string_view task_id(std::string_view task) {
-  return task == "keepaway" ? kKeepawayTaskId : task == "acrobot" ? kAcrobotTaskId : "";
+  return task == "keepaway"     ? kKeepawayTaskId
+         : task == "acrobot"    ? kAcrobotTaskId
+         : task == "doublepole" ? kDoublePoleTaskId
+                                : "";
 }
 
 // Whether `id` names a version of `task`, this build's or an older one: the current id

@@ -1,6 +1,7 @@
 #include "sims/task_registry.hpp"
 
 #include "sims/acrobot/params.hpp"
+#include "sims/doublepole/params.hpp"
 #include "sims/keepaway/params.hpp"
 #include "sims/task_ids.hpp"
 
@@ -16,6 +17,11 @@ const std::vector<TaskInfo>& registered_tasks() {
        "swing the acrobot's tip above the goal height, in ODE or RK4, Case 1 or 2; reward: "
        "decisions to the goal (fewer is better)",
        [](ConfigReader& c) { acrobot::read_params(c); }},
+      {"doublepole", kDoublePoleTaskId,
+       "balance two poles on a cart (Wieland's equations, the NEAT paper's benchmark), with "
+       "or without velocities, in RK4 or ODE; reward: decisions balanced (Gruau's damping "
+       "fitness without velocities)",
+       [](ConfigReader& c) { doublepole::read_params(c); }},
   };
   return tasks;
 }

@@ -1,8 +1,8 @@
 #pragma once
 // The tasks this build has, by name: id, a one-line card and the config keys each reads
-// with their defaults (`testbed tasks`). Issue 17's registry in its first part: listing
-// and name checks go through here; making episodes, arenas, protocols and scenes is still
-// chosen by the callers (see README status).
+// with their defaults (`testbed tasks`), and the task names policy files, eval and render
+// accept. Training reaches a task through evolve/run/training_task.hpp; eval, crossval
+// and render still branch per task (see README status).
 #include <string>
 #include <string_view>
 #include <vector>

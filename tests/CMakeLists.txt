@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(testbed_tests
   app/args_test.cpp
   app/cli_test.cpp
+  app/doublepole_cli_test.cpp
   app/experiment_cli_test.cpp
   app/kill_resume_test.cpp
   app/mpi_cli_test.cpp
@@ -34,6 +35,7 @@ add_executable(testbed_tests
   sims/acrobot/params_test.cpp
   sims/acrobot/start_states_test.cpp
   sims/acrobot/trajectory_test.cpp
+  sims/doublepole/doublepole_test.cpp
   sims/keepaway/calibration_test.cpp
   sims/keepaway/crossval_test.cpp
   sims/keepaway/episode_test.cpp

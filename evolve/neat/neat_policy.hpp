@@ -1,11 +1,15 @@
 #pragma once
 // A NEAT genome behind the Policy interface: one network activation per decision
-// (specs/neat.md section 9), argmax of the outputs; the network starts flushed, so a
+// (specs/neat.md section 9), argmax of the outputs, or with Decoding::level one output
+// whose value in [0, 1] picks among the task's actions evenly (0 the first, 1 the last:
+// a continuous control quantised, as NEAT's double-pole force from one output neuron);
+// the network starts flushed, so a
 // fresh policy per episode starts without recurrent state. When an output never
 // activates (a genome whose outputs no enabled link reaches) the action is 0.
 // The acrobot's angles can be fed as sines and cosines (issue 5's option): (theta1,
 // theta2, dtheta1, dtheta2) -> (sin theta1, cos theta1, sin theta2, cos theta2, dtheta1,
 // dtheta2), so the network sees no jump at +-pi.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -21,10 +25,19 @@ inline std::string_view encoding_name(Encoding e) { return e == Encoding::raw ? 
 // The network's input count for an observation of `n` values (sincos needs n = 4).
 inline int encoded_size(Encoding e, int n) { return e == Encoding::sincos ? n + 2 : n; }
 
+enum class Decoding { argmax, level };
+inline std::string_view decoding_name(Decoding d) {
+  return d == Decoding::argmax ? "argmax" : "level";
+}
+// The network's output count for a task of `actions` actions.
+inline int decoded_size(Decoding d, int actions) { return d == Decoding::level ? 1 : actions; }
+
 class NeatPolicy final : public Policy {
  public:
-  explicit NeatPolicy(const Genome& g, Encoding e = Encoding::raw)
-      : network_(g), id_(g.id), encoding_(e) {}
+  // `actions`: the task's action count (used by Decoding::level).
+  explicit NeatPolicy(const Genome& g, Encoding e = Encoding::raw, Decoding d = Decoding::argmax,
+                      int actions = 0)
+      : network_(g), id_(g.id), encoding_(e), decoding_(d), actions_(actions) {}
   std::string name() const override { return "neat genome " + std::to_string(id_); }
   int act(std::span<const double> observation) override {
     bool ok;
@@ -36,7 +49,13 @@ class NeatPolicy final : public Policy {
     } else {
       ok = network_.activate(observation);
     }
-    last_ = ok ? network_.argmax() : 0;
+    if (!ok)
+      last_ = 0;
+    else if (decoding_ == Decoding::level)
+      last_ = std::clamp(static_cast<int>(std::lround(network_.outputs()[0] * (actions_ - 1))), 0,
+                         actions_ - 1);
+    else
+      last_ = network_.argmax();
     return last_;
   }
   std::span<const double> outputs() const { return network_.outputs(); }
@@ -46,6 +65,8 @@ class NeatPolicy final : public Policy {
   Network network_;
   std::uint64_t id_;
   Encoding encoding_;
+  Decoding decoding_;
+  int actions_;
   int last_ = 0;
 };
 

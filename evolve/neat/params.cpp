@@ -28,6 +28,7 @@ Params read_params(ConfigReader& c) {
   p.canonical_paper = c.boolean("neat.canonical_paper", p.canonical_paper);
   p.obliterate_every_30 = c.boolean("neat.obliterate_every_30", !p.canonical_paper);
   p.sincos_inputs = c.choice("neat.inputs", "raw", {"raw", "sincos"}) == "sincos";
+  p.level_output = c.choice("neat.outputs", "argmax", {"argmax", "level"}) == "level";
   return p;
 }
 

@@ -29,6 +29,7 @@ struct Params {
   bool obliterate_every_30 = true;
   bool canonical_paper = false;
   bool sincos_inputs = false;  // acrobot: angles as sine and cosine (neat_policy.hpp)
+  bool level_output = false;   // one output picking the action by its value (neat_policy.hpp)
 };
 
 // Reads neat.*; ConfigError names the key and what is allowed.

@@ -1,7 +1,10 @@
 #include "evolve/run/acrobot_arena.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
+#include "evolve/run/protocol.hpp"
 #include "evolve/sbb/sharing.hpp"
 
 namespace testbed::run {
@@ -145,6 +148,37 @@ void AcrobotArena::load(const Json& state, std::string_view source) {
                                         task_.params().max_decisions));
     }
   }
+}
+
+// Seed 001 reports the champion of each level only, at its last generation.
+bool AcrobotArena::reports_at(int) const { return false; }
+
+Champion AcrobotArena::champion(const Contestants& who, int, int, const Evaluation& evaluation,
+                                GamePool&) const {
+  return acrobot_champion(who, *this, evaluation.score);
+}
+
+std::string AcrobotArena::champion_line(const Json& report, Id id, int level, int) const {
+  const std::string points = report.contains("training_points_solved")
+                                 ? "solves " +
+                                       std::to_string(static_cast<int>(std::lround(
+                                           100 * report["training_points_solved"].get<double>()))) +
+                                       " % of training points; "
+                                 : "";
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "level %d champion: host %llu %shanging %s in %lld decisions; %.0f %% of "
+                "generalisation starts",
+                level, static_cast<unsigned long long>(id), points.c_str(),
+                report["hanging_solved"].get<bool>() ? "solved" : "not solved",
+                static_cast<long long>(report["hanging_decisions"].get<std::int64_t>()),
+                100 * report["generalisation_solved"].get<double>());
+  return buf;
+}
+
+std::vector<std::string> AcrobotArena::measure_final(Champion&, const Contestants&,
+                                                     Cluster*) const {
+  return {};
 }
 
 }  // namespace testbed::run

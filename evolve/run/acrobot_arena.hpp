@@ -24,7 +24,15 @@ class AcrobotArena final : public Arena {
   void start_level(int) override { outcomes_.clear(); }
   Json save() const override;
   void load(const Json& state, std::string_view source) override;
+  bool reports_at(int generation) const override;
+  Champion champion(const Contestants& who, int level, int generation, const Evaluation& evaluation,
+                    GamePool& pool) const override;
+  std::string champion_line(const Json& report, Id id, int level, int generation) const override;
+  std::vector<std::string> measure_final(Champion& champion, const Contestants& who,
+                                         Cluster* cluster) const override;
+  std::string_view score_unit() const override { return ""; }
 
+  const acrobot::Params& params() const { return task_.params(); }
   // Share of the training points (hanging included) this host solved; 0 when unknown.
   double solved_share(Id host) const;
   // Whether this individual played the training points (Sarsa learns from hanging only).

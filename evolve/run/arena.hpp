@@ -3,12 +3,14 @@
 // the task-specific half of the generation loop. An arena decides which games each one
 // plays in a generation, keeps what fitness needs between
 // generations (keepaway game histories, the acrobot point population and its cached
-// outcomes), computes the fitness selection uses and the score reports use, and saves
-// and restores that state in checkpoints.
+// outcomes), computes the fitness selection uses and the score reports use, names and
+// measures champions (the task's champion protocol, protocol.hpp), and saves and
+// restores its state in checkpoints.
 #include <map>
 #include <memory>
 #include <set>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -48,6 +50,11 @@ struct Evaluation {
   }
 };
 
+struct Champion {
+  std::size_t index = 0;  // into the contestants
+  Json report;            // what the protocol measured
+};
+
 class Arena {
  public:
   virtual ~Arena() = default;
@@ -61,6 +68,26 @@ class Arena {
   virtual void start_level(int level) = 0;
   virtual Json save() const = 0;
   virtual void load(const Json& state, std::string_view source) = 0;
+
+  // The champion protocol. Whether `generation` is a reporting point besides a level's
+  // last generation (which always is).
+  virtual bool reports_at(int generation) const = 0;
+  // Names the champion among `who` at a reporting point and measures it; `evaluation` is
+  // this generation's.
+  virtual Champion champion(const Contestants& who, int level, int generation,
+                            const Evaluation& evaluation, GamePool& pool) const = 0;
+  // The progress line that tells of it (host `id`).
+  virtual std::string champion_line(const Json& report, Id id, int level, int generation) const = 0;
+  // What the final champion is measured on besides, added to its report; returns the
+  // progress lines that tell of it.
+  virtual std::vector<std::string> measure_final(Champion& champion, const Contestants& who,
+                                                 Cluster* cluster) const = 0;
+  // The unit of scores in progress lines: " s", or "" for a plain number.
+  virtual std::string_view score_unit() const = 0;
+  // Whether the task's goal is met: the run ends after this generation (double pole).
+  virtual bool solved() const { return false; }
+  // What the task adds to summary.json.
+  virtual Json summary_fields() const { return Json::object(); }
 };
 
 // Collects what every arena reports from a batch of game results: games, decisions,

@@ -9,6 +9,7 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "evolve/run/train_config.hpp"
+#include "evolve/run/training_task.hpp"
 
 namespace testbed::run {
 
@@ -107,34 +108,16 @@ ExperimentTests read_tests(const toml::table& t, const std::string& source) {
   return tests;
 }
 
-std::string toml_array(const std::vector<double>& values) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", values[i]);
-    s += (i ? ", " : "") + std::string(buf);
-  }
-  return s + "]";
-}
-
 // The run's config: the file, the spec's tests and the configuration's own overrides,
 // then the seed; `scale` applied last to what it shrinks.
 std::string resolve_run_config(const ExperimentSpec& spec, const ExperimentConfig& c,
                                std::uint64_t seed, double scale, TrainConfig* out) {
   Config config = Config::load(c.file);
   const std::string from = spec.source + ", config '" + c.name + "'";
-  const ExperimentTests& tests = spec.tests;
-  // The protocol keys are the keepaway task's; an acrobot config would reject them.
+  // Only a task with a champion protocol has the keys tests.* set (others would reject them).
   ConfigReader probe(config);
-  if (probe.choice("train.task", "keepaway", {"keepaway", "acrobot"}) == "keepaway") {
-    if (tests.report_at) config.set("protocol.report_at=" + toml_array(*tests.report_at), from);
-    if (tests.host_games)
-      config.set("protocol.host_games=" + std::to_string(*tests.host_games), from);
-    if (tests.test_games)
-      config.set("protocol.test_games=" + std::to_string(*tests.test_games), from);
-    if (tests.other_fields)
-      config.set("protocol.other_fields=" + toml_array(*tests.other_fields), from);
-  }
+  const TrainingTask& task = read_task(probe);
+  if (task.apply_tests) task.apply_tests(config, spec.tests, from);
   for (const std::string& a : c.set) config.set(a, from + " set '" + a + "'");
   config.set("train.seed=" + std::to_string(seed), from + " (run seed)");
   TrainConfig t;
@@ -146,16 +129,7 @@ std::string resolve_run_config(const ExperimentSpec& spec, const ExperimentConfi
   if (scale < 1.0) {
     const std::string why = from + " scaled by --scale";
     config.set("train.generations=" + std::to_string(scaled_count(t.generations, scale)), why);
-    if (t.task == TaskKind::keepaway) {
-      std::vector<double> at;
-      for (double g : t.protocol.report_at) at.push_back(scaled_count(g, scale));
-      at.erase(std::unique(at.begin(), at.end()), at.end());
-      config.set("protocol.report_at=" + toml_array(at), why);
-      config.set(
-          "protocol.host_games=" + std::to_string(scaled_count(t.protocol.host_games, scale)), why);
-      config.set(
-          "protocol.test_games=" + std::to_string(scaled_count(t.protocol.test_games, scale)), why);
-    }
+    if (t.task->scale_protocol) t.task->scale_protocol(config, t, scale, why);
   }
   ConfigReader reader(config);
   *out = read_train_config(reader);
@@ -164,6 +138,16 @@ std::string resolve_run_config(const ExperimentSpec& spec, const ExperimentConfi
 }
 
 }  // namespace
+
+std::string toml_array(const std::vector<double>& values) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", values[i]);
+    s += (i ? ", " : "") + std::string(buf);
+  }
+  return s + "]";
+}
 
 int scaled_count(double x, double scale) {
   // The epsilon keeps 250 * 0.1 at 25 rather than rounding a 25.000000000000004 up.
@@ -237,7 +221,7 @@ std::vector<PlannedRun> plan_runs(const ExperimentSpec& spec, const Scaling& sca
       p.seed = spec.first_seed + static_cast<std::uint64_t>(r - 1);
       TrainConfig t;
       p.config_toml = resolve_run_config(spec, c, p.seed, scaling.scale, &t);
-      p.task = task_name(t.task);
+      p.task = t.task->name;
       p.algorithm = algorithm_name(t.algorithm);
       plan.push_back(std::move(p));
     }

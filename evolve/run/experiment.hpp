@@ -74,5 +74,7 @@ std::vector<PlannedRun> plan_runs(const ExperimentSpec& spec, const Scaling& sca
 
 // ceil(x * scale), at least 1: how the scale shrinks every count it touches.
 int scaled_count(double x, double scale);
+// A TOML array of reals, each as %.17g (what Config::set takes back unchanged).
+std::string toml_array(const std::vector<double>& values);
 
 }  // namespace testbed::run

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/rng.hpp"
+#include "evolve/run/protocol.hpp"
 
 namespace testbed::run {
 
@@ -20,8 +22,8 @@ std::vector<double> normalised_end_state(std::span<const double> e, const keepaw
 }
 
 KeepawayArena::KeepawayArena(const keepaway::Params& params, const KeepawayFitness& fitness,
-                             std::uint64_t seed, int threads)
-    : task_(params), fitness_(fitness), seed_(seed), threads_(threads) {}
+                             const Protocol& protocol, std::uint64_t seed, int threads)
+    : task_(params), fitness_(fitness), protocol_(protocol), seed_(seed), threads_(threads) {}
 
 Evaluation KeepawayArena::evaluate(const Contestants& who, int level, int generation,
                                    GamePool& pool) {
@@ -105,6 +107,45 @@ void KeepawayArena::load(const Json& state, std::string_view source) {
     if (static_cast<int>(history.size()) > fitness_.history)
       json_error(source, "arena: a history is longer than fitness.history");
   }
+}
+
+bool KeepawayArena::reports_at(int generation) const {
+  for (double g : protocol_.report_at)
+    if (static_cast<int>(g) == generation) return true;
+  return false;
+}
+
+Champion KeepawayArena::champion(const Contestants& who, int level, int generation,
+                                 const Evaluation&, GamePool& pool) const {
+  return keepaway_champion(who, level, generation, seed_, protocol_, pool);
+}
+
+std::string KeepawayArena::champion_line(const Json& report, Id id, int level,
+                                         int generation) const {
+  const Json& t = report["test"];
+  char buf[256];
+  std::snprintf(
+      buf, sizeof buf,
+      "phase %d gen %d champion: host %llu, %d-game mean %.2f s; %d test games %.2f +- %.2f s",
+      level + 1, generation, static_cast<unsigned long long>(id), protocol_.host_games,
+      report["host_games_mean_s"].get<double>(), protocol_.test_games, t["mean"].get<double>(),
+      t["stderr"].get<double>());
+  return buf;
+}
+
+std::vector<std::string> KeepawayArena::measure_final(Champion& champion, const Contestants& who,
+                                                      Cluster* cluster) const {
+  std::vector<std::string> lines;
+  if (protocol_.other_fields.empty()) return lines;
+  champion.report["other_fields"] = keepaway_other_fields(
+      who, champion.index, seed_, task_.params(), protocol_, threads_, cluster);
+  for (const Json& f : champion.report["other_fields"]) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "  final champion on %g m field: %.2f +- %.2f s",
+                  f["field_m"].get<double>(), f["mean"].get<double>(), f["stderr"].get<double>());
+    lines.emplace_back(buf);
+  }
+  return lines;
 }
 
 }  // namespace testbed::run

@@ -10,28 +10,39 @@ namespace testbed::run {
 
 namespace {
 
+neat::Encoding encoding(const neat::Params& p) {
+  return p.sincos_inputs ? neat::Encoding::sincos : neat::Encoding::raw;
+}
+
+neat::Decoding decoding(const neat::Params& p) {
+  return p.level_output ? neat::Decoding::level : neat::Decoding::argmax;
+}
+
 class Genomes final : public Contestants {
  public:
-  Genomes(const std::vector<neat::Organism>& o, neat::Encoding e) : organisms_(o), encoding_(e) {}
+  Genomes(const std::vector<neat::Organism>& o, const neat::Params& p, int actions)
+      : organisms_(o), encoding_(encoding(p)), decoding_(decoding(p)), actions_(actions) {}
   std::size_t size() const override { return organisms_.size(); }
   std::uint64_t id(std::size_t i) const override { return organisms_[i].genome.id; }
   std::unique_ptr<Policy> policy(std::size_t i, std::vector<std::uint64_t>*) const override {
-    return std::make_unique<neat::NeatPolicy>(organisms_[i].genome, encoding_);
+    return std::make_unique<neat::NeatPolicy>(organisms_[i].genome, encoding_, decoding_, actions_);
   }
 
  private:
   const std::vector<neat::Organism>& organisms_;
   neat::Encoding encoding_;
+  neat::Decoding decoding_;
+  int actions_;
 };
-
-neat::Encoding encoding(const neat::Params& p) {
-  return p.sincos_inputs ? neat::Encoding::sincos : neat::Encoding::raw;
-}
 
 }  // namespace
 
 NeatLearner::NeatLearner(const neat::Params& params, const Task& task, std::uint64_t seed)
     : params_(params), task_(task), seed_(seed) {}
+
+int NeatLearner::outputs() const {
+  return neat::decoded_size(decoding(params_), task_.num_actions());
+}
 
 int NeatLearner::inputs() const {
   return neat::encoded_size(encoding(params_), task_.observation_size());
@@ -39,16 +50,16 @@ int NeatLearner::inputs() const {
 
 void NeatLearner::start() {
   Rng rng = Rng::stream(seed_, {kBreedStream, 0, 0});
-  population_ = std::make_unique<neat::Population>(inputs(), task_.num_actions(), params_, rng);
+  population_ = std::make_unique<neat::Population>(inputs(), outputs(), params_, rng);
 }
 
 Json NeatLearner::generation(GenerationContext& ctx) {
   std::vector<neat::Organism>& organisms = population_->organisms();
-  const Evaluation& e = ctx.evaluate(Genomes(organisms, encoding(params_)));
+  const Evaluation& e = ctx.evaluate(Genomes(organisms, params_, task_.num_actions()));
   // NEAT needs fitness >= 0 (spec pitfall 1): keepaway durations and Eq. 2 are.
   for (neat::Organism& o : organisms) o.fitness = std::max(0.0, e.selection.at(o.genome.id));
   evaluated_ = organisms;
-  ctx.report(Genomes(evaluated_, encoding(params_)));
+  ctx.report(Genomes(evaluated_, params_, task_.num_actions()));
   double nodes = 0, links = 0;
   std::vector<Id> removed;
   for (const neat::Organism& o : evaluated_) {
@@ -69,7 +80,7 @@ void NeatLearner::save_policy(Id id, const std::filesystem::path& file,
                               const Json& training) const {
   for (const neat::Organism& o : evaluated_)
     if (o.genome.id == id)
-      return write_policy_file(file, o.genome, encoding(params_), task_.name(),
+      return write_policy_file(file, o.genome, encoding(params_), decoding(params_), task_.name(),
                                task_.observation_size(), task_.num_actions(), training);
   throw std::logic_error("NeatLearner::save_policy: no evaluated genome " + std::to_string(id));
 }
@@ -78,8 +89,7 @@ Json NeatLearner::save() const { return Json{{"population", population_->to_json
 
 void NeatLearner::load(const Json& state, std::string_view source) {
   population_ = std::make_unique<neat::Population>(
-      params_, json_field(state, "population", source, "learner: "), inputs(), task_.num_actions(),
-      source);
+      params_, json_field(state, "population", source, "learner: "), inputs(), outputs(), source);
 }
 
 }  // namespace testbed::run

@@ -25,7 +25,8 @@ class NeatLearner final : public Learner {
   neat::Params params_;
   const Task& task_;
   std::uint64_t seed_;
-  int inputs() const;  // the network's inputs (the encoding may add two)
+  int inputs() const;
+  int outputs() const;  // the network's inputs (the encoding may add two)
   std::unique_ptr<neat::Population> population_;
   std::vector<neat::Organism> evaluated_;  // the last evaluated generation, for champion files
 };

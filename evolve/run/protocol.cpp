@@ -73,7 +73,7 @@ Champion acrobot_champion(const Contestants& who, const AcrobotArena& arena,
   };
   for (std::size_t c = 1; c < who.size(); ++c)
     if (key(c) > key(best)) best = c;
-  const acrobot::Params& params = static_cast<const acrobot::AcrobotTask&>(arena.task()).params();
+  const acrobot::Params& params = arena.params();
   const GeneralisationResult g =
       acrobot_generalisation(params, [&] { return who.policy(best, nullptr); });
   Champion c;

@@ -1,9 +1,9 @@
 #pragma once
-// The seeds' champion protocols. Keepaway (seed 000): at each reporting generation every
-// surviving host plays host_games games, the best of them (highest mean, then smaller
-// id) plays test_games test games; at the end the final champion also plays test_games
-// on other field sizes without retraining. All hosts play the same game streams, and
-// every test uses the same test streams, so comparisons share their noise. Acrobot
+// The seeds' champion protocols, which the arenas' champion() and measure_final() run. Keepaway
+// (seed 000): at each reporting generation every surviving host plays host_games games, the best of
+// them (highest mean, then smaller id) plays test_games test games; at the end the final champion
+// also plays test_games on other field sizes without retraining. All hosts play the same game
+// streams, and every test uses the same test streams, so comparisons share their noise. Acrobot
 // (seed 001): at the last generation of a level the champion is the host that solved
 // the largest share of the training points (then higher fitness, then smaller id); it
 // reports decisions from hanging and the share of the 100 generalisation starts solved.
@@ -18,11 +18,6 @@
 #include "evolve/run/train_config.hpp"
 
 namespace testbed::run {
-
-struct Champion {
-  std::size_t index = 0;  // into the contestants
-  Json report;            // what the protocol measured
-};
 
 Champion keepaway_champion(const Contestants& who, int level, int generation, std::uint64_t seed,
                            const Protocol& protocol, GamePool& pool);

@@ -2,7 +2,8 @@
 // Everything a training run reads from its config: the task and its parameters, the
 // algorithm and its parameters, the fitness scheme, the champion protocol and the run's
 // length. Keys: train.*, sbb.* (evolve/sbb/params.hpp) or neat.* (evolve/neat/params.hpp),
-// fitness.*, protocol.*, and the task's own keepaway.* or acrobot.*.
+// and the keys its task reads (training_task.hpp: keepaway.* or acrobot.*, fitness.*,
+// protocol.*).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "evolve/sbb/params.hpp"
 #include "evolve/sbb/sharing.hpp"
 #include "sims/acrobot/params.hpp"
+#include "sims/doublepole/params.hpp"
 #include "sims/keepaway/params.hpp"
 
 namespace testbed {
@@ -20,7 +22,8 @@ class ConfigReader;
 
 namespace testbed::run {
 
-enum class TaskKind { keepaway, acrobot };
+struct TrainingTask;
+
 enum class Algorithm { sbb, neat, sarsa };
 
 struct KeepawayFitness {
@@ -46,7 +49,7 @@ struct Protocol {
 };
 
 struct TrainConfig {
-  TaskKind task = TaskKind::keepaway;
+  const TrainingTask* task = nullptr;  // set by read_train_config; never null after it
   Algorithm algorithm = Algorithm::sbb;
   std::uint64_t seed = 1;
   int levels = 2;
@@ -62,12 +65,12 @@ struct TrainConfig {
   int sarsa_converge_episodes = 50;       // ... for this many consecutive episodes
   keepaway::Params keepaway;
   acrobot::Params acrobot;
+  doublepole::Params doublepole;
   KeepawayFitness keepaway_fitness;
   AcrobotFitness acrobot_fitness;
   Protocol protocol;
 };
 
-std::string_view task_name(TaskKind t);
 std::string_view algorithm_name(Algorithm a);
 
 // Where a config comes from: a user's file (with --set), or a run directory's saved

@@ -19,14 +19,11 @@
 #include "core/hash.hpp"
 #include "core/json_file.hpp"
 #include "core/stats.hpp"
-#include "evolve/run/acrobot_arena.hpp"
-#include "evolve/run/keepaway_arena.hpp"
 #include "evolve/run/learner_factory.hpp"
 #include "evolve/run/progress.hpp"
-#include "evolve/run/protocol.hpp"
 #include "evolve/run/run_state.hpp"
+#include "evolve/run/training_task.hpp"
 #include "sims/library_versions.hpp"
-#include "sims/task_ids.hpp"
 
 namespace testbed::run {
 
@@ -44,16 +41,10 @@ ParsedConfig parse_config(const std::string& text, const std::string& source) {
   ConfigReader reader(config);
   ParsedConfig p{read_train_config(reader, ConfigSource::run_directory), Json::object()};
   reader.finish();
-  const std::string prefix = std::string(task_name(p.train.task)) + ".";
+  const std::string prefix = std::string(p.train.task->name) + ".";
   for (const auto& [key, value] : reader.resolved())
     if (key.starts_with(prefix)) std::visit([&](const auto& v) { p.task_keys[key] = v; }, value);
   return p;
-}
-
-std::unique_ptr<Arena> make_arena(const TrainConfig& c, int threads) {
-  if (c.task == TaskKind::keepaway)
-    return std::make_unique<KeepawayArena>(c.keepaway, c.keepaway_fitness, c.seed, threads);
-  return std::make_unique<AcrobotArena>(c.acrobot, c.acrobot_fitness, c.seed);
 }
 
 std::string champion_name(int level, int generation) {
@@ -69,7 +60,7 @@ class Trainer : public GenerationContext {
         task_keys_(std::move(config.task_keys)),
         hash_(std::move(config_hash)),
         opt_(options),
-        arena_(make_arena(c_, options.threads)),
+        arena_(c_.task->make_arena(c_, options.threads)),
         pool_(arena_->task(), options.threads, options.cluster),
         learner_(make_learner(c_, arena_->task())),
         writes_(options.cluster == nullptr || options.cluster->root()),
@@ -134,6 +125,7 @@ class Trainer : public GenerationContext {
 const Evaluation& Trainer::evaluate(const Contestants& who) {
   evaluation_ = arena_->evaluate(who, s_->level, gen_, pool_);
   count();
+  if (arena_->solved()) learner_done_ = true;  // this generation reports and ends the run
   return evaluation_;
 }
 
@@ -156,21 +148,12 @@ const Evaluation& Trainer::played(Id id, const std::vector<Outcome>& outcomes) {
   return evaluation_;
 }
 
-bool Trainer::reporting_point() const {
-  if (last_of_level()) return true;
-  if (c_.task != TaskKind::keepaway) return false;
-  for (double g : c_.protocol.report_at)
-    if (static_cast<int>(g) == gen_) return true;
-  return false;
-}
+bool Trainer::reporting_point() const { return last_of_level() || arena_->reports_at(gen_); }
 
 void Trainer::report(const Contestants& who) {
   if (!reporting_point()) return;
   const int level = s_->level;
-  Champion champ =
-      c_.task == TaskKind::keepaway
-          ? keepaway_champion(who, level, gen_, c_.seed, c_.protocol, pool_)
-          : acrobot_champion(who, static_cast<const AcrobotArena&>(*arena_), evaluation_.score);
+  Champion champ = arena_->champion(who, level, gen_, evaluation_, pool_);
   champ.report["phase"] = level + 1;
   champ.report["generation"] = gen_;
   const std::string name = champion_name(level, gen_);
@@ -180,43 +163,10 @@ void Trainer::report(const Contestants& who) {
   const Json training{{"seed", c_.seed},    {"config_hash", hash_}, {"phase", level + 1},
                       {"generation", gen_}, {"host", id},           {"task_config", task_keys_}};
   if (writes_) learner_->save_policy(id, opt_.dir / "champions" / name, training);
-  char buf[256];
-  if (c_.task == TaskKind::keepaway) {
-    const Json& t = champ.report["test"];
-    std::snprintf(
-        buf, sizeof buf,
-        "phase %d gen %d champion: host %llu, %d-game mean %.2f s; %d test games %.2f +- %.2f s",
-        level + 1, gen_, static_cast<unsigned long long>(id), c_.protocol.host_games,
-        champ.report["host_games_mean_s"].get<double>(), c_.protocol.test_games,
-        t["mean"].get<double>(), t["stderr"].get<double>());
-  } else {
-    const std::string points =
-        champ.report.contains("training_points_solved")
-            ? "solves " +
-                  std::to_string(static_cast<int>(
-                      std::lround(100 * champ.report["training_points_solved"].get<double>()))) +
-                  " % of training points; "
-            : "";
-    std::snprintf(buf, sizeof buf,
-                  "level %d champion: host %llu %shanging %s in %lld decisions; %.0f %% of "
-                  "generalisation starts",
-                  level, static_cast<unsigned long long>(id), points.c_str(),
-                  champ.report["hanging_solved"].get<bool>() ? "solved" : "not solved",
-                  static_cast<long long>(champ.report["hanging_decisions"].get<std::int64_t>()),
-                  100 * champ.report["generalisation_solved"].get<double>());
-  }
-  progress_.line(buf);
+  progress_.line(arena_->champion_line(champ.report, id, level, gen_));
   if (final()) {
-    if (c_.task == TaskKind::keepaway && !c_.protocol.other_fields.empty()) {
-      champ.report["other_fields"] = keepaway_other_fields(who, champ.index, c_.seed, c_.keepaway,
-                                                           c_.protocol, opt_.threads, opt_.cluster);
-      for (const Json& f : champ.report["other_fields"]) {
-        std::snprintf(buf, sizeof buf, "  final champion on %g m field: %.2f +- %.2f s",
-                      f["field_m"].get<double>(), f["mean"].get<double>(),
-                      f["stderr"].get<double>());
-        progress_.line(buf);
-      }
-    }
+    for (const std::string& line : arena_->measure_final(champ, who, opt_.cluster))
+      progress_.line(line);
     champ.report["final"] = true;
     if (writes_) learner_->save_policy(id, opt_.dir / "champion.json", training);
   }
@@ -249,9 +199,9 @@ void Trainer::log_generation(const Json& learner_fields) {
     if (!out) throw FileError((opt_.dir / "generations.jsonl").string() + ": cannot append");
   }
   char buf[200];
-  const char* unit = c_.task == TaskKind::keepaway ? " s" : "";
+  const std::string unit(arena_->score_unit());
   std::snprintf(buf, sizeof buf, "phase %d gen %d/%d: best %.2f%s, mean %.2f%s, %.1f sim h",
-                s_->level + 1, gen_, c_.generations, best, unit, mean, unit,
+                s_->level + 1, gen_, c_.generations, best, unit.c_str(), mean, unit.c_str(),
                 s_->counters.simulated_s / 3600.0);
   progress_.generation(buf, done_generations(), total_generations(), elapsed(), done_at_start_);
 }
@@ -263,32 +213,32 @@ void Trainer::write_summary(const std::string& status) const {
   Json final_champion;
   for (const Json& r : s.reports)
     if (r.contains("final")) final_champion = r;
-  write_json_file(
-      opt_.dir / "summary.json",
-      Json{{"format", "testbed-run-summary"},
-           {"version", 1},
-           {"status", status},
-           {"task", task_name(c_.task)},
-           {"task_id", std::string(task_id(task_name(c_.task)))},
-           {"algorithm", algorithm_name(c_.algorithm)},
-           {"seed", c_.seed},
-           {"config_hash", hash_},
-           {"levels", c_.levels},
-           {"generations_per_level", c_.generations},
-           {"generations_done", done_generations()},
-           {"games", s.counters.games},
-           {"decisions", s.counters.decisions},
-           {"decision_budget", c_.decision_budget},
-           {"sim_hours", s.counters.simulated_s / 3600.0},
-           {"wall_s", wall},
-           {"games_per_s", wall > 0 ? static_cast<double>(s.counters.games) / wall : 0.0},
-           {"x_realtime", wall > 0 ? s.counters.simulated_s / wall : 0.0},
-           {"threads", opt_.threads},
-           {"mpi_ranks", opt_.cluster ? opt_.cluster->size() : 1},
-           {"reports", s.reports},
-           {"final_champion", final_champion},
-           {"provenance", provenance()},
-           {"libraries", library_versions()}});
+  Json summary{{"format", "testbed-run-summary"},
+               {"version", 1},
+               {"status", status},
+               {"task", std::string(c_.task->name)},
+               {"task_id", std::string(c_.task->id)},
+               {"algorithm", algorithm_name(c_.algorithm)},
+               {"seed", c_.seed},
+               {"config_hash", hash_},
+               {"levels", c_.levels},
+               {"generations_per_level", c_.generations},
+               {"generations_done", done_generations()},
+               {"games", s.counters.games},
+               {"decisions", s.counters.decisions},
+               {"decision_budget", c_.decision_budget},
+               {"sim_hours", s.counters.simulated_s / 3600.0},
+               {"wall_s", wall},
+               {"games_per_s", wall > 0 ? static_cast<double>(s.counters.games) / wall : 0.0},
+               {"x_realtime", wall > 0 ? s.counters.simulated_s / wall : 0.0},
+               {"threads", opt_.threads},
+               {"mpi_ranks", opt_.cluster ? opt_.cluster->size() : 1},
+               {"reports", s.reports},
+               {"final_champion", final_champion},
+               {"provenance", provenance()},
+               {"libraries", library_versions()}};
+  summary.update(arena_->summary_fields());
+  write_json_file(opt_.dir / "summary.json", summary);
 }
 
 TrainStatus Trainer::run(RunState s, bool fresh) {

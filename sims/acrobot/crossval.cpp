@@ -10,20 +10,11 @@ namespace testbed::acrobot {
 
 namespace {
 
-using Op = Check::Op;
-
-Check at_most(std::string name, double value, double bound, std::string source) {
-  return Check{std::move(name), value, Op::at_most, bound, 0.0, std::move(source), ""};
-}
-
-Check within(std::string name, double value, double lo, double hi, std::string source) {
-  return Check{std::move(name), value, Op::within, lo, hi, std::move(source), ""};
-}
-
 std::string describe(const char* engine, const xv::EnsembleStats& e) {
   char buf[160];
-  std::snprintf(buf, sizeof buf, "%s: %d solved within 20 s, %d reached, mean %.2f s, %d from hanging",
-                engine, e.solved, e.reached, e.mean_time_s, e.hanging_decisions);
+  std::snprintf(buf, sizeof buf,
+                "%s: %d solved within 20 s, %d reached, mean %.2f s, %d from hanging", engine,
+                e.solved, e.reached, e.mean_time_s, e.hanging_decisions);
   return buf;
 }
 
@@ -62,10 +53,12 @@ std::vector<Check> ode_state_checks() {
 }
 
 std::vector<Check> energy_checks() {
-  const xv::EnergyStats rk4_fine = xv::energy_stats(xv::timing(EngineKind::rk4, 0.05, 10, 1), 200.0);
+  const xv::EnergyStats rk4_fine =
+      xv::energy_stats(xv::timing(EngineKind::rk4, 0.05, 10, 1), 200.0);
   const xv::EnergyStats rk4_coarse = xv::energy_stats(xv::timing(EngineKind::rk4, 0.2, 4, 1), 20.0);
   const xv::EnergyStats ode_case = xv::energy_stats(xv::timing(EngineKind::ode, 0.05, 10, 1), 20.0);
-  const xv::EnergyStats ode_fine = xv::energy_stats(xv::timing(EngineKind::ode, 0.05, 10, 10), 20.0);
+  const xv::EnergyStats ode_fine =
+      xv::energy_stats(xv::timing(EngineKind::ode, 0.05, 10, 10), 20.0);
   return {
       at_most("rk4.energy_drift.h0.005.200s", rk4_fine.drift, 1e-5, kSpec8),
       at_most("rk4.energy_drift.h0.05.20s", rk4_coarse.drift, 0.02, kSpec8),
@@ -83,16 +76,24 @@ std::vector<Check> pointwise_checks() {
   const auto moving = xv::moving_starts(100, 5.0);
   const std::vector<State> hanging_only{State{}};
   return {
-      at_most("pointwise.rest.h0.005.1s", xv::pointwise_divergence(rest, 0.005, 1, 1.0), 0.025, kSpec8),
-      at_most("pointwise.rest.h0.005.2s", xv::pointwise_divergence(rest, 0.005, 1, 2.0), 0.05, kSpec8),
-      at_most("pointwise.rest.h0.0005.1s", xv::pointwise_divergence(rest, 0.005, 10, 1.0), 0.0025, kSpec8),
-      at_most("pointwise.rest.h0.0005.2s", xv::pointwise_divergence(rest, 0.005, 10, 2.0), 0.005, kSpec8),
-      at_most("pointwise.moving.h0.005.1s", xv::pointwise_divergence(moving, 0.005, 1, 1.0), 0.15, kSpec8),
-      at_most("pointwise.moving.h0.0005.1s", xv::pointwise_divergence(moving, 0.005, 10, 1.0), 0.01, kSpec8),
-      at_most("pointwise.hanging_square.h0.005.20s", xv::pointwise_divergence(hanging_only, 0.005, 1, 20.0),
-              0.03, "spec section 8.6: non-chaotic regime only"),
-      at_most("pointwise.hanging_square.h0.0005.20s", xv::pointwise_divergence(hanging_only, 0.005, 10, 20.0),
-              0.003, "spec section 8.6: non-chaotic regime only"),
+      at_most("pointwise.rest.h0.005.1s", xv::pointwise_divergence(rest, 0.005, 1, 1.0), 0.025,
+              kSpec8),
+      at_most("pointwise.rest.h0.005.2s", xv::pointwise_divergence(rest, 0.005, 1, 2.0), 0.05,
+              kSpec8),
+      at_most("pointwise.rest.h0.0005.1s", xv::pointwise_divergence(rest, 0.005, 10, 1.0), 0.0025,
+              kSpec8),
+      at_most("pointwise.rest.h0.0005.2s", xv::pointwise_divergence(rest, 0.005, 10, 2.0), 0.005,
+              kSpec8),
+      at_most("pointwise.moving.h0.005.1s", xv::pointwise_divergence(moving, 0.005, 1, 1.0), 0.15,
+              kSpec8),
+      at_most("pointwise.moving.h0.0005.1s", xv::pointwise_divergence(moving, 0.005, 10, 1.0), 0.01,
+              kSpec8),
+      at_most("pointwise.hanging_square.h0.005.20s",
+              xv::pointwise_divergence(hanging_only, 0.005, 1, 20.0), 0.03,
+              "spec section 8.6: non-chaotic regime only"),
+      at_most("pointwise.hanging_square.h0.0005.20s",
+              xv::pointwise_divergence(hanging_only, 0.005, 10, 20.0), 0.003,
+              "spec section 8.6: non-chaotic regime only"),
       within("ode.convergence_ratio", xv::ode_convergence_ratio(0.005), 1.5, 2.3,
              "spec section 8.7: ODE's stepper is first order (measured 1.6-1.9)"),
   };
@@ -161,7 +162,11 @@ std::vector<Check> ensemble_checks() {
   const std::vector<Check> coarse = compare_ensembles("discriminates", 1, 1);
   double failed = 0.0;
   for (const Check& c : coarse) failed += c.pass() ? 0.0 : 1.0;
-  Check d{"discriminates", failed, Check::Op::at_least, 1.0, 0.0,
+  Check d{"discriminates",
+          failed,
+          Check::Op::at_least,
+          1.0,
+          0.0,
           "spec section 8.9: ODE at 0.05 s must fail the ensemble comparison (28 vs 92 solved)",
           "bounds failed of 3; " + coarse[0].detail};
   checks.push_back(d);

@@ -1,18 +1,8 @@
 #include "sims/acrobot/ode_model.hpp"
 
 #include <cmath>
-#include <cstdlib>
-#include <mutex>
 
 namespace testbed::acrobot {
-
-void ensure_ode_initialised() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    dInitODE2(0);
-    std::atexit([] { dCloseODE(); });
-  });
-}
 
 namespace {
 // Hinge axis (0, -1, 0): in the x-z plane with z up, counter-clockwise as seen with x to
@@ -38,41 +28,24 @@ double body_energy_of(dBodyID b, double mass, double inertia, double g) {
 }
 }  // namespace
 
-OdeAcrobot::OdeAcrobot(const Model& model) : model_(model) {
-  ensure_ode_initialised();
-  world_ = dWorldCreate();
-  // A threading implementation of its own: the process-wide default one is shared by
-  // every world, and two worlds stepping in two threads trip its single-threaded sync
-  // (ODE INTERNAL ERROR in WaitWakeup).
-  threading_ = dThreadingAllocateSelfThreadedImplementation();
-  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_),
-                                       threading_);
-  dWorldSetGravity(world_, 0, 0, -model.g);
-  // Auto-disable stays off (ODE's default): a hanging acrobot at rest must not freeze.
-  dWorldSetAutoDisableFlag(world_, 0);
-
+OdeAcrobot::OdeAcrobot(const Model& model) : model_(model), world_(model.g) {
   // Build in the hanging pose: the hinges take their zero angle from the pose at setup.
-  link1_ = dBodyCreate(world_);
+  link1_ = dBodyCreate(world_.id());
   set_mass(link1_, model.m1, model.i1);
   dBodySetPosition(link1_, 0, 0, -model.lc1);
-  link2_ = dBodyCreate(world_);
+  link2_ = dBodyCreate(world_.id());
   set_mass(link2_, model.m2, model.i2);
   dBodySetPosition(link2_, 0, 0, -(model.l1 + model.lc2));
 
-  shoulder_ = dJointCreateHinge(world_, nullptr);
+  shoulder_ = dJointCreateHinge(world_.id(), nullptr);
   dJointAttach(shoulder_, link1_, nullptr);
   dJointSetHingeAnchor(shoulder_, 0, 0, 0);
   dJointSetHingeAxis(shoulder_, 0, kAxisY, 0);
 
-  elbow_ = dJointCreateHinge(world_, nullptr);
+  elbow_ = dJointCreateHinge(world_.id(), nullptr);
   dJointAttach(elbow_, link2_, link1_);
   dJointSetHingeAnchor(elbow_, 0, 0, -model.l1);
   dJointSetHingeAxis(elbow_, 0, kAxisY, 0);
-}
-
-OdeAcrobot::~OdeAcrobot() {
-  dWorldDestroy(world_);
-  dThreadingFreeImplementation(threading_);
 }
 
 void OdeAcrobot::place(const State& s) {

@@ -2,23 +2,15 @@
 // The acrobot as ODE bodies and hinges (spec section 6), without any task logic: the
 // engine wraps it, and the benchmark steps it raw to measure the engine's overhead.
 // Internal to sims/acrobot: nothing outside includes ODE headers.
-#include <ode/ode.h>
-
 #include "sims/acrobot/params.hpp"
 #include "sims/acrobot/state.hpp"
-
-static_assert(sizeof(dReal) == 8, "the acrobot needs ODE built in double precision");
+#include "sims/ode_world.hpp"
 
 namespace testbed::acrobot {
-
-// dInitODE2 must run before the first world step (platform.md section 2); this does it
-// once per process, thread-safely, and closes ODE at exit.
-void ensure_ode_initialised();
 
 class OdeAcrobot {
  public:
   explicit OdeAcrobot(const Model& model);
-  ~OdeAcrobot();
   OdeAcrobot(const OdeAcrobot&) = delete;
   OdeAcrobot& operator=(const OdeAcrobot&) = delete;
 
@@ -33,7 +25,7 @@ class OdeAcrobot {
   // added before every step: ODE clears force accumulators after each.
   void step(double torque, double h) {
     dJointAddHingeTorque(elbow_, torque);
-    dWorldStep(world_, h);
+    dWorldStep(world_.id(), h);
   }
   // Kinetic + potential energy computed from the bodies' own state.
   double body_energy() const;
@@ -42,8 +34,7 @@ class OdeAcrobot {
 
  private:
   Model model_;
-  dWorldID world_;
-  dThreadingImplementationID threading_;
+  OdeWorld world_;
   dBodyID link1_, link2_;
   dJointID shoulder_, elbow_;
 };

@@ -1,5 +1,6 @@
-// testbed crossval acrobot | keepaway: the ODE acrobot against the RK4 reference (spec
-// section 8), keepaway against rcssserver 19's logs (sims/keepaway/crossval.hpp).
+// testbed crossval acrobot | doublepole | keepaway: the ODE acrobot and double pole
+// against their RK4 references (acrobot: spec section 8), keepaway against rcssserver
+// 19's logs (sims/keepaway/crossval.hpp).
 #include <cstdio>
 #include <filesystem>
 
@@ -11,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "sims/acrobot/crossval.hpp"
+#include "sims/doublepole/crossval.hpp"
 #include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/crossval.hpp"
 
@@ -37,21 +39,22 @@ int count_failed(const std::vector<Check>& checks) {
   return failed;
 }
 
-int acrobot_suite(bool json) {
-  const std::vector<Check> checks = acrobot::run_crossval();
+// A suite that is only its checks (acrobot, doublepole).
+int checks_suite(const std::string& suite, const std::vector<Check>& checks, bool json) {
   const int failed = count_failed(checks);
   if (json) {
     Json list = Json::array();
     for (const auto& c : checks) list.push_back(to_json(c));
-    std::printf("%s\n", Json{{"suite", "acrobot"},
-                             {"checks", list},
-                             {"pass", failed == 0},
-                             {"provenance", provenance()}}
-                            .dump(2)
-                            .c_str());
+    std::printf(
+        "%s\n",
+        Json{
+            {"suite", suite}, {"checks", list}, {"pass", failed == 0}, {"provenance", provenance()}}
+            .dump(2)
+            .c_str());
   } else {
     print_checks(checks);
-    std::printf("acrobot cross-validation: %zu checks, %d failed\n", checks.size(), failed);
+    std::printf("%s cross-validation: %zu checks, %d failed\n", suite.c_str(), checks.size(),
+                failed);
   }
   return failed == 0 ? 0 : 1;
 }
@@ -87,10 +90,12 @@ int crossval_command(std::span<const std::string> args) {
                    "Runs a physics cross-validation suite and prints each statistic with its\n"
                    "bound and the bound's source. Exit 1 if any check fails, 2 on bad input.\n"
                    "Suites: acrobot (ODE against the RK4 reference and analytic facts);\n"
+                   "doublepole (ODE against the RK4 reference of Wieland's equations, and both\n"
+                   "against conservation laws);\n"
                    "keepaway (against rcssserver 19's logs: transition replay of a noise-free and\n"
                    "a noisy log, and episode statistics of the three baselines).");
   std::string suite;
-  parser.positional("SUITE", "acrobot|keepaway", &suite, true);
+  parser.positional("SUITE", "acrobot|doublepole|keepaway", &suite, true);
   bool json = false;
   parser.flag("--json", "print {\"checks\": [...], \"pass\": bool, ...} instead of a table", &json);
   std::string reference = TESTBED_DEFAULT_REFERENCE;
@@ -113,14 +118,15 @@ int crossval_command(std::span<const std::string> args) {
              "keepaway: our server profile (default v19, the reference's)");
   task.add_to(parser);
   if (!parser.parse(args)) return 0;
-  if (suite == "acrobot") {
+  if (suite == "acrobot" || suite == "doublepole") {
     if (!task.empty())
-      throw UsageError("testbed crossval acrobot takes no --set, --config or --profile");
-    return acrobot_suite(json);
+      throw UsageError("testbed crossval " + suite + " takes no --set, --config or --profile");
+    return checks_suite(
+        suite, suite == "acrobot" ? acrobot::run_crossval() : doublepole::run_crossval(), json);
   }
   if (suite != "keepaway")
     throw UsageError("testbed crossval: unknown suite '" + suite +
-                     "' (allowed: acrobot, keepaway)");
+                     "' (allowed: acrobot, doublepole, keepaway)");
 
   const Config config = task.build();
   ConfigReader reader(config);

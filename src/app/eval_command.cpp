@@ -13,12 +13,14 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "evolve/acrobot_generalisation.hpp"
+#include "evolve/doublepole_tests.hpp"
 #include "evolve/evaluate.hpp"
 #include "evolve/neat/neat_policy.hpp"
 #include "evolve/policy_file.hpp"
 #include "evolve/rollout.hpp"
 #include "sims/acrobot/episode.hpp"
 #include "sims/acrobot/start_states.hpp"
+#include "sims/doublepole/episode.hpp"
 #include "sims/keepaway/episode.hpp"
 #include "sims/task_registry.hpp"
 
@@ -64,7 +66,8 @@ void print_trace(const PolicyFile& file, Episode& episode, std::span<const doubl
   } else if (file.sarsa) {
     policy = file.make_policy();  // greedy on its learned Q; the state is what it sees
   } else {
-    auto net = std::make_unique<neat::NeatPolicy>(*file.neat, file.neat_encoding);
+    auto net = std::make_unique<neat::NeatPolicy>(*file.neat, file.neat_encoding,
+                                                  file.neat_decoding, file.num_actions);
     const neat::NeatPolicy* view = net.get();
     after = [view] {
       std::printf("  outputs:");
@@ -109,17 +112,43 @@ int eval_acrobot(const PolicyFile& file, const acrobot::Params& params, bool jso
   return 0;
 }
 
+int eval_doublepole(const PolicyFile& file, const doublepole::Params& params, bool json) {
+  const int balanced = doublepole_long_test(params, *file.make_policy());
+  const int general = doublepole_generalisation(params, [&] { return file.make_policy(); });
+  if (json) {
+    std::printf("%s\n", Json{{"balanced_decisions", balanced},
+                             {"long_test_decisions", doublepole::kLongTest},
+                             {"generalisation_solved", general},
+                             {"generalisation_starts", 625},
+                             {"velocities", params.velocities},
+                             {"engine", doublepole::engine_name(params.engine)},
+                             {"provenance", provenance()}}
+                            .dump(2)
+                            .c_str());
+    return 0;
+  }
+  std::printf("doublepole eval: %s velocities, engine %s\n", params.velocities ? "with" : "without",
+              std::string(doublepole::engine_name(params.engine)).c_str());
+  std::printf(
+      "result: balances %d of %d decisions from the standard start; %d of 625 "
+      "generalisation starts for %d decisions (%d pass the benchmark)\n",
+      balanced, doublepole::kLongTest, general, doublepole::kGeneralisationSteps,
+      doublepole::kGeneralisationNeeded);
+  return 0;
+}
+
 }  // namespace
 
 int eval_command(std::span<const std::string> args) {
   ArgParser parser("testbed eval",
                    "Evaluates a saved policy (from testbed train) on its task.\n\n"
-                   "  testbed eval POLICY.json [--task keepaway|acrobot] [task flags] [--episodes "
+                   "  testbed eval POLICY.json [--task keepaway|acrobot|doublepole] [task flags] "
+                   "[--episodes "
                    "N] [--json] [--trace]");
   TaskOptions task;
   std::string policy_path, task_name;
   parser.positional("POLICY", "policy file (JSON, format testbed-policy)", &policy_path, true);
-  parser.option("--task", "keepaway|acrobot",
+  parser.option("--task", "keepaway|acrobot|doublepole",
                 "task to evaluate on (default: the one the policy was trained for)",
                 [&](const std::string& v) { task_name = v; });
   KeepawayEvalOptions keepaway_options;
@@ -151,6 +180,18 @@ int eval_command(std::span<const std::string> args) {
     }
     return run_keepaway_eval(
         params, policy_path, [&](std::size_t) { return file.make_policy(); }, keepaway_options);
+  }
+  if (task_name == "doublepole") {
+    const doublepole::Params params = doublepole::read_params(reader);
+    reader.finish();
+    check_policy_fits(file, policy_path, "doublepole", params.velocities ? 6 : 3,
+                      params.force_levels);
+    if (trace) {
+      doublepole::DoublePoleEpisode episode(params);
+      print_trace(file, episode, {}, Rng(0));
+      return 0;
+    }
+    return eval_doublepole(file, params, keepaway_options.json);
   }
   const acrobot::Params params = acrobot::read_params(reader);
   reader.finish();

@@ -199,6 +199,9 @@ int render_command(std::span<const std::string> args) {
       throw UsageError("--task: unknown task '" + task_name + "' (allowed: " + task_names() + ")");
     const Config config =
         file ? task.build(training_task_keys(*file, policy_name, task_name)) : task.build();
+    if (task_name != "keepaway" && task_name != "acrobot")
+      throw UsageError("testbed render: no scene for task '" + task_name +
+                       "' yet (scenes: keepaway, acrobot); testbed eval plays its policies");
     ConfigReader reader(config);
     if (task_name == "keepaway") {
       const keepaway::Params params = keepaway::read_params(reader);

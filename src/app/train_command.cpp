@@ -11,6 +11,7 @@
 #include "core/json_file.hpp"
 #include "evolve/run/train_config.hpp"
 #include "evolve/run/trainer.hpp"
+#include "evolve/run/training_task.hpp"
 
 namespace testbed::cli {
 
@@ -48,6 +49,17 @@ void print_result(const std::filesystem::path& dir) {
         c["hanging_solved"].get<bool>() ? "reaches the goal" : "does not reach the goal",
         static_cast<long long>(c["hanging_decisions"].get<std::int64_t>()),
         100 * c["generalisation_solved"].get<double>());
+  } else if (c.contains("balanced_decisions")) {
+    const std::string solved =
+        c.contains("evaluations_to_solve")
+            ? "solved after " + std::to_string(c["evaluations_to_solve"].get<long>()) +
+                  " evaluations"
+            : "not solved in " + std::to_string(c["evaluations"].get<long>()) + " evaluations";
+    std::printf(
+        "result: final champion balances %d decisions of 100000 from the standard start and %d "
+        "of %d generalisation starts; %s\n",
+        c["balanced_decisions"].get<int>(), c["generalisation_solved"].get<int>(),
+        c["generalisation_starts"].get<int>(), solved.c_str());
   }
   std::printf(
       "        %.1f simulated hours, %lld games in %.1f s wall; run directory %s (champion.json, "
@@ -154,10 +166,9 @@ int train_command(std::span<const std::string> args, run::Cluster* cluster) {
       std::printf(
           "train: %s on %s, %d level%s x %d generations of %s, seed %llu, %d thread%s%s -> %s\n",
           std::string(run::algorithm_name(train.algorithm)).c_str(),
-          std::string(run::task_name(train.task)).c_str(), train.levels,
-          train.levels == 1 ? "" : "s", train.generations, population(train).c_str(),
-          static_cast<unsigned long long>(train.seed), options.threads,
-          options.threads == 1 ? "" : "s",
+          std::string(train.task->name).c_str(), train.levels, train.levels == 1 ? "" : "s",
+          train.generations, population(train).c_str(), static_cast<unsigned long long>(train.seed),
+          options.threads, options.threads == 1 ? "" : "s",
           cluster ? (" on each of " + std::to_string(cluster->size()) + " MPI ranks").c_str() : "",
           options.dir.string().c_str());
     status = run::train_new(reader.resolved_toml(), options);

@@ -195,7 +195,7 @@ bool ConfigReader::boolean(std::string_view key, bool fallback) {
 }
 
 std::string ConfigReader::choice(std::string_view key, std::string_view fallback,
-                                 std::initializer_list<std::string_view> allowed) {
+                                 std::span<const std::string_view> allowed) {
   std::string v(fallback);
   if (const Entry* found = lookup(key)) {
     const Entry& e = *found;

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <span>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -64,7 +65,12 @@ class ConfigReader {
   bool boolean(std::string_view key, bool fallback);
   // One of `allowed`.
   std::string choice(std::string_view key, std::string_view fallback,
-                     std::initializer_list<std::string_view> allowed);
+                     std::initializer_list<std::string_view> allowed) {
+    return choice(key, fallback,
+                  std::span<const std::string_view>(allowed.begin(), allowed.size()));
+  }
+  std::string choice(std::string_view key, std::string_view fallback,
+                     std::span<const std::string_view> allowed);
   // An array of finite reals, each in [lo, hi], with at least min_size elements.
   std::vector<double> reals(std::string_view key, const std::vector<double>& fallback, double lo,
                             double hi, std::size_t min_size);

@@ -17,22 +17,21 @@ TEST_F(Cli, VersionNamesTheCommit) {
 }
 
 TEST_F(Cli, EveryCommandHasHelp) {
-  for (const char* cmd :
-       {"--help", "acrobot --help", "acrobot run --help", "keepaway --help", "keepaway eval --help",
-        "crossval --help", "bench --help", "train --help", "eval --help", "inspect --help",
-        "tasks --help"}) {
+  for (const char* cmd : {"--help", "acrobot --help", "acrobot run --help", "keepaway --help",
+                          "keepaway eval --help", "crossval --help", "bench --help", "train --help",
+                          "eval --help", "inspect --help", "tasks --help"}) {
     const Result r = run(cmd);
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("usage: testbed"), std::string::npos) << cmd;
   }
 }
 
-// testbed tasks lists what the registry holds: both tasks, their ids, their keys.
+// testbed tasks lists what the registry holds: every task, its id, its keys.
 TEST_F(Cli, TasksListsEveryTaskWithItsIdAndKeys) {
   const Result r = run("tasks --json");
   ASSERT_EQ(r.code, 0) << r.err;
   const Json tasks = Json::parse(r.out);
-  ASSERT_EQ(tasks.size(), 2u);
+  ASSERT_EQ(tasks.size(), 3u);
   EXPECT_EQ(tasks[0]["name"], "keepaway");
   EXPECT_EQ(tasks[0]["id"], "keepaway-v2");
   EXPECT_EQ(tasks[0]["options"]["keepaway.length"], 20.0);
@@ -40,9 +39,13 @@ TEST_F(Cli, TasksListsEveryTaskWithItsIdAndKeys) {
   EXPECT_EQ(tasks[1]["name"], "acrobot");
   EXPECT_EQ(tasks[1]["id"], "acrobot-height-v1");
   EXPECT_EQ(tasks[1]["options"]["acrobot.engine"], "ode");
+  EXPECT_EQ(tasks[2]["name"], "doublepole");
+  EXPECT_EQ(tasks[2]["id"], "doublepole-v1");
+  EXPECT_EQ(tasks[2]["options"]["doublepole.velocities"], true);
   EXPECT_NE(run("tasks").out.find("keepaway (keepaway-v2): "), std::string::npos);
-  expect_bad_input({{"eval x.json --task chess", "x.json"},
-                    {"render hand-coded --task chess --out o", "allowed: keepaway, acrobot"}});
+  expect_bad_input(
+      {{"eval x.json --task chess", "x.json"},
+       {"render hand-coded --task chess --out o", "allowed: keepaway, acrobot, doublepole"}});
 }
 
 TEST_F(Cli, AcrobotRunPrintsProgressAndResult) {

@@ -7,6 +7,7 @@
 
 #include "evolve/neat/crossover.hpp"
 #include "evolve/neat/mutation.hpp"
+#include "evolve/neat/neat_policy.hpp"
 #include "evolve/neat/network.hpp"
 #include "evolve/neat/population.hpp"
 
@@ -216,6 +217,30 @@ bool xor_fitness(const Genome& g, double& fitness) {
   }
   fitness = (4.0 - error) * (4.0 - error);
   return solved;
+}
+
+// Decoding::level: the one output's value in [0, 1] picks among the actions evenly, so a
+// sigmoid at 0.5 takes the middle of 5 actions and a saturated one an end.
+TEST(NeatPolicy, LevelDecodingPicksTheActionByTheOutputsValue) {
+  Rng rng(1);
+  Genome g = start_genome(1, 1, rng);
+  for (LinkGene& l : g.links) {
+    const auto from = std::find_if(g.nodes.begin(), g.nodes.end(),
+                                   [&](const NodeGene& n) { return n.id == l.in; });
+    l.weight = from->kind == NodeKind::input ? 1.0 : 0.0;
+  }
+  NeatPolicy policy(g, Encoding::raw, Decoding::level, 5);
+  const std::vector<double> zero{0.0}, high{5.0}, low{-5.0};
+  EXPECT_EQ(policy.act(zero), 2);
+  EXPECT_EQ(policy.act(high), 4);
+  EXPECT_EQ(policy.act(low), 0);
+  // sigmoid(4.9 x) = 0.6 puts 0.6 * 4 = 2.4 nearest to action 2; 0.65 -> 2.6 -> 3.
+  const std::vector<double> a{std::log(0.6 / 0.4) / kSigmoidSlope},
+      b{std::log(0.65 / 0.35) / kSigmoidSlope};
+  EXPECT_EQ(policy.act(a), 2);
+  EXPECT_EQ(policy.act(b), 3);
+  EXPECT_EQ(decoded_size(Decoding::level, 101), 1);
+  EXPECT_EQ(decoded_size(Decoding::argmax, 3), 3);
 }
 
 TEST(NeatXor, SolvedInAtLeast90PercentOf20RunsWithin100Generations) {

@@ -6,6 +6,7 @@
 
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "evolve/run/training_task.hpp"
 
 namespace testbed::run {
 namespace {
@@ -20,7 +21,7 @@ TrainConfig load(const std::string& name) {
 
 TEST(ExperimentConfigs, KeepawaySbbIsSeed000Table1) {
   const TrainConfig t = load("keepaway-sbb.toml");
-  EXPECT_EQ(t.task, TaskKind::keepaway);
+  EXPECT_EQ(t.task->name, "keepaway");
   EXPECT_EQ(t.levels, 2);
   EXPECT_EQ(t.generations, 250);
   EXPECT_EQ(t.sbb.max_team_size, 15);
@@ -58,7 +59,7 @@ TEST(ExperimentConfigs, NoDiversityDiffersOnlyInSharing) {
 TEST(ExperimentConfigs, AcrobotConfigsAreSeed001TableIII) {
   for (int c : {1, 2}) {
     const TrainConfig t = load("acrobot-sbb-case" + std::to_string(c) + ".toml");
-    EXPECT_EQ(t.task, TaskKind::acrobot);
+    EXPECT_EQ(t.task->name, "acrobot");
     EXPECT_EQ(t.generations, 50);
     EXPECT_EQ(t.levels, 2);
     EXPECT_EQ(t.sbb.hosts, 120);
@@ -121,7 +122,7 @@ TEST(ExperimentConfigs, AcrobotSarsaConfigsAreSuttonAndBartos) {
 
 TEST(ExperimentConfigs, QuickIsAKeepawayRun) {
   const TrainConfig t = load("quick.toml");
-  EXPECT_EQ(t.task, TaskKind::keepaway);
+  EXPECT_EQ(t.task->name, "keepaway");
   EXPECT_EQ(t.levels, 2);
 }
 

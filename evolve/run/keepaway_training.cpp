@@ -1,0 +1,98 @@
+// Keepaway's registration for training: its keys, arena, Sarsa coding and the experiment
+// planner's protocol overrides.
+#include <algorithm>
+#include <cmath>
+
+#include "core/config.hpp"
+#include "core/error.hpp"
+#include "evolve/run/experiment.hpp"
+#include "evolve/run/keepaway_arena.hpp"
+#include "evolve/run/train_config.hpp"
+#include "evolve/run/training_task.hpp"
+#include "sims/keepaway/state_vars.hpp"
+#include "sims/task_ids.hpp"
+
+namespace testbed::run {
+
+namespace {
+
+// NEAT shares fitness within its species; the keepaway sharing keys are SBB's.
+void read_fitness(ConfigReader& c, KeepawayFitness& f, bool sharing_keys) {
+  f.games = static_cast<int>(c.integer("fitness.games", f.games, 1, 100000));
+  f.history = static_cast<int>(c.integer("fitness.history", f.history, 1, 1000000));
+  if (f.history < f.games)
+    throw ConfigError("fitness.history = " + std::to_string(f.history) +
+                      " must be at least fitness.games = " + std::to_string(f.games));
+  f.sliding = c.choice("fitness.history_mode", "sliding", {"sliding", "fill"}) == "sliding";
+  f.sharing = sharing_keys && c.boolean("fitness.sharing", f.sharing);
+  if (!sharing_keys) return;
+  f.share.squared_distance =
+      c.choice("fitness.sharing_distance", "rms", {"rms", "squared"}) == "squared";
+  f.share.include_self = c.boolean("fitness.share_include_self", f.share.include_self);
+  f.share.floor = c.real("fitness.share_floor_s", f.share.floor, 1e-9, 1e9);
+}
+
+void read_protocol(ConfigReader& c, Protocol& p) {
+  p.report_at = c.reals("protocol.report_at", p.report_at, 1, 1000000, 0);
+  for (double g : p.report_at)
+    if (g != std::floor(g))
+      throw ConfigError("protocol.report_at: generations must be whole numbers");
+  p.host_games = static_cast<int>(c.integer("protocol.host_games", p.host_games, 1, 1000000));
+  p.test_games = static_cast<int>(c.integer("protocol.test_games", p.test_games, 1, 100000000));
+  p.other_fields = c.reals("protocol.other_fields", p.other_fields, 5, 100, 0);
+}
+
+void read_config(ConfigReader& c, TrainConfig& t) {
+  t.keepaway = keepaway::read_params(c);
+  if (t.algorithm != Algorithm::sarsa)
+    read_fitness(c, t.keepaway_fitness, t.algorithm == Algorithm::sbb);
+  read_protocol(c, t.protocol);
+}
+
+std::unique_ptr<Arena> make_arena(const TrainConfig& t, int threads) {
+  return std::make_unique<KeepawayArena>(t.keepaway, t.keepaway_fitness, t.protocol, t.seed,
+                                         threads);
+}
+
+// The framework learner's coding ([FW] LinearSarsaAgent.cc): one-dimensional tilings of
+// every state variable, one value function shared by the keepers.
+SarsaCoding sarsa_coding(const TrainConfig& t) {
+  return SarsaCoding{sarsa::TileCoder::one_dimensional(keepaway::tile_widths(t.keepaway),
+                                                       t.sarsa.tilings, t.sarsa.memory_bits),
+                     t.keepaway.keepers, SarsaLearner::Convergence{}};
+}
+
+void apply_tests(Config& config, const ExperimentTests& tests, const std::string& from) {
+  if (tests.report_at) config.set("protocol.report_at=" + toml_array(*tests.report_at), from);
+  if (tests.host_games)
+    config.set("protocol.host_games=" + std::to_string(*tests.host_games), from);
+  if (tests.test_games)
+    config.set("protocol.test_games=" + std::to_string(*tests.test_games), from);
+  if (tests.other_fields)
+    config.set("protocol.other_fields=" + toml_array(*tests.other_fields), from);
+}
+
+void scale_protocol(Config& config, const TrainConfig& t, double scale, const std::string& why) {
+  std::vector<double> at;
+  for (double g : t.protocol.report_at) at.push_back(scaled_count(g, scale));
+  at.erase(std::unique(at.begin(), at.end()), at.end());
+  config.set("protocol.report_at=" + toml_array(at), why);
+  config.set("protocol.host_games=" + std::to_string(scaled_count(t.protocol.host_games, scale)),
+             why);
+  config.set("protocol.test_games=" + std::to_string(scaled_count(t.protocol.test_games, scale)),
+             why);
+}
+
+}  // namespace
+
+const TrainingTask kKeepawayTraining{.name = "keepaway",
+                                     .id = kKeepawayTaskId,
+                                     .angle_inputs = false,
+                                     .read_config = read_config,
+                                     .read_sarsa_config = nullptr,
+                                     .make_arena = make_arena,
+                                     .sarsa_coding = sarsa_coding,
+                                     .apply_tests = apply_tests,
+                                     .scale_protocol = scale_protocol};
+
+}  // namespace testbed::run

@@ -1,0 +1,68 @@
+#pragma once
+// What a task brings to training, registered once per task (training_tasks.cpp lists
+// them): its config keys, its arena (which plays the games, scores and names champions),
+// and how Sarsa codes its observation. The trainer, the config reader, the learner
+// factory and the experiment planner reach a task only through this, so none of them
+// compares task names. How to add a task: docs/architecture.md.
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "evolve/run/arena.hpp"
+#include "evolve/run/sarsa_learner.hpp"
+#include "evolve/sarsa/linear_sarsa.hpp"
+
+namespace testbed {
+class Config;
+class ConfigReader;
+}  // namespace testbed
+
+namespace testbed::run {
+
+struct TrainConfig;
+struct ExperimentTests;
+
+// How Sarsa meets a task: the tile coding of its observation, how many agents share the
+// value function (keepaway's keepers; 1 for one body) and when learning has converged.
+struct SarsaCoding {
+  sarsa::TileCoder coder;
+  int agents = 1;
+  SarsaLearner::Convergence convergence;
+};
+
+struct TrainingTask {
+  std::string_view name;  // the value of train.task, and the prefix of the task's own keys
+  std::string_view id;    // the versioned task id (sims/task_ids.hpp)
+  // Whether the observation is joint angles that neat.inputs = "sincos" may encode.
+  bool angle_inputs = false;
+  // Reads the task's keys (its own table, and fitness.* and protocol.* where it has them)
+  // into `t`, whose algorithm is already read.
+  void (*read_config)(ConfigReader& c, TrainConfig& t) = nullptr;
+  // Sarsa's task-specific keys, read with the other sarsa.* keys.
+  void (*read_sarsa_config)(ConfigReader& c, TrainConfig& t) = nullptr;
+  std::unique_ptr<Arena> (*make_arena)(const TrainConfig& t, int threads) = nullptr;
+  // nullptr: Sarsa does not train on the task.
+  SarsaCoding (*sarsa_coding)(const TrainConfig& t) = nullptr;
+  // An experiment's tests.* overrides of the champion protocol, set into a run's config.
+  void (*apply_tests)(Config& config, const ExperimentTests& tests,
+                      const std::string& from) = nullptr;
+  // `experiment --scale`: shrinks the protocol's generations and game counts by `scale`.
+  void (*scale_protocol)(Config& config, const TrainConfig& t, double scale,
+                         const std::string& why) = nullptr;
+};
+
+// Every registered task, in the order `testbed tasks` lists them.
+const std::vector<const TrainingTask*>& training_tasks();
+// The task called `name`; ConfigError naming train.task and the registered names if none.
+const TrainingTask& training_task(std::string_view name);
+std::vector<std::string> training_task_names();
+// Reads train.task (default: the first registered task) and returns its task.
+const TrainingTask& read_task(ConfigReader& c);
+
+// Each task's registration, defined in its own file beside its arena.
+extern const TrainingTask kKeepawayTraining;
+extern const TrainingTask kAcrobotTraining;
+extern const TrainingTask kDoublePoleTraining;
+
+}  // namespace testbed::run
