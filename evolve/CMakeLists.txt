@@ -5,21 +5,25 @@ add_library(testbed_evolve
   evaluate.cpp
   policy_file.cpp
   rollout.cpp
+  stored_policies.cpp
   lgp/program.cpp
   neat/crossover.cpp
   neat/genome.cpp
   neat/genome_json.cpp
+  neat/neat_stored_policy.cpp
   neat/mutation.cpp
   neat/network.cpp
   neat/params.cpp
   neat/population.cpp
   sarsa/linear_sarsa.cpp
   sarsa/sarsa_model.cpp
+  sarsa/sarsa_stored_policy.cpp
   sbb/model.cpp
   sbb/params.cpp
   sbb/policy_model.cpp
   sbb/population_json.cpp
   sbb/profiles.cpp
+  sbb/sbb_stored_policy.cpp
   sbb/selection.cpp
   sbb/sharing.cpp
   sbb/team.cpp
@@ -38,6 +42,8 @@ add_library(testbed_evolve
   run/neat_learner.cpp
   run/progress.cpp
   run/protocol.cpp
+  run/reporters.cpp
+  run/run_directory.cpp
   run/run_state.cpp
   run/sarsa_learner.cpp
   run/sbb_learner.cpp

@@ -1,57 +1,24 @@
 #include "evolve/policy_file.hpp"
 
 #include "core/error.hpp"
-#include "evolve/neat/genome_json.hpp"
-#include "evolve/neat/neat_policy.hpp"
 #include "sims/task_ids.hpp"
 #include "sims/task_registry.hpp"
 
 namespace testbed {
 
-namespace {
-void write_file(const std::filesystem::path& file, const char* algorithm, Json policy,
-                const std::string& task, int observation_size, int num_actions,
-                const Json& training) {
+void write_policy_file(const std::filesystem::path& file, const StoredPolicy& policy,
+                       const std::string& task, int observation_size, int num_actions,
+                       const Json& training) {
   write_json_file(file, Json{{"format", "testbed-policy"},
                              {"version", kPolicyFileVersion},
-                             {"algorithm", algorithm},
+                             {"algorithm", std::string(policy.algorithm())},
                              {"task", task},
                              {"task_id", std::string(task_id(task))},
                              {"observation_size", observation_size},
                              {"num_actions", num_actions},
-                             {"policy", std::move(policy)},
+                             {"policy", policy.to_json()},
                              {"training", training},
                              {"provenance", provenance()}});
-}
-}  // namespace
-
-std::unique_ptr<Policy> PolicyFile::make_policy() const {
-  if (sbb) return sbb->make_policy();
-  if (sarsa) return sarsa::frozen_policy(*sarsa);
-  return std::make_unique<neat::NeatPolicy>(*neat, neat_encoding, neat_decoding, num_actions);
-}
-
-void write_policy_file(const std::filesystem::path& file, const sbb::PolicyModel& model,
-                       const std::string& task, int observation_size, int num_actions,
-                       const Json& training) {
-  write_file(file, "sbb", model.to_json(), task, observation_size, num_actions, training);
-}
-
-void write_policy_file(const std::filesystem::path& file, const sarsa::Model& model,
-                       const std::string& task, int observation_size, int num_actions,
-                       const Json& training) {
-  write_file(file, "sarsa", sarsa::model_to_json(model), task, observation_size, num_actions,
-             training);
-}
-
-void write_policy_file(const std::filesystem::path& file, const neat::Genome& genome,
-                       neat::Encoding encoding, neat::Decoding decoding, const std::string& task,
-                       int observation_size, int num_actions, const Json& training) {
-  Json policy = neat::genome_to_json(genome);
-  policy["input_encoding"] = neat::encoding_name(encoding);
-  // Written only when not the argmax, which files before the option meant.
-  if (decoding != neat::Decoding::argmax) policy["output_decoding"] = neat::decoding_name(decoding);
-  write_file(file, "neat", std::move(policy), task, observation_size, num_actions, training);
 }
 
 PolicyFile read_policy_file(const std::filesystem::path& file) {
@@ -60,8 +27,14 @@ PolicyFile read_policy_file(const std::filesystem::path& file) {
   check_format(doc, "testbed-policy", kPolicyFileVersion, src);
   PolicyFile p;
   const Json& algorithm = json_field(doc, "algorithm", src);
-  if (algorithm != "sbb" && algorithm != "neat" && algorithm != "sarsa")
-    json_error(src, "'algorithm' must be \"sbb\", \"neat\" or \"sarsa\"");
+  const StoredPolicyFormat* format =
+      algorithm.is_string() ? find_stored_policy_format(algorithm.get<std::string>()) : nullptr;
+  if (format == nullptr) {
+    std::string known;
+    for (const StoredPolicyFormat* f : stored_policy_formats())
+      known += (known.empty() ? "\"" : ", \"") + std::string(f->algorithm) + "\"";
+    json_error(src, "'algorithm' must be one of " + known);
+  }
   p.algorithm = algorithm.get<std::string>();
   const Json& task = json_field(doc, "task", src);
   if (!task.is_string() || find_task(task.get<std::string>()) == nullptr)
@@ -72,29 +45,7 @@ PolicyFile read_policy_file(const std::filesystem::path& file) {
       json_integer(json_field(doc, "observation_size", src), src, "observation_size", 1, 10000));
   p.num_actions = static_cast<int>(
       json_integer(json_field(doc, "num_actions", src), src, "num_actions", 2, 10000));
-  const Json& policy = json_field(doc, "policy", src);
-  if (p.algorithm == "sbb")
-    p.sbb = std::make_shared<const sbb::PolicyModel>(
-        sbb::PolicyModel::from_json(policy, p.observation_size, p.num_actions, src));
-  else if (p.algorithm == "neat") {
-    const Json& e = json_field(policy, "input_encoding", src, "policy: ");
-    if (e != "raw" && !(e == "sincos" && p.observation_size == 4))
-      json_error(
-          src,
-          "policy: 'input_encoding' must be \"raw\", or \"sincos\" for a 4-input (acrobot) policy");
-    p.neat_encoding = e == "raw" ? neat::Encoding::raw : neat::Encoding::sincos;
-    if (policy.contains("output_decoding")) {
-      const Json& d = policy["output_decoding"];
-      if (d != "argmax" && d != "level")
-        json_error(src, "policy: 'output_decoding' must be \"argmax\" or \"level\"");
-      p.neat_decoding = d == "level" ? neat::Decoding::level : neat::Decoding::argmax;
-    }
-    p.neat = std::make_shared<const neat::Genome>(neat::genome_from_json(
-        policy, neat::encoded_size(p.neat_encoding, p.observation_size),
-        neat::decoded_size(p.neat_decoding, p.num_actions), src, "policy: "));
-  } else
-    p.sarsa = std::make_shared<const sarsa::Model>(
-        sarsa::model_from_json(policy, p.observation_size, p.num_actions, src, "policy: "));
+  p.policy = format->read(json_field(doc, "policy", src), p.observation_size, p.num_actions, src);
   if (doc.contains("training")) p.training = doc["training"];
   return p;
 }

@@ -10,43 +10,30 @@
 #include <vector>
 
 #include "core/json_file.hpp"
-#include "evolve/neat/genome.hpp"
-#include "evolve/neat/neat_policy.hpp"
 #include "evolve/policy.hpp"
-#include "evolve/sarsa/sarsa_model.hpp"
-#include "evolve/sbb/policy_model.hpp"
+#include "evolve/stored_policy.hpp"
 
 namespace testbed {
 
 inline constexpr int kPolicyFileVersion = 1;
 
 struct PolicyFile {
-  std::string task;       // "keepaway" | "acrobot"
+  std::string task;       // a registered task's name (sims/task_registry.hpp)
   std::string task_id;    // the versioned id it was trained on; empty in older files
-  std::string algorithm;  // "sbb" | "neat" | "sarsa"
+  std::string algorithm;  // a registered learner's name (evolve/stored_policy.hpp)
   int observation_size = 0;
   int num_actions = 0;
-  Json training;                                // seed, config hash, phase, generation, task keys
-  std::shared_ptr<const sbb::PolicyModel> sbb;  // one of these three is set
-  std::shared_ptr<const neat::Genome> neat;
-  neat::Encoding neat_encoding = neat::Encoding::raw;
-  neat::Decoding neat_decoding = neat::Decoding::argmax;
-  std::shared_ptr<const sarsa::Model> sarsa;  // the value function, frozen
+  Json training;  // seed, config hash, phase, generation, task keys
+  std::shared_ptr<const StoredPolicy> policy;
 
-  std::unique_ptr<Policy> make_policy() const;
+  std::unique_ptr<Policy> make_policy() const { return policy->make_policy(); }
 };
 
 // A note for stderr when `p` was trained on another version of its task than this build
 // plays ("" when the same, or when the file predates task ids).
 std::string task_version_note(const PolicyFile& p, const std::string& source);
 
-void write_policy_file(const std::filesystem::path& file, const sbb::PolicyModel& model,
-                       const std::string& task, int observation_size, int num_actions,
-                       const Json& training);
-void write_policy_file(const std::filesystem::path& file, const neat::Genome& genome,
-                       neat::Encoding encoding, neat::Decoding decoding, const std::string& task,
-                       int observation_size, int num_actions, const Json& training);
-void write_policy_file(const std::filesystem::path& file, const sarsa::Model& model,
+void write_policy_file(const std::filesystem::path& file, const StoredPolicy& policy,
                        const std::string& task, int observation_size, int num_actions,
                        const Json& training);
 

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "evolve/neat/neat_policy.hpp"
+#include "evolve/neat/neat_stored_policy.hpp"
 #include "evolve/policy_file.hpp"
 
 namespace testbed::run {
@@ -80,8 +81,11 @@ void NeatLearner::save_policy(Id id, const std::filesystem::path& file,
                               const Json& training) const {
   for (const neat::Organism& o : evaluated_)
     if (o.genome.id == id)
-      return write_policy_file(file, o.genome, encoding(params_), decoding(params_), task_.name(),
-                               task_.observation_size(), task_.num_actions(), training);
+      return write_policy_file(file,
+                               *neat::stored_policy(borrowed(o.genome), encoding(params_),
+                                                    decoding(params_), task_.num_actions()),
+                               task_.name(), task_.observation_size(), task_.num_actions(),
+                               training);
   throw std::logic_error("NeatLearner::save_policy: no evaluated genome " + std::to_string(id));
 }
 

@@ -5,6 +5,7 @@
 
 #include "evolve/policy_file.hpp"
 #include "evolve/rollout.hpp"
+#include "evolve/sarsa/sarsa_stored_policy.hpp"
 
 namespace testbed::run {
 
@@ -79,8 +80,8 @@ Json SarsaLearner::generation(GenerationContext& ctx) {
 }
 
 void SarsaLearner::save_policy(Id, const std::filesystem::path& file, const Json& training) const {
-  write_policy_file(file, model_, task_.name(), task_.observation_size(), task_.num_actions(),
-                    training);
+  write_policy_file(file, *sarsa::stored_policy(borrowed(model_)), task_.name(),
+                    task_.observation_size(), task_.num_actions(), training);
 }
 
 Json SarsaLearner::save() const {

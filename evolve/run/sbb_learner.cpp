@@ -7,6 +7,7 @@
 #include "evolve/rollout.hpp"
 #include "evolve/sbb/policy_model.hpp"
 #include "evolve/sbb/population_json.hpp"
+#include "evolve/sbb/sbb_stored_policy.hpp"
 #include "evolve/sbb/selection.hpp"
 #include "evolve/sbb/variation.hpp"
 
@@ -127,9 +128,10 @@ void SbbLearner::next_level() {
 }
 
 void SbbLearner::save_policy(Id id, const std::filesystem::path& file, const Json& training) const {
-  const sbb::PolicyModel model = sbb::PolicyModel::extract(population_, id, libraries_);
-  write_policy_file(file, model, task_.name(), task_.observation_size(), task_.num_actions(),
-                    training);
+  const auto model = std::make_shared<const sbb::PolicyModel>(
+      sbb::PolicyModel::extract(population_, id, libraries_));
+  write_policy_file(file, *sbb::stored_policy(model), task_.name(), task_.observation_size(),
+                    task_.num_actions(), training);
 }
 
 Json SbbLearner::save() const {

@@ -1,26 +1,19 @@
 #include "evolve/run/trainer.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <memory>
 
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
-#include "core/dir_lock.hpp"
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "core/json_file.hpp"
 #include "core/stats.hpp"
 #include "evolve/run/learner_factory.hpp"
-#include "evolve/run/progress.hpp"
+#include "evolve/run/reporters.hpp"
+#include "evolve/run/run_directory.hpp"
 #include "evolve/run/run_state.hpp"
 #include "evolve/run/training_task.hpp"
 #include "sims/library_versions.hpp"
@@ -47,15 +40,12 @@ ParsedConfig parse_config(const std::string& text, const std::string& source) {
   return p;
 }
 
-std::string champion_name(int level, int generation) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "phase%d-gen%04d.json", level + 1, generation);
-  return buf;
-}
-
 class Trainer : public GenerationContext {
  public:
-  Trainer(ParsedConfig config, std::string config_hash, const TrainOptions& options)
+  // `dir`: the run directory on rank 0 (or the only process); null on the other ranks,
+  // which write nothing and report nothing.
+  Trainer(ParsedConfig config, std::string config_hash, const TrainOptions& options,
+          const RunDirectory* dir)
       : c_(std::move(config.train)),
         task_keys_(std::move(config.task_keys)),
         hash_(std::move(config_hash)),
@@ -63,8 +53,11 @@ class Trainer : public GenerationContext {
         arena_(c_.task->make_arena(c_, options.threads)),
         pool_(arena_->task(), options.threads, options.cluster),
         learner_(make_learner(c_, arena_->task())),
-        writes_(options.cluster == nullptr || options.cluster->root()),
-        progress_(stdout, options.quiet || !writes_) {}
+        dir_(dir) {
+    if (dir_ == nullptr) return;
+    reporters_.push_back(std::make_unique<LogReporter>(*dir_));
+    reporters_.push_back(std::make_unique<ProgressReporter>(options.quiet));
+  }
 
   TrainStatus run(RunState s, bool fresh);
 
@@ -95,6 +88,9 @@ class Trainer : public GenerationContext {
   bool reporting_point() const;
   void log_generation(const Json& learner_fields);
   void write_summary(const std::string& status) const;
+  void note(const std::string& text) const {
+    for (const auto& r : reporters_) r->note(text);
+  }
   long total_generations() const { return static_cast<long>(c_.levels) * c_.generations; }
   // When the run finishes, level and generation stay at its last generation.
   long done_generations() const {
@@ -111,8 +107,8 @@ class Trainer : public GenerationContext {
   std::unique_ptr<Arena> arena_;
   GamePool pool_;
   std::unique_ptr<Learner> learner_;
-  bool writes_;  // only rank 0 of an MPI job touches the run directory
-  Progress progress_;
+  const RunDirectory* dir_;
+  std::vector<std::unique_ptr<Reporter>> reporters_;  // the log first, then the progress line
   RunState* s_ = nullptr;
   int gen_ = 0;
   Evaluation evaluation_;
@@ -156,19 +152,17 @@ void Trainer::report(const Contestants& who) {
   Champion champ = arena_->champion(who, level, gen_, evaluation_, pool_);
   champ.report["phase"] = level + 1;
   champ.report["generation"] = gen_;
-  const std::string name = champion_name(level, gen_);
-  champ.report["file"] = "champions/" + name;
+  champ.report["file"] = "champions/" + RunDirectory::champion_name(level, gen_);
   const Id id = who.id(champ.index);
   // The task's keys let `testbed eval` replay the policy on the task it was trained on.
   const Json training{{"seed", c_.seed},    {"config_hash", hash_}, {"phase", level + 1},
                       {"generation", gen_}, {"host", id},           {"task_config", task_keys_}};
-  if (writes_) learner_->save_policy(id, opt_.dir / "champions" / name, training);
-  progress_.line(arena_->champion_line(champ.report, id, level, gen_));
+  if (dir_) learner_->save_policy(id, dir_->champion_file(level, gen_), training);
+  note(arena_->champion_line(champ.report, id, level, gen_));
   if (final()) {
-    for (const std::string& line : arena_->measure_final(champ, who, opt_.cluster))
-      progress_.line(line);
+    for (const std::string& line : arena_->measure_final(champ, who, opt_.cluster)) note(line);
     champ.report["final"] = true;
-    if (writes_) learner_->save_policy(id, opt_.dir / "champion.json", training);
+    if (dir_) learner_->save_policy(id, dir_->final_champion_file(), training);
   }
   s_->reports.push_back(champ.report);
 }
@@ -193,21 +187,23 @@ void Trainer::log_generation(const Json& learner_fields) {
             {"sim_hours", s_->counters.simulated_s / 3600.0},
             {"wall_s", s_->counters.wall_s}};
   line.update(learner_fields);
-  if (writes_) {
-    std::ofstream out(opt_.dir / "generations.jsonl", std::ios::app);
-    out << line.dump() << "\n";
-    if (!out) throw FileError((opt_.dir / "generations.jsonl").string() + ": cannot append");
-  }
-  char buf[200];
-  const std::string unit(arena_->score_unit());
-  std::snprintf(buf, sizeof buf, "phase %d gen %d/%d: best %.2f%s, mean %.2f%s, %.1f sim h",
-                s_->level + 1, gen_, c_.generations, best, unit.c_str(), mean, unit.c_str(),
-                s_->counters.simulated_s / 3600.0);
-  progress_.generation(buf, done_generations(), total_generations(), elapsed(), done_at_start_);
+  const GenerationRecord record{line,
+                                s_->level + 1,
+                                gen_,
+                                c_.generations,
+                                best,
+                                mean,
+                                s_->counters.simulated_s / 3600.0,
+                                arena_->score_unit(),
+                                done_generations(),
+                                total_generations(),
+                                done_at_start_,
+                                elapsed()};
+  for (const auto& r : reporters_) r->generation(record);
 }
 
 void Trainer::write_summary(const std::string& status) const {
-  if (!writes_) return;
+  if (!dir_) return;
   const RunState& s = *s_;
   const double wall = s.counters.wall_s;
   Json final_champion;
@@ -238,7 +234,7 @@ void Trainer::write_summary(const std::string& status) const {
                {"provenance", provenance()},
                {"libraries", library_versions()}};
   summary.update(arena_->summary_fields());
-  write_json_file(opt_.dir / "summary.json", summary);
+  dir_->write_summary(summary);
 }
 
 TrainStatus Trainer::run(RunState s, bool fresh) {
@@ -264,7 +260,7 @@ TrainStatus Trainer::run(RunState s, bool fresh) {
     if (end) {
       s.finished = true;
       if (budget_spent())
-        progress_.line("decision budget of " + std::to_string(c_.decision_budget) + " spent");
+        note("decision budget of " + std::to_string(c_.decision_budget) + " spent");
     } else if (last) {
       learner_->next_level();
       ++s.level;
@@ -276,46 +272,22 @@ TrainStatus Trainer::run(RunState s, bool fresh) {
                                 (opt_.stop_after > 0 && this_invocation >= opt_.stop_after));
     // Rank 0's signal decides for every rank, so all stop after the same generation.
     if (opt_.cluster) stop = opt_.cluster->broadcast(stop ? "stop" : "go") == "stop";
-    if (writes_ &&
+    if (dir_ &&
         (s.finished || stop || s.generation % c_.checkpoint_every == 0 || s.generation == 0)) {
       s.arena = arena_->save();
       s.learner = learner_->save();
-      save_checkpoint(checkpoint, s, hash_);
+      dir_->save_checkpoint(s, hash_);
     }
     if (stop) {
       write_summary("stopped");
-      progress_.line("stopped after phase " + std::to_string(s.level + 1) + " generation " +
-                     std::to_string(s.generation) + "; continue with: testbed train --resume " +
-                     opt_.dir.string());
+      note("stopped after phase " + std::to_string(s.level + 1) + " generation " +
+           std::to_string(s.generation) + "; continue with: testbed train --resume " +
+           opt_.dir.string());
       return TrainStatus::stopped;
     }
   }
   write_summary("finished");
   return TrainStatus::finished;
-}
-
-// generations.jsonl keeps only the generations the checkpoint holds (a crash between a
-// log line and its checkpoint would otherwise repeat lines on resume).
-// A line cut short by a kill (no newline) is never kept. Temporary files a killed
-// writer left behind (write_file_atomic's NAME.tmp-PID) are removed too.
-void trim_generation_log(const fs::path& dir, long keep) {
-  std::error_code ec;
-  for (const auto& entry : fs::recursive_directory_iterator(dir, ec))
-    if (entry.is_regular_file(ec) &&
-        entry.path().filename().string().find(".tmp-") != std::string::npos)
-      fs::remove(entry.path(), ec);
-  const fs::path file = dir / "generations.jsonl";
-  if (!fs::exists(file)) return;
-  const std::string text = read_file(file);
-  std::string kept;
-  std::size_t start = 0;
-  for (long n = 0; n < keep; ++n) {
-    const std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) break;  // the rest is a torn line
-    kept.append(text, start, end - start + 1);
-    start = end + 1;
-  }
-  write_file_atomic(file, kept);
 }
 
 // What rank 0 sends the other ranks of an MPI job before a run: its config and, for a
@@ -326,85 +298,32 @@ void send_start(const TrainOptions& options, const std::string& config_toml,
   options.cluster->broadcast(Json{{"config", config_toml}, {"checkpoint", checkpoint}}.dump());
 }
 
-// The temporary twins `prefix`PID of runs killed before their rename: a twin is removed
-// when no process PID is alive (a live one may be building its directory right now).
-void remove_dead_twins(const fs::path& parent, const std::string& prefix) {
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(parent, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (!name.starts_with(prefix)) continue;
-    const std::string digits = name.substr(prefix.size());
-    if (digits.empty() || digits.size() > 9 ||
-        digits.find_first_not_of("0123456789") != std::string::npos)
-      continue;
-    if (::kill(static_cast<pid_t>(std::stol(digits)), 0) != 0 && errno == ESRCH)
-      fs::remove_all(entry.path(), ec);
-  }
-}
-
 }  // namespace
 
 TrainStatus train_new(const std::string& config_toml, const TrainOptions& options) {
-  // "runs/x/" names the folder runs/x (its temporary twin must sit beside it, not in it).
-  fs::path dir = options.dir.lexically_normal();
-  if (!dir.has_filename() && dir.has_parent_path()) dir = dir.parent_path();
-  const auto taken = [&] {
-    return UserError("run directory " + dir.string() +
-                     " already exists; choose another --out, or continue it with: testbed "
-                     "train --resume " +
-                     dir.string());
-  };
-  if (fs::exists(dir)) throw taken();
-  const fs::path config_file = dir / "config.toml";
-  ParsedConfig config = parse_config(config_toml, config_file.string());
-  // The directory is built under a temporary name beside it and renamed into place
-  // without replacing anything: it appears whole, config and lock included, or not at
-  // all, and of two runs started together one gets it (the lock follows the rename).
-  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
-  remove_dead_twins(parent, dir.filename().string() + ".tmp-");
-  const fs::path tmp = parent / (dir.filename().string() + ".tmp-" + std::to_string(::getpid()));
-  std::error_code ec;
-  fs::create_directories(tmp / "champions", ec);
-  if (ec) throw FileError(dir.string() + ": cannot create the run directory: " + ec.message());
-  write_file_atomic(tmp / "config.toml", config_toml);
-  DirLock lock(tmp);
-  int renamed = ::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, dir.c_str(), RENAME_NOREPLACE);
-  if (renamed != 0 && (errno == EINVAL || errno == ENOSYS)) {
-    // A file system without RENAME_NOREPLACE: a plain rename, which still refuses a
-    // non-empty target.
-    renamed = fs::exists(dir) ? (errno = EEXIST, -1) : ::rename(tmp.c_str(), dir.c_str());
-  }
-  if (renamed != 0) {
-    const int err = errno;
-    fs::remove_all(tmp, ec);
-    if (err == EEXIST || err == ENOTEMPTY) throw taken();
-    throw FileError(dir.string() + ": cannot create the run directory: " + std::strerror(err));
-  }
+  const fs::path dir = RunDirectory::normalised(options.dir);
+  RunDirectory::check_absent(dir);  // first: a taken directory is the message, whatever the config
+  ParsedConfig config = parse_config(config_toml, (dir / "config.toml").string());
+  const RunDirectory run_dir = RunDirectory::create(dir, config_toml);
   send_start(options, config_toml, nullptr);
-  Trainer trainer(std::move(config), content_hash(config_toml), options);
+  Trainer trainer(std::move(config), content_hash(config_toml), options, &run_dir);
   return trainer.run(RunState{}, true);
 }
 
 TrainStatus train_resume(const TrainOptions& options) {
-  const fs::path config_file = options.dir / "config.toml";
-  if (!fs::exists(config_file))
-    throw FileError(config_file.string() + ": not found; is " + options.dir.string() +
-                    " a run directory?");
-  DirLock lock(options.dir);
-  const std::string text = read_file(config_file);
-  ParsedConfig config = parse_config(text, config_file.string());
+  const RunDirectory dir = RunDirectory::open(options.dir);
+  const std::string text = read_file(dir.config_file());
+  ParsedConfig config = parse_config(text, dir.config_file().string());
   const std::string hash = content_hash(text);
   const long generations = config.train.generations;
-  const fs::path checkpoint = options.dir / "checkpoint.json";
+  const fs::path checkpoint = dir.checkpoint_file();
   if (!fs::exists(checkpoint)) {
     // Stopped before its first checkpoint: nothing of it is kept; it starts again from
     // its config, which gives the run it would have been.
-    trim_generation_log(options.dir, 0);
-    std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(options.dir / "champions", ec))
-      fs::remove(entry.path(), ec);
+    dir.trim_log(0);
+    dir.clear_champions();
     send_start(options, text, nullptr);
-    Trainer trainer(std::move(config), hash, options);
+    Trainer trainer(std::move(config), hash, options, &dir);
     return trainer.run(RunState{}, true);
   }
   const Json checkpoint_doc = read_json_file(checkpoint);
@@ -415,9 +334,9 @@ TrainStatus train_resume(const TrainOptions& options) {
                     " lies past the run's train.levels = " + std::to_string(config.train.levels) +
                     " x train.generations = " + std::to_string(generations));
   if (s.finished) throw UserError(options.dir.string() + ": the run has already finished");
-  trim_generation_log(options.dir, static_cast<long>(s.level) * generations + s.generation);
+  dir.trim_log(static_cast<long>(s.level) * generations + s.generation);
   send_start(options, text, checkpoint_doc);
-  Trainer trainer(std::move(config), hash, options);
+  Trainer trainer(std::move(config), hash, options, &dir);
   return trainer.run(std::move(s), false);
 }
 
@@ -428,7 +347,7 @@ TrainStatus train_worker(const TrainOptions& options) {
   ParsedConfig config = parse_config(text, source);
   const std::string hash = content_hash(text);
   const Json& checkpoint = start["checkpoint"];
-  Trainer trainer(std::move(config), hash, options);
+  Trainer trainer(std::move(config), hash, options, nullptr);
   if (checkpoint.is_null()) return trainer.run(RunState{}, true);
   return trainer.run(checkpoint_state(checkpoint, "checkpoint from MPI rank 0", hash), false);
 }

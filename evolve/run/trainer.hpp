@@ -1,6 +1,8 @@
 #pragma once
 // `testbed train`: the generation loop of any learner (SBB over one or two levels, NEAT,
-// Sarsa; learner.hpp), with its run directory:
+// Sarsa; learner.hpp) on any registered task (training_task.hpp). The loop is here; the
+// run directory's writing is run_directory.hpp's, and what a run tells as it goes
+// (the progress line, generations.jsonl) reporters.hpp's. The run directory:
 //   config.toml          the resolved config (every key the run read)
 //   generations.jsonl    one line per generation
 //   checkpoint.json      the whole run state after the last checkpointed generation

@@ -15,7 +15,6 @@
 #include "evolve/acrobot_generalisation.hpp"
 #include "evolve/doublepole_tests.hpp"
 #include "evolve/evaluate.hpp"
-#include "evolve/neat/neat_policy.hpp"
 #include "evolve/policy_file.hpp"
 #include "evolve/rollout.hpp"
 #include "sims/acrobot/episode.hpp"
@@ -28,55 +27,26 @@ namespace testbed::cli {
 
 namespace {
 
-// Prints each decision's state, then lets the policy decide (and print its own part).
+// Prints each decision's state, then lets the (traced) policy decide and print its part.
 class Tracing final : public Policy {
  public:
-  Tracing(Policy& inner, std::function<void()> after) : inner_(inner), after_(std::move(after)) {}
+  explicit Tracing(Policy& inner) : inner_(inner) {}
   std::string name() const override { return inner_.name(); }
   int act(std::span<const double> obs) override {
     std::printf("decision %ld: state", n_++);
     for (double x : obs) std::printf(" %.4f", x);
     std::printf("\n");
-    const int a = inner_.act(obs);
-    if (after_) after_();
-    return a;
+    return inner_.act(obs);
   }
 
  private:
   Policy& inner_;
-  std::function<void()> after_;
   long n_ = 0;
 };
 
 void print_trace(const PolicyFile& file, Episode& episode, std::span<const double> start, Rng rng) {
-  std::unique_ptr<Policy> policy;
-  std::function<void()> after;
-  if (file.sbb) {
-    auto sbb = file.sbb->make_policy();
-    sbb->trace([](int level, const sbb::Team& team, std::span<const double> bids, int winner) {
-      std::printf("  level %d host %llu:", level, static_cast<unsigned long long>(team.host_id));
-      for (std::size_t i = 0; i < bids.size(); ++i)
-        std::printf(" %s%llu:%.6g", static_cast<int>(i) == winner ? "*" : "",
-                    static_cast<unsigned long long>(team.bidders[i].id), bids[i]);
-      const sbb::Bidder& w = team.bidders[static_cast<std::size_t>(winner)];
-      std::printf("  -> symbiont %llu, %s %d\n", static_cast<unsigned long long>(w.id),
-                  level == 0 ? "action" : "library host", w.action);
-    });
-    policy = std::move(sbb);
-  } else if (file.sarsa) {
-    policy = file.make_policy();  // greedy on its learned Q; the state is what it sees
-  } else {
-    auto net = std::make_unique<neat::NeatPolicy>(*file.neat, file.neat_encoding,
-                                                  file.neat_decoding, file.num_actions);
-    const neat::NeatPolicy* view = net.get();
-    after = [view] {
-      std::printf("  outputs:");
-      for (double y : view->outputs()) std::printf(" %.6g", y);
-      std::printf("  -> action %d\n", view->last_action());
-    };
-    policy = std::move(net);
-  }
-  Tracing tracing(*policy, after);
+  const std::unique_ptr<Policy> policy = file.policy->make_traced_policy();
+  Tracing tracing(*policy);
   const Outcome o = rollout(episode, tracing, start, rng);
   std::printf("episode ended: %s after %lld decisions, reward %.3f\n", o.end_cause.c_str(),
               static_cast<long long>(o.decisions), o.reward);

@@ -1,0 +1,128 @@
+#include "evolve/neat/neat_stored_policy.hpp"
+
+#include <cstdio>
+
+#include "evolve/neat/genome_json.hpp"
+
+namespace testbed::neat {
+
+namespace {
+
+std::string format(const char* f, auto... args) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, f, args...);
+  return buf;
+}
+
+// After each decision: the output activations and the action they gave.
+class TracedNetwork final : public Policy {
+ public:
+  explicit TracedNetwork(std::unique_ptr<NeatPolicy> net) : net_(std::move(net)) {}
+  std::string name() const override { return net_->name(); }
+  int act(std::span<const double> observation) override {
+    const int a = net_->act(observation);
+    std::printf("  outputs:");
+    for (double y : net_->outputs()) std::printf(" %.6g", y);
+    std::printf("  -> action %d\n", net_->last_action());
+    return a;
+  }
+
+ private:
+  std::unique_ptr<NeatPolicy> net_;
+};
+
+class StoredNeat final : public StoredPolicy {
+ public:
+  StoredNeat(std::shared_ptr<const Genome> g, Encoding e, Decoding d, int actions)
+      : genome_(std::move(g)), encoding_(e), decoding_(d), actions_(actions) {}
+  std::string_view algorithm() const override { return "neat"; }
+  std::string_view kind() const override { return "a NEAT genome"; }
+
+  Json to_json() const override {
+    Json policy = genome_to_json(*genome_);
+    policy["input_encoding"] = encoding_name(encoding_);
+    // Written only when not the argmax, which files before the option meant.
+    if (decoding_ != Decoding::argmax) policy["output_decoding"] = decoding_name(decoding_);
+    return policy;
+  }
+
+  std::unique_ptr<Policy> make_policy() const override { return network(); }
+  std::unique_ptr<Policy> make_traced_policy() const override {
+    return std::make_unique<TracedNetwork>(network());
+  }
+
+  std::string describe() const override {
+    long enabled = 0, recurrent = 0, hidden = 0;
+    for (const LinkGene& l : genome_->links) {
+      enabled += l.enabled;
+      recurrent += l.enabled && l.recurrent;
+    }
+    for (const NodeGene& n : genome_->nodes) hidden += n.kind == NodeKind::hidden;
+    return format("  genome %llu: %zu nodes (%ld hidden), %zu links (%ld enabled, %ld recurrent)\n",
+                  static_cast<unsigned long long>(genome_->id), genome_->nodes.size(), hidden,
+                  genome_->links.size(), enabled, recurrent);
+  }
+
+  // Sensors on the left, outputs on the right; disabled links dashed, recurrent ones red.
+  std::string dot() const override {
+    std::string s = "digraph genome {\n  rankdir=LR;\n";
+    for (const NodeGene& n : genome_->nodes) {
+      const char* shape =
+          n.kind == NodeKind::hidden ? "circle" : (n.sensor() ? "box" : "doublecircle");
+      const char* what = n.kind == NodeKind::input    ? "in"
+                         : n.kind == NodeKind::bias   ? "bias"
+                         : n.kind == NodeKind::output ? "out"
+                                                      : "";
+      s += format("  n%d [shape=%s, label=\"%s %d\"];\n", n.id, shape, what, n.id);
+    }
+    for (const LinkGene& l : genome_->links)
+      s += format("  n%d -> n%d [label=\"%.3g\"%s%s];\n", l.in, l.out, l.weight,
+                  l.enabled ? "" : ", style=dashed", l.recurrent ? ", color=red" : "");
+    return s + "}\n";
+  }
+
+ private:
+  std::unique_ptr<NeatPolicy> network() const {
+    return std::make_unique<NeatPolicy>(*genome_, encoding_, decoding_, actions_);
+  }
+
+  std::shared_ptr<const Genome> genome_;
+  Encoding encoding_;
+  Decoding decoding_;
+  int actions_;
+};
+
+std::shared_ptr<const StoredPolicy> read(const Json& policy, int observation_size, int num_actions,
+                                         const std::string& src) {
+  const Json& e = json_field(policy, "input_encoding", src, "policy: ");
+  if (e != "raw" && !(e == "sincos" && observation_size == 4))
+    json_error(src,
+               "policy: 'input_encoding' must be \"raw\", or \"sincos\" for a 4-input (acrobot) "
+               "policy");
+  const Encoding encoding = e == "raw" ? Encoding::raw : Encoding::sincos;
+  Decoding decoding = Decoding::argmax;
+  if (policy.contains("output_decoding")) {
+    const Json& d = policy["output_decoding"];
+    if (d != "argmax" && d != "level")
+      json_error(src, "policy: 'output_decoding' must be \"argmax\" or \"level\"");
+    decoding = d == "level" ? Decoding::level : Decoding::argmax;
+  }
+  return stored_policy(std::make_shared<const Genome>(
+                           genome_from_json(policy, encoded_size(encoding, observation_size),
+                                            decoded_size(decoding, num_actions), src, "policy: ")),
+                       encoding, decoding, num_actions);
+}
+
+}  // namespace
+
+std::shared_ptr<const StoredPolicy> stored_policy(std::shared_ptr<const Genome> genome,
+                                                  Encoding encoding, Decoding decoding,
+                                                  int num_actions) {
+  return std::make_shared<StoredNeat>(std::move(genome), encoding, decoding, num_actions);
+}
+
+}  // namespace testbed::neat
+
+namespace testbed {
+const StoredPolicyFormat kNeatPolicyFormat{"neat", neat::read};
+}  // namespace testbed

@@ -1,0 +1,55 @@
+#include "evolve/sarsa/sarsa_stored_policy.hpp"
+
+#include <cstdio>
+
+namespace testbed::sarsa {
+
+namespace {
+
+class StoredSarsa final : public StoredPolicy {
+ public:
+  explicit StoredSarsa(std::shared_ptr<const Model> m) : model_(std::move(m)) {}
+  std::string_view algorithm() const override { return "sarsa"; }
+  std::string_view kind() const override { return "a Sarsa value function"; }
+  Json to_json() const override { return model_to_json(*model_); }
+  // Greedy on its learned Q (the model outlives the policy: this object holds it, and
+  // the policy file holds this).
+  std::unique_ptr<Policy> make_policy() const override { return frozen_policy(*model_); }
+  // The state line says all it sees.
+  std::unique_ptr<Policy> make_traced_policy() const override { return make_policy(); }
+
+  std::string describe() const override {
+    long nonzero = 0;
+    for (const auto& w : model_->values.weights)
+      for (double x : w) nonzero += x != 0.0;
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "  linear Sarsa value function: %zu weight set%s of 2^%d, %ld nonzero; %d "
+                  "tilings per variable\n",
+                  model_->values.weights.size(), model_->values.weights.size() == 1 ? "" : "s",
+                  model_->params.memory_bits, nonzero, model_->params.tilings);
+    return buf;
+  }
+  std::string dot() const override { return ""; }
+
+ private:
+  std::shared_ptr<const Model> model_;
+};
+
+std::shared_ptr<const StoredPolicy> read(const Json& policy, int observation_size, int num_actions,
+                                         const std::string& source) {
+  return stored_policy(std::make_shared<const Model>(
+      model_from_json(policy, observation_size, num_actions, source, "policy: ")));
+}
+
+}  // namespace
+
+std::shared_ptr<const StoredPolicy> stored_policy(std::shared_ptr<const Model> model) {
+  return std::make_shared<StoredSarsa>(std::move(model));
+}
+
+}  // namespace testbed::sarsa
+
+namespace testbed {
+const StoredPolicyFormat kSarsaPolicyFormat{"sarsa", sarsa::read};
+}  // namespace testbed

@@ -1,0 +1,12 @@
+#pragma once
+// An SBB host hierarchy as a policy file stores it (evolve/stored_policy.hpp).
+#include <memory>
+
+#include "evolve/sbb/policy_model.hpp"
+#include "evolve/stored_policy.hpp"
+
+namespace testbed::sbb {
+
+std::shared_ptr<const StoredPolicy> stored_policy(std::shared_ptr<const PolicyModel> model);
+
+}  // namespace testbed::sbb
