@@ -6,7 +6,10 @@ add_library(testbed_cli
   experiment_baselines.cpp
   experiment_command.cpp
   crossval_command.cpp
+  eval_acrobot.cpp
   eval_command.cpp
+  eval_doublepole.cpp
+  eval_keepaway.cpp
   inspect_command.cpp
   keepaway_command.cpp
   keepaway_eval.cpp
@@ -17,6 +20,7 @@ add_library(testbed_cli
   report/report_markdown.cpp
   report/report_plots.cpp
   report/summary_stats.cpp
+  task_evals.cpp
   task_options.cpp
   tasks_command.cpp
   train_bench.cpp

@@ -118,11 +118,17 @@ int crossval_command(std::span<const std::string> args) {
              "keepaway: our server profile (default v19, the reference's)");
   task.add_to(parser);
   if (!parser.parse(args)) return 0;
-  if (suite == "acrobot" || suite == "doublepole") {
+  // The suites that are only their checks, one line per task; keepaway's reads the
+  // rcssserver reference and has options of its own.
+  static constexpr struct {
+    std::string_view name;
+    std::vector<Check> (*run)();
+  } kCheckSuites[] = {{"acrobot", acrobot::run_crossval}, {"doublepole", doublepole::run_crossval}};
+  for (const auto& s : kCheckSuites) {
+    if (s.name != suite) continue;
     if (!task.empty())
       throw UsageError("testbed crossval " + suite + " takes no --set, --config or --profile");
-    return checks_suite(
-        suite, suite == "acrobot" ? acrobot::run_crossval() : doublepole::run_crossval(), json);
+    return checks_suite(suite, s.run(), json);
   }
   if (suite != "keepaway")
     throw UsageError("testbed crossval: unknown suite '" + suite +

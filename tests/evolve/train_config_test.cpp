@@ -11,12 +11,31 @@
 namespace testbed::run {
 namespace {
 
-TrainConfig load(const std::string& name) {
-  const Config c = Config::load(std::string(TESTBED_SOURCE_DIR) + "/assets/experiments/" + name);
+TrainConfig load(const std::string& name, const std::string& folder = "experiments") {
+  const Config c =
+      Config::load(std::string(TESTBED_SOURCE_DIR) + "/assets/" + folder + "/" + name);
   ConfigReader r(c);
   TrainConfig t = read_train_config(r);
   r.finish();
   return t;
+}
+
+// The NEAT paper's two double-pole variants (docs/doublepole.md): 150 genomes with
+// velocities, 1 000 without, one output setting one of 101 pushes.
+TEST(ExperimentConfigs, DoublePoleConfigsAreTheNeatPapers) {
+  const TrainConfig v = load("neat-velocity.toml", "doublepole");
+  EXPECT_EQ(v.task->name, "doublepole");
+  EXPECT_EQ(v.neat.population, 150);
+  EXPECT_TRUE(v.neat.level_output);
+  EXPECT_EQ(v.doublepole.force_levels, 101);
+  EXPECT_TRUE(v.doublepole.velocities);
+  EXPECT_EQ(v.doublepole.max_decisions, 100000);
+  const TrainConfig nv = load("neat-no-velocity.toml", "doublepole");
+  EXPECT_EQ(nv.neat.population, 1000);
+  EXPECT_DOUBLE_EQ(nv.neat.c3, 3.0);
+  EXPECT_DOUBLE_EQ(nv.neat.compat_threshold, 4.0);
+  EXPECT_FALSE(nv.doublepole.velocities);
+  EXPECT_EQ(nv.doublepole.max_decisions, 1000);
 }
 
 TEST(ExperimentConfigs, KeepawaySbbIsSeed000Table1) {
