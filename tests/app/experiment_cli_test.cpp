@@ -3,6 +3,7 @@
 // same champion), bad input, and a report with its plots and tests.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <regex>
 
 #include "app/cli_fixture.hpp"
@@ -170,6 +171,35 @@ TEST_F(ExperimentCli, AnAcrobotReportHasTheDistributionsAndTheComparisonsWithinA
   EXPECT_NE(md.find("| sbb-case1 | small-case1 |"), std::string::npos) << md;
   EXPECT_EQ(md.find("| sbb-case1 | sbb-case2 |"), std::string::npos) << md;
   EXPECT_EQ(file("ac/acrobot-generalisation.png").substr(1, 3), "PNG");
+}
+
+// A double-pole experiment reports its own champions: runs solved, evaluations to solve
+// (as each run's summary.json has them) and generalisation starts, never the acrobot's.
+TEST_F(ExperimentCli, ADoublePoleReportHasTheEvaluationsToSolve) {
+  write("dp.toml",
+        "[train]\ntask = \"doublepole\"\nalgorithm = \"neat\"\ngenerations = 60\n"
+        "[neat]\np_toggle_enable = 0.0\np_reenable = 0.0\np_recur_only = 0.0\n");
+  write("dp-spec.toml",
+        "[experiment]\nname = \"tiny-doublepole\"\nruns = 2\n"
+        "[[config]]\nname = \"bang\"\nfile = \"dp.toml\"\n"
+        "[[config]]\nname = \"level\"\nfile = \"dp.toml\"\n"
+        "set = [\"neat.outputs=\\\"level\\\"\", \"doublepole.force_levels=101\"]\n");
+  ASSERT_EQ(run("experiment dp-spec.toml --out dp --quiet --threads 2").code, 0);
+  const Result r = run("report dp");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string md = file("dp/report.md");
+  for (const char* part : {"| bang | 2 | 2 |", "| level | 2 | 2 |", "evaluations to solve",
+                           "generalisation starts balanced (of 625)", "33 184", "| bang | level |"})
+    EXPECT_NE(md.find(part), std::string::npos) << part << "\n" << md;
+  for (const char* part : {"from hanging", "acrobot-generalisation.png"})
+    EXPECT_EQ(md.find(part), std::string::npos) << part;
+  double sum = 0;
+  for (const char* run : {"bang-run01", "bang-run02"})
+    sum += read_json_file(dir_ / "dp/runs" / run / "summary.json")["evaluations_to_solve"]
+               .get<double>();
+  char mean[32];
+  std::snprintf(mean, sizeof mean, "; %.2f ± ", sum / 2);
+  EXPECT_NE(md.find(mean), std::string::npos) << mean << "\n" << md;
 }
 
 }  // namespace

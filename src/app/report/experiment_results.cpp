@@ -52,6 +52,11 @@ void read_summary(const Json& s, const fs::path& file, RunResult& run) {
     if (r.contains("final") && r.contains("other_fields"))
       for (const Json& f : r.at("other_fields"))
         run.other_fields[f.at("field_m").get<double>()] = f.at("mean").get<double>();
+    if (r.contains("final") && r.contains("balanced_decisions")) {
+      if (r.contains("evaluations_to_solve"))
+        run.evaluations_to_solve = r.at("evaluations_to_solve").get<double>();
+      run.generalisation_starts = r.at("generalisation_solved").get<int>();
+    }
     if (r.contains("final") && r.contains("hanging_decisions")) {
       if (r.at("hanging_solved").get<bool>())
         run.hanging_time_s = static_cast<double>(r.at("hanging_decisions").get<long>()) *

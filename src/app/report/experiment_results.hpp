@@ -27,10 +27,12 @@ struct RunResult {
   int generations_per_phase = 0;
   double trained_field = 0;  // keepaway: the side of the field it trained on (m)
   std::vector<CurvePoint> curve;
-  std::vector<ChampionTest> champions;    // keepaway reporting points, in order
-  std::map<double, double> other_fields;  // keepaway final champion: field (m) -> mean s
-  std::optional<double> hanging_time_s;   // acrobot: reached from hanging (else empty)
-  double generalisation_solved = 0;       // acrobot: share of the 100 starts
+  std::vector<ChampionTest> champions;         // keepaway reporting points, in order
+  std::map<double, double> other_fields;       // keepaway final champion: field (m) -> mean s
+  std::optional<double> hanging_time_s;        // acrobot: reached from hanging (else empty)
+  double generalisation_solved = 0;            // acrobot: share of the 100 starts
+  std::optional<double> evaluations_to_solve;  // double pole: when solved (else empty)
+  int generalisation_starts = 0;               // double pole: of the 625 the champion balances
   double sim_hours = 0, wall_s = 0;
 };
 
@@ -40,7 +42,7 @@ struct BaselineResult {
 
 struct ExperimentResults {
   std::filesystem::path dir;
-  std::string name, description, task;  // task: keepaway, acrobot or mixed
+  std::string name, description, task;  // task: keepaway, acrobot, doublepole or mixed
   std::string spec_file, commit;        // as given to `testbed experiment`; its build
   double scale = 1;
   int runs_per_config = 0;

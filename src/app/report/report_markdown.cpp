@@ -195,6 +195,35 @@ std::string acrobot_tables(const ExperimentResults& e,
   return s;
 }
 
+std::string doublepole_tables(const ExperimentResults& e,
+                              std::vector<std::pair<std::string, Measure>>& measures) {
+  const Measure evaluations = [](const RunResult& r) { return r.evaluations_to_solve; };
+  const Measure general = [](const RunResult& r) -> std::optional<double> {
+    return r.generalisation_starts;
+  };
+  measures.push_back({"evaluations to solve", evaluations});
+  measures.push_back({"generalisation starts balanced (of 625)", general});
+  std::string s =
+      "## Champions (docs/doublepole.md)\n\n"
+      "Each cell: median [quartiles]; mean ± standard error over runs (evaluations: over the "
+      "solved runs).\n\n"
+      "| configuration | finished runs | solved | evaluations to solve | generalisation starts "
+      "balanced (of 625) |\n|---|---|---|---|---|\n";
+  for (const std::string& c : e.configs) {
+    const auto runs = e.finished_runs(c);
+    std::size_t solved = 0;
+    for (const RunResult* r : runs) solved += r->evaluations_to_solve.has_value();
+    s += table_row({c, std::to_string(runs.size()), std::to_string(solved),
+                    describe(sample(e, c, evaluations)), describe(sample(e, c, general))});
+  }
+  s += "\n### Published figures\n\n"
+       "Stanley & Miikkulainen 2002 (Evolutionary Computation 10(2)), as recalled in issue 17 "
+       "(not checked against the paper): NEAT solves double-pole balancing with velocities in "
+       "3 600 evaluations on average, with no failures, and without velocities in 33 184, its "
+       "champions balancing 286 of the 625 generalisation starts.\n\n";
+  return s;
+}
+
 // Comparisons within one update case (configurations named *-case1 / *-case2).
 bool same_case(const std::string& a, const std::string& b) {
   const auto tail = [](const std::string& n) {
@@ -235,13 +264,18 @@ std::string report_markdown(const ExperimentResults& e, const std::vector<Plot>&
          std::to_string(e.finished_runs(c).size()) + " |\n";
   s += "\n";
   std::vector<std::pair<std::string, Measure>> measures;
-  if (e.task == "keepaway")
-    s += keepaway_tables(e, measures);
-  else
-    s += acrobot_tables(e, measures);
   using PairFilter = std::function<bool(const std::string&, const std::string&)>;
   const PairFilter any_pair = [](const std::string&, const std::string&) { return true; };
-  s += comparisons_section(e, measures, e.task == "keepaway" ? any_pair : PairFilter(same_case));
+  PairFilter pairs = any_pair;
+  if (e.task == "keepaway") {
+    s += keepaway_tables(e, measures);
+  } else if (e.task == "doublepole") {
+    s += doublepole_tables(e, measures);
+  } else {
+    s += acrobot_tables(e, measures);
+    pairs = same_case;
+  }
+  s += comparisons_section(e, measures, pairs);
   s += "## Plots\n\n";
   for (const Plot& p : plots) s += "![" + p.file + "](" + p.file + ")\n\n" + p.caption + "\n\n";
   s += "Data behind the plots: `plots/*.tsv`; redraw with `gnuplot plots/report.gp` (from "

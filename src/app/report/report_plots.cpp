@@ -261,7 +261,7 @@ std::vector<Plot> write_plots(const ExperimentResults& e) {
   if (e.task == "keepaway") {
     champion_boxes(e, gp, plots);
     field_chart(e, gp, plots);
-  } else {
+  } else if (e.task != "doublepole") {  // the double pole's champions are the tables' alone
     acrobot_boxes(e, gp, plots);
   }
   gp.finish();
