@@ -15,6 +15,7 @@ add_custom_command(
 
 add_library(testbed_render
   acrobot_scene.cpp
+  doublepole_scene.cpp
   bitmap_font.cpp
   image.cpp
   keepaway_scene.cpp

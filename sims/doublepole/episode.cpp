@@ -49,6 +49,20 @@ void DoublePoleEpisode::reset(const State& start) {
   failed_ = false;
   jiggle_.fill(0.0);
   observe();
+  if (recording_ != nullptr) {
+    DoublePoleTrajectory& t = *recording_;
+    t.engine = std::string(engine_name(params_.engine));
+    t.velocities = params_.velocities;
+    t.pole1_half = params_.model.pole1_half;
+    t.pole2_half = params_.model.pole2_half;
+    t.track_limit_m = params_.track_limit_m;
+    t.failure_angle = params_.failure_angle;
+    t.force_n = params_.force_n;
+    t.decision_interval_s = params_.decision_interval_s();
+    t.frames.clear();
+    t.balanced = false;
+    t.decisions = 0;
+  }
 }
 
 void DoublePoleEpisode::step(int action) {
@@ -58,6 +72,7 @@ void DoublePoleEpisode::step(int action) {
                             std::to_string(action));
   if (done()) throw std::logic_error("double-pole episode stepped after it ended");
   const double force = params_.force_of_action(action);
+  record_frame(force);
   for (int i = 0; i < params_.steps_per_decision; ++i) engine_->step(force, params_.step_s);
   state_ = engine_->state();
   jiggle_[static_cast<std::size_t>(decisions_) % jiggle_.size()] =
@@ -66,6 +81,15 @@ void DoublePoleEpisode::step(int action) {
   failed_ = outside();
   if (!failed_) ++balanced_;
   observe();
+  if (done()) record_frame(0.0);
+}
+
+void DoublePoleEpisode::record_frame(double force) {
+  if (recording_ == nullptr) return;
+  recording_->frames.push_back(
+      {decisions_ * params_.decision_interval_s(), state_.x, state_.theta1, state_.theta2, force});
+  recording_->balanced = !failed_;
+  recording_->decisions = decisions_;
 }
 
 bool DoublePoleEpisode::outside() const {

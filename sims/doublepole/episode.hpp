@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "sims/doublepole/engine.hpp"
+#include "sims/doublepole/trajectory.hpp"
 #include "sims/task.hpp"
 
 namespace testbed::doublepole {
@@ -57,10 +58,13 @@ class DoublePoleEpisode final : public Episode {
   bool failed() const { return failed_; }
   // Gruau's damping fitness of the episode so far (the DPNV reward).
   double damping_fitness() const;
+  // Records frames into `t` from the next reset on (nullptr stops recording).
+  void record_to(DoublePoleTrajectory* t) { recording_ = t; }
 
  private:
   void observe();
   bool outside() const;
+  void record_frame(double force);
 
   Params params_;
   std::unique_ptr<Engine> engine_;
@@ -69,6 +73,7 @@ class DoublePoleEpisode final : public Episode {
   int decisions_ = 0, balanced_ = 0;
   bool failed_ = false;
   std::array<double, 100> jiggle_{};  // |x| + |dx| + |theta1| + |dtheta1| of the last 100
+  DoublePoleTrajectory* recording_ = nullptr;
 };
 
 class DoublePoleTask final : public Task {

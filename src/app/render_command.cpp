@@ -23,11 +23,13 @@
 #include "evolve/policy_file.hpp"
 #include "evolve/rollout.hpp"
 #include "render/acrobot_scene.hpp"
+#include "render/doublepole_scene.hpp"
 #include "render/keepaway_scene.hpp"
 #include "render/render.hpp"
 #include "sims/acrobot/baselines.hpp"
 #include "sims/acrobot/episode.hpp"
 #include "sims/acrobot/start_states.hpp"
+#include "sims/doublepole/episode.hpp"
 #include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/episode.hpp"
 #include "sims/task_registry.hpp"
@@ -78,6 +80,30 @@ Scenes acrobot_scenes(const acrobot::Params& params, const std::string& label,
   return scenes;
 }
 
+// Episode 0 from the benchmark's start, episode i > 0 from the (i-1)-th generalisation
+// start (as `testbed eval` tests them).
+Scenes doublepole_scenes(const doublepole::Params& params, const std::string& label,
+                         const EpisodePolicyFactory& make_policy, long episodes,
+                         const render::RenderSettings& s) {
+  const std::vector<std::vector<double>> starts = doublepole::generalisation_starts();
+  if (episodes > static_cast<long>(starts.size()) + 1)
+    throw UsageError("--episodes: the double pole has " + std::to_string(starts.size() + 1) +
+                     " start states to render (the benchmark's, then the generalisation starts)");
+  Scenes scenes;
+  for (long i = 0; i < episodes; ++i) {
+    const auto index = static_cast<std::size_t>(i);
+    doublepole::DoublePoleEpisode episode(params);
+    doublepole::DoublePoleTrajectory t;
+    episode.record_to(&t);
+    const std::unique_ptr<Policy> policy = make_policy(index);
+    rollout(episode, *policy, i == 0 ? std::span<const double>{} : starts[index - 1], Rng(0));
+    t.policy = label;
+    scenes.push_back(std::make_unique<render::DoublePoleScene>(
+        std::move(t), static_cast<int>(i) + 1, s.width, s.height));
+  }
+  return scenes;
+}
+
 Scenes trajectory_scenes(const std::string& path, const render::RenderSettings& s) {
   const Json doc = read_json_file(path);
   const Json& task = json_field(doc, "task", path);
@@ -104,7 +130,7 @@ int render_command(std::span<const std::string> args) {
       "the ffmpeg program. By default one frame per recorded cycle (keepaway, 10 fps) or\n"
       "decision (acrobot, 5 or 20 fps by case), played at real time.\n\n"
       "  testbed render POLICY.json|hand-coded|always-hold|random|pump|zero --task "
-      "keepaway|acrobot\n"
+      "keepaway|acrobot|doublepole\n"
       "                [--episodes N] [--seed S] [task flags] --out DIR [--video FILE.mp4]\n"
       "                [--size WxH] [--fps F] [--speed X]\n"
       "  testbed render --trajectory FILE --out DIR [...]");
@@ -115,7 +141,7 @@ int render_command(std::span<const std::string> args) {
     if (play_flag.empty()) play_flag = flag;
   };
   parser.positional("POLICY", "policy file (testbed train) or baseline name", &policy_name, false);
-  parser.option("--task", "keepaway|acrobot",
+  parser.option("--task", "keepaway|acrobot|doublepole",
                 "task (default: the policy file's, acrobot for pump|zero, else keepaway)",
                 [&](const std::string& v) {
                   task_name = v;
@@ -197,11 +223,16 @@ int render_command(std::span<const std::string> args) {
     }
     if (find_task(task_name) == nullptr)
       throw UsageError("--task: unknown task '" + task_name + "' (allowed: " + task_names() + ")");
-    const Config config =
-        file ? task.build(training_task_keys(*file, policy_name, task_name)) : task.build();
-    if (task_name != "keepaway" && task_name != "acrobot")
-      throw UsageError("testbed render: no scene for task '" + task_name +
-                       "' yet (scenes: keepaway, acrobot); testbed eval plays its policies");
+    auto keys = file ? training_task_keys(*file, policy_name, task_name)
+                     : std::vector<std::pair<std::string, std::string>>{};
+    // A balancing double pole would record 100 000 decisions: 30 s by default (--set
+    // doublepole.max_decisions=N for more).
+    if (task_name == "doublepole") {
+      std::erase_if(keys,
+                    [](const auto& k) { return k.first.starts_with("doublepole.max_decisions="); });
+      keys.emplace_back("doublepole.max_decisions=1500", "testbed render (30 s by default)");
+    }
+    const Config config = task.build(keys);
     ConfigReader reader(config);
     if (task_name == "keepaway") {
       const keepaway::Params params = keepaway::read_params(reader);
@@ -216,6 +247,18 @@ int render_command(std::span<const std::string> args) {
         make = keepaway_baseline_factory(b, params, seed);
       }
       scenes = keepaway_scenes(params, policy_name, make, episodes, seed, settings);
+    } else if (task_name == "doublepole") {
+      const doublepole::Params params = doublepole::read_params(reader);
+      reader.finish();
+      if (!file)
+        throw UsageError(
+            "testbed render --task doublepole: POLICY must be a policy file (the "
+            "double pole has no baseline policies)");
+      check_policy_fits(*file, policy_name, "doublepole", params.velocities ? 6 : 3,
+                        params.force_levels);
+      scenes = doublepole_scenes(
+          params, policy_name, [&](std::size_t) { return file->make_policy(); }, episodes,
+          settings);
     } else {
       const acrobot::Params params = acrobot::read_params(reader);
       reader.finish();

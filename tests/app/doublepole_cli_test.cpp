@@ -1,7 +1,8 @@
 // Double-pole balancing end to end: NEAT solves the velocity variant and the run stops
 // there, with the evaluations it took in the result line and summary.json; the champion
 // replays to the same figures with `testbed eval`; SBB trains on it through the same
-// registry; Sarsa is refused; the cross-validation suite passes.
+// registry; Sarsa is refused; the cross-validation suite passes (rendering:
+// render_cli_test.cpp).
 #include "app/cli_fixture.hpp"
 #include "core/json_file.hpp"
 
@@ -85,8 +86,7 @@ TEST_F(Cli, SbbTrainsOnTheDoublePoleAndSarsaIsRefused) {
   EXPECT_NE(r.out.find("result: final champion balances "), std::string::npos) << r.out;
   EXPECT_TRUE(read_json_file(dir_ / "sbb/summary.json").contains("evaluations_to_solve"));
   write("sarsa.toml", "[train]\ntask = \"doublepole\"\nalgorithm = \"sarsa\"\n");
-  expect_bad_input({{"train sarsa.toml --out s", "does not train on train.task = \"doublepole\""},
-                    {"render sbb/champion.json --out o", "no scene for task 'doublepole'"}});
+  expect_bad_input({{"train sarsa.toml --out s", "does not train on train.task = \"doublepole\""}});
 }
 
 TEST_F(Cli, DoublePoleCrossvalPasses) {

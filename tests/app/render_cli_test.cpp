@@ -45,6 +45,27 @@ TEST_F(RenderCli, RendersARecordedTrajectoryFrameByFrame) {
   EXPECT_NE(again.err.find("already holds rendered frames"), std::string::npos) << again.err;
 }
 
+// A double-pole champion: 30 s recorded by default (a balancer would last 100 000
+// decisions), one frame per decision (50 fps), the cap raised or lowered with --set.
+TEST_F(RenderCli, RendersADoublePoleChampion) {
+  write("dpv.toml",
+        "[train]\ntask = \"doublepole\"\nalgorithm = \"neat\"\nseed = 2\ngenerations = 60\n"
+        "[neat]\np_toggle_enable = 0.0\np_reenable = 0.0\np_recur_only = 0.0\n");
+  ASSERT_EQ(run("train dpv.toml --out dpv --quiet").code, 0);
+  ASSERT_EQ(read_json_file(dir_ / "dpv/champion.json")["task"], "doublepole");
+  const Result r = run("render dpv/champion.json --out frames --size 96x54 --speed 6");
+  ASSERT_EQ(r.code, 0) << r.err;
+  // 1 500 decisions at 50 per second, six times real time, 50 x 6 capped at 60 fps: one
+  // frame every 5 decisions, and the last.
+  EXPECT_EQ(count_frames(dir_ / "frames"), 1500u / 5 + 1);
+  const Result shorter =
+      run("render dpv/champion.json --out short --size 96x54 --set doublepole.max_decisions=20");
+  ASSERT_EQ(shorter.code, 0) << shorter.err;
+  EXPECT_EQ(count_frames(dir_ / "short"), 21u);
+  expect_bad_input({{"render dpv/champion.json --out e --episodes 627", "626 start states"},
+                    {"render hand-coded --task doublepole --out b", "must be a policy file"}});
+}
+
 TEST_F(RenderCli, SpeedAndFpsResampleTheRecording) {
   ASSERT_EQ(run("render pump --out normal --size 160x120").code, 0);
   ASSERT_EQ(run("render pump --out fast --size 160x120 --speed 2").code, 0);
