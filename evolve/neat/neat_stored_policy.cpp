@@ -2,17 +2,12 @@
 
 #include <cstdio>
 
+#include "core/format.hpp"
 #include "evolve/neat/genome_json.hpp"
 
 namespace testbed::neat {
 
 namespace {
-
-std::string format(const char* f, auto... args) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, f, args...);
-  return buf;
-}
 
 // After each decision: the output activations and the action they gave.
 class TracedNetwork final : public Policy {
@@ -58,9 +53,10 @@ class StoredNeat final : public StoredPolicy {
       recurrent += l.enabled && l.recurrent;
     }
     for (const NodeGene& n : genome_->nodes) hidden += n.kind == NodeKind::hidden;
-    return format("  genome %llu: %zu nodes (%ld hidden), %zu links (%ld enabled, %ld recurrent)\n",
-                  static_cast<unsigned long long>(genome_->id), genome_->nodes.size(), hidden,
-                  genome_->links.size(), enabled, recurrent);
+    return formatted(
+        "  genome %llu: %zu nodes (%ld hidden), %zu links (%ld enabled, %ld recurrent)\n",
+        static_cast<unsigned long long>(genome_->id), genome_->nodes.size(), hidden,
+        genome_->links.size(), enabled, recurrent);
   }
 
   // Sensors on the left, outputs on the right; disabled links dashed, recurrent ones red.
@@ -73,11 +69,11 @@ class StoredNeat final : public StoredPolicy {
                          : n.kind == NodeKind::bias   ? "bias"
                          : n.kind == NodeKind::output ? "out"
                                                       : "";
-      s += format("  n%d [shape=%s, label=\"%s %d\"];\n", n.id, shape, what, n.id);
+      s += formatted("  n%d [shape=%s, label=\"%s %d\"];\n", n.id, shape, what, n.id);
     }
     for (const LinkGene& l : genome_->links)
-      s += format("  n%d -> n%d [label=\"%.3g\"%s%s];\n", l.in, l.out, l.weight,
-                  l.enabled ? "" : ", style=dashed", l.recurrent ? ", color=red" : "");
+      s += formatted("  n%d -> n%d [label=\"%.3g\"%s%s];\n", l.in, l.out, l.weight,
+                     l.enabled ? "" : ", style=dashed", l.recurrent ? ", color=red" : "");
     return s + "}\n";
   }
 

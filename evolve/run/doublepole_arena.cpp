@@ -8,13 +8,8 @@
 
 namespace testbed::run {
 
-namespace {
-
 using doublepole::kGeneralisationNeeded;
-using doublepole::kGeneralisationSteps;
 using doublepole::kLongTest;
-
-}  // namespace
 
 DoublePoleArena::DoublePoleArena(const doublepole::Params& params) : task_(params) {}
 
@@ -28,6 +23,7 @@ int DoublePoleArena::generalisation_test(const Contestants& who, std::size_t c) 
 
 Evaluation DoublePoleArena::evaluate(const Contestants& who, int, int, GamePool& pool) {
   std::vector<GameJob> jobs;
+  // One game each from the standard start; the task draws nothing at random (stream 0).
   for (std::size_t c = 0; c < who.size(); ++c) jobs.push_back(GameJob{c, {}, 0});
   const std::vector<GameResult> results = pool.play(who, jobs);
   Evaluation e;

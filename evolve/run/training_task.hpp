@@ -52,11 +52,8 @@ struct TrainingTask {
                          const std::string& why) = nullptr;
 };
 
-// Every registered task, in the order `testbed tasks` lists them.
+// Every task training knows, in registration order (the first is train.task's default).
 const std::vector<const TrainingTask*>& training_tasks();
-// The task called `name`; ConfigError naming train.task and the registered names if none.
-const TrainingTask& training_task(std::string_view name);
-std::vector<std::string> training_task_names();
 // Reads train.task (default: the first registered task) and returns its task.
 const TrainingTask& read_task(ConfigReader& c);
 

@@ -2,15 +2,11 @@
 
 #include <cstdio>
 
+#include "core/format.hpp"
+
 namespace testbed::sbb {
 
 namespace {
-
-std::string format(const char* f, auto... args) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, f, args...);
-  return buf;
-}
 
 class StoredSbb final : public StoredPolicy {
  public:
@@ -35,17 +31,17 @@ class StoredSbb final : public StoredPolicy {
   }
 
   std::string describe() const override {
-    std::string s = format("  root host %llu at level %d\n",
-                           static_cast<unsigned long long>(model_->root()), model_->level());
+    std::string s = formatted("  root host %llu at level %d\n",
+                              static_cast<unsigned long long>(model_->root()), model_->level());
     for (const Population& p : model_->levels()) {
       long instructions = 0, effective = 0;
       for (const auto& [id, symbiont] : p.symbionts) {
         instructions += static_cast<long>(symbiont.program.code().size());
         effective += symbiont.program.effective_size();
       }
-      s += format("  level %d: %zu host%s, %zu symbionts, %ld instructions (%ld effective)\n",
-                  p.level, p.hosts.size(), p.hosts.size() == 1 ? "" : "s", p.symbionts.size(),
-                  instructions, effective);
+      s += formatted("  level %d: %zu host%s, %zu symbionts, %ld instructions (%ld effective)\n",
+                     p.level, p.hosts.size(), p.hosts.size() == 1 ? "" : "s", p.symbionts.size(),
+                     instructions, effective);
     }
     return s;
   }
@@ -57,25 +53,26 @@ class StoredSbb final : public StoredPolicy {
     const auto& levels = model_->levels();
     for (const Population& p : levels) {
       for (const Host& h : p.hosts) {
-        s += format("  h%llu [shape=box, label=\"host %llu\\nlevel %d\"];\n",
-                    static_cast<unsigned long long>(h.id), static_cast<unsigned long long>(h.id),
-                    p.level);
+        s += formatted("  h%llu [shape=box, label=\"host %llu\\nlevel %d\"];\n",
+                       static_cast<unsigned long long>(h.id), static_cast<unsigned long long>(h.id),
+                       p.level);
         for (Id m : h.members)
-          s += format("  h%llu -> s%llu;\n", static_cast<unsigned long long>(h.id),
-                      static_cast<unsigned long long>(m));
+          s += formatted("  h%llu -> s%llu;\n", static_cast<unsigned long long>(h.id),
+                         static_cast<unsigned long long>(m));
       }
       for (const auto& [id, symbiont] : p.symbionts) {
         const auto sid = static_cast<unsigned long long>(id);
         if (p.level == 0) {
-          s += format("  s%llu [label=\"symbiont %llu\\naction %d\\n%d/%zu effective\"];\n", sid,
-                      sid, symbiont.action, symbiont.program.effective_size(),
-                      symbiont.program.code().size());
+          s += formatted("  s%llu [label=\"symbiont %llu\\naction %d\\n%d/%zu effective\"];\n", sid,
+                         sid, symbiont.action, symbiont.program.effective_size(),
+                         symbiont.program.code().size());
         } else {
           const Host& library = levels[static_cast<std::size_t>(p.level - 1)]
                                     .hosts[static_cast<std::size_t>(symbiont.action)];
-          s += format("  s%llu [label=\"symbiont %llu\\n%d/%zu effective\"];\n  s%llu -> h%llu;\n",
-                      sid, sid, symbiont.program.effective_size(), symbiont.program.code().size(),
-                      sid, static_cast<unsigned long long>(library.id));
+          s += formatted(
+              "  s%llu [label=\"symbiont %llu\\n%d/%zu effective\"];\n  s%llu -> h%llu;\n", sid,
+              sid, symbiont.program.effective_size(), symbiont.program.code().size(), sid,
+              static_cast<unsigned long long>(library.id));
         }
       }
     }

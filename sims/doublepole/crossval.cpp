@@ -36,11 +36,6 @@ State rk4_run(const Model& m, State s, double h, double seconds) {
   return s;
 }
 
-bool outside(const Params& p, const State& s) {
-  return std::abs(s.x) > p.track_limit_m || std::abs(s.theta1) > p.failure_angle ||
-         std::abs(s.theta2) > p.failure_angle;
-}
-
 double angle_error(const State& a, const State& b) {
   return std::max({std::abs(a.theta1 - b.theta1), std::abs(a.theta2 - b.theta2)});
 }
@@ -102,7 +97,7 @@ int decisions_to_fall(EngineKind kind) {
   e->set(s);
   for (int d = 1; d <= 100000; ++d) {
     for (int i = 0; i < p.steps_per_decision; ++i) e->step(0.0, p.step_s);
-    if (outside(p, e->state())) return d;
+    if (p.outside(e->state())) return d;
   }
   return 100000;
 }
@@ -151,7 +146,7 @@ double pointwise_divergence(const std::vector<State>& from, int ode_substeps, do
       ode->step(push(i), p.step_s);
       // Within the task's bounds only: past 36 degrees an episode has ended, and a pole
       // swinging freely is chaotic (any difference grows without bound).
-      if (outside(p, rk4->state()) || outside(p, ode->state())) break;
+      if (p.outside(rk4->state()) || p.outside(ode->state())) break;
       worst = std::max(worst, angle_error(rk4->state(), ode->state()));
     }
   }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/math.hpp"
+
 namespace testbed::doublepole {
 
 namespace {
@@ -20,8 +22,6 @@ Pole pole(const Model& m, double mass, double half, double theta, double dtheta)
 double pole_acceleration(const Model& m, double half, double theta, const Pole& p, double ddx) {
   return -0.75 * (ddx * std::cos(theta) - m.g * std::sin(theta) + p.damping) / half;
 }
-
-double sign(double v) { return v > 0.0 ? 1.0 : v < 0.0 ? -1.0 : 0.0; }
 
 State add(const State& s, const State& d, double h) {
   return {s.x + h * d.x,           s.dx + h * d.dx,

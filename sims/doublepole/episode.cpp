@@ -78,7 +78,7 @@ void DoublePoleEpisode::step(int action) {
   jiggle_[static_cast<std::size_t>(decisions_) % jiggle_.size()] =
       std::abs(state_.x) + std::abs(state_.dx) + std::abs(state_.theta1) + std::abs(state_.dtheta1);
   ++decisions_;
-  failed_ = outside();
+  failed_ = params_.outside(state_);
   if (!failed_) ++balanced_;
   observe();
   if (done()) record_frame(0.0);
@@ -90,12 +90,6 @@ void DoublePoleEpisode::record_frame(double force) {
       {decisions_ * params_.decision_interval_s(), state_.x, state_.theta1, state_.theta2, force});
   recording_->balanced = !failed_;
   recording_->decisions = decisions_;
-}
-
-bool DoublePoleEpisode::outside() const {
-  return std::abs(state_.x) > params_.track_limit_m ||
-         std::abs(state_.theta1) > params_.failure_angle ||
-         std::abs(state_.theta2) > params_.failure_angle;
 }
 
 double DoublePoleEpisode::damping_fitness() const {

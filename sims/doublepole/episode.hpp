@@ -63,7 +63,6 @@ class DoublePoleEpisode final : public Episode {
 
  private:
   void observe();
-  bool outside() const;
   void record_frame(double force);
 
   Params params_;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/math.hpp"
+
 namespace testbed::doublepole {
 
 namespace {
@@ -24,8 +26,6 @@ void place_pole(dBodyID body, double half, const State& cart, double theta, doub
                     -half * dtheta * std::sin(theta));
   dBodySetAngularVel(body, 0, dtheta, 0);
 }
-
-double sign(double v) { return v > 0.0 ? 1.0 : v < 0.0 ? -1.0 : 0.0; }
 
 }  // namespace
 

@@ -3,7 +3,10 @@
 // two poles hinged on it, Wieland's (1991) equations with the constants of the NEAT
 // paper's benchmark (Stanley & Miikkulainen 2002, EC 10(2); the physics of Gomez's code,
 // which NEAT 1.2.1 ships: 0.01 s Runge-Kutta steps, two per decision).
+#include <cmath>
 #include <string_view>
+
+#include "sims/doublepole/state.hpp"
 
 namespace testbed {
 class ConfigReader;
@@ -45,6 +48,11 @@ struct Params {
   double start_angle = 0.07;        // the long pole's start tilt, rad (4 degrees)
 
   double decision_interval_s() const { return step_s * steps_per_decision; }
+  // Past the track's end or either pole past the failure angle: the episode has failed.
+  bool outside(const State& s) const {
+    return std::abs(s.x) > track_limit_m || std::abs(s.theta1) > failure_angle ||
+           std::abs(s.theta2) > failure_angle;
+  }
   double force_of_action(int a) const {
     return force_levels == 1 ? 0.0 : -force_n + 2.0 * force_n * a / (force_levels - 1);
   }

@@ -15,4 +15,7 @@ inline double wrap_angle(double a) {
   return r;
 }
 
+// -1, 0 or +1: the sign of v (0 at 0, as sgn in friction laws).
+inline double sign(double v) { return v > 0.0 ? 1.0 : v < 0.0 ? -1.0 : 0.0; }
+
 }  // namespace testbed

@@ -4,26 +4,14 @@
 // registry; Sarsa is refused; the cross-validation suite passes (rendering:
 // render_cli_test.cpp).
 #include "app/cli_fixture.hpp"
+#include "app/tiny_configs.hpp"
 #include "core/json_file.hpp"
 
 namespace testbed {
 namespace {
 
-// NEAT with velocities, the benchmark's 150 genomes: seed 2 solves in generation 8
-// (about half a second); at most 60 generations otherwise.
-const char* kNeatVelocity = R"([train]
-task = "doublepole"
-algorithm = "neat"
-seed = 2
-generations = 60
-[neat]
-p_toggle_enable = 0.0
-p_reenable = 0.0
-p_recur_only = 0.0
-)";
-
 TEST_F(Cli, NeatSolvesTheDoublePoleWithVelocitiesAndStopsThere) {
-  write("dpv.toml", kNeatVelocity);
+  write("dpv.toml", kTinyDoublePole);
   const Result r = run("train dpv.toml --out dpv --threads 2");
   ASSERT_EQ(r.code, 0) << r.err;
   const Json summary = read_json_file(dir_ / "dpv/summary.json");
@@ -58,7 +46,7 @@ TEST_F(Cli, NeatSolvesTheDoublePoleWithVelocitiesAndStopsThere) {
 // policy file says so, and eval replays it (seed 17 solves in generation 20).
 TEST_F(Cli, NeatWithOneLevelOutputSolvesAndReplays) {
   write("level.toml",
-        std::string(kNeatVelocity) + "outputs = \"level\"\n[doublepole]\nforce_levels = 101\n");
+        std::string(kTinyDoublePole) + "outputs = \"level\"\n[doublepole]\nforce_levels = 101\n");
   const Result r = run("train level.toml --out level --set train.seed=17 --quiet");
   ASSERT_EQ(r.code, 0) << r.err;
   const Json policy = read_json_file(dir_ / "level/champion.json");

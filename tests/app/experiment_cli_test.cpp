@@ -176,9 +176,7 @@ TEST_F(ExperimentCli, AnAcrobotReportHasTheDistributionsAndTheComparisonsWithinA
 // A double-pole experiment reports its own champions: runs solved, evaluations to solve
 // (as each run's summary.json has them) and generalisation starts, never the acrobot's.
 TEST_F(ExperimentCli, ADoublePoleReportHasTheEvaluationsToSolve) {
-  write("dp.toml",
-        "[train]\ntask = \"doublepole\"\nalgorithm = \"neat\"\ngenerations = 60\n"
-        "[neat]\np_toggle_enable = 0.0\np_reenable = 0.0\np_recur_only = 0.0\n");
+  write("dp.toml", kTinyDoublePole);  // each run's seed is the experiment's
   write("dp-spec.toml",
         "[experiment]\nname = \"tiny-doublepole\"\nruns = 2\n"
         "[[config]]\nname = \"bang\"\nfile = \"dp.toml\"\n"

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "app/cli_fixture.hpp"
+#include "app/tiny_configs.hpp"
 #include "core/json_file.hpp"
 #include "render/image.hpp"
 #include "sims/keepaway/trajectory.hpp"
@@ -48,9 +49,7 @@ TEST_F(RenderCli, RendersARecordedTrajectoryFrameByFrame) {
 // A double-pole champion: 30 s recorded by default (a balancer would last 100 000
 // decisions), one frame per decision (50 fps), the cap raised or lowered with --set.
 TEST_F(RenderCli, RendersADoublePoleChampion) {
-  write("dpv.toml",
-        "[train]\ntask = \"doublepole\"\nalgorithm = \"neat\"\nseed = 2\ngenerations = 60\n"
-        "[neat]\np_toggle_enable = 0.0\np_reenable = 0.0\np_recur_only = 0.0\n");
+  write("dpv.toml", kTinyDoublePole);
   ASSERT_EQ(run("train dpv.toml --out dpv --quiet").code, 0);
   ASSERT_EQ(read_json_file(dir_ / "dpv/champion.json")["task"], "doublepole");
   const Result r = run("render dpv/champion.json --out frames --size 96x54 --speed 6");

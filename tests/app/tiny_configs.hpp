@@ -39,4 +39,18 @@ engine = "rk4"
 max_decisions = 300
 )";
 
+// NEAT on the double pole with velocities, the benchmark's 150 genomes (argmax of two
+// outputs, bang-bang pushes): seed 2 solves in generation 8
+// (about half a second); at most 60 generations otherwise.
+inline const char* kTinyDoublePole = R"([train]
+task = "doublepole"
+algorithm = "neat"
+seed = 2
+generations = 60
+[neat]
+p_toggle_enable = 0.0
+p_reenable = 0.0
+p_recur_only = 0.0
+)";
+
 }  // namespace testbed
