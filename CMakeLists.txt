@@ -42,8 +42,8 @@ if(TESTBED_MPI)
 endif()
 
 include(cmake/version_info.cmake)
+include(cmake/include_root.cmake)
 
-add_subdirectory(src/core)
 add_subdirectory(sims)
 add_subdirectory(evolve)
 add_subdirectory(render)

@@ -50,7 +50,7 @@ add_library(testbed_evolve
   run/train_config.cpp
   run/trainer.cpp
   run/training_tasks.cpp)
-target_include_directories(testbed_evolve PUBLIC ${PROJECT_SOURCE_DIR})
+testbed_include_root(testbed_evolve evolve ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(testbed_evolve PUBLIC testbed_sims PRIVATE tomlplusplus::tomlplusplus)
 
 if(MPI_CXX_FOUND)

@@ -1,8 +1,8 @@
 #include "evolve/policy_file.hpp"
 
 #include "core/error.hpp"
-#include "sims/task_ids.hpp"
 #include "sims/task_registry.hpp"
+#include "trajectory/task_ids.hpp"
 
 namespace testbed {
 

@@ -14,11 +14,11 @@ add_custom_command(
   COMMENT "Embedding the bitmap font")
 
 add_library(testbed_render
-  acrobot_scene.cpp
-  doublepole_scene.cpp
+  scenes/acrobot.cpp
+  scenes/doublepole.cpp
   bitmap_font.cpp
   image.cpp
-  keepaway_scene.cpp
+  scenes/keepaway.cpp
   mp4_check.cpp
   osmesa_context.cpp
   painter.cpp
@@ -27,5 +27,5 @@ add_library(testbed_render
   timeline.cpp
   video_writer.cpp
   ${font_source})
-target_include_directories(testbed_render PUBLIC ${PROJECT_SOURCE_DIR})
+testbed_include_root(testbed_render render ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(testbed_render PUBLIC testbed_trajectory PRIVATE PkgConfig::OSMESA PNG::PNG)

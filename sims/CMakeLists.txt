@@ -1,10 +1,9 @@
-# Trajectory types: plain data plus their file format, no physics engine. render/ links
-# only this target.
-add_library(testbed_trajectory
-  acrobot/trajectory.cpp
-  keepaway/trajectory.cpp)
-target_include_directories(testbed_trajectory PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(testbed_trajectory PUBLIC testbed_core)
+# The foundation, below everything else: core (RNG streams, config, files) and the
+# trajectory types (plain data and their file formats, no physics engine).
+add_subdirectory(core)
+add_subdirectory(trajectory)
+
+# The simulations: every task's physics, episodes, baselines and cross-validation.
 
 add_library(testbed_sims
   task_registry.cpp
@@ -45,7 +44,7 @@ add_library(testbed_sims
   keepaway/world.cpp
   library_versions.cpp
   ode_world.cpp)
-target_include_directories(testbed_sims PUBLIC ${PROJECT_SOURCE_DIR})
+testbed_include_root(testbed_sims sims ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(testbed_sims
   PUBLIC testbed_core testbed_trajectory Eigen3::Eigen
   PRIVATE PkgConfig::ODE PkgConfig::LZMA box2d::box2d)

@@ -3,7 +3,7 @@
 #include "sims/acrobot/params.hpp"
 #include "sims/doublepole/params.hpp"
 #include "sims/keepaway/params.hpp"
-#include "sims/task_ids.hpp"
+#include "trajectory/task_ids.hpp"
 
 namespace testbed {
 

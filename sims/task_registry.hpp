@@ -13,7 +13,7 @@ namespace testbed {
 
 struct TaskInfo {
   std::string_view name;     // "keepaway"
-  std::string_view id;       // "keepaway-v2" (sims/task_ids.hpp)
+  std::string_view id;       // "keepaway-v2" (trajectory/task_ids.hpp)
   std::string_view summary;  // one line
   // Reads the task's keys from a config (defaults for the ones not given).
   void (*read)(ConfigReader& config) = nullptr;

@@ -10,11 +10,6 @@ add_executable(testbed_tests
   app/mpi_cli_test.cpp
   app/render_cli_test.cpp
   app/train_cli_test.cpp
-  core/atomic_file_test.cpp
-  core/config_test.cpp
-  core/json_file_test.cpp
-  core/rank_sum_test.cpp
-  core/rng_test.cpp
   evolve/experiment_test.cpp
   evolve/game_result_codec_test.cpp
   evolve/lgp_program_test.cpp
@@ -34,7 +29,11 @@ add_executable(testbed_tests
   sims/acrobot/episode_test.cpp
   sims/acrobot/params_test.cpp
   sims/acrobot/start_states_test.cpp
-  sims/acrobot/trajectory_test.cpp
+  sims/core/atomic_file_test.cpp
+  sims/core/config_test.cpp
+  sims/core/json_file_test.cpp
+  sims/core/rank_sum_test.cpp
+  sims/core/rng_test.cpp
   sims/doublepole/doublepole_test.cpp
   sims/keepaway/calibration_test.cpp
   sims/keepaway/crossval_test.cpp
@@ -43,9 +42,10 @@ add_executable(testbed_tests
   sims/keepaway/referee_test.cpp
   sims/keepaway/skills_test.cpp
   sims/keepaway/state_vars_test.cpp
-  sims/keepaway/trajectory_test.cpp
   sims/keepaway/world_test.cpp
-  sims/task_ids_test.cpp)
+  sims/trajectory/acrobot_test.cpp
+  sims/trajectory/keepaway_test.cpp
+  sims/trajectory/task_ids_test.cpp)
 target_include_directories(testbed_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(testbed_tests PRIVATE testbed_cli GTest::gtest_main)
 # The CLI tests run the real executable.
@@ -79,3 +79,13 @@ foreach(reader config spec sbb-policy neat-policy sarsa-policy checkpoint keepaw
   set_tests_properties(fuzz.${reader} PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS fuzz
                        ENVIRONMENT "${test_environment}")
 endforeach()
+
+# The layers (issue 17): each target's include path reaches only the folders below it.
+set(layer_targets "")
+foreach(t testbed_core testbed_trajectory testbed_sims testbed_render testbed_evolve testbed_cli)
+  list(APPEND layer_targets --target "${t}=$<JOIN:$<TARGET_PROPERTY:${t},INCLUDE_DIRECTORIES>,:>")
+endforeach()
+add_test(NAME layers.include_roots
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py
+                 --compiler ${CMAKE_CXX_COMPILER}
+                 --implicit "$<JOIN:${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES},:>" ${layer_targets})

@@ -5,7 +5,7 @@
 #include "evolve/run/acrobot_arena.hpp"
 #include "evolve/run/train_config.hpp"
 #include "evolve/run/training_task.hpp"
-#include "sims/task_ids.hpp"
+#include "trajectory/task_ids.hpp"
 
 namespace testbed::run {
 

@@ -10,7 +10,7 @@
 #include "evolve/run/train_config.hpp"
 #include "evolve/run/training_task.hpp"
 #include "sims/keepaway/state_vars.hpp"
-#include "sims/task_ids.hpp"
+#include "trajectory/task_ids.hpp"
 
 namespace testbed::run {
 

@@ -33,7 +33,7 @@ struct SarsaCoding {
 
 struct TrainingTask {
   std::string_view name;  // the value of train.task, and the prefix of the task's own keys
-  std::string_view id;    // the versioned task id (sims/task_ids.hpp)
+  std::string_view id;    // the versioned task id (trajectory/task_ids.hpp)
   // Whether the observation is joint angles that neat.inputs = "sincos" may encode.
   bool angle_inputs = false;
   // Reads the task's keys (its own table, and fitness.* and protocol.* where it has them)

@@ -1,5 +1,5 @@
 #pragma once
-// Task card: acrobot-height-v1 (kAcrobotTaskId, sims/task_ids.hpp)
+// Task card: acrobot-height-v1 (kAcrobotTaskId, trajectory/task_ids.hpp)
 //   Two links hanging from a fixed joint, torque at the elbow only (Sutton & Barto;
 //   Spong's equations), integrated by ODE or the RK4 reference (engine.hpp).
 //   Actions: 3; elbow torque -1, 0, +1 N m (index 0, 1, 2: Gymnasium's order).
@@ -15,8 +15,8 @@
 #include <memory>
 
 #include "sims/acrobot/engine.hpp"
-#include "sims/acrobot/trajectory.hpp"
 #include "sims/task.hpp"
+#include "trajectory/acrobot.hpp"
 
 namespace testbed::acrobot {
 

@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "sims/keepaway/rcss_log.hpp"
-#include "sims/keepaway/trajectory.hpp"
 #include "sims/keepaway/vec2.hpp"
+#include "trajectory/keepaway.hpp"
 
 namespace testbed::keepaway {
 

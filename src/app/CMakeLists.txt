@@ -2,30 +2,37 @@ add_library(testbed_cli
   acrobot_command.cpp
   args.cpp
   bench_command.cpp
+  check_report.cpp
   run_options.cpp
   experiment_baselines.cpp
   experiment_command.cpp
   crossval_command.cpp
-  eval_acrobot.cpp
   eval_command.cpp
-  eval_doublepole.cpp
-  eval_keepaway.cpp
   inspect_command.cpp
   keepaway_command.cpp
   keepaway_eval.cpp
   render_bench.cpp
   render_command.cpp
   report_command.cpp
+  report/acrobot_report.cpp
+  report/doublepole_report.cpp
   report/experiment_results.cpp
+  report/keepaway_report.cpp
+  report/report_kit.cpp
   report/report_markdown.cpp
   report/report_plots.cpp
   report/summary_stats.cpp
-  task_evals.cpp
+  task_commands.cpp
   task_options.cpp
+  tasks/acrobot.cpp
+  tasks/doublepole.cpp
+  tasks/keepaway.cpp
+  tasks/keepaway_baselines.cpp
+  tasks/keepaway_crossval.cpp
   tasks_command.cpp
   train_bench.cpp
   train_command.cpp)
-target_include_directories(testbed_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
+testbed_include_root(testbed_cli app ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(testbed_cli PUBLIC testbed_evolve testbed_render)
 # Where `crossval keepaway` looks for the rcssserver reference when --reference is not given.
 target_compile_definitions(testbed_cli PRIVATE

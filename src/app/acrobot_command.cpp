@@ -13,7 +13,7 @@
 #include "sims/acrobot/dynamics.hpp"
 #include "sims/acrobot/episode.hpp"
 #include "sims/acrobot/start_states.hpp"
-#include "sims/task_ids.hpp"
+#include "trajectory/task_ids.hpp"
 
 namespace testbed::cli {
 

@@ -1,4 +1,4 @@
-// testbed eval POLICY.json: evaluate a saved policy on its task (task_evals.hpp: each
+// testbed eval POLICY.json: evaluate a saved policy on its task (task_commands.hpp: each
 // task's report). --trace prints every decision of one episode: the state, and what the
 // policy's learner says made it (bids and winners, output activations).
 #include <cstdio>
@@ -7,7 +7,7 @@
 #include "app/args.hpp"
 #include "app/commands.hpp"
 #include "app/keepaway_eval.hpp"
-#include "app/task_evals.hpp"
+#include "app/task_commands.hpp"
 #include "app/task_options.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
@@ -41,14 +41,13 @@ int eval_command(std::span<const std::string> args) {
   const PolicyFile file = read_policy_file(policy_path);
   std::fputs(task_version_note(file, policy_path).c_str(), stderr);
   if (task_name.empty()) task_name = file.task;
-  if (find_task(task_name) == nullptr)
+  const TaskCommands* t = find_task_commands(task_name);
+  if (t == nullptr)
     throw UsageError("--task: unknown task '" + task_name + "' (allowed: " + task_names() + ")");
   // By default the task is set up as in training (the policy file's task_config).
   const Config config = task.build(training_task_keys(file, policy_path, task_name));
   ConfigReader reader(config);
-  const TaskEval eval = find_task_eval(task_name);
-  if (eval == nullptr) throw UsageError("testbed eval: task '" + task_name + "' has no eval");
-  return eval(EvalRequest{file, policy_path, reader, keepaway_options, trace});
+  return t->eval(EvalRequest{file, policy_path, reader, keepaway_options, trace});
 }
 
 }  // namespace testbed::cli

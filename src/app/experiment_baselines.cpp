@@ -1,68 +1,19 @@
 #include "app/experiment_baselines.hpp"
 
-#include <cstdio>
-
-#include "app/keepaway_eval.hpp"
-#include "core/config.hpp"
-#include "core/json_file.hpp"
-#include "evolve/episode_stats.hpp"
-#include "evolve/evaluate.hpp"
-#include "evolve/run/train_config.hpp"
-#include "sims/keepaway/episode.hpp"
+#include "app/task_commands.hpp"
 
 namespace testbed::cli {
 
-namespace fs = std::filesystem;
-
-void write_experiment_baselines(const fs::path& dir, const run::ExperimentSpec& spec,
+void write_experiment_baselines(const std::filesystem::path& dir, const run::ExperimentSpec& spec,
                                 const std::vector<run::PlannedRun>& plan, int threads, bool quiet) {
   if (spec.tests.baselines.empty()) return;
-  const run::PlannedRun* first = nullptr;
-  for (const run::PlannedRun& p : plan)
-    if (p.task == "keepaway") {
-      first = &p;
-      break;
+  for (const run::PlannedRun& p : plan) {
+    const TaskCommands* t = find_task_commands(p.task);
+    if (t && t->experiment_baselines) {
+      t->experiment_baselines(BaselinesRequest{dir, spec, p, threads, quiet});
+      return;
     }
-  if (first == nullptr) return;
-  const Config config = Config::parse(first->config_toml, first->name + " config");
-  ConfigReader reader(config);
-  const run::TrainConfig train = run::read_train_config(reader);
-  std::vector<double> fields{train.keepaway.length};
-  for (double f : train.protocol.other_fields) fields.push_back(f);
-  const int games = train.protocol.test_games;
-
-  const fs::path file = dir / "baselines.json";
-  const Json settings{{"games", games},
-                      {"seed", spec.first_seed},
-                      {"fields_m", fields},
-                      {"baselines", spec.tests.baselines}};
-  if (fs::exists(file)) {
-    const Json old = read_json_file(file);
-    if (old.value("settings", Json()) == settings) return;
   }
-  Json rows = Json::array();
-  for (double side : fields) {
-    keepaway::Params p = train.keepaway;
-    p.length = p.width = side;
-    const keepaway::KeepawayTask task(p);
-    Json row{{"field_m", side}};
-    for (const std::string& name : spec.tests.baselines) {
-      const keepaway::Baseline baseline = keepaway::parse_baseline(name, "tests.baselines");
-      // Episode i on the world stream (seed, i), as `testbed keepaway eval --seed` plays it.
-      const EpisodePolicyFactory make = keepaway_baseline_factory(baseline, p, spec.first_seed);
-      const EpisodeStats s = summarise(
-          evaluate_episodes(task, make, static_cast<std::size_t>(games), spec.first_seed, threads));
-      row[name] = to_json(s);
-      if (!quiet)
-        std::printf("baseline %s on %g m field: %.2f +- %.2f s over %d games\n", name.c_str(), side,
-                    s.mean, s.se, games);
-    }
-    rows.push_back(std::move(row));
-  }
-  write_json_file(file, Json{{"format", "testbed-experiment-baselines"},
-                             {"version", 1},
-                             {"settings", settings},
-                             {"fields", rows}});
 }
 
 }  // namespace testbed::cli

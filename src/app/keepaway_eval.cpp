@@ -12,7 +12,7 @@
 #include "evolve/evaluate.hpp"
 #include "evolve/rollout.hpp"
 #include "sims/keepaway/episode.hpp"
-#include "sims/task_ids.hpp"
+#include "trajectory/task_ids.hpp"
 
 namespace testbed::cli {
 

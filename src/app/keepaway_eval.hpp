@@ -11,7 +11,7 @@
 #include "evolve/policy.hpp"
 #include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/params.hpp"
-#include "sims/keepaway/trajectory.hpp"
+#include "trajectory/keepaway.hpp"
 
 namespace testbed::cli {
 

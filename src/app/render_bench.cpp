@@ -12,8 +12,8 @@
 #include "app/keepaway_eval.hpp"
 #include "core/json_file.hpp"
 #include "render/image.hpp"
-#include "render/keepaway_scene.hpp"
 #include "render/offscreen_context.hpp"
+#include "render/scenes/keepaway.hpp"
 #include "render/video_writer.hpp"
 
 namespace testbed::cli {

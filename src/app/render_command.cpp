@@ -4,8 +4,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <functional>
-#include <memory>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -13,111 +11,41 @@
 
 #include "app/args.hpp"
 #include "app/commands.hpp"
-#include "app/keepaway_eval.hpp"
+#include "app/task_commands.hpp"
 #include "app/task_options.hpp"
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
-#include "evolve/baseline_policies.hpp"
 #include "evolve/policy_file.hpp"
-#include "evolve/rollout.hpp"
-#include "render/acrobot_scene.hpp"
-#include "render/doublepole_scene.hpp"
-#include "render/keepaway_scene.hpp"
 #include "render/render.hpp"
-#include "sims/acrobot/baselines.hpp"
-#include "sims/acrobot/episode.hpp"
-#include "sims/acrobot/start_states.hpp"
-#include "sims/doublepole/episode.hpp"
-#include "sims/keepaway/baselines.hpp"
-#include "sims/keepaway/episode.hpp"
 #include "sims/task_registry.hpp"
 
 namespace testbed::cli {
 
 namespace {
 
-using Scenes = std::vector<std::unique_ptr<render::Scene>>;
-
-// Episode i as `keepaway eval` plays it.
-Scenes keepaway_scenes(const keepaway::Params& params, const std::string& label,
-                       const EpisodePolicyFactory& make_policy, long episodes, std::uint64_t seed,
-                       const render::RenderSettings& s) {
-  Scenes scenes;
-  for (long i = 0; i < episodes; ++i) {
-    scenes.push_back(std::make_unique<render::KeepawayScene>(
-        record_keepaway_episode(params, make_policy, seed, static_cast<std::size_t>(i), label),
-        static_cast<int>(i) + 1, s.width, s.height));
-  }
-  return scenes;
-}
-
-// Episode 0 starts hanging (policy stream (seed, 0), as `acrobot run`), episode i > 0 from
-// the (i-1)-th generalisation start of seed 001, policy stream (seed, 2i).
-Scenes acrobot_scenes(const acrobot::Params& params, const std::string& label,
-                      const EpisodePolicyFactory& make_policy, long episodes, std::uint64_t seed,
-                      const render::RenderSettings& s) {
-  const std::vector<acrobot::State> starts = acrobot::generalisation_starts();
-  if (episodes > static_cast<long>(starts.size()) + 1) {
-    throw UsageError("--episodes: the acrobot has " + std::to_string(starts.size() + 1) +
-                     " start states to render (hanging, then the generalisation starts)");
-  }
-  Scenes scenes;
-  for (long i = 0; i < episodes; ++i) {
-    const auto index = static_cast<std::size_t>(i);
-    const acrobot::State start = i == 0 ? acrobot::hanging() : starts[index - 1];
-    acrobot::AcrobotEpisode episode(params);
-    acrobot::AcrobotTrajectory t;
-    episode.record_to(&t);
-    const std::unique_ptr<Policy> policy = make_policy(index);
-    const auto start_array = start.as_array();
-    rollout(episode, *policy, start_array, Rng::stream(seed, {2 * index + 1}));
-    t.policy = label;
-    scenes.push_back(std::make_unique<render::AcrobotScene>(std::move(t), static_cast<int>(i) + 1,
-                                                            s.width, s.height));
-  }
-  return scenes;
-}
-
-// Episode 0 from the benchmark's start, episode i > 0 from the (i-1)-th generalisation
-// start (as `testbed eval` tests them).
-Scenes doublepole_scenes(const doublepole::Params& params, const std::string& label,
-                         const EpisodePolicyFactory& make_policy, long episodes,
-                         const render::RenderSettings& s) {
-  const std::vector<std::vector<double>> starts = doublepole::generalisation_starts();
-  if (episodes > static_cast<long>(starts.size()) + 1)
-    throw UsageError("--episodes: the double pole has " + std::to_string(starts.size() + 1) +
-                     " start states to render (the benchmark's, then the generalisation starts)");
-  Scenes scenes;
-  for (long i = 0; i < episodes; ++i) {
-    const auto index = static_cast<std::size_t>(i);
-    doublepole::DoublePoleEpisode episode(params);
-    doublepole::DoublePoleTrajectory t;
-    episode.record_to(&t);
-    const std::unique_ptr<Policy> policy = make_policy(index);
-    rollout(episode, *policy, i == 0 ? std::span<const double>{} : starts[index - 1], Rng(0));
-    t.policy = label;
-    scenes.push_back(std::make_unique<render::DoublePoleScene>(
-        std::move(t), static_cast<int>(i) + 1, s.width, s.height));
-  }
-  return scenes;
-}
-
 Scenes trajectory_scenes(const std::string& path, const render::RenderSettings& s) {
   const Json doc = read_json_file(path);
-  const Json& task = json_field(doc, "task", path);
-  Scenes scenes;
-  if (task == "keepaway") {
-    scenes.push_back(std::make_unique<render::KeepawayScene>(
-        keepaway::keepaway_trajectory_from_json(doc, path), 1, s.width, s.height));
-  } else if (task == "acrobot") {
-    scenes.push_back(std::make_unique<render::AcrobotScene>(
-        acrobot::acrobot_trajectory_from_json(doc, path), 1, s.width, s.height));
-  } else {
-    json_error(path, "key 'task' must be \"keepaway\" or \"acrobot\"");
+  const Json& name = json_field(doc, "task", path);
+  std::string with_files;  // the tasks that write trajectory files, for the message
+  for (const TaskCommands* t : task_commands()) {
+    if (!t->render_trajectory) continue;
+    if (name == t->name) return t->render_trajectory(doc, path, s);
+    with_files += (with_files.empty() ? "\"" : ", \"") + std::string(t->name) + "\"";
   }
-  return scenes;
+  json_error(path, "key 'task' must be one of " + with_files);
+}
+
+// The task a POLICY is played on: --task, else the policy file's, else the baseline's.
+const TaskCommands& task_to_render(std::string& task_name, const PolicyFile* file,
+                                   const std::string& policy) {
+  if (task_name.empty())
+    task_name = file ? file->task : std::string(task_of_baseline(policy)->name);
+  const TaskCommands* task = find_task_commands(task_name);
+  if (task == nullptr)
+    throw UsageError("--task: unknown task '" + task_name + "' (allowed: " + task_names() + ")");
+  return *task;
 }
 
 }  // namespace
@@ -209,72 +137,23 @@ int render_command(std::span<const std::string> args) {
   if (!trajectory.empty()) {
     scenes = trajectory_scenes(trajectory, settings);
   } else {
-    const bool baseline =
-        keepaway::find_baseline(policy_name) || acrobot::find_baseline(policy_name);
     std::optional<PolicyFile> file;
-    if (!baseline) {
+    if (task_of_baseline(policy_name) == nullptr) {
       file = read_policy_file(policy_name);
       std::fputs(task_version_note(*file, policy_name).c_str(), stderr);
     }
-    if (task_name.empty()) {
-      task_name = file                                               ? file->task
-                  : (policy_name == "pump" || policy_name == "zero") ? "acrobot"
-                                                                     : "keepaway";
-    }
-    if (find_task(task_name) == nullptr)
-      throw UsageError("--task: unknown task '" + task_name + "' (allowed: " + task_names() + ")");
+    const PolicyFile* policy_file = file ? &*file : nullptr;
+    const TaskCommands& t = task_to_render(task_name, policy_file, policy_name);
     auto keys = file ? training_task_keys(*file, policy_name, task_name)
                      : std::vector<std::pair<std::string, std::string>>{};
-    // A balancing double pole would record 100 000 decisions: 30 s by default (--set
-    // doublepole.max_decisions=N for more).
-    if (task_name == "doublepole") {
-      std::erase_if(keys,
-                    [](const auto& k) { return k.first.starts_with("doublepole.max_decisions="); });
-      keys.emplace_back("doublepole.max_decisions=1500", "testbed render (30 s by default)");
+    if (!t.render_limit.empty()) {  // replaces the training value; the command line may too
+      const std::string key = std::string(t.render_limit.substr(0, t.render_limit.find('=') + 1));
+      std::erase_if(keys, [&](const auto& k) { return k.first.starts_with(key); });
+      keys.emplace_back(std::string(t.render_limit), std::string(t.render_limit_why));
     }
     const Config config = task.build(keys);
     ConfigReader reader(config);
-    if (task_name == "keepaway") {
-      const keepaway::Params params = keepaway::read_params(reader);
-      reader.finish();
-      EpisodePolicyFactory make;
-      if (file) {
-        check_policy_fits(*file, policy_name, "keepaway", params.num_state_vars(), params.keepers);
-        make = [&](std::size_t) { return file->make_policy(); };
-      } else {
-        const keepaway::Baseline b =
-            keepaway::parse_baseline(policy_name, "POLICY for --task keepaway");
-        make = keepaway_baseline_factory(b, params, seed);
-      }
-      scenes = keepaway_scenes(params, policy_name, make, episodes, seed, settings);
-    } else if (task_name == "doublepole") {
-      const doublepole::Params params = doublepole::read_params(reader);
-      reader.finish();
-      if (!file)
-        throw UsageError(
-            "testbed render --task doublepole: POLICY must be a policy file (the "
-            "double pole has no baseline policies)");
-      check_policy_fits(*file, policy_name, "doublepole", params.velocities ? 6 : 3,
-                        params.force_levels);
-      scenes = doublepole_scenes(
-          params, policy_name, [&](std::size_t) { return file->make_policy(); }, episodes,
-          settings);
-    } else {
-      const acrobot::Params params = acrobot::read_params(reader);
-      reader.finish();
-      EpisodePolicyFactory make;
-      if (file) {
-        check_policy_fits(*file, policy_name, "acrobot", 4, acrobot::kNumActions);
-        make = [&](std::size_t) { return file->make_policy(); };
-      } else {
-        const acrobot::Baseline b =
-            acrobot::parse_baseline(policy_name, "POLICY for --task acrobot");
-        make = [&, b](std::size_t i) -> std::unique_ptr<Policy> {
-          return std::make_unique<AcrobotBaselinePolicy>(b, Rng::stream(seed, {2 * i}));
-        };
-      }
-      scenes = acrobot_scenes(params, policy_name, make, episodes, seed, settings);
-    }
+    scenes = t.render(RenderRequest{policy_file, policy_name, reader, episodes, seed, settings});
   }
   // Only now, with everything valid, touch the output directory.
   render::check_frame_budget(scenes, settings);

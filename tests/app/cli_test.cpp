@@ -3,8 +3,8 @@
 
 #include "app/cli_fixture.hpp"
 #include "core/json_file.hpp"
-#include "sims/acrobot/trajectory.hpp"
-#include "sims/keepaway/trajectory.hpp"
+#include "trajectory/acrobot.hpp"
+#include "trajectory/keepaway.hpp"
 
 namespace testbed {
 namespace {

@@ -6,7 +6,7 @@
 #include "app/tiny_configs.hpp"
 #include "core/json_file.hpp"
 #include "render/image.hpp"
-#include "sims/keepaway/trajectory.hpp"
+#include "trajectory/keepaway.hpp"
 
 namespace testbed {
 namespace {

@@ -6,10 +6,10 @@
 #include <tuple>
 
 #include "core/error.hpp"
-#include "render/acrobot_scene.hpp"
 #include "render/image.hpp"
-#include "render/keepaway_scene.hpp"
 #include "render/render.hpp"
+#include "render/scenes/acrobot.hpp"
+#include "render/scenes/keepaway.hpp"
 #include "render/timeline.hpp"
 
 namespace testbed::render {

@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "app/task_commands.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
@@ -124,7 +125,8 @@ ExperimentResults load_experiment(const fs::path& dir) {
         read_summary(s, run_dir / "summary.json", run);
         const Config config = Config::load(run_dir / "config.toml");
         ConfigReader reader(config);
-        if (task == "keepaway") run.trained_field = reader.real("keepaway.length", 20, 5, 100);
+        if (const TaskCommands* t = find_task_commands(task); t && t->report.trained_field)
+          run.trained_field = t->report.trained_field(reader);
         if (fs::exists(run_dir / "generations.jsonl"))
           read_curve(run_dir / "generations.jsonl", run);
       } catch (const Json::exception& ex) {

@@ -5,13 +5,9 @@
 #include <vector>
 
 #include "app/report/experiment_results.hpp"
+#include "app/report/report_kit.hpp"
 
 namespace testbed::cli {
-
-struct Plot {
-  std::string file;     // PNG name in the experiment directory
-  std::string caption;  // for report.md
-};
 
 // Writes the data and the script and runs gnuplot. Throws UserError naming the command
 // when gnuplot is missing or fails (the data and script stay for a rerun by hand).

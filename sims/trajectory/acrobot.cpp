@@ -1,9 +1,9 @@
-#include "sims/acrobot/trajectory.hpp"
+#include "trajectory/acrobot.hpp"
 
 #include <cmath>
 
 #include "core/error.hpp"
-#include "sims/task_ids.hpp"
+#include "trajectory/task_ids.hpp"
 
 namespace testbed::acrobot {
 

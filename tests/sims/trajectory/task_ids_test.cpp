@@ -1,6 +1,6 @@
 // Versioned task ids (issue 17): this build's and older versions of a task are its ids;
 // a newer version, another task's or a malformed one is not.
-#include "sims/task_ids.hpp"
+#include "trajectory/task_ids.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "app/task_evals.hpp"
+#include "app/task_commands.hpp"
 
 #include <cstdio>
 
@@ -6,15 +6,22 @@
 
 namespace testbed::cli {
 
-TaskEval find_task_eval(std::string_view name) {
-  // One line per task with an eval.
-  static constexpr struct {
-    std::string_view task;
-    TaskEval eval;
-  } kEvals[] = {
-      {"keepaway", eval_keepaway}, {"acrobot", eval_acrobot}, {"doublepole", eval_doublepole}};
-  for (const auto& e : kEvals)
-    if (e.task == name) return e.eval;
+std::span<const TaskCommands* const> task_commands() {
+  // One line per task.
+  static const TaskCommands* const kAll[] = {&kKeepawayCommands, &kAcrobotCommands,
+                                             &kDoublePoleCommands};
+  return kAll;
+}
+
+const TaskCommands* find_task_commands(std::string_view name) {
+  for (const TaskCommands* t : task_commands())
+    if (t->name == name) return t;
+  return nullptr;
+}
+
+const TaskCommands* task_of_baseline(std::string_view policy) {
+  for (const TaskCommands* t : task_commands())
+    if (t->is_baseline && t->is_baseline(policy)) return t;
   return nullptr;
 }
 

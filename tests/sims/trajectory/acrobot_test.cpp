@@ -1,4 +1,4 @@
-#include "sims/acrobot/trajectory.hpp"
+#include "trajectory/acrobot.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "render/doublepole_scene.hpp"
+#include "render/scenes/doublepole.hpp"
 
 #include <algorithm>
 #include <cmath>

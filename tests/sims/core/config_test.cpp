@@ -20,7 +20,8 @@ std::string error_of(const std::function<void()>& f) {
 }
 
 TEST(Config, ReadsTypedValuesWithDefaults) {
-  Config c = Config::parse("[acrobot]\ncase = 2\nlc = 1\nengine = \"rk4\"\nlimits = false\n", "t.toml");
+  Config c =
+      Config::parse("[acrobot]\ncase = 2\nlc = 1\nengine = \"rk4\"\nlimits = false\n", "t.toml");
   ConfigReader r(c);
   EXPECT_EQ(r.integer("acrobot.case", 1, 1, 2), 2);
   EXPECT_DOUBLE_EQ(r.real("acrobot.lc", 0.5, 0.0, 1.0), 1.0);  // TOML integer accepted as real
@@ -55,14 +56,17 @@ TEST(Config, WrongTypesAndNonFiniteAreRejected) {
   EXPECT_NE(error_of([&] { r.real("a", 0, 0, 1); }).find("finite number"), std::string::npos);
   EXPECT_NE(error_of([&] { r.integer("b", 0, 0, 10); }).find("integer"), std::string::npos);
   EXPECT_NE(error_of([&] { r.real("c", 0, -1e9, 1e9); }).find("finite"), std::string::npos);
-  EXPECT_NE(error_of([&] { r.choice("d", "yes", {"yes", "no"}); }).find("\"yes\", \"no\""), std::string::npos);
+  EXPECT_NE(error_of([&] {
+              r.choice("d", "yes", {"yes", "no"});
+            }).find("\"yes\", \"no\""),
+            std::string::npos);
   EXPECT_NE(error_of([&] { r.boolean("e", true); }).find("true or false"), std::string::npos);
 }
 
 TEST(Config, SetOverridesFileAndParsesTomlOrBareString) {
   Config c = Config::parse("[acrobot]\ncase = 1\n", "t.toml");
   c.set("acrobot.case=2");
-  c.set("acrobot.engine=rk4");     // bare word: a string
+  c.set("acrobot.engine=rk4");  // bare word: a string
   c.set("acrobot.lc=0.75");
   c.set("acrobot.name=\"quoted\"");
   c.set("sizes=[15, 25]");
@@ -86,7 +90,9 @@ TEST(Config, SetErrorsNameTheAssignment) {
   Config d;
   d.set("acrobot.engine=foo", "--engine foo");
   ConfigReader rd(d);
-  EXPECT_NE(error_of([&] { rd.choice("acrobot.engine", "ode", {"ode", "rk4"}); }).find("--engine foo"),
+  EXPECT_NE(error_of([&] {
+              rd.choice("acrobot.engine", "ode", {"ode", "rk4"});
+            }).find("--engine foo"),
             std::string::npos);
 }
 

@@ -1,9 +1,9 @@
-#include "sims/keepaway/trajectory.hpp"
+#include "trajectory/keepaway.hpp"
 
 #include <cmath>
 
 #include "core/error.hpp"
-#include "sims/task_ids.hpp"
+#include "trajectory/task_ids.hpp"
 
 namespace testbed::keepaway {
 

@@ -1,4 +1,4 @@
-#include "render/acrobot_scene.hpp"
+#include "render/scenes/acrobot.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -19,11 +19,11 @@ struct PlayerPose {
 struct KeepawayFrame {
   long cycle = 0;
   double ball_x = 0.0, ball_y = 0.0;
-  std::vector<PlayerPose> players;  // keepers, then takers
-  int holder = -1;                  // keeper within kickable distance of the ball, else -1
-  int counter = 0;                  // the referee's turnover counter
-  std::vector<int> kickers;         // players whose kick took effect this cycle
-  int pass_from = -1, pass_to = -1; // a pass decided this cycle
+  std::vector<PlayerPose> players;   // keepers, then takers
+  int holder = -1;                   // keeper within kickable distance of the ball, else -1
+  int counter = 0;                   // the referee's turnover counter
+  std::vector<int> kickers;          // players whose kick took effect this cycle
+  int pass_from = -1, pass_to = -1;  // a pass decided this cycle
 };
 
 struct KeepawayTrajectory {

@@ -1,4 +1,4 @@
-#include "sims/keepaway/trajectory.hpp"
+#include "trajectory/keepaway.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +15,8 @@ KeepawayTrajectory recorded() {
   e.record_to(&t);
   Rng policy(1);
   e.reset({}, Rng::stream(5, {0}));
-  while (!e.done()) e.step(baseline_action(Baseline::hand_coded, e.observation(), e.params(), policy));
+  while (!e.done())
+    e.step(baseline_action(Baseline::hand_coded, e.observation(), e.params(), policy));
   t.policy = "hand-coded";
   return t;
 }

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "render/scene.hpp"
-#include "sims/keepaway/trajectory.hpp"
+#include "trajectory/keepaway.hpp"
 
 namespace testbed::render {
 

@@ -9,7 +9,7 @@ add_library(testbed_core
   rng.cpp
   ${TESTBED_VERSION_CPP})
 add_dependencies(testbed_core testbed_version_info)
-target_include_directories(testbed_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+testbed_include_root(testbed_core core ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(testbed_core
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus)

@@ -3,7 +3,7 @@
 // push as an arrow from the cart, and a HUD (episode, time, decision, policy, variant,
 // engine, push, angles, the result on the last frame).
 #include "render/scene.hpp"
-#include "sims/doublepole/trajectory.hpp"
+#include "trajectory/doublepole.hpp"
 
 namespace testbed::render {
 

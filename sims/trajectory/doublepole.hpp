@@ -1,7 +1,7 @@
 #pragma once
 // A recorded double-pole episode, enough to draw it again without a physics engine: one
 // frame per decision instant (the start and after every decision). Plain data for the
-// renderer (render/doublepole_scene.hpp); the episode fills it (DoublePoleEpisode::record_to).
+// renderer (render/scenes/doublepole.hpp); the episode fills it (DoublePoleEpisode::record_to).
 #include <string>
 #include <vector>
 

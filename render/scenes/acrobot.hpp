@@ -3,7 +3,7 @@
 // length above the pivot), the applied torque as an arc at the elbow, and a HUD (episode,
 // time, decision, policy, case, torque, tip height, the result on the last frame).
 #include "render/scene.hpp"
-#include "sims/acrobot/trajectory.hpp"
+#include "trajectory/acrobot.hpp"
 
 namespace testbed::render {
 

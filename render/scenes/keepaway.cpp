@@ -1,4 +1,4 @@
-#include "render/keepaway_scene.hpp"
+#include "render/scenes/keepaway.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,92 @@
+// testbed report on acrobot experiments: the champions' time to goal from hanging and
+// generalisation share (seed 001 Figs. 2-5 as tables and boxes), compared within a case.
+#include "app/report/report_task.hpp"
+#include "app/report/summary_stats.hpp"
+
+namespace testbed::cli {
+
+namespace {
+
+std::string acrobot_tables(const ExperimentResults& e, Measures& measures) {
+  const Measure time = [](const RunResult& r) { return r.hanging_time_s; };
+  const Measure share = [](const RunResult& r) -> std::optional<double> {
+    return 100 * r.generalisation_solved;
+  };
+  measures.push_back({"time to goal from hanging (s)", time});
+  measures.push_back({"generalisation starts solved (%)", share});
+  std::string s =
+      "## Champions (seed 001 Figs. 2–5 as tables)\n\n"
+      "Each cell: median [quartiles]; mean ± standard error over runs.\n\n"
+      "| configuration | finished runs | champion reaches the goal from hanging | time to goal "
+      "(s) | generalisation starts solved (%) |\n|---|---|---|---|---|\n";
+  for (const std::string& c : e.configs) {
+    const auto runs = e.finished_runs(c);
+    std::size_t reached = 0;
+    for (const RunResult* r : runs) reached += r->hanging_time_s.has_value();
+    s += "| " + c + " | " + std::to_string(runs.size()) + " | " + std::to_string(reached) + " | " +
+         describe(sample(e, c, time)) + " | " + describe(sample(e, c, share)) + " |\n";
+  }
+  s += "\n### Published figures\n\n"
+       "Seed 001 reports, for its value-function comparators (attributed to its reference "
+       "[9]; specs/acrobot.md §4), 95 % confidence intervals of the time to goal: Sarsa with "
+       "LSTD [16.54, 19.96] s, with RGD [12.35, 15.3] s. The seed's own SBB and NEAT "
+       "distributions are in its figures, whose values are not in the specs.\n\n";
+  return s;
+}
+
+void acrobot_boxes(const ExperimentResults& e, Script& gp, std::vector<Plot>& plots) {
+  std::string time_rows, gen_rows, tics;
+  for (std::size_t c = 0; c < e.configs.size(); ++c) {
+    std::vector<double> times, shares;
+    for (const RunResult* r : e.finished_runs(e.configs[c])) {
+      if (r->hanging_time_s) times.push_back(*r->hanging_time_s);
+      shares.push_back(100 * r->generalisation_solved);
+    }
+    const double x = static_cast<double>(c + 1);
+    if (!times.empty()) time_rows += box_row(x, times, e.configs[c]);
+    if (!shares.empty()) gen_rows += box_row(x, shares, e.configs[c]);
+    tics += (tics.empty() ? "" : ", ") + std::string("'") + e.configs[c] + "' " + num(x);
+  }
+  if (gen_rows.empty()) return;
+  const std::string header = "# x\tmin\tq1\tmedian\tq3\tmax\tlabel\n";
+  gp.data("acrobot-time.tsv", header + time_rows);
+  gp.data("acrobot-generalisation.tsv", header + gen_rows);
+  const std::string setup = "set boxwidth 0.5 absolute\nset xrange [0.4:" +
+                            num(static_cast<double>(e.configs.size()) + 0.6) + "]\nset xtics (" +
+                            tics + ") rotate by -20\nset xlabel ''\nunset key\n";
+  const std::string box =
+      "using 1:3:2:6:5 with candlesticks whiskerbars lc rgb '#1f5fbf', '' "
+      "using 1:4:4:4:4 with candlesticks lw 2 lc rgb 'black'";
+  if (!time_rows.empty()) {
+    gp.add("set output '../acrobot-time-to-goal.png'\n" + setup +
+           "set ylabel 'time to goal from hanging (s)'\nset title 'Champions: time to reach the "
+           "goal from hanging (runs that reached it)'\nplot 'acrobot-time.tsv' " +
+           box + "\n");
+    plots.push_back({"acrobot-time-to-goal.png",
+                     "Time to goal from hanging of each run's final champion (only runs whose "
+                     "champion reached the goal; the tables count the others)."});
+  }
+  gp.add("set output '../acrobot-generalisation.png'\n" + setup +
+         "set ylabel 'generalisation starts solved (%)'\nset title 'Champions: share of the 100 "
+         "generalisation starts solved within 20 s'\nplot 'acrobot-generalisation.tsv' " +
+         box + "\nset key top left box opaque\nset xtics autofreq norotate\nset xrange [*:*]\n");
+  plots.push_back({"acrobot-generalisation.png",
+                   "Share of the 100 generalisation starts each run's final champion solves "
+                   "within 20 s of simulated time."});
+}
+
+// Comparisons within one update case (configurations named *-case1 / *-case2).
+bool same_case(const std::string& a, const std::string& b) {
+  const auto tail = [](const std::string& n) {
+    const auto at = n.rfind("case");
+    return at == std::string::npos ? std::string() : n.substr(at);
+  };
+  return tail(a) == tail(b);
+}
+
+}  // namespace
+
+const ReportTask kAcrobotReport{
+    .tables = acrobot_tables, .plots = acrobot_boxes, .comparable = same_case};
+
+}  // namespace testbed::cli

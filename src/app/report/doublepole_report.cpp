@@ -1,0 +1,41 @@
+// testbed report on double-pole experiments: runs solved, evaluations to solve and
+// generalisation starts, beside the NEAT paper's figures (the tables alone: no plots).
+#include "app/report/report_task.hpp"
+
+namespace testbed::cli {
+
+namespace {
+
+std::string doublepole_tables(const ExperimentResults& e, Measures& measures) {
+  const Measure evaluations = [](const RunResult& r) { return r.evaluations_to_solve; };
+  const Measure general = [](const RunResult& r) -> std::optional<double> {
+    return r.generalisation_starts;
+  };
+  measures.push_back({"evaluations to solve", evaluations});
+  measures.push_back({"generalisation starts balanced (of 625)", general});
+  std::string s =
+      "## Champions (docs/doublepole.md)\n\n"
+      "Each cell: median [quartiles]; mean ± standard error over runs (evaluations: over the "
+      "solved runs).\n\n"
+      "| configuration | finished runs | solved | evaluations to solve | generalisation starts "
+      "balanced (of 625) |\n|---|---|---|---|---|\n";
+  for (const std::string& c : e.configs) {
+    const auto runs = e.finished_runs(c);
+    std::size_t solved = 0;
+    for (const RunResult* r : runs) solved += r->evaluations_to_solve.has_value();
+    s += table_row({c, std::to_string(runs.size()), std::to_string(solved),
+                    describe(sample(e, c, evaluations)), describe(sample(e, c, general))});
+  }
+  s += "\n### Published figures\n\n"
+       "Stanley & Miikkulainen 2002 (Evolutionary Computation 10(2)), as recalled in issue 17 "
+       "(not checked against the paper): NEAT solves double-pole balancing with velocities in "
+       "3 600 evaluations on average, with no failures, and without velocities in 33 184, its "
+       "champions balancing 286 of the 625 generalisation starts.\n\n";
+  return s;
+}
+
+}  // namespace
+
+const ReportTask kDoublePoleReport{.tables = doublepole_tables};
+
+}  // namespace testbed::cli

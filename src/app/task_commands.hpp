@@ -1,0 +1,111 @@
+#pragma once
+// What the command line does with each task: `testbed eval`, `render` (played episodes and
+// saved trajectories), `crossval` and `report`. Each task fills one TaskCommands in its own
+// file (src/app/tasks/<task>.cpp) and is listed once in task_commands.cpp; the commands
+// find it by name and compare no task names themselves.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "app/keepaway_eval.hpp"
+#include "app/report/report_task.hpp"
+#include "app/task_options.hpp"
+#include "core/config.hpp"
+#include "core/json_file.hpp"
+#include "evolve/policy_file.hpp"
+#include "evolve/run/experiment.hpp"
+#include "render/render.hpp"
+#include "render/scene.hpp"
+#include "sims/check.hpp"
+#include "sims/task.hpp"
+
+namespace testbed::cli {
+
+struct EvalRequest {
+  const PolicyFile& file;
+  const std::string& path;
+  ConfigReader& reader;                // the policy's training keys, then the command line
+  const KeepawayEvalOptions& options;  // --episodes, --seed, --threads, --json, ...
+  bool trace = false;
+};
+
+using Scenes = std::vector<std::unique_ptr<render::Scene>>;
+
+struct RenderRequest {
+  const PolicyFile* file;     // nullptr: the baseline called `policy`
+  const std::string& policy;  // the policy file's path or the baseline's name
+  ConfigReader& reader;       // the policy's training keys, then the command line
+  long episodes;              // --episodes
+  std::uint64_t seed;         // --seed
+  const render::RenderSettings& settings;
+};
+
+// `testbed crossval SUITE`'s options, for a suite that takes them.
+struct CrossvalRequest {
+  const std::string& suite;
+  const TaskOptions& task;  // --set, --config, --profile
+  bool json;
+  const std::string& reference;  // --reference DIR
+  long episodes, transitions;    // --episodes, --transitions (0: all)
+  bool statistics;               // not --no-statistics
+};
+
+// An experiment's baselines (its spec's tests.baselines), set up as `run` trains.
+struct BaselinesRequest {
+  const std::filesystem::path& dir;  // the experiment directory: DIR/baselines.json
+  const run::ExperimentSpec& spec;
+  const run::PlannedRun& run;  // the experiment's first run of this task
+  int threads;
+  bool quiet;
+};
+
+struct TaskCommands {
+  std::string_view name;  // as in sims/task_registry.cpp and the training registry
+  // Sets the task up from the request's reader, checks that the policy fits it, then
+  // traces one episode or evaluates and reports; returns the exit code.
+  int (*eval)(const EvalRequest& request);
+  // The request's episodes, played with recording, as scenes.
+  Scenes (*render)(const RenderRequest& request);
+  // A trajectory file (`--record`) as one scene; nullptr when the task writes none.
+  Scenes (*render_trajectory)(const Json& doc, const std::string& path,
+                              const render::RenderSettings& settings) = nullptr;
+  // Whether `policy` names one of the task's baselines; nullptr when it has none.
+  bool (*is_baseline)(std::string_view policy) = nullptr;
+  // "key=value" that render sets before the command line does, and why; empty for none.
+  std::string_view render_limit = {}, render_limit_why = {};
+  // `testbed crossval NAME`: a suite that is a list of checks with no options, or one that
+  // takes the command's options (keepaway's, against the rcssserver reference); nullptr
+  // both when the task has none.
+  std::vector<Check> (*check_suite)() = nullptr;
+  int (*crossval)(const CrossvalRequest& request) = nullptr;
+  // `testbed experiment`: writes the baselines' results; nullptr: the task has none.
+  void (*experiment_baselines)(const BaselinesRequest& request) = nullptr;
+  // `testbed report` on an experiment of this task.
+  const ReportTask& report;
+};
+
+// Every task the command line knows, in the order `testbed tasks` lists them.
+std::span<const TaskCommands* const> task_commands();
+// The task called `name`, or nullptr.
+const TaskCommands* find_task_commands(std::string_view name);
+// The first task (in task_commands() order) with a baseline called `policy`, or nullptr.
+const TaskCommands* task_of_baseline(std::string_view policy);
+
+// keepaway's crossval suite and experiment baselines (src/app/tasks/keepaway_*.cpp).
+int keepaway_crossval(const CrossvalRequest& request);
+void keepaway_experiment_baselines(const BaselinesRequest& request);
+
+// Each task's entry, defined in src/app/tasks/<task>.cpp.
+extern const TaskCommands kKeepawayCommands;
+extern const TaskCommands kAcrobotCommands;
+extern const TaskCommands kDoublePoleCommands;
+
+// Plays one episode from (start, rng), printing every decision: the state, then what the
+// policy's learner says made it (StoredPolicy::make_traced_policy), then how it ended.
+void print_trace(const PolicyFile& file, Episode& episode, std::span<const double> start, Rng rng);
+
+}  // namespace testbed::cli

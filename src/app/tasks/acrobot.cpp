@@ -1,0 +1,123 @@
+// The acrobot on the command line: `testbed eval` reports the decisions from hanging and
+// the share of the 100 generalisation starts solved within 20 s (seed 001); `render`
+// draws episodes from those starts, and --record files; `crossval acrobot` is its
+// ODE-against-RK4 suite.
+#include "render/scenes/acrobot.hpp"
+
+#include <cstdio>
+
+#include "app/task_commands.hpp"
+#include "core/error.hpp"
+#include "core/json_file.hpp"
+#include "evolve/acrobot_generalisation.hpp"
+#include "evolve/baseline_policies.hpp"
+#include "evolve/rollout.hpp"
+#include "sims/acrobot/baselines.hpp"
+#include "sims/acrobot/crossval.hpp"
+#include "sims/acrobot/episode.hpp"
+#include "sims/acrobot/start_states.hpp"
+
+namespace testbed::cli {
+
+namespace {
+
+int report(const PolicyFile& file, const acrobot::Params& params, bool json) {
+  const GeneralisationResult g = acrobot_generalisation(params, [&] { return file.make_policy(); });
+  const int solved = g.solved, reached = g.reached;
+  const Outcome& h = g.hanging;
+  if (json) {
+    std::printf("%s\n", Json{{"hanging_solved", h.success},
+                             {"hanging_decisions", h.decisions},
+                             {"hanging_time_s", h.simulated_s},
+                             {"generalisation_solved", g.solved_share()},
+                             {"generalisation_reached", reached / 100.0},
+                             {"generalisation_mean_time_s", g.mean_time_s},
+                             {"engine", acrobot::engine_name(params.engine)},
+                             {"case", params.case_id},
+                             {"provenance", provenance()}}
+                            .dump(2)
+                            .c_str());
+    return 0;
+  }
+  std::printf("acrobot eval: engine %s, case %d\n",
+              std::string(acrobot::engine_name(params.engine)).c_str(), params.case_id);
+  std::printf("result: from hanging %s in %lld decisions (%.2f s)\n",
+              h.success ? "goal reached" : "goal not reached", static_cast<long long>(h.decisions),
+              h.simulated_s);
+  std::printf(
+      "        generalisation starts solved within %.0f s: %d of 100 (%d reached at all, mean time "
+      "%.2f s)\n",
+      acrobot::kGeneralisationLimitS, solved, reached, g.mean_time_s);
+  return 0;
+}
+
+int eval(const EvalRequest& r) {
+  const acrobot::Params params = acrobot::read_params(r.reader);
+  r.reader.finish();
+  check_policy_fits(r.file, r.path, "acrobot", 4, acrobot::kNumActions);
+  if (r.trace) {
+    acrobot::AcrobotEpisode episode(params);
+    print_trace(r.file, episode, acrobot::hanging().as_array(), Rng(0));
+    return 0;
+  }
+  return report(r.file, params, r.options.json);
+}
+
+// Episode 0 starts hanging (policy stream (seed, 0), as `acrobot run`), episode i > 0 from
+// the (i-1)-th generalisation start of seed 001, policy stream (seed, 2i).
+Scenes render(const RenderRequest& r) {
+  const acrobot::Params params = acrobot::read_params(r.reader);
+  r.reader.finish();
+  EpisodePolicyFactory make;
+  if (r.file) {
+    check_policy_fits(*r.file, r.policy, "acrobot", 4, acrobot::kNumActions);
+    make = [&](std::size_t) { return r.file->make_policy(); };
+  } else {
+    const acrobot::Baseline b = acrobot::parse_baseline(r.policy, "POLICY for --task acrobot");
+    make = [&, b](std::size_t i) -> std::unique_ptr<Policy> {
+      return std::make_unique<AcrobotBaselinePolicy>(b, Rng::stream(r.seed, {2 * i}));
+    };
+  }
+  const std::vector<acrobot::State> starts = acrobot::generalisation_starts();
+  if (r.episodes > static_cast<long>(starts.size()) + 1) {
+    throw UsageError("--episodes: the acrobot has " + std::to_string(starts.size() + 1) +
+                     " start states to render (hanging, then the generalisation starts)");
+  }
+  Scenes scenes;
+  for (long i = 0; i < r.episodes; ++i) {
+    const auto index = static_cast<std::size_t>(i);
+    const acrobot::State start = i == 0 ? acrobot::hanging() : starts[index - 1];
+    acrobot::AcrobotEpisode episode(params);
+    acrobot::AcrobotTrajectory t;
+    episode.record_to(&t);
+    const std::unique_ptr<Policy> policy = make(index);
+    const auto start_array = start.as_array();
+    rollout(episode, *policy, start_array, Rng::stream(r.seed, {2 * index + 1}));
+    t.policy = r.policy;
+    scenes.push_back(std::make_unique<render::AcrobotScene>(std::move(t), static_cast<int>(i) + 1,
+                                                            r.settings.width, r.settings.height));
+  }
+  return scenes;
+}
+
+Scenes render_trajectory(const Json& doc, const std::string& path,
+                         const render::RenderSettings& s) {
+  Scenes scenes;
+  scenes.push_back(std::make_unique<render::AcrobotScene>(
+      acrobot::acrobot_trajectory_from_json(doc, path), 1, s.width, s.height));
+  return scenes;
+}
+
+bool is_baseline(std::string_view policy) { return acrobot::find_baseline(policy).has_value(); }
+
+}  // namespace
+
+const TaskCommands kAcrobotCommands{.name = "acrobot",
+                                    .eval = eval,
+                                    .render = render,
+                                    .render_trajectory = render_trajectory,
+                                    .is_baseline = is_baseline,
+                                    .check_suite = acrobot::run_crossval,
+                                    .report = kAcrobotReport};
+
+}  // namespace testbed::cli

@@ -1,0 +1,98 @@
+// The double pole on the command line: `testbed eval` runs the benchmark's long test from
+// the standard start and its 625-start generalisation test (docs/doublepole.md); `render`
+// draws episodes from those starts; `crossval doublepole` is its ODE-against-RK4 suite.
+#include "render/scenes/doublepole.hpp"
+
+#include <cstdio>
+
+#include "app/task_commands.hpp"
+#include "core/error.hpp"
+#include "core/json_file.hpp"
+#include "evolve/doublepole_tests.hpp"
+#include "evolve/rollout.hpp"
+#include "sims/doublepole/crossval.hpp"
+#include "sims/doublepole/episode.hpp"
+
+namespace testbed::cli {
+
+namespace {
+
+int report(const PolicyFile& file, const doublepole::Params& params, bool json) {
+  const int balanced = doublepole_long_test(params, *file.make_policy());
+  const int general = doublepole_generalisation(params, [&] { return file.make_policy(); });
+  if (json) {
+    std::printf("%s\n", Json{{"balanced_decisions", balanced},
+                             {"long_test_decisions", doublepole::kLongTest},
+                             {"generalisation_solved", general},
+                             {"generalisation_starts", 625},
+                             {"velocities", params.velocities},
+                             {"engine", doublepole::engine_name(params.engine)},
+                             {"provenance", provenance()}}
+                            .dump(2)
+                            .c_str());
+    return 0;
+  }
+  std::printf("doublepole eval: %s velocities, engine %s\n", params.velocities ? "with" : "without",
+              std::string(doublepole::engine_name(params.engine)).c_str());
+  std::printf(
+      "result: balances %d of %d decisions from the standard start; %d of 625 "
+      "generalisation starts for %d decisions (%d pass the benchmark)\n",
+      balanced, doublepole::kLongTest, general, doublepole::kGeneralisationSteps,
+      doublepole::kGeneralisationNeeded);
+  return 0;
+}
+
+int eval(const EvalRequest& r) {
+  const doublepole::Params params = doublepole::read_params(r.reader);
+  r.reader.finish();
+  check_policy_fits(r.file, r.path, "doublepole", params.velocities ? 6 : 3, params.force_levels);
+  if (r.trace) {
+    doublepole::DoublePoleEpisode episode(params);
+    print_trace(r.file, episode, {}, Rng(0));
+    return 0;
+  }
+  return report(r.file, params, r.options.json);
+}
+
+// Episode 0 from the benchmark's start, episode i > 0 from the (i-1)-th generalisation
+// start (as `testbed eval` tests them).
+Scenes render(const RenderRequest& r) {
+  const doublepole::Params params = doublepole::read_params(r.reader);
+  r.reader.finish();
+  if (!r.file)
+    throw UsageError(
+        "testbed render --task doublepole: POLICY must be a policy file (the double pole has "
+        "no baseline policies)");
+  check_policy_fits(*r.file, r.policy, "doublepole", params.velocities ? 6 : 3,
+                    params.force_levels);
+  const std::vector<std::vector<double>> starts = doublepole::generalisation_starts();
+  if (r.episodes > static_cast<long>(starts.size()) + 1)
+    throw UsageError("--episodes: the double pole has " + std::to_string(starts.size() + 1) +
+                     " start states to render (the benchmark's, then the generalisation starts)");
+  Scenes scenes;
+  for (long i = 0; i < r.episodes; ++i) {
+    const auto index = static_cast<std::size_t>(i);
+    doublepole::DoublePoleEpisode episode(params);
+    doublepole::DoublePoleTrajectory t;
+    episode.record_to(&t);
+    const std::unique_ptr<Policy> policy = r.file->make_policy();
+    rollout(episode, *policy, i == 0 ? std::span<const double>{} : starts[index - 1], Rng(0));
+    t.policy = r.policy;
+    scenes.push_back(std::make_unique<render::DoublePoleScene>(
+        std::move(t), static_cast<int>(i) + 1, r.settings.width, r.settings.height));
+  }
+  return scenes;
+}
+
+}  // namespace
+
+// A balancing double pole would record 100 000 decisions: render draws 30 s by default.
+const TaskCommands kDoublePoleCommands{.name = "doublepole",
+                                       .eval = eval,
+                                       .render = render,
+                                       .render_limit = "doublepole.max_decisions=1500",
+                                       .render_limit_why = "testbed render (30 s by default)",
+                                       .check_suite = doublepole::run_crossval,
+                                       .report = kDoublePoleReport};
+
+}  // namespace testbed::cli

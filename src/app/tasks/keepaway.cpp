@@ -1,0 +1,69 @@
+// Keepaway on the command line: `testbed eval` gives the same report as `keepaway eval`;
+// `render` draws episodes as `keepaway eval` plays them, and --record files; `crossval
+// keepaway` is tasks/keepaway_crossval.cpp.
+#include "render/scenes/keepaway.hpp"
+
+#include "app/task_commands.hpp"
+#include "sims/keepaway/baselines.hpp"
+#include "sims/keepaway/episode.hpp"
+
+namespace testbed::cli {
+
+namespace {
+
+int eval(const EvalRequest& r) {
+  const keepaway::Params params = keepaway::read_params(r.reader);
+  r.reader.finish();
+  check_policy_fits(r.file, r.path, "keepaway", params.num_state_vars(), params.keepers);
+  if (r.trace) {
+    keepaway::KeepawayEpisode episode(params);
+    print_trace(r.file, episode, {}, Rng::stream(r.options.seed, {0}));
+    return 0;
+  }
+  return run_keepaway_eval(
+      params, r.path, [&](std::size_t) { return r.file.make_policy(); }, r.options);
+}
+
+// Episode i as `keepaway eval` plays it.
+Scenes render(const RenderRequest& r) {
+  const keepaway::Params params = keepaway::read_params(r.reader);
+  r.reader.finish();
+  EpisodePolicyFactory make;
+  if (r.file) {
+    check_policy_fits(*r.file, r.policy, "keepaway", params.num_state_vars(), params.keepers);
+    make = [&](std::size_t) { return r.file->make_policy(); };
+  } else {
+    const keepaway::Baseline b = keepaway::parse_baseline(r.policy, "POLICY for --task keepaway");
+    make = keepaway_baseline_factory(b, params, r.seed);
+  }
+  Scenes scenes;
+  for (long i = 0; i < r.episodes; ++i) {
+    scenes.push_back(std::make_unique<render::KeepawayScene>(
+        record_keepaway_episode(params, make, r.seed, static_cast<std::size_t>(i), r.policy),
+        static_cast<int>(i) + 1, r.settings.width, r.settings.height));
+  }
+  return scenes;
+}
+
+Scenes render_trajectory(const Json& doc, const std::string& path,
+                         const render::RenderSettings& s) {
+  Scenes scenes;
+  scenes.push_back(std::make_unique<render::KeepawayScene>(
+      keepaway::keepaway_trajectory_from_json(doc, path), 1, s.width, s.height));
+  return scenes;
+}
+
+bool is_baseline(std::string_view policy) { return keepaway::find_baseline(policy).has_value(); }
+
+}  // namespace
+
+const TaskCommands kKeepawayCommands{.name = "keepaway",
+                                     .eval = eval,
+                                     .render = render,
+                                     .render_trajectory = render_trajectory,
+                                     .is_baseline = is_baseline,
+                                     .crossval = keepaway_crossval,
+                                     .experiment_baselines = keepaway_experiment_baselines,
+                                     .report = kKeepawayReport};
+
+}  // namespace testbed::cli
