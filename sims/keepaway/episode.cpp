@@ -72,6 +72,10 @@ void KeepawayEpisode::reset(std::span<const double> start, Rng rng) {
   for (InterceptMemory& m : intercepts_) m = InterceptMemory{};
   std::fill(last_action_.begin(), last_action_.end(), 0);
   std::fill(last_action_at_.begin(), last_action_at_.end(), -2);
+  // An episode that ends before its first decision shows the zero state, never the last
+  // state of the episode this object played before (training takes end states into SBB's
+  // bid-profile archive, and which episode came before depends on the thread schedule).
+  state_.fill(0.0);
   cycle_ = 0;
   decisions_ = 0;
   end_ = EndCause::none;

@@ -1,5 +1,5 @@
 #pragma once
-// Task card: keepaway-v2 (kKeepawayTaskId, sims/task_ids.hpp)
+// Task card: keepaway-v2 (kKeepawayTaskId, trajectory/task_ids.hpp)
 //   K keepers (default 3) keep the ball from T takers (default 2) in an L x W region
 //   (default 20 x 20 m), in rcssserver 19's physics and noise (Stone, Sutton & Kuhlmann 2005).
 //   Decisions: an SMDP. reset() and step() run the fixed behaviours of every player, cycle by
@@ -8,7 +8,8 @@
 //     decides for every keeper.
 //   Actions: K; 0 = HoldBall, a = pass to the a-th nearest teammate.
 //   Observation: the deciding keeper's 4K + 2T - 3 state variables (state_vars.hpp), as
-//     its own world model believes them.
+//     its own world model believes them; all zero until the first decision (about 2 % of
+//     Random's episodes end before one).
 //   Reward: the episode's duration in simulated seconds (10 cycles a second); higher is
 //     better.
 //   Start: as rcssserver's KeepawayRef::resetField (place_start): keepers within 3 m of
@@ -31,7 +32,7 @@
 #include "sims/keepaway/rcss_writer.hpp"
 #include "sims/keepaway/referee.hpp"
 #include "sims/keepaway/state_vars.hpp"
-#include "sims/keepaway/trajectory.hpp"
+#include "trajectory/keepaway.hpp"
 #include "sims/keepaway/world.hpp"
 #include "sims/task.hpp"
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "evolve/baseline_policies.hpp"
 #include "evolve/evaluate.hpp"
@@ -16,6 +17,27 @@ Outcome play(KeepawayEpisode& e, Baseline b, std::uint64_t seed) {
   e.reset({}, Rng::stream(seed, {0}));
   while (!e.done()) e.step(baseline_action(b, e.observation(), e.params(), policy));
   return e.outcome();
+}
+
+// Training keeps each game's end state (SBB's bid-profile archive), and a worker thread's
+// episode object plays whichever game comes next: an episode must show nothing of the one
+// played before it. A game that ends before any decision once showed the previous game's
+// last state, so two-thread runs differed now and then (issue 16's resume mismatches).
+TEST(KeepawayEpisode, AnEpisodeEndingBeforeAnyDecisionShowsNothingOfThePreviousOne) {
+  const Params p;
+  KeepawayEpisode fresh(p), used(p);
+  std::uint64_t seed = 0;
+  while (seed < 1000) {  // about 2 % of Random's episodes end before a decision
+    if (play(fresh, Baseline::random, seed).decisions == 0) break;
+    ++seed;
+  }
+  ASSERT_LT(seed, 1000u) << "no episode without a decision in 1000";
+  const std::vector<double> alone(fresh.observation().begin(), fresh.observation().end());
+  ASSERT_GT(play(used, Baseline::random, seed + 1).decisions, 0);  // leaves a state behind
+  ASSERT_EQ(play(used, Baseline::random, seed).decisions, 0);
+  const std::vector<double> after(used.observation().begin(), used.observation().end());
+  EXPECT_EQ(after, alone);
+  EXPECT_EQ(alone, std::vector<double>(alone.size(), 0.0));
 }
 
 TEST(KeepawayEpisode, ResetFollowsTheServersDistribution) {
