@@ -4,6 +4,7 @@ add_library(testbed_evolve
   episode_stats.cpp
   evaluate.cpp
   policy_file.cpp
+  recording.cpp
   rollout.cpp
   stored_policies.cpp
   lgp/program.cpp

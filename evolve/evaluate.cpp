@@ -2,26 +2,43 @@
 
 #include <algorithm>
 
-#include "core/parallel.hpp"
-#include "evolve/rollout.hpp"
+#include "evolve/run/contestants.hpp"
+#include "evolve/run/game_pool.hpp"
 
 namespace testbed {
 
+namespace {
+
+// Episode i's policy is contestant i's.
+class EpisodePolicies final : public run::Contestants {
+ public:
+  EpisodePolicies(const PolicyFactory& make, std::size_t episodes)
+      : make_(make), episodes_(episodes) {}
+  std::size_t size() const override { return episodes_; }
+  std::uint64_t id(std::size_t i) const override { return i; }
+  std::unique_ptr<Policy> policy(std::size_t i, std::vector<std::uint64_t>*) const override {
+    return make_(i);
+  }
+
+ private:
+  const PolicyFactory& make_;
+  std::size_t episodes_;
+};
+
+}  // namespace
+
 std::vector<Outcome> evaluate_episodes(const Task& task, const PolicyFactory& make_policy,
-                                       std::size_t episodes, std::uint64_t seed, int threads,
-                                       const EpisodeHook& hook) {
-  std::vector<Outcome> outcomes(episodes);
-  // One episode object (world) per worker, reused across its episodes; no more workers
-  // than episodes (parallel_for uses no more threads than that either).
-  const int workers = static_cast<int>(std::clamp<std::size_t>(episodes, 1, static_cast<std::size_t>(std::max(1, threads))));
-  std::vector<std::unique_ptr<Episode>> worlds(static_cast<std::size_t>(workers));
-  for (auto& w : worlds) w = task.make_episode();
-  parallel_for(episodes, workers, [&](std::size_t i, int worker) {
-    Episode& e = *worlds[static_cast<std::size_t>(worker)];
-    std::unique_ptr<Policy> policy = make_policy(i);
-    outcomes[i] = rollout(e, *policy, {}, Rng::stream(seed, {i}));
-    if (hook) hook(i, e);
-  });
+                                       std::size_t episodes, std::uint64_t seed, int threads) {
+  // The training's game pool, in this process; no more workers (each with its own
+  // episode object) than episodes.
+  const auto most = static_cast<std::size_t>(std::max(1, threads));
+  run::GamePool pool(task, static_cast<int>(std::clamp<std::size_t>(episodes, 1, most)), nullptr);
+  std::vector<run::GameJob> jobs(episodes);
+  for (std::size_t i = 0; i < episodes; ++i) jobs[i] = {i, {}, stream_key(seed, {i})};
+  std::vector<Outcome> outcomes;
+  outcomes.reserve(episodes);
+  for (run::GameResult& r : pool.play(EpisodePolicies(make_policy, episodes), jobs))
+    outcomes.push_back(std::move(r.outcome));
   return outcomes;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// Plays a batch of independent episodes of one task, in parallel. Episode i resets from
-// the stream (seed, i) and gets its policy from make_policy(i), so the outcomes are the
-// same for any thread count.
+// Plays a batch of independent episodes of one task, in parallel, on the training's game
+// pool (run/game_pool.hpp), the one batch evaluator. Episode i resets from the stream
+// (seed, i) and gets its policy from make_policy(i), so the outcomes are the same for any
+// thread count.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -13,11 +14,8 @@
 namespace testbed {
 
 using PolicyFactory = std::function<std::unique_ptr<Policy>(std::size_t episode)>;
-// Called once per episode, from the thread that ran it, after it ended (may be empty).
-using EpisodeHook = std::function<void(std::size_t episode, Episode& finished)>;
 
 std::vector<Outcome> evaluate_episodes(const Task& task, const PolicyFactory& make_policy,
-                                       std::size_t episodes, std::uint64_t seed, int threads,
-                                       const EpisodeHook& hook = {});
+                                       std::size_t episodes, std::uint64_t seed, int threads);
 
 }  // namespace testbed

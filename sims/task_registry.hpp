@@ -1,8 +1,9 @@
 #pragma once
 // The tasks this build has, by name: id, a one-line card and the config keys each reads
 // with their defaults (`testbed tasks`), and the task names policy files, eval and render
-// accept. Training reaches a task through evolve/run/training_task.hpp; eval, crossval
-// and render still branch per task (see README status).
+// accept. The layers above list the same tasks in the same order with their own parts:
+// training in evolve/run/training_tasks.cpp, the command line in
+// src/app/task_commands.cpp (tests/app/task_registries_test.cpp checks all three agree).
 #include <string>
 #include <string_view>
 #include <vector>

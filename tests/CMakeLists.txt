@@ -9,6 +9,7 @@ add_executable(testbed_tests
   app/kill_resume_test.cpp
   app/mpi_cli_test.cpp
   app/render_cli_test.cpp
+  app/task_registries_test.cpp
   app/train_cli_test.cpp
   evolve/experiment_test.cpp
   evolve/game_result_codec_test.cpp

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "evolve/run/arena.hpp"
-#include "evolve/run/train_config.hpp"
+#include "evolve/run/acrobot_settings.hpp"
 #include "sims/acrobot/episode.hpp"
 #include "sims/acrobot/start_states.hpp"
 

@@ -22,9 +22,11 @@ void read_fitness(ConfigReader& c, AcrobotFitness& f) {
 }
 
 void read_config(ConfigReader& c, TrainConfig& t) {
-  t.acrobot = acrobot::read_params(c);
+  AcrobotSettings s;
+  s.params = acrobot::read_params(c);
   // Sarsa learns from hanging alone (S&B); the point population is for the evolvers.
-  if (t.algorithm != Algorithm::sarsa) read_fitness(c, t.acrobot_fitness);
+  if (t.algorithm != Algorithm::sarsa) read_fitness(c, s.fitness);
+  t.task_settings = std::move(s);
 }
 
 // Seed 001's convergence test: |expected - received return| within a tolerance for a
@@ -37,7 +39,8 @@ void read_sarsa_config(ConfigReader& c, TrainConfig& t) {
 }
 
 std::unique_ptr<Arena> make_arena(const TrainConfig& t, int) {
-  return std::make_unique<AcrobotArena>(t.acrobot, t.acrobot_fitness, t.seed);
+  const auto& s = t.settings<AcrobotSettings>();
+  return std::make_unique<AcrobotArena>(s.params, s.fitness, t.seed);
 }
 
 // Sutton & Barto (1998) section 11.3, as we recall it (not re-checked against the book;
@@ -68,7 +71,7 @@ sarsa::TileCoder tile_coder(const acrobot::Params& p, int memory_bits) {
 
 SarsaCoding sarsa_coding(const TrainConfig& t) {
   return SarsaCoding{
-      tile_coder(t.acrobot, t.sarsa.memory_bits), 1,
+      tile_coder(t.settings<AcrobotSettings>().params, t.sarsa.memory_bits), 1,
       SarsaLearner::Convergence{t.sarsa_converge_tolerance, t.sarsa_converge_episodes}};
 }
 

@@ -10,10 +10,10 @@ namespace testbed::run {
 
 namespace {
 
-void read_config(ConfigReader& c, TrainConfig& t) { t.doublepole = doublepole::read_params(c); }
+void read_config(ConfigReader& c, TrainConfig& t) { t.task_settings = doublepole::read_params(c); }
 
 std::unique_ptr<Arena> make_arena(const TrainConfig& t, int) {
-  return std::make_unique<DoublePoleArena>(t.doublepole);
+  return std::make_unique<DoublePoleArena>(t.settings<doublepole::Params>());
 }
 
 }  // namespace

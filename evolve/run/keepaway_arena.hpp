@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "evolve/run/arena.hpp"
-#include "evolve/run/train_config.hpp"
+#include "evolve/run/keepaway_settings.hpp"
 #include "evolve/sbb/sharing.hpp"
 #include "sims/keepaway/episode.hpp"
 

@@ -43,23 +43,25 @@ void read_protocol(ConfigReader& c, Protocol& p) {
 }
 
 void read_config(ConfigReader& c, TrainConfig& t) {
-  t.keepaway = keepaway::read_params(c);
-  if (t.algorithm != Algorithm::sarsa)
-    read_fitness(c, t.keepaway_fitness, t.algorithm == Algorithm::sbb);
-  read_protocol(c, t.protocol);
+  KeepawaySettings s;
+  s.params = keepaway::read_params(c);
+  if (t.algorithm != Algorithm::sarsa) read_fitness(c, s.fitness, t.algorithm == Algorithm::sbb);
+  read_protocol(c, s.protocol);
+  t.task_settings = std::move(s);
 }
 
 std::unique_ptr<Arena> make_arena(const TrainConfig& t, int threads) {
-  return std::make_unique<KeepawayArena>(t.keepaway, t.keepaway_fitness, t.protocol, t.seed,
-                                         threads);
+  const auto& s = t.settings<KeepawaySettings>();
+  return std::make_unique<KeepawayArena>(s.params, s.fitness, s.protocol, t.seed, threads);
 }
 
 // The framework learner's coding ([FW] LinearSarsaAgent.cc): one-dimensional tilings of
 // every state variable, one value function shared by the keepers.
 SarsaCoding sarsa_coding(const TrainConfig& t) {
-  return SarsaCoding{sarsa::TileCoder::one_dimensional(keepaway::tile_widths(t.keepaway),
-                                                       t.sarsa.tilings, t.sarsa.memory_bits),
-                     t.keepaway.keepers, SarsaLearner::Convergence{}};
+  const keepaway::Params& p = t.settings<KeepawaySettings>().params;
+  return SarsaCoding{sarsa::TileCoder::one_dimensional(keepaway::tile_widths(p), t.sarsa.tilings,
+                                                       t.sarsa.memory_bits),
+                     p.keepers, SarsaLearner::Convergence{}};
 }
 
 void apply_tests(Config& config, const ExperimentTests& tests, const std::string& from) {
@@ -73,14 +75,13 @@ void apply_tests(Config& config, const ExperimentTests& tests, const std::string
 }
 
 void scale_protocol(Config& config, const TrainConfig& t, double scale, const std::string& why) {
+  const Protocol& p = t.settings<KeepawaySettings>().protocol;
   std::vector<double> at;
-  for (double g : t.protocol.report_at) at.push_back(scaled_count(g, scale));
+  for (double g : p.report_at) at.push_back(scaled_count(g, scale));
   at.erase(std::unique(at.begin(), at.end()), at.end());
   config.set("protocol.report_at=" + toml_array(at), why);
-  config.set("protocol.host_games=" + std::to_string(scaled_count(t.protocol.host_games, scale)),
-             why);
-  config.set("protocol.test_games=" + std::to_string(scaled_count(t.protocol.test_games, scale)),
-             why);
+  config.set("protocol.host_games=" + std::to_string(scaled_count(p.host_games, scale)), why);
+  config.set("protocol.test_games=" + std::to_string(scaled_count(p.test_games, scale)), why);
 }
 
 }  // namespace

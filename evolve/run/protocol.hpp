@@ -15,7 +15,7 @@
 #include "evolve/run/acrobot_arena.hpp"
 #include "evolve/run/contestants.hpp"
 #include "evolve/run/game_pool.hpp"
-#include "evolve/run/train_config.hpp"
+#include "evolve/run/keepaway_settings.hpp"
 
 namespace testbed::run {
 

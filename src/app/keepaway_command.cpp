@@ -9,6 +9,7 @@
 #include "app/keepaway_eval.hpp"
 #include "app/task_options.hpp"
 #include "core/config.hpp"
+#include "evolve/recording.hpp"
 #include "core/error.hpp"
 #include "evolve/policy_file.hpp"
 #include "sims/keepaway/episode.hpp"

@@ -10,6 +10,7 @@
 #include "evolve/baseline_policies.hpp"
 #include "evolve/episode_stats.hpp"
 #include "evolve/evaluate.hpp"
+#include "evolve/recording.hpp"
 #include "evolve/rollout.hpp"
 #include "sims/keepaway/episode.hpp"
 #include "trajectory/task_ids.hpp"
@@ -67,32 +68,12 @@ std::string describe(const Params& p) {
 
 }  // namespace
 
-EpisodePolicyFactory keepaway_baseline_factory(Baseline baseline, const Params& params,
-                                               std::uint64_t seed) {
-  return [baseline, params, seed](std::size_t i) -> std::unique_ptr<Policy> {
-    return std::make_unique<KeepawayBaselinePolicy>(baseline, params, Rng::stream(seed, {i, 1}));
-  };
-}
-
-KeepawayTrajectory record_keepaway_episode(const Params& params,
-                                           const EpisodePolicyFactory& make_policy,
-                                           std::uint64_t seed, std::size_t episode,
-                                           const std::string& label) {
-  KeepawayEpisode e(params);
-  KeepawayTrajectory trajectory;
-  e.record_to(&trajectory);
-  const std::unique_ptr<Policy> policy = make_policy(episode);
-  rollout(e, *policy, {}, Rng::stream(seed, {episode}));
-  trajectory.policy = label;
-  return trajectory;
-}
-
 namespace {
 
 // The episodes played again (episode i on the stream (seed, i), as evaluated) with the
 // server-log recorder on; episodes cut at keepaway.max_cycles are left out (the server
 // has no such end). Returns how many were left out.
-long write_server_logs(const Params& params, const EpisodePolicyFactory& make_policy,
+long write_server_logs(const Params& params, const PolicyFactory& make_policy,
                        const KeepawayEvalOptions& o) {
   std::vector<ServerEpisode> episodes;
   long cut = 0;
@@ -115,7 +96,7 @@ long write_server_logs(const Params& params, const EpisodePolicyFactory& make_po
 }  // namespace
 
 int run_keepaway_eval(const Params& params, const std::string& policy_name,
-                      const EpisodePolicyFactory& make_policy, const KeepawayEvalOptions& o) {
+                      const PolicyFactory& make_policy, const KeepawayEvalOptions& o) {
   const KeepawayTask keepaway(params);
   // Every output checked before the episodes are played.
   if (!o.episodes_out.empty()) check_output_file(o.episodes_out, "--episodes-out");

@@ -1,6 +1,6 @@
 #pragma once
 // Playing and reporting keepaway episodes with any policy: what `testbed keepaway eval`
-// and `testbed eval --task keepaway` share (flags, output, episode log, recording).
+// and `testbed eval --task keepaway` share (flags, output, episode log, --record, --rcg).
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -8,7 +8,7 @@
 
 #include "app/args.hpp"
 #include "app/task_options.hpp"
-#include "evolve/policy.hpp"
+#include "evolve/evaluate.hpp"
 #include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/params.hpp"
 #include "trajectory/keepaway.hpp"
@@ -27,20 +27,8 @@ struct KeepawayEvalOptions {
   void add_to(ArgParser& parser, TaskOptions& task);
 };
 
-using EpisodePolicyFactory = std::function<std::unique_ptr<Policy>(std::size_t episode)>;
-
-// The baseline's policy for episode i, on the stream (seed, i, 1).
-EpisodePolicyFactory keepaway_baseline_factory(keepaway::Baseline baseline,
-                                               const keepaway::Params& params, std::uint64_t seed);
-// Episode i (world stream (seed, i)) played again with recording, so it is the episode the
-// evaluation played; `label` names the policy in the trajectory.
-keepaway::KeepawayTrajectory record_keepaway_episode(const keepaway::Params& params,
-                                                     const EpisodePolicyFactory& make_policy,
-                                                     std::uint64_t seed, std::size_t episode,
-                                                     const std::string& label);
-
 // Plays the episodes (episode i on stream (seed, i)) and prints the report; returns 0.
 int run_keepaway_eval(const keepaway::Params& params, const std::string& policy_name,
-                      const EpisodePolicyFactory& make_policy, const KeepawayEvalOptions& options);
+                      const PolicyFactory& make_policy, const KeepawayEvalOptions& options);
 
 }  // namespace testbed::cli

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "app/keepaway_eval.hpp"
 #include "core/json_file.hpp"
+#include "evolve/recording.hpp"
 #include "render/image.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/scenes/keepaway.hpp"

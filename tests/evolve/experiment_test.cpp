@@ -7,7 +7,10 @@
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "evolve/run/acrobot_settings.hpp"
+#include "evolve/run/keepaway_settings.hpp"
 #include "evolve/run/train_config.hpp"
+#include "sims/doublepole/params.hpp"
 
 namespace testbed::run {
 namespace {
@@ -40,10 +43,12 @@ TEST(ExperimentSpec, Seed000PlansTwelveRunsOfBothVariantsOnSharedSeeds) {
     const TrainConfig t = read(plan[i]);
     EXPECT_EQ(t.seed, 1 + i / 2);
     EXPECT_EQ(t.generations, 250);
-    EXPECT_EQ(t.protocol.report_at, (std::vector<double>{1, 125, 250}));
-    EXPECT_EQ(t.protocol.test_games, 1000);
-    EXPECT_EQ(t.protocol.other_fields, (std::vector<double>{15, 25, 30}));
-    EXPECT_EQ(t.keepaway_fitness.sharing, i % 2 == 0);
+    EXPECT_EQ(t.settings<KeepawaySettings>().protocol.report_at,
+              (std::vector<double>{1, 125, 250}));
+    EXPECT_EQ(t.settings<KeepawaySettings>().protocol.test_games, 1000);
+    EXPECT_EQ(t.settings<KeepawaySettings>().protocol.other_fields,
+              (std::vector<double>{15, 25, 30}));
+    EXPECT_EQ(t.settings<KeepawaySettings>().fitness.sharing, i % 2 == 0);
   }
   EXPECT_EQ(spec.tests.baselines.size(), 3u);
 }
@@ -54,18 +59,19 @@ TEST(ExperimentSpec, ScaleShrinksGenerationsReportsAndTestGamesOnly) {
   ASSERT_EQ(plan.size(), 4u);
   const TrainConfig t = read(plan[0]);
   EXPECT_EQ(t.generations, 25);
-  EXPECT_EQ(t.protocol.report_at, (std::vector<double>{1, 13, 25}));  // ceil(12.5) = 13
-  EXPECT_EQ(t.protocol.host_games, 10);
-  EXPECT_EQ(t.protocol.test_games, 100);
-  EXPECT_EQ(t.sbb.hosts, 80);               // population stays
-  EXPECT_EQ(t.keepaway_fitness.games, 10);  // P stays
+  EXPECT_EQ(t.settings<KeepawaySettings>().protocol.report_at,
+            (std::vector<double>{1, 13, 25}));  // ceil(12.5) = 13
+  EXPECT_EQ(t.settings<KeepawaySettings>().protocol.host_games, 10);
+  EXPECT_EQ(t.settings<KeepawaySettings>().protocol.test_games, 100);
+  EXPECT_EQ(t.sbb.hosts, 80);                                   // population stays
+  EXPECT_EQ(t.settings<KeepawaySettings>().fitness.games, 10);  // P stays
   EXPECT_EQ(t.levels, 2);
   EXPECT_EQ(read(plan[2]).seed, 2u);
   // A tiny scale still leaves at least one of everything.
   const TrainConfig tiny = read(plan_runs(spec, {1e-6, 1})[0]);
   EXPECT_EQ(tiny.generations, 1);
-  EXPECT_EQ(tiny.protocol.report_at, (std::vector<double>{1}));
-  EXPECT_EQ(tiny.protocol.test_games, 1);
+  EXPECT_EQ(tiny.settings<KeepawaySettings>().protocol.report_at, (std::vector<double>{1}));
+  EXPECT_EQ(tiny.settings<KeepawaySettings>().protocol.test_games, 1);
 }
 
 TEST(ExperimentSpec, Seed001PlansEveryAlgorithmAndCase) {
@@ -78,7 +84,7 @@ TEST(ExperimentSpec, Seed001PlansEveryAlgorithmAndCase) {
     const TrainConfig t = read(plan[i]);
     EXPECT_EQ(plan[i].task, "acrobot");
     EXPECT_EQ(plan[i].algorithm, algorithms[i]);
-    EXPECT_EQ(t.acrobot.case_id, i % 2 == 0 ? 1 : 2) << plan[i].name;
+    EXPECT_EQ(t.settings<AcrobotSettings>().params.case_id, i % 2 == 0 ? 1 : 2) << plan[i].name;
   }
   EXPECT_EQ(read(plan[0]).generations, 5);   // 50 per level
   EXPECT_EQ(read(plan[2]).generations, 10);  // NEAT's 94 rounds up

@@ -6,14 +6,16 @@
 
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "evolve/run/acrobot_settings.hpp"
+#include "evolve/run/keepaway_settings.hpp"
 #include "evolve/run/training_task.hpp"
+#include "sims/doublepole/params.hpp"
 
 namespace testbed::run {
 namespace {
 
 TrainConfig load(const std::string& name, const std::string& folder = "experiments") {
-  const Config c =
-      Config::load(std::string(TESTBED_SOURCE_DIR) + "/assets/" + folder + "/" + name);
+  const Config c = Config::load(std::string(TESTBED_SOURCE_DIR) + "/assets/" + folder + "/" + name);
   ConfigReader r(c);
   TrainConfig t = read_train_config(r);
   r.finish();
@@ -27,15 +29,15 @@ TEST(ExperimentConfigs, DoublePoleConfigsAreTheNeatPapers) {
   EXPECT_EQ(v.task->name, "doublepole");
   EXPECT_EQ(v.neat.population, 150);
   EXPECT_TRUE(v.neat.level_output);
-  EXPECT_EQ(v.doublepole.force_levels, 101);
-  EXPECT_TRUE(v.doublepole.velocities);
-  EXPECT_EQ(v.doublepole.max_decisions, 100000);
+  EXPECT_EQ(v.settings<doublepole::Params>().force_levels, 101);
+  EXPECT_TRUE(v.settings<doublepole::Params>().velocities);
+  EXPECT_EQ(v.settings<doublepole::Params>().max_decisions, 100000);
   const TrainConfig nv = load("neat-no-velocity.toml", "doublepole");
   EXPECT_EQ(nv.neat.population, 1000);
   EXPECT_DOUBLE_EQ(nv.neat.c3, 3.0);
   EXPECT_DOUBLE_EQ(nv.neat.compat_threshold, 4.0);
-  EXPECT_FALSE(nv.doublepole.velocities);
-  EXPECT_EQ(nv.doublepole.max_decisions, 1000);
+  EXPECT_FALSE(nv.settings<doublepole::Params>().velocities);
+  EXPECT_EQ(nv.settings<doublepole::Params>().max_decisions, 1000);
 }
 
 TEST(ExperimentConfigs, KeepawaySbbIsSeed000Table1) {
@@ -46,9 +48,9 @@ TEST(ExperimentConfigs, KeepawaySbbIsSeed000Table1) {
   EXPECT_EQ(t.sbb.max_team_size, 15);
   EXPECT_EQ(t.sbb.hosts, 80);
   EXPECT_EQ(t.sbb.gap, 40);
-  EXPECT_EQ(t.keepaway_fitness.games, 10);
-  EXPECT_EQ(t.keepaway_fitness.history, 100);
-  EXPECT_TRUE(t.keepaway_fitness.sharing);
+  EXPECT_EQ(t.settings<KeepawaySettings>().fitness.games, 10);
+  EXPECT_EQ(t.settings<KeepawaySettings>().fitness.history, 100);
+  EXPECT_TRUE(t.settings<KeepawaySettings>().fitness.sharing);
   EXPECT_DOUBLE_EQ(t.sbb.pmd, 0.7);
   EXPECT_DOUBLE_EQ(t.sbb.pma, 0.7);
   EXPECT_DOUBLE_EQ(t.sbb.pmm, 0.2);
@@ -59,20 +61,22 @@ TEST(ExperimentConfigs, KeepawaySbbIsSeed000Table1) {
   EXPECT_DOUBLE_EQ(t.sbb.program.p_swap, 1.0);
   EXPECT_EQ(t.sbb.registers, 8);
   EXPECT_EQ(t.sbb.program.max_size, 48);
-  EXPECT_EQ(t.protocol.report_at, (std::vector<double>{1, 125, 250}));
-  EXPECT_EQ(t.protocol.host_games, 100);
-  EXPECT_EQ(t.protocol.test_games, 1000);
-  EXPECT_EQ(t.protocol.other_fields, (std::vector<double>{15, 25, 30}));
-  EXPECT_EQ(t.keepaway.keepers, 3);
-  EXPECT_EQ(t.keepaway.length, 20.0);
+  EXPECT_EQ(t.settings<KeepawaySettings>().protocol.report_at, (std::vector<double>{1, 125, 250}));
+  EXPECT_EQ(t.settings<KeepawaySettings>().protocol.host_games, 100);
+  EXPECT_EQ(t.settings<KeepawaySettings>().protocol.test_games, 1000);
+  EXPECT_EQ(t.settings<KeepawaySettings>().protocol.other_fields,
+            (std::vector<double>{15, 25, 30}));
+  EXPECT_EQ(t.settings<KeepawaySettings>().params.keepers, 3);
+  EXPECT_EQ(t.settings<KeepawaySettings>().params.length, 20.0);
 }
 
 TEST(ExperimentConfigs, NoDiversityDiffersOnlyInSharing) {
   const TrainConfig a = load("keepaway-sbb.toml"), b = load("keepaway-sbb-nodiversity.toml");
-  EXPECT_FALSE(b.keepaway_fitness.sharing);
+  EXPECT_FALSE(b.settings<KeepawaySettings>().fitness.sharing);
   EXPECT_EQ(a.sbb.hosts, b.sbb.hosts);
   EXPECT_EQ(a.generations, b.generations);
-  EXPECT_EQ(a.keepaway_fitness.games, b.keepaway_fitness.games);
+  EXPECT_EQ(a.settings<KeepawaySettings>().fitness.games,
+            b.settings<KeepawaySettings>().fitness.games);
 }
 
 TEST(ExperimentConfigs, AcrobotConfigsAreSeed001TableIII) {
@@ -84,13 +88,13 @@ TEST(ExperimentConfigs, AcrobotConfigsAreSeed001TableIII) {
     EXPECT_EQ(t.sbb.hosts, 120);
     EXPECT_EQ(t.sbb.gap, 60);
     EXPECT_EQ(t.sbb.max_team_size, 10);
-    EXPECT_EQ(t.acrobot_fitness.points, 60);
-    EXPECT_EQ(t.acrobot_fitness.point_gap, 10);
-    EXPECT_FALSE(t.acrobot_fitness.competitive);
+    EXPECT_EQ(t.settings<AcrobotSettings>().fitness.points, 60);
+    EXPECT_EQ(t.settings<AcrobotSettings>().fitness.point_gap, 10);
+    EXPECT_FALSE(t.settings<AcrobotSettings>().fitness.competitive);
     EXPECT_EQ(t.decision_budget, 1000000000);
-    EXPECT_EQ(t.acrobot.case_id, c);
-    EXPECT_EQ(t.acrobot.engine, acrobot::EngineKind::ode);
-    EXPECT_EQ(t.acrobot.max_decisions, 1000);
+    EXPECT_EQ(t.settings<AcrobotSettings>().params.case_id, c);
+    EXPECT_EQ(t.settings<AcrobotSettings>().params.engine, acrobot::EngineKind::ode);
+    EXPECT_EQ(t.settings<AcrobotSettings>().params.max_decisions, 1000);
   }
 }
 
@@ -104,12 +108,13 @@ TEST(ExperimentConfigs, NeatConfigsAreSeed001TableIIAndTheKeepawayBudget) {
     EXPECT_DOUBLE_EQ(t.neat.c2, 1.0);
     EXPECT_DOUBLE_EQ(t.neat.c3, 0.4);
     EXPECT_DOUBLE_EQ(t.neat.compat_threshold, 3.0);
-    EXPECT_EQ(t.acrobot.case_id, c);
-    EXPECT_EQ(t.acrobot_fitness.points, 60);
+    EXPECT_EQ(t.settings<AcrobotSettings>().params.case_id, c);
+    EXPECT_EQ(t.settings<AcrobotSettings>().fitness.points, 60);
   }
   const TrainConfig k = load("keepaway-neat.toml");
   // 150 genomes x 40 games x 55 generations = 330 000 episodes (seed 000's account of NEAT).
-  EXPECT_EQ(k.neat.population * k.keepaway_fitness.games * k.generations, 330000);
+  EXPECT_EQ(k.neat.population * k.settings<KeepawaySettings>().fitness.games * k.generations,
+            330000);
 }
 
 TEST(ExperimentConfigs, SarsaConfigsAreTheFrameworkLearner) {
@@ -135,7 +140,7 @@ TEST(ExperimentConfigs, AcrobotSarsaConfigsAreSuttonAndBartos) {
     EXPECT_DOUBLE_EQ(t.sarsa.epsilon, 0.0);
     EXPECT_DOUBLE_EQ(t.sarsa_converge_tolerance, 0.1);
     EXPECT_EQ(t.sarsa_converge_episodes, 50);
-    EXPECT_EQ(t.acrobot.case_id, c);
+    EXPECT_EQ(t.settings<AcrobotSettings>().params.case_id, c);
   }
 }
 

@@ -11,7 +11,7 @@
 #include "core/json_file.hpp"
 #include "evolve/acrobot_generalisation.hpp"
 #include "evolve/baseline_policies.hpp"
-#include "evolve/rollout.hpp"
+#include "evolve/recording.hpp"
 #include "sims/acrobot/baselines.hpp"
 #include "sims/acrobot/crossval.hpp"
 #include "sims/acrobot/episode.hpp"
@@ -68,7 +68,7 @@ int eval(const EvalRequest& r) {
 Scenes render(const RenderRequest& r) {
   const acrobot::Params params = acrobot::read_params(r.reader);
   r.reader.finish();
-  EpisodePolicyFactory make;
+  PolicyFactory make;
   if (r.file) {
     check_policy_fits(*r.file, r.policy, "acrobot", 4, acrobot::kNumActions);
     make = [&](std::size_t) { return r.file->make_policy(); };
@@ -87,15 +87,11 @@ Scenes render(const RenderRequest& r) {
   for (long i = 0; i < r.episodes; ++i) {
     const auto index = static_cast<std::size_t>(i);
     const acrobot::State start = i == 0 ? acrobot::hanging() : starts[index - 1];
-    acrobot::AcrobotEpisode episode(params);
-    acrobot::AcrobotTrajectory t;
-    episode.record_to(&t);
     const std::unique_ptr<Policy> policy = make(index);
-    const auto start_array = start.as_array();
-    rollout(episode, *policy, start_array, Rng::stream(r.seed, {2 * index + 1}));
-    t.policy = r.policy;
-    scenes.push_back(std::make_unique<render::AcrobotScene>(std::move(t), static_cast<int>(i) + 1,
-                                                            r.settings.width, r.settings.height));
+    scenes.push_back(std::make_unique<render::AcrobotScene>(
+        record_acrobot_episode(params, *policy, start, Rng::stream(r.seed, {2 * index + 1}),
+                               r.policy),
+        static_cast<int>(i) + 1, r.settings.width, r.settings.height));
   }
   return scenes;
 }

@@ -9,7 +9,7 @@
 #include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "evolve/doublepole_tests.hpp"
-#include "evolve/rollout.hpp"
+#include "evolve/recording.hpp"
 #include "sims/doublepole/crossval.hpp"
 #include "sims/doublepole/episode.hpp"
 
@@ -72,14 +72,11 @@ Scenes render(const RenderRequest& r) {
   Scenes scenes;
   for (long i = 0; i < r.episodes; ++i) {
     const auto index = static_cast<std::size_t>(i);
-    doublepole::DoublePoleEpisode episode(params);
-    doublepole::DoublePoleTrajectory t;
-    episode.record_to(&t);
     const std::unique_ptr<Policy> policy = r.file->make_policy();
-    rollout(episode, *policy, i == 0 ? std::span<const double>{} : starts[index - 1], Rng(0));
-    t.policy = r.policy;
     scenes.push_back(std::make_unique<render::DoublePoleScene>(
-        std::move(t), static_cast<int>(i) + 1, r.settings.width, r.settings.height));
+        record_doublepole_episode(params, *policy,
+                                  i == 0 ? std::span<const double>{} : starts[index - 1], r.policy),
+        static_cast<int>(i) + 1, r.settings.width, r.settings.height));
   }
   return scenes;
 }

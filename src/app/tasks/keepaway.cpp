@@ -4,6 +4,7 @@
 #include "render/scenes/keepaway.hpp"
 
 #include "app/task_commands.hpp"
+#include "evolve/recording.hpp"
 #include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/episode.hpp"
 
@@ -28,7 +29,7 @@ int eval(const EvalRequest& r) {
 Scenes render(const RenderRequest& r) {
   const keepaway::Params params = keepaway::read_params(r.reader);
   r.reader.finish();
-  EpisodePolicyFactory make;
+  PolicyFactory make;
   if (r.file) {
     check_policy_fits(*r.file, r.policy, "keepaway", params.num_state_vars(), params.keepers);
     make = [&](std::size_t) { return r.file->make_policy(); };

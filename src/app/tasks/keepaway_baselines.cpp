@@ -9,6 +9,8 @@
 #include "core/json_file.hpp"
 #include "evolve/episode_stats.hpp"
 #include "evolve/evaluate.hpp"
+#include "evolve/recording.hpp"
+#include "evolve/run/keepaway_settings.hpp"
 #include "evolve/run/train_config.hpp"
 #include "sims/keepaway/episode.hpp"
 
@@ -21,9 +23,10 @@ void keepaway_experiment_baselines(const BaselinesRequest& r) {
   const Config config = Config::parse(run.config_toml, run.name + " config");
   ConfigReader reader(config);
   const run::TrainConfig train = run::read_train_config(reader);
-  std::vector<double> fields{train.keepaway.length};
-  for (double f : train.protocol.other_fields) fields.push_back(f);
-  const int games = train.protocol.test_games;
+  const auto& trained = train.settings<run::KeepawaySettings>();
+  std::vector<double> fields{trained.params.length};
+  for (double f : trained.protocol.other_fields) fields.push_back(f);
+  const int games = trained.protocol.test_games;
 
   const fs::path file = dir / "baselines.json";
   const Json settings{{"games", games},
@@ -36,14 +39,14 @@ void keepaway_experiment_baselines(const BaselinesRequest& r) {
   }
   Json rows = Json::array();
   for (double side : fields) {
-    keepaway::Params p = train.keepaway;
+    keepaway::Params p = trained.params;
     p.length = p.width = side;
     const keepaway::KeepawayTask task(p);
     Json row{{"field_m", side}};
     for (const std::string& name : spec.tests.baselines) {
       const keepaway::Baseline baseline = keepaway::parse_baseline(name, "tests.baselines");
       // Episode i on the world stream (seed, i), as `testbed keepaway eval --seed` plays it.
-      const EpisodePolicyFactory make = keepaway_baseline_factory(baseline, p, spec.first_seed);
+      const PolicyFactory make = keepaway_baseline_factory(baseline, p, spec.first_seed);
       const EpisodeStats s = summarise(
           evaluate_episodes(task, make, static_cast<std::size_t>(games), spec.first_seed, threads));
       row[name] = to_json(s);

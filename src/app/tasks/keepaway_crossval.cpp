@@ -8,6 +8,7 @@
 #include "app/keepaway_eval.hpp"
 #include "app/task_commands.hpp"
 #include "core/json_file.hpp"
+#include "evolve/recording.hpp"
 #include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/crossval.hpp"
 
@@ -54,7 +55,7 @@ int keepaway_crossval(const CrossvalRequest& r) {
   const keepaway::Params params = options.params;
   const keepaway::OurEpisodes ours = [&](const std::string& policy, long n) {
     const keepaway::Baseline b = *keepaway::find_baseline(policy);
-    const EpisodePolicyFactory factory = keepaway_baseline_factory(b, params, 1);
+    const PolicyFactory factory = keepaway_baseline_factory(b, params, 1);
     std::vector<keepaway::EpisodeFrames> out;
     for (long i = 0; i < n; ++i)
       out.push_back(keepaway::episode_from_trajectory(
