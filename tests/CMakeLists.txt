@@ -45,6 +45,7 @@ add_executable(testbed_tests
   sims/keepaway/state_vars_test.cpp
   sims/keepaway/world_test.cpp
   sims/trajectory/acrobot_test.cpp
+  sims/trajectory/doublepole_test.cpp
   sims/trajectory/keepaway_test.cpp
   sims/trajectory/task_ids_test.cpp)
 target_include_directories(testbed_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -72,7 +73,7 @@ gtest_discover_tests(testbed_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 E
 # reader; each runs two testbed processes at a time (PROCESSORS 2).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 foreach(reader config spec sbb-policy neat-policy sarsa-policy checkpoint keepaway-trajectory
-               acrobot-trajectory rcss-game-log rcss-command-log rcss-episode-log)
+               acrobot-trajectory doublepole-trajectory rcss-game-log rcss-command-log rcss-episode-log)
   add_test(NAME fuzz.${reader}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_readers.py
                    --testbed $<TARGET_FILE:testbed> --source ${PROJECT_SOURCE_DIR}

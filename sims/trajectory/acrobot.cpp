@@ -1,21 +1,20 @@
 #include "trajectory/acrobot.hpp"
 
-#include <cmath>
-
 #include "core/error.hpp"
+#include "trajectory/frames.hpp"
 #include "trajectory/task_ids.hpp"
 
 namespace testbed::acrobot {
 
 namespace {
 constexpr const char* kColumns[] = {"t", "theta1", "theta2", "dtheta1", "dtheta2", "torque"};
-
-double finite_number(const Json& obj, const char* key, std::string_view source, double lo,
-                     double hi) {
-  return json_number(json_field(obj, key, source), source, std::string("key '") + key + "'", lo,
-                     hi);
-}
 }  // namespace
+
+using trajectory::boolean_field;
+using trajectory::decisions_field;
+using trajectory::finite_field;
+using trajectory::read_frames;
+using trajectory::string_field;
 
 Json to_json(const AcrobotTrajectory& t) {
   Json frames = Json::array();
@@ -52,51 +51,20 @@ AcrobotTrajectory acrobot_trajectory_from_json(const Json& doc, std::string_view
     json_error(source, "key 'case' must be 0 (custom), 1 or 2");
   }
   t.case_id = c.get<int>();
-  for (auto [key, dest] : {std::pair{"engine", &t.engine}, std::pair{"policy", &t.policy}}) {
-    const Json& v = json_field(doc, key, source);
-    if (!v.is_string()) json_error(source, std::string("key '") + key + "' must be a string");
-    *dest = v.get<std::string>();
-  }
-  t.l1 = finite_number(doc, "l1", source, 1e-3, 1e3);
-  t.l2 = finite_number(doc, "l2", source, 1e-3, 1e3);
-  t.lc = finite_number(doc, "lc", source, 0.0, 1e3);
-  t.decision_interval_s = finite_number(doc, "decision_interval_s", source, 1e-6, 1e3);
-  const Json& reached = json_field(doc, "reached", source);
-  if (!reached.is_boolean()) json_error(source, "key 'reached' must be true or false");
-  t.reached = reached.get<bool>();
-  const Json& decisions = json_field(doc, "decisions", source);
-  if (!decisions.is_number_integer() || decisions.get<long long>() < 0 ||
-      decisions.get<long long>() > 100000000) {
-    json_error(source, "key 'decisions' must be a non-negative integer");
-  }
-  t.decisions = decisions.get<int>();
-  if (json_field(doc, "columns", source) != Json(kColumns)) {
-    json_error(source,
-               "key 'columns' must be [\"t\", \"theta1\", \"theta2\", \"dtheta1\", \"dtheta2\", "
-               "\"torque\"]");
-  }
-  const Json& frames = json_field(doc, "frames", source);
-  if (!frames.is_array()) json_error(source, "key 'frames' must be an array");
-  if (frames.size() != static_cast<std::size_t>(t.decisions) + 1) {
-    json_error(source, "key 'frames' must hold decisions + 1 = " + std::to_string(t.decisions + 1) +
-                           " frames (has " + std::to_string(frames.size()) + ")");
-  }
-  t.frames.reserve(frames.size());
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    const Json& f = frames[i];
-    const std::string where = "frame " + std::to_string(i);
-    if (!f.is_array() || f.size() != 6)
-      json_error(source, where + " must be an array of 6 numbers");
-    double v[6];
-    for (int k = 0; k < 6; ++k) {
-      if (!f[k].is_number() || !std::isfinite(f[k].get<double>())) {
-        json_error(source, where + ": '" + kColumns[k] + "' must be a finite number");
-      }
-      v[k] = f[k].get<double>();
-    }
-    if (i > 0 && !(v[0] > t.frames.back().t)) json_error(source, where + ": times must increase");
+  t.engine = string_field(doc, "engine", source);
+  t.policy = string_field(doc, "policy", source);
+  t.l1 = finite_field(doc, "l1", source, 1e-3, 1e3);
+  t.l2 = finite_field(doc, "l2", source, 1e-3, 1e3);
+  t.lc = finite_field(doc, "lc", source, 0.0, 1e3);
+  t.decision_interval_s = finite_field(doc, "decision_interval_s", source, 1e-6, 1e3);
+  t.reached = boolean_field(doc, "reached", source);
+  t.decisions = decisions_field(doc, source);
+  const auto rows = read_frames(doc, source, kColumns, t.decisions);
+  t.frames.reserve(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::vector<double>& v = rows[i];
     if (v[5] != -1.0 && v[5] != 0.0 && v[5] != 1.0)
-      json_error(source, where + ": torque must be -1, 0 or 1");
+      json_error(source, "frame " + std::to_string(i) + ": torque must be -1, 0 or 1");
     t.frames.push_back({v[0], v[1], v[2], v[3], v[4], v[5]});
   }
   return t;

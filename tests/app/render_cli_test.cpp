@@ -65,6 +65,24 @@ TEST_F(RenderCli, RendersADoublePoleChampion) {
                     {"render hand-coded --task doublepole --out b", "must be a policy file"}});
 }
 
+// `eval --record` writes the long test's episode; rendered, it is the episode render plays.
+TEST_F(RenderCli, ADoublePoleTrajectoryRendersAsTheEpisodeItRecorded) {
+  write("dpv.toml", kTinyDoublePole);
+  ASSERT_EQ(run("train dpv.toml --out dpv --quiet").code, 0);
+  const std::string cap = " --set doublepole.max_decisions=40";
+  ASSERT_EQ(run("eval dpv/champion.json --record ep.json" + cap).code, 0);
+  const Json recorded = read_json_file(dir_ / "ep.json");
+  EXPECT_EQ(recorded["task_id"], "doublepole-v1");
+  EXPECT_EQ(recorded["frames"].size(), recorded["decisions"].get<std::size_t>() + 1);
+  ASSERT_EQ(run("render --trajectory ep.json --out saved --size 96x54").code, 0);
+  ASSERT_EQ(run("render dpv/champion.json --out played --size 96x54" + cap).code, 0);
+  EXPECT_EQ(count_frames(dir_ / "saved"), recorded["frames"].size());
+  EXPECT_EQ(count_frames(dir_ / "saved"), count_frames(dir_ / "played"));
+  EXPECT_EQ(slurp(dir_ / "saved" / "frame_000020.png"),
+            slurp(dir_ / "played" / "frame_000020.png"));
+  expect_bad_input({{"eval dpv/champion.json --record nowhere/ep.json", "does not exist"}});
+}
+
 TEST_F(RenderCli, SpeedAndFpsResampleTheRecording) {
   ASSERT_EQ(run("render pump --out normal --size 160x120").code, 0);
   ASSERT_EQ(run("render pump --out fast --size 160x120 --speed 2").code, 0);

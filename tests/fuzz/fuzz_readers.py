@@ -61,6 +61,16 @@ host_games = 2
 test_games = 10
 other_fields = []
 """
+TINY_DOUBLEPOLE = """[train]
+task = "doublepole"
+algorithm = "neat"
+generations = 2
+[neat]
+population = 10
+[doublepole]
+max_decisions = 50
+"""
+
 TINY_SARSA = """[train]
 task = "keepaway"
 algorithm = "sarsa"
@@ -357,6 +367,11 @@ def readers(args):
             work)
         return [os.path.join(work, "ep.json")]
 
+    def doublepole_trajectory_seed():
+        policy = make_policy(work, tb, TINY_DOUBLEPOLE, "dp")
+        run([tb, "eval", policy, "--record", "ep.json"], work)
+        return [os.path.join(work, "ep.json")]
+
     def rcss_seed(name, lines):
         def make():
             os.makedirs(work, exist_ok=True)
@@ -385,6 +400,13 @@ def readers(args):
                   "width": [0, 4, 101, 1e300, -20, "20", None, DELETE]})
     atraj = dict(traj_keys)
     atraj.update({"l1": [0, -1, 1e300, "1", None, DELETE], "l2": [0, -1, 1e300, None, DELETE],
+                  "decisions": [-1, 1.5, "x", 10 ** 12, None, DELETE],
+                  "columns": [[], ["t"], "t", None, DELETE]})
+    dtraj = dict(traj_keys)
+    dtraj.update({"pole1_half_m": [0, -1, 1e300, "0.5", None, DELETE],
+                  "track_limit_m": [0, -2.4, 1e300, None, DELETE],
+                  "force_n": [0, -10, 1e300, None, DELETE],
+                  "velocities": [1, "true", None, DELETE],
                   "decisions": [-1, 1.5, "x", 10 ** 12, None, DELETE],
                   "columns": [[], ["t"], "t", None, DELETE]})
     ckpt = format_keys()
@@ -445,6 +467,9 @@ def readers(args):
         Reader("acrobot-trajectory", ".json", acrobot_trajectory_seed,
                lambda f, d: [tb, "render", "--trajectory", f, "--out", os.path.join(d, "frames"),
                              "--size", "160x120"], json_reader(atraj)),
+        Reader("doublepole-trajectory", ".json", doublepole_trajectory_seed,
+               lambda f, d: [tb, "render", "--trajectory", f, "--out", os.path.join(d, "frames"),
+                             "--size", "160x120"], json_reader(dtraj)),
         Reader("rcss-game-log", ".rcg", rcss_seed("ka.rcg.xz", 400),
                lambda f, d: [tb, "inspect", f], rcss_variants),
         Reader("rcss-command-log", ".rcl", rcss_seed("ka.rcl.xz", 3000),

@@ -1,11 +1,13 @@
 // The double pole on the command line: `testbed eval` runs the benchmark's long test from
-// the standard start and its 625-start generalisation test (docs/doublepole.md); `render`
-// draws episodes from those starts; `crossval doublepole` is its ODE-against-RK4 suite.
+// the standard start and its 625-start generalisation test (docs/doublepole.md), with
+// --record the long test's trajectory; `render` draws episodes from those starts, and
+// --record files; `crossval doublepole` is its ODE-against-RK4 suite.
 #include "render/scenes/doublepole.hpp"
 
 #include <cstdio>
 
 #include "app/task_commands.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "evolve/doublepole_tests.hpp"
@@ -51,6 +53,13 @@ int eval(const EvalRequest& r) {
     print_trace(r.file, episode, {}, Rng(0));
     return 0;
   }
+  if (!r.options.record.empty()) {
+    // The long test's episode, from the standard start, as `render --trajectory` reads it.
+    check_output_file(r.options.record, "--record");
+    const std::unique_ptr<Policy> policy = r.file.make_policy();
+    doublepole::save_trajectory(r.options.record,
+                                record_doublepole_episode(params, *policy, {}, r.path));
+  }
   return report(r.file, params, r.options.json);
 }
 
@@ -81,12 +90,21 @@ Scenes render(const RenderRequest& r) {
   return scenes;
 }
 
+Scenes render_trajectory(const Json& doc, const std::string& path,
+                         const render::RenderSettings& s) {
+  Scenes scenes;
+  scenes.push_back(std::make_unique<render::DoublePoleScene>(
+      doublepole::doublepole_trajectory_from_json(doc, path), 1, s.width, s.height));
+  return scenes;
+}
+
 }  // namespace
 
 // A balancing double pole would record 100 000 decisions: render draws 30 s by default.
 const TaskCommands kDoublePoleCommands{.name = "doublepole",
                                        .eval = eval,
                                        .render = render,
+                                       .render_trajectory = render_trajectory,
                                        .render_limit = "doublepole.max_decisions=1500",
                                        .render_limit_why = "testbed render (30 s by default)",
                                        .check_suite = doublepole::run_crossval,
