@@ -4,6 +4,7 @@
 
 #include "app/args.hpp"
 #include "app/commands.hpp"
+#include "app/task_commands.hpp"
 #include "app/task_options.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
@@ -31,9 +32,7 @@ int run(std::span<const std::string> args) {
                    "Runs one acrobot episode (height task) and prints its result. Angles are\n"
                    "Sutton & Barto radians: theta1 = 0 hanging, counter-clockwise positive.");
   TaskOptions task;
-  task.alias(parser, "--engine", {"acrobot.engine"}, "ode|rk4", "physics engine (default ode)");
-  task.alias(parser, "--case", {"acrobot.case"}, "1|2",
-             "update case: 1 = 5 Hz / 0.05 s steps, 2 = 20 Hz / 0.005 s steps (default 1)");
+  kAcrobotCommands.add_flags(parser, task);
   std::string policy_name = "pump";
   parser.option("--policy", "pump|zero|random", "policy (default pump: tau = -sign(dtheta1))",
                 [&](const std::string& v) { policy_name = v; });

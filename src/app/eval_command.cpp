@@ -29,10 +29,8 @@ int eval_command(std::span<const std::string> args) {
                 "task to evaluate on (default: the one the policy was trained for)",
                 [&](const std::string& v) { task_name = v; });
   KeepawayEvalOptions keepaway_options;
-  keepaway_options.add_to(parser, task);
-  task.alias(parser, "--engine", {"acrobot.engine"}, "ode|rk4",
-             "acrobot physics engine (default ode)");
-  task.alias(parser, "--case", {"acrobot.case"}, "1|2", "acrobot update case (default 1)");
+  keepaway_options.add_to(parser);
+  add_task_flags(parser, task);
   bool trace = false;
   parser.flag("--trace", "print every decision of one episode: state, bids, winners", &trace);
   task.add_to(parser);

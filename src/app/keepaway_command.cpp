@@ -7,11 +7,12 @@
 #include "app/args.hpp"
 #include "app/commands.hpp"
 #include "app/keepaway_eval.hpp"
+#include "app/task_commands.hpp"
 #include "app/task_options.hpp"
 #include "core/config.hpp"
-#include "evolve/recording.hpp"
 #include "core/error.hpp"
 #include "evolve/policy_file.hpp"
+#include "evolve/recording.hpp"
 #include "sims/keepaway/episode.hpp"
 
 namespace testbed::cli {
@@ -33,7 +34,8 @@ int eval(std::span<const std::string> args) {
       "keeper policy: a baseline, or a policy file from testbed train (default hand-coded)",
       [&](const std::string& v) { policy_name = v; });
   KeepawayEvalOptions options;
-  options.add_to(parser, task);
+  kKeepawayCommands.add_flags(parser, task);
+  options.add_to(parser);
   task.add_to(parser);
   if (!parser.parse(args)) return 0;
 

@@ -19,17 +19,10 @@ namespace testbed::cli {
 
 using namespace testbed::keepaway;
 
-void KeepawayEvalOptions::add_to(ArgParser& parser, TaskOptions& task) {
+void KeepawayEvalOptions::add_to(ArgParser& parser) {
   parser.option("--episodes", "N", "episodes to play (default 500)", [this](const std::string& v) {
     episodes = parse_integer("--episodes", v, 1, 100000000);
   });
-  task.alias(parser, "--field", {"keepaway.length", "keepaway.width"}, "M",
-             "square region side, 5 to 100 m (default 20)");
-  task.alias(parser, "--keepers", {"keepaway.keepers"}, "K", "keepers, 2 to 11 (default 3)");
-  task.alias(parser, "--takers", {"keepaway.takers"}, "T", "takers, 1 to 11 (default 2)");
-  task.alias(parser, "--profile", {"keepaway.profile"}, "v19|v15|classic",
-             "server profile (default v19)");
-  task.alias(parser, "--noise", {"keepaway.noise"}, "on|off", "all noise sources (default on)");
   parser.option("--seed", "S", "run seed (default 1)",
                 [this](const std::string& v) { seed = parse_seed("--seed", v); });
   parser.option("--threads", "N", "worker threads (default 1)", [this](const std::string& v) {

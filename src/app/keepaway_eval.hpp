@@ -22,9 +22,9 @@ struct KeepawayEvalOptions {
   std::string episodes_out, record, rcg;
   std::size_t record_episode = 0;
   bool json = false;
-  // Adds --field --keepers --takers --profile --noise (to `task`), --episodes --seed
-  // --threads --episodes-out --record --record-episode --rcg --json.
-  void add_to(ArgParser& parser, TaskOptions& task);
+  // Adds --episodes --seed --threads --episodes-out --record --record-episode --rcg --json
+  // (keepaway's own flags, --field and the rest, are its TaskCommands::add_flags).
+  void add_to(ArgParser& parser);
 };
 
 // Plays the episodes (episode i on stream (seed, i)) and prints the report; returns 0.

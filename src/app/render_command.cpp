@@ -89,15 +89,7 @@ int render_command(std::span<const std::string> args) {
                   seed = parse_seed("--seed", v);
                   playing("--seed");
                 });
-  task.alias(parser, "--field", {"keepaway.length", "keepaway.width"}, "M",
-             "keepaway: square region side, 5 to 100 m (default 20)");
-  task.alias(parser, "--keepers", {"keepaway.keepers"}, "K", "keepaway: keepers (default 3)");
-  task.alias(parser, "--takers", {"keepaway.takers"}, "T", "keepaway: takers (default 2)");
-  task.alias(parser, "--profile", {"keepaway.profile"}, "v19|v15|classic",
-             "keepaway: server profile");
-  task.alias(parser, "--noise", {"keepaway.noise"}, "on|off", "keepaway: all noise sources");
-  task.alias(parser, "--engine", {"acrobot.engine"}, "ode|rk4", "acrobot: physics engine");
-  task.alias(parser, "--case", {"acrobot.case"}, "1|2", "acrobot: update case");
+  add_task_flags(parser, task);
   parser.option("--out", "DIR", "directory for the PNG frames (created; must hold no frames yet)",
                 [&](const std::string& v) { out = v; });
   parser.option("--video", "FILE.mp4", "also write an MP4 (needs the ffmpeg program)",

@@ -19,6 +19,11 @@ const TaskCommands* find_task_commands(std::string_view name) {
   return nullptr;
 }
 
+void add_task_flags(ArgParser& parser, TaskOptions& task) {
+  for (const TaskCommands* t : task_commands())
+    if (t->add_flags) t->add_flags(parser, task);
+}
+
 const TaskCommands* task_of_baseline(std::string_view policy) {
   for (const TaskCommands* t : task_commands())
     if (t->is_baseline && t->is_baseline(policy)) return t;

@@ -68,6 +68,9 @@ struct TaskCommands {
   // Sets the task up from the request's reader, checks that the policy fits it, then
   // traces one episode or evaluates and reports; returns the exit code.
   int (*eval)(const EvalRequest& request);
+  // Named flags for the task's keys (--field, --engine, ...: shorthand for --set), which
+  // eval, render and the task's own subcommand offer; nullptr: none.
+  void (*add_flags)(ArgParser& parser, TaskOptions& task) = nullptr;
   // The request's episodes, played with recording, as scenes.
   Scenes (*render)(const RenderRequest& request);
   // A trajectory file (`--record`) as one scene; nullptr when the task writes none.
@@ -92,6 +95,8 @@ struct TaskCommands {
 std::span<const TaskCommands* const> task_commands();
 // The task called `name`, or nullptr.
 const TaskCommands* find_task_commands(std::string_view name);
+// Every task's named flags (TaskCommands::add_flags).
+void add_task_flags(ArgParser& parser, TaskOptions& task);
 // The first task (in task_commands() order) with a baseline called `policy`, or nullptr.
 const TaskCommands* task_of_baseline(std::string_view policy);
 

@@ -51,6 +51,14 @@ int report(const PolicyFile& file, const acrobot::Params& params, bool json) {
   return 0;
 }
 
+void add_flags(ArgParser& parser, TaskOptions& task) {
+  task.alias(parser, "--engine", {"acrobot.engine"}, "ode|rk4",
+             "acrobot: physics engine (default ode)");
+  task.alias(parser, "--case", {"acrobot.case"}, "1|2",
+             "acrobot: update case, 1 = 5 Hz / 0.05 s steps, 2 = 20 Hz / 0.005 s steps "
+             "(default 1)");
+}
+
 int eval(const EvalRequest& r) {
   const acrobot::Params params = acrobot::read_params(r.reader);
   r.reader.finish();
@@ -110,6 +118,7 @@ bool is_baseline(std::string_view policy) { return acrobot::find_baseline(policy
 
 const TaskCommands kAcrobotCommands{.name = "acrobot",
                                     .eval = eval,
+                                    .add_flags = add_flags,
                                     .render = render,
                                     .render_trajectory = render_trajectory,
                                     .is_baseline = is_baseline,

@@ -12,6 +12,18 @@ namespace testbed::cli {
 
 namespace {
 
+void add_flags(ArgParser& parser, TaskOptions& task) {
+  task.alias(parser, "--field", {"keepaway.length", "keepaway.width"}, "M",
+             "keepaway: square region side, 5 to 100 m (default 20)");
+  task.alias(parser, "--keepers", {"keepaway.keepers"}, "K",
+             "keepaway: keepers, 2 to 11 (default 3)");
+  task.alias(parser, "--takers", {"keepaway.takers"}, "T", "keepaway: takers, 1 to 11 (default 2)");
+  task.alias(parser, "--profile", {"keepaway.profile"}, "v19|v15|classic",
+             "keepaway: server profile (default v19)");
+  task.alias(parser, "--noise", {"keepaway.noise"}, "on|off",
+             "keepaway: all noise sources (default on)");
+}
+
 int eval(const EvalRequest& r) {
   const keepaway::Params params = keepaway::read_params(r.reader);
   r.reader.finish();
@@ -60,6 +72,7 @@ bool is_baseline(std::string_view policy) { return keepaway::find_baseline(polic
 
 const TaskCommands kKeepawayCommands{.name = "keepaway",
                                      .eval = eval,
+                                     .add_flags = add_flags,
                                      .render = render,
                                      .render_trajectory = render_trajectory,
                                      .is_baseline = is_baseline,
