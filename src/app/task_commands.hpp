@@ -1,8 +1,9 @@
 #pragma once
-// What the command line does with each task: `testbed eval`, `render` (played episodes and
-// saved trajectories), `crossval` and `report`. Each task fills one TaskCommands in its own
-// file (src/app/tasks/<task>.cpp) and is listed once in task_commands.cpp; the commands
-// find it by name and compare no task names themselves.
+// What the command line does with each task: `testbed eval`, its named flags, `render`
+// (played episodes and saved trajectories), `crossval`, `experiment`'s baselines and
+// `report`. Each task fills one TaskCommands in its own file (src/app/tasks/<task>.cpp)
+// and is listed once in task_commands.cpp; the commands find it by name and compare no
+// task names themselves.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -99,10 +100,6 @@ const TaskCommands* find_task_commands(std::string_view name);
 void add_task_flags(ArgParser& parser, TaskOptions& task);
 // The first task (in task_commands() order) with a baseline called `policy`, or nullptr.
 const TaskCommands* task_of_baseline(std::string_view policy);
-
-// keepaway's crossval suite and experiment baselines (src/app/tasks/keepaway_*.cpp).
-int keepaway_crossval(const CrossvalRequest& request);
-void keepaway_experiment_baselines(const BaselinesRequest& request);
 
 // Each task's entry, defined in src/app/tasks/<task>.cpp.
 extern const TaskCommands kKeepawayCommands;

@@ -3,7 +3,7 @@
 // keepaway` is tasks/keepaway_crossval.cpp.
 #include "render/scenes/keepaway.hpp"
 
-#include "app/task_commands.hpp"
+#include "app/tasks/keepaway.hpp"
 #include "evolve/recording.hpp"
 #include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/episode.hpp"

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "app/keepaway_eval.hpp"
-#include "app/task_commands.hpp"
+#include "app/tasks/keepaway.hpp"
 #include "core/config.hpp"
 #include "core/json_file.hpp"
 #include "evolve/episode_stats.hpp"

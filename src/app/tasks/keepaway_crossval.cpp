@@ -6,7 +6,7 @@
 
 #include "app/check_report.hpp"
 #include "app/keepaway_eval.hpp"
-#include "app/task_commands.hpp"
+#include "app/tasks/keepaway.hpp"
 #include "core/json_file.hpp"
 #include "evolve/recording.hpp"
 #include "sims/keepaway/baselines.hpp"
