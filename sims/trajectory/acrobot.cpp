@@ -1,8 +1,7 @@
 #include "trajectory/acrobot.hpp"
 
 #include "core/error.hpp"
-#include "trajectory/frames.hpp"
-#include "trajectory/task_ids.hpp"
+#include "trajectory/file.hpp"
 
 namespace testbed::acrobot {
 
@@ -21,30 +20,23 @@ Json to_json(const AcrobotTrajectory& t) {
   for (const auto& f : t.frames) {
     frames.push_back({f.t, f.theta1, f.theta2, f.dtheta1, f.dtheta2, f.torque});
   }
-  return Json{{"format", kTrajectoryFormat},
-              {"version", kTrajectoryVersion},
-              {"task", "acrobot"},
-              {"task_id", std::string(kAcrobotTaskId)},
-              {"provenance", provenance()},
-              {"case", t.case_id},
-              {"engine", t.engine},
-              {"policy", t.policy},
-              {"l1", t.l1},
-              {"l2", t.l2},
-              {"lc", t.lc},
-              {"decision_interval_s", t.decision_interval_s},
-              {"reached", t.reached},
-              {"decisions", t.decisions},
-              {"columns", kColumns},
-              {"frames", std::move(frames)}};
+  Json doc = trajectory::file_header("acrobot");
+  doc.update(Json{{"case", t.case_id},
+                  {"engine", t.engine},
+                  {"policy", t.policy},
+                  {"l1", t.l1},
+                  {"l2", t.l2},
+                  {"lc", t.lc},
+                  {"decision_interval_s", t.decision_interval_s},
+                  {"reached", t.reached},
+                  {"decisions", t.decisions},
+                  {"columns", kColumns},
+                  {"frames", std::move(frames)}});
+  return doc;
 }
 
 AcrobotTrajectory acrobot_trajectory_from_json(const Json& doc, std::string_view source) {
-  check_format(doc, kTrajectoryFormat, kTrajectoryVersion, source);
-  const Json& task = json_field(doc, "task", source);
-  if (task != "acrobot")
-    json_error(source, "key 'task' must be \"acrobot\" for an acrobot trajectory");
-  read_task_id(doc, "acrobot", source);
+  trajectory::check_file_header(doc, "acrobot", source);
   AcrobotTrajectory t;
   const Json& c = json_field(doc, "case", source);
   if (!c.is_number_integer() || c.get<int>() < 0 || c.get<int>() > 2) {

@@ -29,9 +29,6 @@ struct AcrobotTrajectory {
   std::vector<AcrobotFrame> frames;
 };
 
-inline constexpr std::string_view kTrajectoryFormat = "testbed-trajectory";
-inline constexpr int kTrajectoryVersion = 1;
-
 Json to_json(const AcrobotTrajectory& t);
 // Throws FileError naming `source` and the offending key or frame.
 AcrobotTrajectory acrobot_trajectory_from_json(const Json& doc, std::string_view source);

@@ -3,14 +3,11 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "trajectory/frames.hpp"
-#include "trajectory/task_ids.hpp"
+#include "trajectory/file.hpp"
 
 namespace testbed::doublepole {
 
 namespace {
-constexpr std::string_view kFormat = "testbed-trajectory";
-constexpr int kVersion = 1;
 constexpr const char* kColumns[] = {"t", "x", "theta1", "theta2", "force"};
 }  // namespace
 
@@ -23,31 +20,25 @@ using trajectory::string_field;
 Json to_json(const DoublePoleTrajectory& t) {
   Json frames = Json::array();
   for (const auto& f : t.frames) frames.push_back({f.t, f.x, f.theta1, f.theta2, f.force});
-  return Json{{"format", kFormat},
-              {"version", kVersion},
-              {"task", "doublepole"},
-              {"task_id", std::string(kDoublePoleTaskId)},
-              {"provenance", provenance()},
-              {"engine", t.engine},
-              {"policy", t.policy},
-              {"velocities", t.velocities},
-              {"pole1_half_m", t.pole1_half},
-              {"pole2_half_m", t.pole2_half},
-              {"track_limit_m", t.track_limit_m},
-              {"failure_angle_rad", t.failure_angle},
-              {"force_n", t.force_n},
-              {"decision_interval_s", t.decision_interval_s},
-              {"balanced", t.balanced},
-              {"decisions", t.decisions},
-              {"columns", kColumns},
-              {"frames", std::move(frames)}};
+  Json doc = trajectory::file_header("doublepole");
+  doc.update(Json{{"engine", t.engine},
+                  {"policy", t.policy},
+                  {"velocities", t.velocities},
+                  {"pole1_half_m", t.pole1_half},
+                  {"pole2_half_m", t.pole2_half},
+                  {"track_limit_m", t.track_limit_m},
+                  {"failure_angle_rad", t.failure_angle},
+                  {"force_n", t.force_n},
+                  {"decision_interval_s", t.decision_interval_s},
+                  {"balanced", t.balanced},
+                  {"decisions", t.decisions},
+                  {"columns", kColumns},
+                  {"frames", std::move(frames)}});
+  return doc;
 }
 
 DoublePoleTrajectory doublepole_trajectory_from_json(const Json& doc, std::string_view source) {
-  check_format(doc, kFormat, kVersion, source);
-  if (json_field(doc, "task", source) != "doublepole")
-    json_error(source, "key 'task' must be \"doublepole\" for a double-pole trajectory");
-  read_task_id(doc, "doublepole", source);
+  trajectory::check_file_header(doc, "doublepole", source);
   DoublePoleTrajectory t;
   t.engine = string_field(doc, "engine", source);
   t.policy = string_field(doc, "policy", source);

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "trajectory/task_ids.hpp"
+#include "trajectory/file.hpp"
 
 namespace testbed::keepaway {
 
@@ -38,29 +38,23 @@ Json to_json(const KeepawayTrajectory& t) {
                       {"kickers", f.kickers},
                       {"pass", {f.pass_from, f.pass_to}}});
   }
-  return Json{{"format", kKeepawayTrajectoryFormat},
-              {"version", kKeepawayTrajectoryVersion},
-              {"task", "keepaway"},
-              {"task_id", std::string(kKeepawayTaskId)},
-              {"provenance", provenance()},
-              {"length", t.length},
-              {"width", t.width},
-              {"keepers", t.keepers},
-              {"takers", t.takers},
-              {"player_radius", t.player_radius},
-              {"ball_radius", t.ball_radius},
-              {"profile", t.profile},
-              {"policy", t.policy},
-              {"end_cause", t.end_cause},
-              {"duration_s", t.duration_s},
-              {"frames", std::move(frames)}};
+  Json doc = trajectory::file_header("keepaway");
+  doc.update(Json{{"length", t.length},
+                  {"width", t.width},
+                  {"keepers", t.keepers},
+                  {"takers", t.takers},
+                  {"player_radius", t.player_radius},
+                  {"ball_radius", t.ball_radius},
+                  {"profile", t.profile},
+                  {"policy", t.policy},
+                  {"end_cause", t.end_cause},
+                  {"duration_s", t.duration_s},
+                  {"frames", std::move(frames)}});
+  return doc;
 }
 
 KeepawayTrajectory keepaway_trajectory_from_json(const Json& doc, std::string_view source) {
-  check_format(doc, kKeepawayTrajectoryFormat, kKeepawayTrajectoryVersion, source);
-  if (json_field(doc, "task", source) != "keepaway")
-    json_error(source, "key 'task' must be \"keepaway\"");
-  read_task_id(doc, "keepaway", source);
+  trajectory::check_file_header(doc, "keepaway", source);
   KeepawayTrajectory t;
   t.length = number(json_field(doc, "length", source), source, "key 'length'");
   t.width = number(json_field(doc, "width", source), source, "key 'width'");

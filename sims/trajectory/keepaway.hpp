@@ -35,9 +35,6 @@ struct KeepawayTrajectory {
   std::vector<KeepawayFrame> frames;
 };
 
-inline constexpr std::string_view kKeepawayTrajectoryFormat = "testbed-trajectory";
-inline constexpr int kKeepawayTrajectoryVersion = 1;
-
 Json to_json(const KeepawayTrajectory& t);
 KeepawayTrajectory keepaway_trajectory_from_json(const Json& doc, std::string_view source);
 void save_trajectory(const std::filesystem::path& path, const KeepawayTrajectory& t);

@@ -1,6 +1,7 @@
 #pragma once
-// What the acrobot's and the double pole's trajectory files share: a frame table (a
-// "columns" header and one array of numbers per decision instant) and checked fields.
+// What the tasks' trajectory files share: the header (format "testbed-trajectory",
+// version, task, task id, provenance), checked fields and, for the acrobot and the double
+// pole, a frame table (a "columns" header and one array of numbers per decision instant).
 // Every reader throws FileError naming `source` and the offending key or frame.
 #include <span>
 #include <string>
@@ -10,6 +11,15 @@
 #include "core/json_file.hpp"
 
 namespace testbed::trajectory {
+
+inline constexpr std::string_view kFormat = "testbed-trajectory";
+inline constexpr int kVersion = 1;
+
+// The header every trajectory file opens with (the task id is the task's current one,
+// task_ids.hpp); the task's own fields are added to it.
+Json file_header(std::string_view task);
+// Checks the header: the format and version, doc["task"] == `task` and its task id.
+void check_file_header(const Json& doc, std::string_view task, std::string_view source);
 
 // obj[key], a finite number in [lo, hi].
 double finite_field(const Json& obj, const char* key, std::string_view source, double lo,

@@ -1,11 +1,28 @@
-#include "trajectory/frames.hpp"
+#include "trajectory/file.hpp"
 
 #include <cmath>
 #include <string>
 
 #include "core/error.hpp"
+#include "trajectory/task_ids.hpp"
 
 namespace testbed::trajectory {
+
+Json file_header(std::string_view task) {
+  return Json{{"format", kFormat},
+              {"version", kVersion},
+              {"task", std::string(task)},
+              {"task_id", std::string(task_id(task))},
+              {"provenance", provenance()}};
+}
+
+void check_file_header(const Json& doc, std::string_view task, std::string_view source) {
+  check_format(doc, kFormat, kVersion, source);
+  if (json_field(doc, "task", source) != std::string(task))
+    json_error(source, "key 'task' must be \"" + std::string(task) + "\" for a " +
+                           std::string(task) + " trajectory");
+  read_task_id(doc, task, source);
+}
 
 double finite_field(const Json& obj, const char* key, std::string_view source, double lo,
                     double hi) {
