@@ -4,6 +4,7 @@
 
 #include "app/report/report_task.hpp"
 #include "app/report/summary_stats.hpp"
+#include "sims/keepaway/params.hpp"
 
 namespace testbed::cli {
 
@@ -191,7 +192,8 @@ void plots(const ExperimentResults& e, Script& gp, std::vector<Plot>& plots) {
   field_chart(e, gp, plots);
 }
 
-double trained_field(ConfigReader& reader) { return reader.real("keepaway.length", 20, 5, 100); }
+// The side the run trained on, read as training read it (its default and bounds).
+double trained_field(ConfigReader& reader) { return keepaway::read_params(reader).length; }
 
 }  // namespace
 
