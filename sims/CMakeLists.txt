@@ -7,6 +7,9 @@ add_subdirectory(trajectory)
 
 add_library(testbed_sims
   task_registry.cpp
+  acrobot/registration.cpp
+  doublepole/registration.cpp
+  keepaway/registration.cpp
   acrobot/baselines.cpp
   acrobot/benchmark.cpp
   acrobot/crossval.cpp

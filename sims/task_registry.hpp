@@ -1,14 +1,14 @@
 #pragma once
 // The tasks this build has, by name: id, a one-line card and the config keys each reads
 // with their defaults (`testbed tasks`), and the task names policy files, eval and render
-// accept. The layers above list the same tasks in the same order with their own parts:
-// training in evolve/run/training_tasks.cpp, the command line in
-// src/app/task_commands.cpp (tests/app/task_registries_test.cpp checks all three agree).
+// accept. Which tasks there are is trajectory/task_list.hpp's one list; each task's entry is
+// defined in its folder (sims/<task>/registration.cpp).
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/config.hpp"
+#include "trajectory/task_list.hpp"
 
 namespace testbed {
 
@@ -20,10 +20,14 @@ struct TaskInfo {
   void (*read)(ConfigReader& config) = nullptr;
 };
 
-const std::vector<TaskInfo>& registered_tasks();
+const std::vector<const TaskInfo*>& registered_tasks();
 // The task named `name`, or nullptr.
 const TaskInfo* find_task(std::string_view name);
 // "keepaway, acrobot": for messages that list what is allowed.
 std::string task_names();
+
+#define TESTBED_DECLARE_TASK_INFO(name, Name, id) extern const TaskInfo k##Name##Task;
+TESTBED_TASKS(TESTBED_DECLARE_TASK_INFO)
+#undef TESTBED_DECLARE_TASK_INFO
 
 }  // namespace testbed

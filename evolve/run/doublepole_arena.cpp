@@ -65,10 +65,15 @@ Champion DoublePoleArena::champion(const Contestants& who, int, int, const Evalu
     for (std::size_t i = 1; i < who.size(); ++i)
       if (evaluation.score.at(who.id(i)) > evaluation.score.at(who.id(c.index))) c.index = i;
   const Id id = who.id(c.index);
+  // Without velocities the host that solved the run took both tests then (with velocities
+  // it solved in its own evaluation, whose length is doublepole.max_decisions): the tests
+  // are deterministic, so what they gave stands.
+  const bool tested = found && solved_->generalisation >= 0;
   c.report = Json{{"host", id},
                   {"fitness", evaluation.score.at(id)},
-                  {"balanced_decisions", long_test(who, c.index)},
-                  {"generalisation_solved", generalisation_test(who, c.index)},
+                  {"balanced_decisions", tested ? kLongTest : long_test(who, c.index)},
+                  {"generalisation_solved",
+                   tested ? solved_->generalisation : generalisation_test(who, c.index)},
                   {"generalisation_starts", doublepole::generalisation_starts().size()},
                   {"solved", solved_.has_value()},
                   {"evaluations", evaluations_}};

@@ -1,9 +1,9 @@
 #pragma once
-// What a task brings to training, registered once per task (training_tasks.cpp lists
-// them): its config keys, its arena (which plays the games, scores and names champions),
-// and how Sarsa codes its observation. The trainer, the config reader, the learner
-// factory and the experiment planner reach a task only through this, so none of them
-// compares task names. How to add a task: docs/architecture.md.
+// What a task brings to training, defined once per task beside its arena
+// (<task>_training.cpp) for the task's line in trajectory/task_list.hpp: its config keys, its arena
+// (which plays the games, scores and names champions), and how Sarsa codes its observation. The
+// trainer, the config reader, the learner factory and the experiment planner reach a task only
+// through this, so none of them compares task names. How to add a task: docs/architecture.md.
 #include <memory>
 #include <string>
 #include <string_view>
@@ -12,6 +12,7 @@
 #include "evolve/run/arena.hpp"
 #include "evolve/run/sarsa_learner.hpp"
 #include "evolve/sarsa/linear_sarsa.hpp"
+#include "trajectory/task_list.hpp"
 
 namespace testbed {
 class Config;
@@ -57,9 +58,9 @@ const std::vector<const TrainingTask*>& training_tasks();
 // Reads train.task (default: the first registered task) and returns its task.
 const TrainingTask& read_task(ConfigReader& c);
 
-// Each task's registration, defined in its own file beside its arena.
-extern const TrainingTask kKeepawayTraining;
-extern const TrainingTask kAcrobotTraining;
-extern const TrainingTask kDoublePoleTraining;
+// kKeepawayTraining, ...: each task's registration, defined in its own file.
+#define TESTBED_DECLARE_TRAINING(name, Name, id) extern const TrainingTask k##Name##Training;
+TESTBED_TASKS(TESTBED_DECLARE_TRAINING)
+#undef TESTBED_DECLARE_TRAINING
 
 }  // namespace testbed::run

@@ -5,10 +5,10 @@
 
 namespace testbed::run {
 
-// The one list of trainable tasks: a new task adds its registration here.
 const std::vector<const TrainingTask*>& training_tasks() {
-  static const std::vector<const TrainingTask*> tasks{&kKeepawayTraining, &kAcrobotTraining,
-                                                      &kDoublePoleTraining};
+#define TESTBED_TRAINING(name, Name, id) &k##Name##Training,
+  static const std::vector<const TrainingTask*> tasks{TESTBED_TASKS(TESTBED_TRAINING)};
+#undef TESTBED_TRAINING
   return tasks;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// Task card: acrobot-height-v1 (kAcrobotTaskId, trajectory/task_ids.hpp)
+// Task card: acrobot-height-v1 (kAcrobotTaskId, trajectory/task_list.hpp)
 //   Two links hanging from a fixed joint, torque at the elbow only (Sutton & Barto;
 //   Spong's equations), integrated by ODE or the RK4 reference (engine.hpp).
 //   Actions: 3; elbow torque -1, 0, +1 N m (index 0, 1, 2: Gymnasium's order).

@@ -1,5 +1,5 @@
 #pragma once
-// Task card: doublepole-v1 (kDoublePoleTaskId, trajectory/task_ids.hpp)
+// Task card: doublepole-v1 (kDoublePoleTaskId, trajectory/task_list.hpp)
 //   A cart on a 4.8 m track with a 1 m and a 0.1 m pole hinged on it (Wieland's
 //   equations; the NEAT paper's benchmark), run by the RK4 reference or ODE (engine.hpp).
 //   Actions: force_levels pushes evenly spaced over [-10, 10] N (default 2: -10, +10 N).

@@ -1,5 +1,5 @@
 #pragma once
-// Task card: keepaway-v2 (kKeepawayTaskId, trajectory/task_ids.hpp)
+// Task card: keepaway-v2 (kKeepawayTaskId, trajectory/task_list.hpp)
 //   K keepers (default 3) keep the ball from T takers (default 2) in an L x W region
 //   (default 20 x 20 m), in rcssserver 19's physics and noise (Stone, Sutton & Kuhlmann 2005).
 //   Decisions: an SMDP. reset() and step() run the fixed behaviours of every player, cycle by
@@ -32,9 +32,9 @@
 #include "sims/keepaway/rcss_writer.hpp"
 #include "sims/keepaway/referee.hpp"
 #include "sims/keepaway/state_vars.hpp"
-#include "trajectory/keepaway.hpp"
 #include "sims/keepaway/world.hpp"
 #include "sims/task.hpp"
+#include "trajectory/keepaway.hpp"
 
 namespace testbed::keepaway {
 

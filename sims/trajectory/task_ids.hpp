@@ -1,6 +1,7 @@
 #pragma once
 // The tasks' versioned ids (Gymnasium's "name-vN"), recorded in policy files, trajectories
-// and results. A task's version is bumped when a rule changes what an episode means, so a
+// and results, from the one list of tasks (trajectory/task_list.hpp). A task's version
+// is bumped when a rule changes what an episode means, so a
 // policy or a figure names the rules it was made under; each task's card holds its
 // version history (sims/keepaway/episode.hpp, sims/acrobot/episode.hpp,
 // sims/doublepole/episode.hpp).
@@ -8,19 +9,22 @@
 #include <string_view>
 
 #include "core/json_file.hpp"
+#include "trajectory/task_list.hpp"
 
 namespace testbed {
 
-inline constexpr std::string_view kKeepawayTaskId = "keepaway-v2";
-inline constexpr std::string_view kAcrobotTaskId = "acrobot-height-v1";
-inline constexpr std::string_view kDoublePoleTaskId = "doublepole-v1";
+// kKeepawayTaskId, kAcrobotTaskId, ...: each task's current id.
+#define TESTBED_TASK_ID(name, Name, id) inline constexpr std::string_view k##Name##TaskId = id;
+TESTBED_TASKS(TESTBED_TASK_ID)
+#undef TESTBED_TASK_ID
 
 // The current id of a task by its name; empty for another name.
 constexpr std::string_view task_id(std::string_view task) {
-  return task == "keepaway"     ? kKeepawayTaskId
-         : task == "acrobot"    ? kAcrobotTaskId
-         : task == "doublepole" ? kDoublePoleTaskId
-                                : "";
+#define TESTBED_MATCH_TASK(name, Name, id) \
+  if (task == #name) return id;
+  TESTBED_TASKS(TESTBED_MATCH_TASK)
+#undef TESTBED_MATCH_TASK
+  return "";
 }
 
 // Whether `id` names a version of `task`, this build's or an older one: the current id

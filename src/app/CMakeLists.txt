@@ -1,7 +1,7 @@
 add_library(testbed_cli
-  acrobot_command.cpp
   args.cpp
   bench_command.cpp
+  bench_kit.cpp
   check_report.cpp
   run_options.cpp
   experiment_baselines.cpp
@@ -9,7 +9,6 @@ add_library(testbed_cli
   crossval_command.cpp
   eval_command.cpp
   inspect_command.cpp
-  keepaway_command.cpp
   keepaway_eval.cpp
   render_bench.cpp
   render_command.cpp
@@ -25,9 +24,13 @@ add_library(testbed_cli
   task_commands.cpp
   task_options.cpp
   tasks/acrobot.cpp
+  tasks/acrobot_bench.cpp
+  tasks/acrobot_command.cpp
   tasks/doublepole.cpp
   tasks/keepaway.cpp
   tasks/keepaway_baselines.cpp
+  tasks/keepaway_bench.cpp
+  tasks/keepaway_command.cpp
   tasks/keepaway_crossval.cpp
   tasks_command.cpp
   train_bench.cpp

@@ -99,23 +99,25 @@ std::string ArgParser::help() const {
   return s.str();
 }
 
-int run_subcommand(const std::string& command, std::initializer_list<Subcommand> subcommands,
-                   std::span<const std::string> args) {
+int run_subcommand(const std::string& command, std::span<const Subcommand> subcommands,
+                   std::span<const std::string> args, std::string_view kind) {
+  const std::string what(kind);
   std::string allowed;
   for (const Subcommand& s : subcommands)
     allowed += (allowed.empty() ? "" : ", ") + std::string(s.name);
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
-    std::printf("usage: %s <subcommand> [options]\n\nsubcommands:\n", command.c_str());
-    for (const Subcommand& s : subcommands) {
-      std::printf("  %-8s %s (see '%s %s --help')\n", s.name, s.summary, command.c_str(), s.name);
-    }
+    std::printf("usage: %s <%s> [options]\n\n%ss:\n", command.c_str(), what.c_str(), what.c_str());
+    for (const Subcommand& s : subcommands)
+      std::printf("  %-10s %s\n", std::string(s.name).c_str(), std::string(s.summary).c_str());
+    std::printf("\nEach %s takes --help ('%s %s --help').\n", what.c_str(), command.c_str(),
+                std::string(subcommands.empty() ? "NAME" : subcommands.front().name).c_str());
     return 0;
   }
-  if (args.empty()) throw UsageError(command + ": missing subcommand (allowed: " + allowed + ")");
+  if (args.empty()) throw UsageError(command + ": missing " + what + " (allowed: " + allowed + ")");
   for (const Subcommand& s : subcommands) {
     if (args[0] == s.name) return s.run(args.subspan(1));
   }
-  throw UsageError(command + ": unknown subcommand '" + args[0] + "' (allowed: " + allowed + ")");
+  throw UsageError(command + ": unknown " + what + " '" + args[0] + "' (allowed: " + allowed + ")");
 }
 
 double parse_finite(const std::string& flag, const std::string& text) {

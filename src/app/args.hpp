@@ -3,9 +3,9 @@
 // UsageError naming the command, the flag and what is allowed (the CLI exits 2).
 #include <cstdint>
 #include <functional>
-#include <initializer_list>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace testbed::cli {
@@ -44,15 +44,17 @@ class ArgParser {
   std::vector<Positional> positionals_;
 };
 
-// A command with subcommands ("testbed acrobot run"): prints the list for --help, and
-// names the allowed subcommands when the one given is missing or unknown.
+// A command with subcommands ("testbed acrobot run", "testbed bench keepaway"): prints
+// the list for --help, and names the allowed subcommands when the one given is missing or
+// unknown. `run` takes the arguments after the subcommand's name. `kind` is what the
+// messages call one ("suite" for crossval's, "benchmark" for bench's).
 struct Subcommand {
-  const char* name;
-  const char* summary;
-  int (*run)(std::span<const std::string> args);
+  std::string_view name;
+  std::string_view summary;
+  std::function<int(std::span<const std::string> args)> run;
 };
-int run_subcommand(const std::string& command, std::initializer_list<Subcommand> subcommands,
-                   std::span<const std::string> args);
+int run_subcommand(const std::string& command, std::span<const Subcommand> subcommands,
+                   std::span<const std::string> args, std::string_view kind = "subcommand");
 
 // Value parsers for option callbacks; errors name the flag.
 double parse_finite(const std::string& flag, const std::string& text);

@@ -9,39 +9,65 @@
 #include <thread>
 #include <vector>
 
+#include "app/args.hpp"
 #include "app/commands.hpp"
+#include "app/task_commands.hpp"
 #include "core/error.hpp"
 #include "core/version.hpp"
 #include "evolve/run/cluster.hpp"
 
 namespace {
 
-const char* kUsage =
-    "usage: testbed <command> [arguments]\n\n"
-    "commands:\n"
-    "  acrobot run         run one acrobot episode (engine ode|rk4, case 1|2)\n"
-    "  tasks               list the tasks, their versioned ids and config keys (--json)\n"
-    "  train               train SBB, NEAT or Sarsa on keepaway or the acrobot (run directory)\n"
-    "  experiment          run a batch of training runs from an experiment spec (resumable)\n"
-    "  report              write report.md and plots of an experiment directory\n"
-    "  eval                evaluate a saved policy file on its task\n"
-    "  inspect             summarise a policy file, or draw it as a Graphviz graph (--dot)\n"
-    "  keepaway eval       play keepaway episodes with a baseline or saved policy\n"
-    "  render              draw episodes or a recorded trajectory to PNG frames and MP4\n"
-    "  crossval acrobot    cross-validate the ODE acrobot against the RK4 reference\n"
-    "  crossval keepaway   cross-validate keepaway against rcssserver 19's logs\n"
-    "  bench BENCHMARK     measure costs as ratios: acrobot, keepaway, train, render\n\n"
-    "Every command takes --help. 'testbed --version' prints the version and git commit.\n";
+// The usage text: the general commands, then each task's own (from the task registry).
+std::string usage() {
+  std::string text =
+      "usage: testbed <command> [arguments]\n\n"
+      "commands:\n"
+      "  tasks               list the tasks, their versioned ids and config keys (--json)\n"
+      "  train               train SBB, NEAT or Sarsa on a task (run directory)\n"
+      "  experiment          run a batch of training runs from an experiment spec (resumable)\n"
+      "  report              write report.md and plots of an experiment directory\n"
+      "  eval                evaluate a saved policy file on its task\n"
+      "  inspect             summarise a policy file, or draw it as a Graphviz graph (--dot)\n"
+      "  render              draw episodes or a recorded trajectory to PNG frames and MP4\n"
+      "  crossval SUITE      cross-validate a task's physics (SUITE:";
+  std::string suites, benches;
+  for (const testbed::cli::TaskCommands* t : testbed::cli::task_commands()) {
+    if (t->crossval || t->check_suite) suites.append(" ").append(t->name);
+    if (t->bench) benches.append(" ").append(t->name).append(",");
+  }
+  text += suites + ")\n  bench BENCHMARK     measure costs as ratios (BENCHMARK:" + benches +
+          " train, render)\n";
+  for (const testbed::cli::TaskCommands* t : testbed::cli::task_commands()) {
+    for (const testbed::cli::Subcommand& sub : t->subcommands) {
+      char line[256];
+      std::snprintf(line, sizeof line, "  %-19s %s\n",
+                    (std::string(t->name) + " " + std::string(sub.name)).c_str(),
+                    std::string(sub.summary).c_str());
+      text += line;
+    }
+  }
+  return text +
+         "\nEvery command takes --help. 'testbed --version' prints the version and git commit.\n";
+}
+
+// "train, experiment, ..., keepaway": every command, for the unknown-command message.
+std::string command_names() {
+  std::string names = "train, experiment, report, eval, inspect, render, tasks, crossval, bench";
+  for (const testbed::cli::TaskCommands* t : testbed::cli::task_commands())
+    if (!t->subcommands.empty()) names += ", " + std::string(t->name);
+  return names;
+}
 
 int dispatch(const std::vector<std::string>& args, testbed::run::Cluster* cluster) {
   if (args.empty()) {
-    std::fputs(kUsage, stderr);
+    std::fputs(usage().c_str(), stderr);
     return 2;
   }
   const std::string& cmd = args[0];
   const std::span<const std::string> rest(args.data() + 1, args.size() - 1);
   if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-    std::fputs(kUsage, stdout);
+    std::fputs(usage().c_str(), stdout);
     return 0;
   }
   if (cmd == "--version") {
@@ -57,18 +83,17 @@ int dispatch(const std::vector<std::string>& args, testbed::run::Cluster* cluste
                               "' runs as one process; only train and experiment run under MPI "
                               "with more than one rank");
   if (cmd == "report") return testbed::cli::report_command(rest);
-  if (cmd == "acrobot") return testbed::cli::acrobot_command(rest);
-  if (cmd == "keepaway") return testbed::cli::keepaway_command(rest);
   if (cmd == "eval") return testbed::cli::eval_command(rest);
   if (cmd == "inspect") return testbed::cli::inspect_command(rest);
   if (cmd == "render") return testbed::cli::render_command(rest);
   if (cmd == "tasks") return testbed::cli::tasks_command(rest);
   if (cmd == "crossval") return testbed::cli::crossval_command(rest);
   if (cmd == "bench") return testbed::cli::bench_command(rest);
-  throw testbed::UsageError("unknown command '" + cmd +
-                            "' (allowed: train, experiment, report, eval, inspect, render, "
-                            "acrobot, keepaway, crossval, bench; "
-                            "see 'testbed --help')");
+  if (const testbed::cli::TaskCommands* t = testbed::cli::find_task_commands(cmd);
+      t != nullptr && !t->subcommands.empty())
+    return testbed::cli::run_subcommand("testbed " + cmd, t->subcommands, rest);
+  throw testbed::UsageError("unknown command '" + cmd + "' (allowed: " + command_names() +
+                            "; see 'testbed --help')");
 }
 
 int run(const std::vector<std::string>& args, testbed::run::Cluster* cluster) {

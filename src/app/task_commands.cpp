@@ -7,9 +7,9 @@
 namespace testbed::cli {
 
 std::span<const TaskCommands* const> task_commands() {
-  // One line per task.
-  static const TaskCommands* const kAll[] = {&kKeepawayCommands, &kAcrobotCommands,
-                                             &kDoublePoleCommands};
+#define TESTBED_COMMANDS(name, Name, id) &k##Name##Commands,
+  static const TaskCommands* const kAll[] = {TESTBED_TASKS(TESTBED_COMMANDS)};
+#undef TESTBED_COMMANDS
   return kAll;
 }
 

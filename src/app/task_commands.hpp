@@ -1,9 +1,9 @@
 #pragma once
 // What the command line does with each task: `testbed eval`, its named flags, `render`
-// (played episodes and saved trajectories), `crossval`, `experiment`'s baselines and
-// `report`. Each task fills one TaskCommands in its own file (src/app/tasks/<task>.cpp)
-// and is listed once in task_commands.cpp; the commands find it by name and compare no
-// task names themselves.
+// (played episodes and saved trajectories), `crossval`, `bench`, its own subcommands
+// (`testbed keepaway eval`), `experiment`'s baselines and `report`. Each task fills one
+// TaskCommands in its own file (src/app/tasks/<task>.cpp) for its line in trajectory/task_list.hpp;
+// the commands find it by name and compare no task names themselves.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "app/args.hpp"
 #include "app/keepaway_eval.hpp"
 #include "app/report/report_task.hpp"
 #include "app/task_options.hpp"
@@ -23,6 +24,7 @@
 #include "render/scene.hpp"
 #include "sims/check.hpp"
 #include "sims/task.hpp"
+#include "trajectory/task_list.hpp"
 
 namespace testbed::cli {
 
@@ -43,16 +45,6 @@ struct RenderRequest {
   long episodes;              // --episodes
   std::uint64_t seed;         // --seed
   const render::RenderSettings& settings;
-};
-
-// `testbed crossval SUITE`'s options, for a suite that takes them.
-struct CrossvalRequest {
-  const std::string& suite;
-  const TaskOptions& task;  // --set, --config, --profile
-  bool json;
-  const std::string& reference;  // --reference DIR
-  long episodes, transitions;    // --episodes, --transitions (0: all)
-  bool statistics;               // not --no-statistics
 };
 
 // An experiment's baselines (its spec's tests.baselines), set up as `run` trains.
@@ -81,11 +73,20 @@ struct TaskCommands {
   bool (*is_baseline)(std::string_view policy) = nullptr;
   // "key=value" that render sets before the command line does, and why; empty for none.
   std::string_view render_limit = {}, render_limit_why = {};
-  // `testbed crossval NAME`: a suite that is a list of checks with no options, or one that
-  // takes the command's options (keepaway's, against the rcssserver reference); nullptr
-  // both when the task has none.
+  // `testbed crossval NAME`: a suite that is a list of checks (check_suite; the command
+  // takes --json only), or one with options of its own (crossval, given the arguments
+  // after the name: keepaway's, against the rcssserver reference); nullptr both when the
+  // task has none. The summary is its line in `testbed crossval --help`.
   std::vector<Check> (*check_suite)() = nullptr;
-  int (*crossval)(const CrossvalRequest& request) = nullptr;
+  int (*crossval)(std::span<const std::string> args) = nullptr;
+  std::string_view crossval_summary = {};
+  // `testbed bench NAME`: the task's benchmark, given the arguments after the name;
+  // nullptr: none.
+  int (*bench)(std::span<const std::string> args) = nullptr;
+  std::string_view bench_summary = {};
+  // `testbed NAME SUBCOMMAND ...`: the task's own commands (`keepaway eval`,
+  // `acrobot run`); empty: none.
+  std::span<const Subcommand> subcommands = {};
   // `testbed experiment`: writes the baselines' results; nullptr: the task has none.
   void (*experiment_baselines)(const BaselinesRequest& request) = nullptr;
   // `testbed report` on an experiment of this task.
@@ -101,10 +102,10 @@ void add_task_flags(ArgParser& parser, TaskOptions& task);
 // The first task (in task_commands() order) with a baseline called `policy`, or nullptr.
 const TaskCommands* task_of_baseline(std::string_view policy);
 
-// Each task's entry, defined in src/app/tasks/<task>.cpp.
-extern const TaskCommands kKeepawayCommands;
-extern const TaskCommands kAcrobotCommands;
-extern const TaskCommands kDoublePoleCommands;
+// kKeepawayCommands, ...: each task's entry, defined in src/app/tasks/<task>.cpp.
+#define TESTBED_DECLARE_COMMANDS(name, Name, id) extern const TaskCommands k##Name##Commands;
+TESTBED_TASKS(TESTBED_DECLARE_COMMANDS)
+#undef TESTBED_DECLARE_COMMANDS
 
 // Plays one episode from (start, rng), printing every decision: the state, then what the
 // policy's learner says made it (StoredPolicy::make_traced_policy), then how it ended.

@@ -20,16 +20,16 @@ int tasks_command(std::span<const std::string> args) {
   parser.flag("--json", "print JSON instead of text", &json);
   if (!parser.parse(args)) return 0;
   Json all = Json::array();
-  for (const TaskInfo& t : registered_tasks()) {
+  for (const TaskInfo* t : registered_tasks()) {
     const Config empty = Config::parse("", "defaults");
     ConfigReader reader(empty);
-    t.read(reader);
+    t->read(reader);
     Json options = Json::object();
     for (const auto& [key, value] : reader.resolved())
       std::visit([&](const auto& v) { options[key] = v; }, value);
-    all.push_back({{"name", std::string(t.name)},
-                   {"id", std::string(t.id)},
-                   {"summary", std::string(t.summary)},
+    all.push_back({{"name", std::string(t->name)},
+                   {"id", std::string(t->id)},
+                   {"summary", std::string(t->summary)},
                    {"options", options}});
   }
   if (json) {

@@ -169,7 +169,7 @@ TEST_F(Cli, CrossvalKeepawayAgainstTheReferenceSlice) {
   EXPECT_NE(dash.out.find("negative dash     x"), std::string::npos) << dash.out;
   expect_bad_input({{"crossval keepaway --reference nowhere", "nowhere: no reference folder"},
                     {"crossval keepaway --reference " + dir_.string(), "ka.kwy"},
-                    {"crossval acrobot --profile v15", "takes no --set"},
+                    {"crossval acrobot --profile v15", "unknown flag '--profile'"},
                     {"crossval keepaway --episodes 1", "--episodes"}});
 }
 

@@ -1,7 +1,8 @@
-// A task registers once per layer, each layer listing only what it may know: the
-// simulation (sims/task_registry.cpp), training (evolve/run/training_tasks.cpp) and the
-// command line (src/app/task_commands.cpp). The three lists must name the same tasks, in
-// the same order, with the same ids, or a task would train but not render (or the like).
+// Each layer expands the one list of tasks (trajectory/task_list.hpp) into its own
+// registry: the simulation's (sims/task_registry.cpp), training's
+// (evolve/run/training_tasks.cpp) and the command line's (src/app/task_commands.cpp). The
+// entries are defined in each task's own files, and one copied from another task's and
+// not renamed would put a task in the list under another task's name or id.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -10,19 +11,32 @@
 #include "app/task_commands.hpp"
 #include "evolve/run/training_task.hpp"
 #include "sims/task_registry.hpp"
+#include "trajectory/task_list.hpp"
 
 namespace testbed::cli {
 namespace {
 
-TEST(TaskRegistries, EveryLayerListsTheSameTasksInTheSameOrder) {
-  std::vector<std::string> sims, training, commands;
-  for (const TaskInfo& t : registered_tasks()) sims.emplace_back(t.name);
-  for (const run::TrainingTask* t : run::training_tasks()) training.emplace_back(t->name);
+TEST(TaskRegistries, EveryLayersEntryCarriesTheNameAndIdOfItsLineInTheList) {
+  std::vector<std::string> names, ids, sims, sims_ids, training, training_ids, commands;
+#define TESTBED_NAME_AND_ID(name, Name, id) \
+  names.emplace_back(#name);                \
+  ids.emplace_back(id);
+  TESTBED_TASKS(TESTBED_NAME_AND_ID)
+#undef TESTBED_NAME_AND_ID
+  for (const TaskInfo* t : registered_tasks()) {
+    sims.emplace_back(t->name);
+    sims_ids.emplace_back(t->id);
+  }
+  for (const run::TrainingTask* t : run::training_tasks()) {
+    training.emplace_back(t->name);
+    training_ids.emplace_back(t->id);
+  }
   for (const TaskCommands* t : task_commands()) commands.emplace_back(t->name);
-  EXPECT_EQ(training, sims);
-  EXPECT_EQ(commands, sims);
-  for (const run::TrainingTask* t : run::training_tasks())
-    EXPECT_EQ(t->id, find_task(t->name)->id) << t->name;
+  EXPECT_EQ(sims, names);
+  EXPECT_EQ(training, names);
+  EXPECT_EQ(commands, names);
+  EXPECT_EQ(sims_ids, ids);
+  EXPECT_EQ(training_ids, ids);
 }
 
 TEST(TaskRegistries, EveryTaskCanBeEvaluatedAndRendered) {

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "app/task_commands.hpp"
+#include "app/tasks/acrobot.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "evolve/acrobot_generalisation.hpp"
@@ -116,13 +117,27 @@ bool is_baseline(std::string_view policy) { return acrobot::find_baseline(policy
 
 }  // namespace
 
-const TaskCommands kAcrobotCommands{.name = "acrobot",
-                                    .eval = eval,
-                                    .add_flags = add_flags,
-                                    .render = render,
-                                    .render_trajectory = render_trajectory,
-                                    .is_baseline = is_baseline,
-                                    .check_suite = acrobot::run_crossval,
-                                    .report = kAcrobotReport};
+namespace {
+
+const Subcommand kSubcommands[] = {
+    {"run", "run one acrobot episode with a baseline policy", acrobot_run_command}};
+
+}  // namespace
+
+const TaskCommands kAcrobotCommands{
+    .name = "acrobot",
+    .eval = eval,
+    .add_flags = add_flags,
+    .render = render,
+    .render_trajectory = render_trajectory,
+    .is_baseline = is_baseline,
+    .check_suite = acrobot::run_crossval,
+    .crossval_summary = "ODE against the RK4 reference and analytic facts",
+    .bench = acrobot_bench,
+    .bench_summary =
+        "ns per decision, rk4 and ode, both cases, "
+        "against raw dWorldStep on the same model",
+    .subcommands = kSubcommands,
+    .report = kAcrobotReport};
 
 }  // namespace testbed::cli

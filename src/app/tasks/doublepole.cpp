@@ -108,6 +108,9 @@ const TaskCommands kDoublePoleCommands{.name = "doublepole",
                                        .render_limit = "doublepole.max_decisions=1500",
                                        .render_limit_why = "testbed render (30 s by default)",
                                        .check_suite = doublepole::run_crossval,
+                                       .crossval_summary =
+                                           "ODE against the RK4 reference of Wieland's equations, "
+                                           "and both against conservation laws",
                                        .report = kDoublePoleReport};
 
 }  // namespace testbed::cli

@@ -68,6 +68,9 @@ Scenes render_trajectory(const Json& doc, const std::string& path,
 
 bool is_baseline(std::string_view policy) { return keepaway::find_baseline(policy).has_value(); }
 
+const Subcommand kSubcommands[] = {
+    {"eval", "play keepaway episodes with a baseline or saved policy", keepaway_eval_command}};
+
 }  // namespace
 
 const TaskCommands kKeepawayCommands{.name = "keepaway",
@@ -77,6 +80,15 @@ const TaskCommands kKeepawayCommands{.name = "keepaway",
                                      .render_trajectory = render_trajectory,
                                      .is_baseline = is_baseline,
                                      .crossval = keepaway_crossval,
+                                     .crossval_summary =
+                                         "against rcssserver 19's logs: transition replay of a "
+                                         "noise-free and a noisy log, and episode statistics of "
+                                         "the three baselines",
+                                     .bench = keepaway_bench,
+                                     .bench_summary =
+                                         "simulated seconds per wall second per core, "
+                                         "against raw Box2D stepping of the same bodies",
+                                     .subcommands = kSubcommands,
                                      .experiment_baselines = keepaway_experiment_baselines,
                                      .report = kKeepawayReport};
 

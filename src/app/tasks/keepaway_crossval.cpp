@@ -4,13 +4,20 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/args.hpp"
 #include "app/check_report.hpp"
 #include "app/keepaway_eval.hpp"
+#include "app/task_options.hpp"
 #include "app/tasks/keepaway.hpp"
+#include "core/config.hpp"
 #include "core/json_file.hpp"
 #include "evolve/recording.hpp"
 #include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/crossval.hpp"
+
+#ifndef TESTBED_DEFAULT_REFERENCE
+#define TESTBED_DEFAULT_REFERENCE "../shared/reference/keepaway-rcss/data"
+#endif
 
 namespace testbed::cli {
 
@@ -42,16 +49,42 @@ void print_keepaway_details(const keepaway::CrossvalReport& r) {
 
 }  // namespace
 
-int keepaway_crossval(const CrossvalRequest& r) {
-  const Config config = r.task.build();
-  ConfigReader reader(config);
+int keepaway_crossval(std::span<const std::string> args) {
+  ArgParser parser("testbed crossval keepaway",
+                   "Cross-validates keepaway against rcssserver 19's logs: the transition replay\n"
+                   "of a noise-free and a noisy log, and the episode statistics of the three\n"
+                   "baselines. Prints each statistic with its bound and the bound's source. Exit\n"
+                   "1 if any check fails, 2 on bad input (a missing or malformed reference file).");
+  bool json = false;
+  parser.flag("--json", "print {\"checks\": [...], \"pass\": bool, ...} instead of a table", &json);
   keepaway::CrossvalOptions options;
+  options.reference = TESTBED_DEFAULT_REFERENCE;
+  parser.option("--reference", "DIR",
+                "the folder of rcssserver runs (default the shared reference, " +
+                    options.reference.string() + ")",
+                [&](const std::string& v) { options.reference = v; });
+  options.our_episodes = 1000;
+  parser.option("--episodes", "N", "our episodes per baseline for the statistics (default 1000)",
+                [&](const std::string& v) {
+                  options.our_episodes = parse_integer("--episodes", v, 2, 10000000);
+                });
+  options.max_transitions = 0;
+  parser.option("--transitions", "N", "replay at most N cycles of each log (default all)",
+                [&](const std::string& v) {
+                  options.max_transitions = parse_integer("--transitions", v, 1, 1000000000);
+                });
+  bool no_statistics = false;
+  parser.flag("--no-statistics", "the transition replay only", &no_statistics);
+  TaskOptions task;
+  task.alias(parser, "--profile", {"keepaway.profile"}, "v19|v15|classic",
+             "our server profile (default v19, the reference's)");
+  task.add_to(parser);
+  if (!parser.parse(args)) return 0;
+  options.statistics = !no_statistics;
+  const Config config = task.build();
+  ConfigReader reader(config);
   options.params = keepaway::read_params(reader);
   reader.finish();
-  options.reference = r.reference;
-  options.max_transitions = r.transitions;
-  options.our_episodes = r.episodes;
-  options.statistics = r.statistics;
   const keepaway::Params params = options.params;
   const keepaway::OurEpisodes ours = [&](const std::string& policy, long n) {
     const keepaway::Baseline b = *keepaway::find_baseline(policy);
@@ -64,9 +97,9 @@ int keepaway_crossval(const CrossvalRequest& r) {
   };
   const keepaway::CrossvalReport report = keepaway::run_keepaway_crossval(options, ours);
   const int failed = count_failed(report.checks);
-  if (r.json) {
+  if (json) {
     Json j = keepaway::to_json(report);
-    j["reference"] = r.reference;
+    j["reference"] = options.reference.string();
     j["provenance"] = provenance();
     std::printf("%s\n", j.dump(2).c_str());
   } else {

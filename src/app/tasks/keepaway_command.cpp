@@ -5,10 +5,10 @@
 #include <string>
 
 #include "app/args.hpp"
-#include "app/commands.hpp"
 #include "app/keepaway_eval.hpp"
 #include "app/task_commands.hpp"
 #include "app/task_options.hpp"
+#include "app/tasks/keepaway.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "evolve/policy_file.hpp"
@@ -17,11 +17,9 @@
 
 namespace testbed::cli {
 
-namespace {
-
 using namespace testbed::keepaway;
 
-int eval(std::span<const std::string> args) {
+int keepaway_eval_command(std::span<const std::string> args) {
   ArgParser parser("testbed keepaway eval",
                    "Plays keepaway episodes with a baseline keeper policy or a saved policy file\n"
                    "and reports the mean episode duration (simulated seconds) with its standard\n"
@@ -61,14 +59,6 @@ int eval(std::span<const std::string> args) {
                      "' (allowed: random, always-hold, hand-coded, or a policy file FILE.json)");
   return run_keepaway_eval(params, policy_name,
                            keepaway_baseline_factory(*baseline, params, options.seed), options);
-}
-
-}  // namespace
-
-int keepaway_command(std::span<const std::string> args) {
-  return run_subcommand("testbed keepaway",
-                        {{"eval", "play keepaway episodes with a baseline or saved policy", eval}},
-                        args);
 }
 
 }  // namespace testbed::cli

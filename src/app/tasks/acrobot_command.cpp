@@ -3,9 +3,9 @@
 #include <optional>
 
 #include "app/args.hpp"
-#include "app/commands.hpp"
 #include "app/task_commands.hpp"
 #include "app/task_options.hpp"
+#include "app/tasks/acrobot.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "evolve/baseline_policies.hpp"
@@ -18,16 +18,18 @@
 
 namespace testbed::cli {
 
-namespace {
-
 using namespace testbed::acrobot;
+
+namespace {
 
 Json state_json(const State& s) {
   return Json{
       {"theta1", s.theta1}, {"theta2", s.theta2}, {"dtheta1", s.dtheta1}, {"dtheta2", s.dtheta2}};
 }
 
-int run(std::span<const std::string> args) {
+}  // namespace
+
+int acrobot_run_command(std::span<const std::string> args) {
   ArgParser parser("testbed acrobot run",
                    "Runs one acrobot episode (height task) and prints its result. Angles are\n"
                    "Sutton & Barto radians: theta1 = 0 hanging, counter-clockwise positive.");
@@ -123,13 +125,6 @@ int run(std::span<const std::string> args) {
   }
   if (!json && !record.empty()) std::printf("trajectory written to %s\n", record.c_str());
   return 0;
-}
-
-}  // namespace
-
-int acrobot_command(std::span<const std::string> args) {
-  return run_subcommand("testbed acrobot",
-                        {{"run", "run one acrobot episode with a baseline policy", run}}, args);
 }
 
 }  // namespace testbed::cli

@@ -1,0 +1,15 @@
+// The doublepole task's entry in the task registry (trajectory/task_list.hpp lists it).
+#include "sims/doublepole/params.hpp"
+#include "sims/task_registry.hpp"
+#include "trajectory/task_ids.hpp"
+
+namespace testbed {
+
+const TaskInfo kDoublePoleTask{
+    "doublepole", kDoublePoleTaskId,
+    "balance two poles on a cart (Wieland's equations, the NEAT paper's benchmark), with "
+    "or without velocities, in RK4 or ODE; reward: decisions balanced (Gruau's damping "
+    "fitness without velocities)",
+    [](ConfigReader& c) { doublepole::read_params(c); }};
+
+}  // namespace testbed
