@@ -1,13 +1,15 @@
 #pragma once
-// The tasks this build has, by name: id, a one-line card and the config keys each reads
-// with their defaults (`testbed tasks`), and the task names policy files, eval and render
-// accept. Which tasks there are is trajectory/task_list.hpp's one list; each task's entry is
+// The tasks this build has, by name: id, a one-line card, the config keys each reads
+// with their defaults (`testbed tasks`) and a factory of the Task a config describes (the
+// Python environments'); the task names policy files, eval and render accept. Which tasks there are is trajectory/task_list.hpp's one list; each task's entry is
 // defined in its folder (sims/<task>/registration.cpp).
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/config.hpp"
+#include "sims/task.hpp"
 #include "trajectory/task_list.hpp"
 
 namespace testbed {
@@ -18,6 +20,8 @@ struct TaskInfo {
   std::string_view summary;  // one line
   // Reads the task's keys from a config (defaults for the ones not given).
   void (*read)(ConfigReader& config) = nullptr;
+  // The task its keys in `config` describe (read as `read` does).
+  std::unique_ptr<Task> (*make_task)(ConfigReader& config) = nullptr;
 };
 
 const std::vector<const TaskInfo*>& registered_tasks();

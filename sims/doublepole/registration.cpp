@@ -1,4 +1,5 @@
 // The doublepole task's entry in the task registry (trajectory/task_list.hpp lists it).
+#include "sims/doublepole/episode.hpp"
 #include "sims/doublepole/params.hpp"
 #include "sims/task_registry.hpp"
 #include "trajectory/task_ids.hpp"
@@ -10,6 +11,9 @@ const TaskInfo kDoublePoleTask{
     "balance two poles on a cart (Wieland's equations, the NEAT paper's benchmark), with "
     "or without velocities, in RK4 or ODE; reward: decisions balanced (Gruau's damping "
     "fitness without velocities)",
-    [](ConfigReader& c) { doublepole::read_params(c); }};
+    [](ConfigReader& c) { doublepole::read_params(c); },
+    [](ConfigReader& c) -> std::unique_ptr<Task> {
+      return std::make_unique<doublepole::DoublePoleTask>(doublepole::read_params(c));
+    }};
 
 }  // namespace testbed
