@@ -12,6 +12,7 @@ option(TESTBED_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitize
 option(TESTBED_WERROR "Treat compiler warnings as errors" OFF)
 option(TESTBED_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TESTBED_MPI "Distribute training games over MPI ranks when MPI is found" ON)
+option(TESTBED_PYTHON "Build the Python module (build/python/testbed) when pybind11 is found" ON)
 
 # Floating point is pinned: no contraction into FMA (results would differ between
 # machines with and without FMA), never -ffast-math.
@@ -41,6 +42,20 @@ if(TESTBED_MPI)
   endif()
 endif()
 
+if(TESTBED_PYTHON)
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 CONFIG QUIET)
+  if(pybind11_FOUND AND Python3_Development.Module_FOUND)
+    message(STATUS "testbed: pybind11 ${pybind11_VERSION} found; building the Python module")
+    # The libraries are linked into the module, a shared object.
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(STATUS "testbed: pybind11 or the Python headers not found; no Python module "
+                   "(scripts/setup installs pybind11-dev, python3-dev, python3-numpy)")
+    set(TESTBED_PYTHON OFF)
+  endif()
+endif()
+
 include(cmake/version_info.cmake)
 include(cmake/include_root.cmake)
 
@@ -48,6 +63,9 @@ add_subdirectory(sims)
 add_subdirectory(evolve)
 add_subdirectory(render)
 add_subdirectory(src/app)
+if(TESTBED_PYTHON)
+  add_subdirectory(src/python)
+endif()
 
 if(TESTBED_BUILD_TESTS)
   enable_testing()

@@ -92,3 +92,14 @@ add_test(NAME layers.include_roots
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py
                  --compiler ${CMAKE_CXX_COMPILER}
                  --implicit "$<JOIN:${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES},:>" ${layer_targets})
+
+# The Python module (issue 18): pytest on tests/python with the built package and the
+# shared Gymnasium 1.3.0 on PYTHONPATH (the checker tests skip, saying why, without it).
+if(TESTBED_PYTHON)
+  set(shared_python ${PROJECT_SOURCE_DIR}/../shared/python)
+  add_test(NAME python.envs
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.envs PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${shared_python};TESTBED_BINARY=$<TARGET_FILE:testbed>;TESTBED_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

@@ -1,0 +1,266 @@
+// _testbed: the C++ side of `import testbed`. It binds the task seam (sims/task.hpp) through
+// the task registry, so every registered task is an environment without code of its own
+// here, and policy files through the learner registry. The Gymnasium API, spaces and the
+// per-task keyword arguments are Python (src/python/testbed/).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "core/error.hpp"
+#include "core/rng.hpp"
+#include "evolve/evaluate.hpp"
+#include "evolve/policy_file.hpp"
+#include "options.hpp"
+#include "sims/task.hpp"
+#include "sims/task_registry.hpp"
+#include "trajectory/task_ids.hpp"
+#include "vector_environment.hpp"
+
+namespace py = pybind11;
+
+namespace testbed::python {
+
+namespace {
+
+// One task's episodes, stepped from Python: the seam's Episode with the checks a caller
+// from Python needs (an action in range, no step before reset or after the end or close).
+class Environment {
+ public:
+  Environment(const std::string& task, const py::dict& options, const std::string& where)
+      : task_(make_task(task, options, where, resolved_)),
+        episode_(task_->make_episode()),
+        id_(task_id(task)) {}
+
+  // Episode `index` of `seed`: the random stream keepaway eval and training give it.
+  // Returns (observation, done): a keepaway episode can end before its first decision.
+  py::tuple reset(std::uint64_t seed, std::uint64_t index, const std::vector<double>& start) {
+    check_open();
+    episode_->reset(start, Rng::stream(seed, {index}));
+    started_ = true;
+    // Every task's reward clock starts at 0 with the episode, so the first step's reward
+    // counts from the start (keepaway: the cycles before the first decision too).
+    clock_ = 0.0;
+    return py::make_tuple(to_array(episode_->observation()), episode_->done());
+  }
+
+  // Applies the action; returns (observation, clock difference, done).
+  py::tuple step(long long action) {
+    check_open();
+    if (!started_) throw py::value_error("step() before reset()");
+    if (episode_->done()) throw py::value_error("step() after the episode ended; call reset()");
+    if (action < 0 || action >= episode_->num_actions())
+      throw py::value_error("action " + std::to_string(action) +
+                            " is out of range (allowed: 0 to " +
+                            std::to_string(episode_->num_actions() - 1) + ")");
+    episode_->step(static_cast<int>(action));
+    const double clock = episode_->reward_clock();
+    const double delta = clock - clock_;
+    clock_ = clock;
+    return py::make_tuple(to_array(episode_->observation()), delta, episode_->done());
+  }
+
+  py::dict info() const {
+    check_open();
+    const Outcome o = episode_->outcome();
+    py::dict d;
+    d["decisions"] = o.decisions;
+    d["simulated_s"] = o.simulated_s;
+    d["agent"] = episode_->agent();
+    d["clock"] = episode_->reward_clock();
+    d["end_cause"] = o.end_cause;
+    d["episode_reward"] = o.reward;
+    d["success"] = o.success;
+    d["terminal_state"] = to_array(o.terminal_state);
+    return d;
+  }
+
+  void close() { episode_.reset(); }
+  bool closed() const { return episode_ == nullptr; }
+  int observation_size() const { return task_->observation_size(); }
+  int num_actions() const { return task_->num_actions(); }
+  const std::string& id() const { return id_; }
+  const py::dict& options() const { return resolved_; }
+
+ private:
+  void check_open() const {
+    if (!episode_) throw py::value_error("the environment is closed");
+  }
+
+  py::dict resolved_;
+  std::unique_ptr<Task> task_;
+  std::unique_ptr<Episode> episode_;
+  std::string id_;
+  bool started_ = false;
+  double clock_ = 0.0;
+};
+
+// A policy file's policy, deciding from observations given by Python.
+class LoadedPolicy {
+ public:
+  explicit LoadedPolicy(const std::string& path) : path_(path), file_(read_policy_file(path)) {
+    policy_ = file_.make_policy();
+  }
+  int act(const py::array_t<double, py::array::c_style | py::array::forcecast>& obs) {
+    if (obs.ndim() != 1 || obs.shape(0) != file_.observation_size)
+      throw py::value_error("observation of shape " + shape_of(obs) + "; the policy takes (" +
+                            std::to_string(file_.observation_size) + ",)");
+    return policy_->act(std::span<const double>(obs.data(), static_cast<std::size_t>(obs.size())));
+  }
+  const PolicyFile& file() const { return file_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  static std::string shape_of(const py::array& a) {
+    std::string s = "(";
+    for (py::ssize_t i = 0; i < a.ndim(); ++i) s += std::to_string(a.shape(i)) + ",";
+    return s + ")";
+  }
+  std::string path_;
+  PolicyFile file_;
+  std::unique_ptr<Policy> policy_;
+};
+
+// Episodes of the policy on its task (or `task`), set up from the policy's training keys
+// and then `options`, as `testbed keepaway eval --policy FILE` plays them: episode i on the
+// stream (seed, i), on `threads` threads, the same outcomes for any thread count.
+py::list evaluate(const LoadedPolicy& policy, const std::string& task, const py::dict& options,
+                  const std::string& where, std::size_t episodes, std::uint64_t seed, int threads) {
+  if (episodes < 1 || episodes > 100000000)
+    throw py::value_error("episodes " + std::to_string(episodes) + " (allowed: 1 to 100000000)");
+  if (threads < 1 || threads > 1024)
+    throw py::value_error("threads " + std::to_string(threads) + " (allowed: 1 to 1024)");
+  const PolicyFile& file = policy.file();
+  const TaskInfo& info = task_info(task);
+  Config config = Config::parse("", where);
+  for (const auto& [assignment, source] : training_task_keys(file, policy.path(), task))
+    config.set(assignment, source);
+  apply_options(config, options, where);
+  ConfigReader reader(config);
+  const std::unique_ptr<Task> t = info.make_task(reader);
+  reader.finish();
+  check_policy_fits(file, policy.path(), task, t->observation_size(), t->num_actions());
+  std::vector<Outcome> outcomes;
+  {
+    py::gil_scoped_release release;
+    outcomes = evaluate_episodes(
+        *t, [&](std::size_t) { return file.make_policy(); }, episodes, seed, threads);
+  }
+  py::list out;
+  for (const Outcome& o : outcomes) {
+    py::dict d;
+    d["reward"] = o.reward;
+    d["decisions"] = o.decisions;
+    d["simulated_s"] = o.simulated_s;
+    d["success"] = o.success;
+    d["end_cause"] = o.end_cause;
+    d["terminal_state"] = to_array(o.terminal_state);
+    out.append(d);
+  }
+  return out;
+}
+
+// `testbed train ARGS...` in this process, with Python's SIGINT and SIGTERM handlers put
+// back afterwards (training takes them to stop at the next generation and checkpoint).
+int train(const std::vector<std::string>& args) {
+  const auto previous_int = std::signal(SIGINT, SIG_DFL);
+  const auto previous_term = std::signal(SIGTERM, SIG_DFL);
+  int code = 0;
+  {
+    py::gil_scoped_release release;
+    try {
+      code = cli::train_command(args, nullptr);
+    } catch (...) {
+      std::signal(SIGINT, previous_int);
+      std::signal(SIGTERM, previous_term);
+      throw;
+    }
+  }
+  std::signal(SIGINT, previous_int);
+  std::signal(SIGTERM, previous_term);
+  return code;
+}
+
+py::list tasks() {
+  py::list out;
+  for (const TaskInfo* t : registered_tasks()) {
+    const Config empty = Config::parse("", "defaults");
+    ConfigReader reader(empty);
+    t->read(reader);
+    py::dict options;
+    for (const auto& [key, value] : reader.resolved())
+      std::visit([&](const auto& v) { options[py::str(key)] = v; }, value);
+    py::dict d;
+    d["name"] = std::string(t->name);
+    d["id"] = std::string(t->id);
+    d["summary"] = std::string(t->summary);
+    d["options"] = options;
+    out.append(d);
+  }
+  return out;
+}
+
+}  // namespace
+
+}  // namespace testbed::python
+
+PYBIND11_MODULE(_testbed, m) {
+  using namespace testbed::python;
+  m.doc() = "The testbed's C++ simulators: the task registry's tasks and policy files";
+  // Bad input from Python is a ValueError naming what is wrong, as the CLI's exit 2.
+  py::register_exception<testbed::UserError>(m, "TestbedError", PyExc_ValueError);
+
+  m.def("evaluate", &evaluate, py::arg("policy"), py::arg("task"), py::arg("options"),
+        py::arg("where"), py::arg("episodes"), py::arg("seed"), py::arg("threads"));
+  m.def("train", &train, py::arg("args"), "testbed train ARGS in this process; the exit code");
+  m.def("tasks", &tasks, "Every registered task: name, id, summary and config keys with defaults");
+
+  py::class_<Environment>(m, "Environment")
+      .def(py::init<const std::string&, const py::dict&, const std::string&>(), py::arg("task"),
+           py::arg("options"), py::arg("where"))
+      .def("reset", &Environment::reset, py::arg("seed"), py::arg("index"), py::arg("start"))
+      .def("step", &Environment::step, py::arg("action"))
+      .def("info", &Environment::info)
+      .def("close", &Environment::close)
+      .def_property_readonly("closed", &Environment::closed)
+      .def_property_readonly("observation_size", &Environment::observation_size)
+      .def_property_readonly("num_actions", &Environment::num_actions)
+      .def_property_readonly("task_id", &Environment::id)
+      .def_property_readonly("options", &Environment::options);
+
+  py::class_<VectorEnvironment>(m, "VectorEnvironment")
+      .def(py::init<const std::string&, const py::dict&, const std::string&, int, int,
+                    std::vector<std::string>>(),
+           py::arg("task"), py::arg("options"), py::arg("where"), py::arg("num_envs"),
+           py::arg("threads"), py::arg("truncation_causes"))
+      .def("reset", &VectorEnvironment::reset, py::arg("seed"))
+      .def("step", &VectorEnvironment::step, py::arg("actions"))
+      .def("info", &VectorEnvironment::info)
+      .def("close", &VectorEnvironment::close)
+      .def_property_readonly("closed", &VectorEnvironment::closed)
+      .def_property_readonly("num_envs", &VectorEnvironment::num_envs)
+      .def_property_readonly("observation_size", &VectorEnvironment::observation_size)
+      .def_property_readonly("num_actions", &VectorEnvironment::num_actions)
+      .def_property_readonly("options", &VectorEnvironment::options);
+
+  py::class_<LoadedPolicy>(m, "Policy")
+      .def(py::init<const std::string&>(), py::arg("path"))
+      .def("act", &LoadedPolicy::act, py::arg("observation"))
+      .def_property_readonly("path", &LoadedPolicy::path)
+      .def_property_readonly("task", [](const LoadedPolicy& p) { return p.file().task; })
+      .def_property_readonly("task_id", [](const LoadedPolicy& p) { return p.file().task_id; })
+      .def_property_readonly("algorithm", [](const LoadedPolicy& p) { return p.file().algorithm; })
+      .def_property_readonly("observation_size",
+                             [](const LoadedPolicy& p) { return p.file().observation_size; })
+      .def_property_readonly("num_actions",
+                             [](const LoadedPolicy& p) { return p.file().num_actions; });
+}

@@ -1,0 +1,216 @@
+"""Gymnasium environments over the testbed's C++ tasks.
+
+One class per task of the task registry; the C++ side (``_testbed.Environment``) is the
+task seam itself, so an environment plays exactly the episodes ``testbed`` plays: after
+``reset(seed=S)`` the k-th episode (k = 0, 1, ...) is episode k of ``testbed keepaway
+eval --seed S`` (the random stream (S, k)); a keepaway episode that ends before its first
+decision is skipped (its index is in ``info["skipped"]``), so then the episode played is the
+next one. ``options={"episode": k}`` jumps to episode
+k of the current seed; ``options={"start": [...]}`` starts from the task's start-state
+vector (the acrobot's theta1, theta2, dtheta1, dtheta2).
+
+Keyword arguments are the task's config keys without their prefix (``length=25`` is
+``keepaway.length = 25``; ``testbed tasks`` lists them with their defaults).
+"""
+
+import secrets
+
+import numpy as np
+
+from . import _testbed
+
+try:
+    import gymnasium
+    from gymnasium import spaces
+
+    _Base = gymnasium.Env
+except ImportError:  # Gymnasium is optional: numpy-only spaces, no registration.
+    gymnasium = None
+    from . import spaces
+
+    _Base = object
+
+_TASKS = {t["name"]: t for t in _testbed.tasks()}
+
+
+def _seed_draw(np_random):
+    """A 63-bit episode seed drawn from Gymnasium's generator (or the OS without it)."""
+    if np_random is None:
+        return secrets.randbits(63)
+    return int(np_random.integers(0, 2**63 - 1))
+
+
+class TestbedEnv(_Base):
+    """The Gymnasium API over one registered task; subclasses name the task."""
+
+    task = None  # the registry's name, set by each subclass
+    # End causes that are a time limit (Gymnasium's truncation), not the task's end.
+    truncation_causes = frozenset({"limit"})
+    # The reward of a step is the task's reward clock's difference times this.
+    reward_scale = 1.0
+    # Keyword arguments that set several keys, {name: (key, key, ...)}.
+    aliases = {}
+    metadata = {"render_modes": []}
+
+    def __init__(self, render_mode=None, **options):
+        if render_mode is not None:
+            raise ValueError(
+                f"render_mode={render_mode!r}: rendering from Python is not built yet "
+                "(allowed: None); use 'testbed render' on a recorded episode"
+            )
+        self.render_mode = None
+        name = type(self).__name__
+        config = self.config_of(options)
+        self._env = _testbed.Environment(self.task, config, f"testbed.{name}")
+        self.observation_space = spaces.Box(
+            -np.inf, np.inf, shape=(self._env.observation_size,), dtype=np.float64
+        )
+        self.action_space = spaces.Discrete(self._env.num_actions)
+        self._seed = None
+        self._index = 0
+        self._running = False
+
+    @classmethod
+    def config_of(cls, options):
+        """The task's config keys the keyword arguments set: {"keepaway.length": 25, ...}."""
+        defaults = _TASKS[cls.task]["options"]
+        prefix = cls.task + "."
+        allowed = sorted([k[len(prefix):] for k in defaults] + list(cls.aliases))
+        config = {}
+        for key, value in options.items():
+            if key in cls.aliases:
+                for full in cls.aliases[key]:
+                    config[full] = value
+            elif prefix + key in defaults:
+                config[prefix + key] = value
+            else:
+                raise TypeError(
+                    f"{cls.__name__}() got an unexpected keyword argument {key!r} "
+                    f"(allowed: {', '.join(allowed)})"
+                )
+        return config
+
+    @property
+    def task_id(self):
+        """The versioned task id (``keepaway-v2``), as policy files record it."""
+        return self._env.task_id
+
+    @property
+    def config(self):
+        """Every config key of the task with the value this environment uses."""
+        return dict(self._env.options)
+
+    def reset(self, *, seed=None, options=None):
+        options = dict(options or {})
+        unknown = set(options) - {"episode", "start"}
+        if unknown:
+            raise ValueError(f"reset(): unknown options {sorted(unknown)} (allowed: episode, start)")
+        if seed is not None:
+            if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+                raise ValueError(f"reset(): seed {seed!r} must be a non-negative integer")
+        if _Base is not object:
+            super().reset(seed=seed)  # seeds np_random (and the spaces' samples) as Gymnasium does
+        if seed is not None:
+            self._seed, self._index = int(seed), 0
+        elif self._seed is None:  # never seeded: a seed drawn at random
+            self._seed, self._index = _seed_draw(self.np_random if _Base is not object else None), 0
+        if "episode" in options:
+            index = options["episode"]
+            if not isinstance(index, (int, np.integer)) or index < 0:
+                raise ValueError(f"reset(): episode {index!r} must be a non-negative integer")
+            self._index = int(index)
+        start = [float(x) for x in options.get("start", [])]
+        skipped = []
+        while True:
+            obs, done = self._env.reset(self._seed, self._index, start)
+            self._index += 1
+            if not done:
+                break
+            # Over before its first decision (a keepaway taker can reach the ball first):
+            # nothing to decide, so the learner never sees it, as in the keepaway framework.
+            skipped.append(self._index - 1)
+        info = {"seed": self._seed, "episode": self._index - 1, "skipped": skipped}
+        self._running = True
+        info.update(self._step_info(final=False))
+        return obs, info
+
+    def step(self, action):
+        if isinstance(action, (bool, np.bool_)) or not isinstance(action, (int, np.integer)):
+            if isinstance(action, np.ndarray) and action.shape == () and np.issubdtype(
+                action.dtype, np.integer
+            ):
+                action = int(action)
+            else:
+                raise TypeError(
+                    f"step(): action {action!r} must be an integer in 0..{self.action_space.n - 1}"
+                )
+        obs, clock, done = self._env.step(int(action))
+        info = self._step_info(final=done)
+        terminated = truncated = False
+        if done:
+            self._running = False
+            truncated = info["end_cause"] in self.truncation_causes
+            terminated = not truncated
+        return obs, float(clock) * self.reward_scale, terminated, truncated, info
+
+    def _step_info(self, final):
+        full = self._env.info()
+        info = {"agent": full["agent"], "decisions": full["decisions"]}
+        if final:
+            info.update(full)
+        return info
+
+    def render(self):
+        return None
+
+    def close(self):
+        self._env.close()
+
+
+class Keepaway(TestbedEnv):
+    """Keepaway's SMDP view: the keeper with the ball decides (hold, or pass to the k-th
+    nearest teammate) from the 4K+2T-3 state variables; the reward is the simulated
+    seconds until the next decision of any keeper or the end, so an episode's rewards sum
+    to its duration. ``info["agent"]`` is the keeper that decides next; the last step's
+    info holds the end cause and the end-state variables."""
+
+    task = "keepaway"
+    reward_scale = 0.1  # the reward clock counts server cycles of 100 ms (rcssserver)
+    aliases = {"field": ("keepaway.length", "keepaway.width")}
+
+
+class AcrobotHeight(TestbedEnv):
+    """The acrobot height task (Case 1 or 2, ODE or RK4): torque -1, 0, +1; reward -1 a
+    decision until the tip is above the goal height (terminated) or the decision cap
+    (truncated)."""
+
+    task = "acrobot"
+
+
+class DoublePole(TestbedEnv):
+    """Double-pole balancing (with or without velocities): push left or right; reward +1
+    a decision balanced; the poles falling or the cart leaving the track terminates,
+    balancing max_decisions truncates."""
+
+    task = "doublepole"
+    truncation_causes = frozenset({"balanced"})
+
+
+# Each registered task's environment class, by the registry's name.
+ENVIRONMENTS = {cls.task: cls for cls in (Keepaway, AcrobotHeight, DoublePole)}
+
+
+def gymnasium_id(task):
+    """testbed/Keepaway-v2 for keepaway-v2: the class name with the task's version."""
+    version = _TASKS[task]["id"].rsplit("-v", 1)[1]
+    return f"testbed/{ENVIRONMENTS[task].__name__}-v{version}"
+
+
+def environment_class(env_id):
+    """The class an id names: a Gymnasium id (testbed/Keepaway-v2), a task id
+    (keepaway-v2) or a task name (keepaway). Another version is a ValueError."""
+    for task, cls in ENVIRONMENTS.items():
+        if env_id in (task, _TASKS[task]["id"], gymnasium_id(task)):
+            return cls
+    known = [f"{gymnasium_id(t)} / {_TASKS[t]['id']} / {t}" for t in ENVIRONMENTS]
+    raise ValueError(f"unknown environment id {env_id!r} (allowed: {'; '.join(known)})")

@@ -1,0 +1,62 @@
+"""Small numpy-only stand-ins for Gymnasium's Box and Discrete spaces.
+
+They are used only when Gymnasium cannot be imported, so that the environments still
+work on a machine without it; with Gymnasium present the environments use its spaces.
+"""
+
+import numpy as np
+
+
+class Discrete:
+    """The integers 0 .. n-1."""
+
+    def __init__(self, n, seed=None):
+        self.n = int(n)
+        self.shape = ()
+        self.dtype = np.dtype(np.int64)
+        self.np_random = np.random.default_rng(seed)
+
+    def seed(self, seed=None):
+        self.np_random = np.random.default_rng(seed)
+        return [seed]
+
+    def sample(self):
+        return np.int64(self.np_random.integers(self.n))
+
+    def contains(self, x):
+        return isinstance(x, (int, np.integer)) and not isinstance(x, bool) and 0 <= x < self.n
+
+    def __contains__(self, x):
+        return self.contains(x)
+
+    def __repr__(self):
+        return f"Discrete({self.n})"
+
+
+class Box:
+    """Real vectors of a fixed shape between low and high (here always unbounded)."""
+
+    def __init__(self, low, high, shape, dtype=np.float64, seed=None):
+        self.shape = tuple(shape)
+        self.dtype = np.dtype(dtype)
+        self.low = np.full(self.shape, low, dtype=self.dtype)
+        self.high = np.full(self.shape, high, dtype=self.dtype)
+        self.np_random = np.random.default_rng(seed)
+
+    def seed(self, seed=None):
+        self.np_random = np.random.default_rng(seed)
+        return [seed]
+
+    def sample(self):
+        # Unbounded sides are sampled from a standard normal, as Gymnasium does.
+        return self.np_random.standard_normal(self.shape).astype(self.dtype)
+
+    def contains(self, x):
+        x = np.asarray(x)
+        return x.shape == self.shape and bool(np.all(x >= self.low) and np.all(x <= self.high))
+
+    def __contains__(self, x):
+        return self.contains(x)
+
+    def __repr__(self):
+        return f"Box({self.low.min()}, {self.high.max()}, {self.shape}, {self.dtype})"

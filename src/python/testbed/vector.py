@@ -1,0 +1,94 @@
+"""Vector environments: N episodes of one task stepped together in C++ across threads.
+
+    envs = testbed.vector.make("testbed/Keepaway-v2", num_envs=64, threads=2)
+    obs, info = envs.reset(seed=1)
+    obs, rewards, terminated, truncated, info = envs.step(actions)
+
+Gymnasium 1.x's next-step autoreset: the step after environment i's episode ended resets
+it (its action is ignored; reward 0, not terminated, not truncated). After ``reset(seed=S)``
+environment i plays episodes i, i + N, i + 2N, ... of seed S, which are those of
+``testbed keepaway eval --seed S`` with the same indices, whatever ``threads`` is.
+"""
+
+import numpy as np
+
+from . import _testbed
+from .envs import environment_class
+
+try:
+    import gymnasium
+    from gymnasium.vector import AutoresetMode, VectorEnv as _Base
+    from gymnasium.vector.utils import batch_space
+
+    _spaces = gymnasium.spaces
+except ImportError:
+    gymnasium = None
+    _Base = object
+    from . import spaces as _spaces
+
+
+class VectorEnv(_Base):
+    """A vector of one registered task's environments (see the module's docstring)."""
+
+    def __init__(self, env_class, num_envs, threads=1, **options):
+        if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)):
+            raise TypeError(f"num_envs {num_envs!r} must be an integer")
+        if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)):
+            raise TypeError(f"threads {threads!r} must be an integer")
+        self.env_class = env_class
+        where = f"testbed.vector.make({env_class.__name__})"
+        self._env = _testbed.VectorEnvironment(
+            env_class.task, env_class.config_of(options), where, int(num_envs), int(threads),
+            sorted(env_class.truncation_causes),
+        )
+        self.num_envs = int(num_envs)
+        d = self._env.observation_size
+        self.single_observation_space = _spaces.Box(-np.inf, np.inf, shape=(d,), dtype=np.float64)
+        self.single_action_space = _spaces.Discrete(self._env.num_actions)
+        if gymnasium is not None:
+            self.observation_space = batch_space(self.single_observation_space, self.num_envs)
+            self.action_space = batch_space(self.single_action_space, self.num_envs)
+            self.metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP}
+        else:
+            self.observation_space = _spaces.Box(-np.inf, np.inf, shape=(self.num_envs, d))
+            self.metadata = {"autoreset_mode": "NextStep"}
+        self.render_mode = None
+        self._seed = None
+
+    @property
+    def config(self):
+        return dict(self._env.options)
+
+    def reset(self, *, seed=None, options=None):
+        if options:
+            raise ValueError(f"reset(): options {sorted(options)} are not taken by a vector")
+        if seed is None:
+            seed = self._seed if self._seed is not None else int(np.random.SeedSequence().entropy % 2**63)
+        if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+            raise ValueError(f"reset(): seed {seed!r} must be a non-negative integer")
+        self._seed = int(seed)
+        obs = self._env.reset(self._seed)
+        info = self._env.info()
+        info["seed"] = self._seed
+        return obs, info
+
+    def step(self, actions):
+        actions = np.asarray(actions)
+        if actions.shape != (self.num_envs,) or not np.issubdtype(actions.dtype, np.integer):
+            raise TypeError(
+                f"step(): actions must be {self.num_envs} integers in 0..{self._env.num_actions - 1}, "
+                f"not an array of shape {actions.shape} and dtype {actions.dtype}"
+            )
+        obs, clock, terminated, truncated, info = self._env.step(actions)
+        return obs, clock * self.env_class.reward_scale, terminated, truncated, info
+
+    def close(self, **kwargs):
+        self._env.close()
+        self.closed = True
+
+
+def make(env_id, num_envs, threads=1, **options):
+    """A vector of `num_envs` environments of `env_id` (a Gymnasium id such as
+    testbed/Keepaway-v2, a task id or a task name), stepped on `threads` threads; the
+    keyword arguments are the environment's."""
+    return VectorEnv(environment_class(env_id), num_envs, threads, **options)
