@@ -3,7 +3,6 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
-#include <thread>
 
 #include "options.hpp"
 
@@ -21,6 +20,9 @@ VectorEnvironment::VectorEnvironment(const std::string& task, const py::dict& op
   if (threads < 1 || threads > 1024)
     throw py::value_error("threads " + std::to_string(threads) + " (allowed: 1 to 1024)");
   slots_.resize(static_cast<std::size_t>(num_envs));
+  // Environments are handed out one at a time (resets and long decisions make them
+  // uneven); each touches only its own slot, so which thread steps it changes nothing.
+  pool_ = std::make_unique<WorkerPool>(std::min(threads, num_envs));
   for (Slot& s : slots_) s.episode = task_->make_episode();
 }
 
@@ -42,20 +44,6 @@ void VectorEnvironment::start_episode(std::size_t i) {
   s.needs_reset = false;
 }
 
-template <class F>
-void VectorEnvironment::for_each_env(F&& f) {
-  const std::size_t n = slots_.size();
-  const std::size_t chunks = std::min<std::size_t>(static_cast<std::size_t>(threads_), n);
-  auto run_chunk = [&](std::size_t c) {
-    for (std::size_t i = c * n / chunks; i < (c + 1) * n / chunks; ++i) f(i);
-  };
-  std::vector<std::thread> workers;
-  workers.reserve(chunks - 1);
-  for (std::size_t c = 1; c < chunks; ++c) workers.emplace_back(run_chunk, c);
-  run_chunk(0);
-  for (std::thread& w : workers) w.join();
-}
-
 py::array_t<double> VectorEnvironment::reset(std::uint64_t seed) {
   check_open();
   seed_ = seed;
@@ -65,7 +53,7 @@ py::array_t<double> VectorEnvironment::reset(std::uint64_t seed) {
   double* out = obs.mutable_data();
   {
     py::gil_scoped_release release;
-    for_each_env([&](std::size_t i) {
+    pool_->run(slots_.size(), [&](std::size_t i) {
       start_episode(i);
       const std::span<const double> o = slots_[i].episode->observation();
       std::copy(o.begin(), o.end(), out + i * static_cast<std::size_t>(d));
@@ -99,7 +87,7 @@ py::tuple VectorEnvironment::step(
   bool* ar = autoreset.mutable_data();
   {
     py::gil_scoped_release release;
-    for_each_env([&](std::size_t i) {
+    pool_->run(slots_.size(), [&](std::size_t i) {
       Slot& s = slots_[i];
       ar[i] = s.needs_reset;
       te[i] = tr[i] = false;
@@ -128,20 +116,24 @@ py::tuple VectorEnvironment::step(
       std::copy(ob.begin(), ob.end(), o + i * static_cast<std::size_t>(d));
     });
   }
-  py::dict info = this->info();
+  py::dict info = indices_and_agents();
   py::array_t<long long> decisions(n);
   py::array_t<double> simulated(n);
   py::array_t<bool> ended(n);
-  py::list causes;
+  py::list causes(n);
+  const py::str none("");
+  py::dict skipped;  // environment -> the episodes its autoreset skipped (rare)
   for (std::size_t i = 0; i < slots_.size(); ++i) {
     const Slot& s = slots_[i];
     const bool e = te[i] || tr[i];
     ended.mutable_data()[i] = e;
     decisions.mutable_data()[i] = e ? s.decisions : 0;
     simulated.mutable_data()[i] = e ? s.simulated_s : 0.0;
-    causes.append(e ? py::str(s.end_cause) : py::str(""));
+    causes[i] = e ? py::str(s.end_cause) : none;
+    if (ar[i] && !s.skipped.empty()) skipped[py::int_(i)] = py::cast(s.skipped);
   }
   info["autoreset"] = autoreset;
+  if (!skipped.empty()) info["skipped"] = skipped;
   // Gymnasium's vector info: a value per environment, and "_key" marking where it is set.
   info["end_cause"] = causes;
   info["decisions"] = decisions;
@@ -152,24 +144,32 @@ py::tuple VectorEnvironment::step(
   return py::make_tuple(obs, rewards, terminated, truncated, info);
 }
 
-py::dict VectorEnvironment::info() const {
-  check_open();
+py::dict VectorEnvironment::indices_and_agents() const {
   const auto n = static_cast<py::ssize_t>(num_envs_);
   py::array_t<std::uint64_t> index(n);
   py::array_t<int> agent(n);
-  py::list skipped;
   for (std::size_t i = 0; i < slots_.size(); ++i) {
     index.mutable_data()[i] = slots_[i].index;
     agent.mutable_data()[i] = slots_[i].episode->agent();
-    skipped.append(py::cast(slots_[i].skipped));
   }
   py::dict d;
   d["episode"] = index;
   d["agent"] = agent;
+  return d;
+}
+
+py::dict VectorEnvironment::info() const {
+  check_open();
+  py::dict d = indices_and_agents();
+  py::list skipped;
+  for (const Slot& s : slots_) skipped.append(py::cast(s.skipped));
   d["skipped"] = skipped;
   return d;
 }
 
-void VectorEnvironment::close() { slots_.clear(); }
+void VectorEnvironment::close() {
+  slots_.clear();
+  pool_.reset();
+}
 
 }  // namespace testbed::python

@@ -3,8 +3,8 @@
 // API with next-step autoreset: the step after an episode's end resets that environment
 // (its action ignored, reward 0). Environment i plays the episodes i, i + N, i + 2N, ...
 // of the seed (the random streams (seed, index) of `testbed keepaway eval --seed`), and
-// each environment is stepped by one thread at a time in a fixed partition, so results do
-// not depend on the thread count.
+// an environment's step touches only its own episode, so results do not depend on the
+// thread count or on which thread steps which environment.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sims/task.hpp"
+#include "worker_pool.hpp"
 
 namespace testbed::python {
 
@@ -32,7 +33,8 @@ class VectorEnvironment {
   // played, the deciding agent, "autoreset" (reset instead of stepped), and for one whose
   // episode ended at this step its end cause, decisions and simulated seconds.
   py::tuple step(const py::array_t<long long, py::array::c_style | py::array::forcecast>& actions);
-  // The episode index each environment plays and its deciding agent.
+  // The episode index each environment plays, its deciding agent and the episodes its
+  // last reset skipped (over before their first decision): reset()'s info.
   py::dict info() const;
 
   void close();
@@ -57,10 +59,8 @@ class VectorEnvironment {
     bool truncated = false;
   };
   void start_episode(std::size_t i);
+  py::dict indices_and_agents() const;
   void check_open() const;
-  // Runs f(i) for every environment, split into `threads_` fixed chunks.
-  template <class F>
-  void for_each_env(F&& f);
 
   py::dict resolved_;
   std::unique_ptr<Task> task_;
@@ -69,6 +69,7 @@ class VectorEnvironment {
   bool started_ = false;
   std::vector<std::string> truncation_causes_;
   std::vector<Slot> slots_;
+  std::unique_ptr<WorkerPool> pool_;
 };
 
 }  // namespace testbed::python
