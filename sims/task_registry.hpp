@@ -14,6 +14,14 @@
 
 namespace testbed {
 
+// A named set of start-state vectors that a task's episodes reset from (Episode::reset's
+// `start`), such as a benchmark's generalisation starts.
+struct StartSet {
+  std::string name;   // "generalisation"
+  std::string about;  // one line: what the starts are and where they come from
+  std::vector<std::vector<double>> starts;
+};
+
 struct TaskInfo {
   std::string_view name;     // "keepaway"
   std::string_view id;       // "keepaway-v2" (trajectory/task_ids.hpp)
@@ -22,6 +30,9 @@ struct TaskInfo {
   void (*read)(ConfigReader& config) = nullptr;
   // The task its keys in `config` describe (read as `read` does).
   std::unique_ptr<Task> (*make_task)(ConfigReader& config) = nullptr;
+  // The task's named start sets; nullptr when its episodes start only from their own
+  // start (keepaway's are placed by the episode's random stream).
+  std::vector<StartSet> (*start_sets)() = nullptr;
 };
 
 const std::vector<const TaskInfo*>& registered_tasks();

@@ -204,6 +204,18 @@ py::list tasks() {
     d["id"] = std::string(t->id);
     d["summary"] = std::string(t->summary);
     d["options"] = options;
+    py::dict sets;
+    if (t->start_sets) {
+      for (const StartSet& set : t->start_sets()) {
+        const auto n = static_cast<py::ssize_t>(set.starts.size());
+        const auto width = static_cast<py::ssize_t>(set.starts.front().size());
+        py::array_t<double> starts({n, width});
+        for (py::ssize_t i = 0; i < n; ++i)
+          std::copy(set.starts[i].begin(), set.starts[i].end(), starts.mutable_data(i, 0));
+        sets[py::str(set.name)] = py::make_tuple(set.about, starts);
+      }
+    }
+    d["start_sets"] = sets;
     out.append(d);
   }
   return out;

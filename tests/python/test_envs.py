@@ -206,3 +206,19 @@ def test_train_and_evaluate_from_python_are_the_cli_s_runs_and_evaluations(tmp_p
         testbed.evaluate(tmp_path / "py" / "champion.json", episodes=0)
     with pytest.raises(ValueError, match="nowhere.toml"):
         testbed.train(tmp_path / "nowhere.toml", tmp_path / "x")
+
+
+def test_named_start_sets_start_episodes_from_their_states():
+    sets = testbed.AcrobotHeight.start_sets()
+    assert set(sets) == {"hanging", "generalisation"} and sets["generalisation"][1].shape == (100, 4)
+    env = testbed.AcrobotHeight(engine="rk4")
+    obs, _ = env.reset(seed=1, options={"start": ("generalisation", 7)})
+    assert list(obs) == list(sets["generalisation"][1][7])
+    assert testbed.DoublePole.start_sets()["generalisation"][1].shape == (625, 6)
+    assert testbed.Keepaway.start_sets() == {}
+    with pytest.raises(ValueError, match="allowed: 0 to 99"):
+        env.reset(options={"start": ("generalisation", 100)})
+    with pytest.raises(ValueError, match="no start set 'upright'"):
+        env.reset(options={"start": ("upright", 0)})
+    with pytest.raises(ValueError, match="needs 4 values"):
+        env.reset(options={"start": [0.0, 1.0]})

@@ -36,6 +36,25 @@ TEST(TaskRegistry, EveryTaskIsMadeFromItsDefaultsAndPlaysAnEpisodeToItsEnd) {
   }
 }
 
+TEST(TaskRegistry, EveryStartOfEveryStartSetStartsAnEpisode) {
+  for (const TaskInfo* info : registered_tasks()) {
+    if (!info->start_sets) continue;
+    const Config empty = Config::parse("", "defaults");
+    ConfigReader reader(empty);
+    const std::unique_ptr<Episode> episode = info->make_task(reader)->make_episode();
+    for (const StartSet& set : info->start_sets()) {
+      EXPECT_FALSE(set.starts.empty()) << info->name << " " << set.name;
+      for (const std::vector<double>& start : set.starts) {
+        episode->reset(start, Rng(0));
+        EXPECT_FALSE(episode->done()) << info->name << " " << set.name;
+      }
+    }
+  }
+  // The sizes the benchmarks define (seed 001's 100 acrobot starts, Gruau's 625).
+  EXPECT_EQ(find_task("acrobot")->start_sets()[1].starts.size(), 100u);
+  EXPECT_EQ(find_task("doublepole")->start_sets()[1].starts.size(), 625u);
+}
+
 TEST(TaskRegistry, ATaskIsFoundByNameAndAnUnknownNameIsNot) {
   ASSERT_NE(find_task("acrobot"), nullptr);
   EXPECT_EQ(find_task("acrobot")->name, "acrobot");

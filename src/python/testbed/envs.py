@@ -7,7 +7,9 @@ eval --seed S`` (the random stream (S, k)); a keepaway episode that ends before 
 decision is skipped (its index is in ``info["skipped"]``), so then the episode played is the
 next one. ``options={"episode": k}`` jumps to episode
 k of the current seed; ``options={"start": [...]}`` starts from the task's start-state
-vector (the acrobot's theta1, theta2, dtheta1, dtheta2).
+vector (the acrobot's theta1, theta2, dtheta1, dtheta2), and ``options={"start":
+("generalisation", i)}`` from start i of one of the task's named start sets
+(``start_sets()``: the acrobot's 100 generalisation starts, the double pole's 625).
 
 Keyword arguments are the task's config keys without their prefix (``length=25`` is
 ``keepaway.length = 25``; ``testbed tasks`` lists them with their defaults).
@@ -90,6 +92,23 @@ class TestbedEnv(_Base):
                 )
         return config
 
+    @classmethod
+    def start_sets(cls):
+        """The task's named start sets: {name: (about, array of start vectors)}."""
+        return dict(_TASKS[cls.task]["start_sets"])
+
+    def _start_vector(self, start):
+        if isinstance(start, tuple) and len(start) == 2 and isinstance(start[0], str):
+            name, i = start
+            sets = self.start_sets()
+            if name not in sets:
+                raise ValueError(f"reset(): no start set {name!r} (allowed: {', '.join(sets) or 'none'})")
+            starts = sets[name][1]
+            if isinstance(i, bool) or not isinstance(i, (int, np.integer)) or not 0 <= i < len(starts):
+                raise ValueError(f"reset(): start {i!r} of {name!r} (allowed: 0 to {len(starts) - 1})")
+            return [float(x) for x in starts[i]]
+        return [float(x) for x in start]
+
     @property
     def task_id(self):
         """The versioned task id (``keepaway-v2``), as policy files record it."""
@@ -119,7 +138,7 @@ class TestbedEnv(_Base):
             if not isinstance(index, (int, np.integer)) or index < 0:
                 raise ValueError(f"reset(): episode {index!r} must be a non-negative integer")
             self._index = int(index)
-        start = [float(x) for x in options.get("start", [])]
+        start = self._start_vector(options.get("start", []))
         skipped = []
         while True:
             obs, done = self._env.reset(self._seed, self._index, start)
