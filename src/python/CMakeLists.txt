@@ -1,7 +1,7 @@
 # `import testbed`: the C++ extension _testbed and the Python package around it, laid out
 # in build/python/testbed/ so that PYTHONPATH=build/python finds them.
 set(package_dir ${CMAKE_BINARY_DIR}/python/testbed)
-pybind11_add_module(_testbed module.cpp options.cpp vector_environment.cpp worker_pool.cpp)
+pybind11_add_module(_testbed module.cpp acrobot_v1.cpp options.cpp vector_environment.cpp worker_pool.cpp)
 target_link_libraries(_testbed PRIVATE testbed_cli)
 set_target_properties(_testbed PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <variant>
 
+#include "acrobot_v1.hpp"
+
 namespace testbed::python {
 
 namespace {
@@ -70,6 +72,10 @@ py::array_t<double> to_array(std::span<const double> values) {
 
 std::unique_ptr<Task> make_task(const std::string& name, const py::dict& options,
                                 const std::string& where, py::dict& resolved) {
+  if (name == kAcrobotV1) {  // Gymnasium's rules, not a task of the registry: no keys
+    if (!options.empty()) throw py::type_error(where + " takes no keyword arguments");
+    return std::make_unique<AcrobotV1Task>();
+  }
   const TaskInfo& info = task_info(name);
   const Config config = config_of(options, where);
   ConfigReader reader(config);

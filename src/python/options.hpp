@@ -24,6 +24,10 @@ void apply_options(Config& config, const py::dict& options, const std::string& w
 // The registered task called `name`, or a ValueError naming the allowed ones.
 const TaskInfo& task_info(const std::string& name);
 
+// The name of Gymnasium's Acrobot-v1 rules (acrobot_v1.hpp), which make_task knows
+// besides the registry's tasks.
+inline constexpr const char* kAcrobotV1 = "acrobot-v1";
+
 // The task `options` describe, with every key it read and its value in `resolved`.
 std::unique_ptr<Task> make_task(const std::string& name, const py::dict& options,
                                 const std::string& where, py::dict& resolved);

@@ -7,14 +7,24 @@
 
 Every task of the task registry is an environment class (``testbed.ENVIRONMENTS``); with
 Gymnasium importable they are ``gymnasium.Env`` subclasses registered as
-``testbed/Keepaway-v2``, ``testbed/AcrobotHeight-v1`` and ``testbed/DoublePole-v1``.
+``testbed/Keepaway-v2``, ``testbed/AcrobotHeight-v1`` and ``testbed/DoublePole-v1``;
+``testbed/Acrobot-v1`` is Gymnasium's Acrobot-v1, step for step, in C++.
 ``testbed.vector.make(id, num_envs, threads=...)`` steps many in C++ across threads.
 ``testbed.load_policy(path)`` plays a policy file that ``testbed train`` wrote;
 ``testbed.train`` and ``testbed.evaluate`` do what the CLI does, in this process.
 """
 
 from . import _testbed, vector
-from .envs import ENVIRONMENTS, AcrobotHeight, DoublePole, Keepaway, TestbedEnv, gymnasium_id
+from .envs import (
+    COMPATIBLE,
+    ENVIRONMENTS,
+    AcrobotHeight,
+    AcrobotV1,
+    DoublePole,
+    Keepaway,
+    TestbedEnv,
+    gymnasium_id,
+)
 from .runs import evaluate, load_policy, resume, train
 
 TestbedError = _testbed.TestbedError
@@ -30,17 +40,20 @@ def _register_with_gymnasium():
         import gymnasium
     except ImportError:
         return
-    for task in ENVIRONMENTS:
-        env_id = gymnasium_id(task)
+    ids = {gymnasium_id(task): cls for task, cls in ENVIRONMENTS.items()}
+    ids.update(COMPATIBLE)
+    for env_id, cls in ids.items():
         if env_id not in gymnasium.registry:
-            gymnasium.register(id=env_id, entry_point=f"testbed.envs:{ENVIRONMENTS[task].__name__}")
+            gymnasium.register(id=env_id, entry_point=f"testbed.envs:{cls.__name__}")
 
 
 _register_with_gymnasium()
 
 __all__ = [
+    "COMPATIBLE",
     "ENVIRONMENTS",
     "AcrobotHeight",
+    "AcrobotV1",
     "DoublePole",
     "Keepaway",
     "TestbedEnv",

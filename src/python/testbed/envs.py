@@ -64,13 +64,19 @@ class TestbedEnv(_Base):
         name = type(self).__name__
         config = self.config_of(options)
         self._env = _testbed.Environment(self.task, config, f"testbed.{name}")
-        self.observation_space = spaces.Box(
-            -np.inf, np.inf, shape=(self._env.observation_size,), dtype=np.float64
-        )
+        self.observation_space = self._observation_space(self._env.observation_size)
         self.action_space = spaces.Discrete(self._env.num_actions)
         self._seed = None
         self._index = 0
         self._running = False
+
+    @staticmethod
+    def _observation_space(size):
+        return spaces.Box(-np.inf, np.inf, shape=(size,), dtype=np.float64)
+
+    @staticmethod
+    def _observation(obs):
+        return obs
 
     @classmethod
     def config_of(cls, options):
@@ -151,7 +157,7 @@ class TestbedEnv(_Base):
         info = {"seed": self._seed, "episode": self._index - 1, "skipped": skipped}
         self._running = True
         info.update(self._step_info(final=False))
-        return obs, info
+        return self._observation(obs), info
 
     def step(self, action):
         if isinstance(action, (bool, np.bool_)) or not isinstance(action, (int, np.integer)):
@@ -170,7 +176,7 @@ class TestbedEnv(_Base):
             self._running = False
             truncated = info["end_cause"] in self.truncation_causes
             terminated = not truncated
-        return obs, float(clock) * self.reward_scale, terminated, truncated, info
+        return self._observation(obs), float(clock) * self.reward_scale, terminated, truncated, info
 
     def _step_info(self, final):
         full = self._env.info()
@@ -215,8 +221,45 @@ class DoublePole(TestbedEnv):
     truncation_causes = frozenset({"balanced"})
 
 
+class AcrobotV1(TestbedEnv):
+    """Gymnasium's Acrobot-v1, step for step (src/python/acrobot_v1.hpp): the same
+    observation (float32 cos/sin of the angles and the rates), reward (-1 a step, 0 on the
+    step that reaches the goal), termination and truncation (500 steps), so that code
+    written for it can swap this in. Its starts are drawn from our random streams, so
+    ``reset(seed=S)`` starts elsewhere than Gymnasium's; ``options={"start": state}`` takes
+    any (theta1, theta2, dtheta1, dtheta2)."""
+
+    task = "acrobot-v1"
+    _HIGH = np.array([1.0, 1.0, 1.0, 1.0, 4 * np.pi, 9 * np.pi], dtype=np.float32)
+
+    @classmethod
+    def _observation_space(cls, size):
+        return spaces.Box(low=-cls._HIGH, high=cls._HIGH, shape=(size,), dtype=np.float32)
+
+    @staticmethod
+    def _observation(obs):
+        return obs.astype(np.float32)
+
+    @classmethod
+    def config_of(cls, options):
+        if options:
+            raise TypeError(f"AcrobotV1() takes no keyword arguments (got {', '.join(options)})")
+        return {}
+
+    @classmethod
+    def start_sets(cls):
+        return {}
+
+    @property
+    def state(self):
+        """(theta1, theta2, dtheta1, dtheta2), as Gymnasium's ``env.unwrapped.state``."""
+        return self._env.info()["terminal_state"]
+
+
 # Each registered task's environment class, by the registry's name.
 ENVIRONMENTS = {cls.task: cls for cls in (Keepaway, AcrobotHeight, DoublePole)}
+# Environments of other rules than a registered task's, by Gymnasium id.
+COMPATIBLE = {"testbed/Acrobot-v1": AcrobotV1}
 
 
 def gymnasium_id(task):
@@ -231,5 +274,9 @@ def environment_class(env_id):
     for task, cls in ENVIRONMENTS.items():
         if env_id in (task, _TASKS[task]["id"], gymnasium_id(task)):
             return cls
+    for gym_id, cls in COMPATIBLE.items():
+        if env_id in (gym_id, cls.task):
+            return cls
     known = [f"{gymnasium_id(t)} / {_TASKS[t]['id']} / {t}" for t in ENVIRONMENTS]
+    known += list(COMPATIBLE)
     raise ValueError(f"unknown environment id {env_id!r} (allowed: {'; '.join(known)})")

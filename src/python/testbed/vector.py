@@ -43,14 +43,17 @@ class VectorEnv(_Base):
         )
         self.num_envs = int(num_envs)
         d = self._env.observation_size
-        self.single_observation_space = _spaces.Box(-np.inf, np.inf, shape=(d,), dtype=np.float64)
+        self.single_observation_space = env_class._observation_space(d)
         self.single_action_space = _spaces.Discrete(self._env.num_actions)
         if gymnasium is not None:
             self.observation_space = batch_space(self.single_observation_space, self.num_envs)
             self.action_space = batch_space(self.single_action_space, self.num_envs)
             self.metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP}
         else:
-            self.observation_space = _spaces.Box(-np.inf, np.inf, shape=(self.num_envs, d))
+            self.observation_space = _spaces.Box(
+                -np.inf, np.inf, shape=(self.num_envs, d),
+                dtype=self.single_observation_space.dtype,
+            )
             self.metadata = {"autoreset_mode": "NextStep"}
         self.render_mode = None
         self._seed = None
@@ -70,7 +73,7 @@ class VectorEnv(_Base):
         obs = self._env.reset(self._seed)
         info = self._env.info()
         info["seed"] = self._seed
-        return obs, info
+        return self.env_class._observation(obs), info
 
     def step(self, actions):
         actions = np.asarray(actions)
@@ -80,6 +83,7 @@ class VectorEnv(_Base):
                 f"not an array of shape {actions.shape} and dtype {actions.dtype}"
             )
         obs, clock, terminated, truncated, info = self._env.step(actions)
+        obs = self.env_class._observation(obs)
         return obs, clock * self.env_class.reward_scale, terminated, truncated, info
 
     def close(self, **kwargs):
