@@ -5,7 +5,7 @@ pybind11_add_module(_testbed module.cpp acrobot_v1.cpp options.cpp vector_enviro
 target_link_libraries(_testbed PRIVATE testbed_cli)
 set_target_properties(_testbed PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 
-set(package_files __init__.py envs.py runs.py spaces.py vector.py)
+set(package_files __init__.py envs.py multiagent.py runs.py spaces.py vector.py)
 foreach(f ${package_files})
   configure_file(testbed/${f} ${package_dir}/${f} COPYONLY)
 endforeach()

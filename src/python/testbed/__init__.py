@@ -9,6 +9,7 @@ Every task of the task registry is an environment class (``testbed.ENVIRONMENTS`
 Gymnasium importable they are ``gymnasium.Env`` subclasses registered as
 ``testbed/Keepaway-v2``, ``testbed/AcrobotHeight-v1`` and ``testbed/DoublePole-v1``;
 ``testbed/Acrobot-v1`` is Gymnasium's Acrobot-v1, step for step, in C++.
+``testbed.KeepawayAgents`` is keepaway with one agent per keeper (PettingZoo's parallel API).
 ``testbed.vector.make(id, num_envs, threads=...)`` steps many in C++ across threads.
 ``testbed.load_policy(path)`` plays a policy file that ``testbed train`` wrote;
 ``testbed.train`` and ``testbed.evaluate`` do what the CLI does, in this process.
@@ -25,6 +26,7 @@ from .envs import (
     TestbedEnv,
     gymnasium_id,
 )
+from .multiagent import KeepawayAgents
 from .runs import evaluate, load_policy, resume, train
 
 TestbedError = _testbed.TestbedError
@@ -56,6 +58,7 @@ __all__ = [
     "AcrobotV1",
     "DoublePole",
     "Keepaway",
+    "KeepawayAgents",
     "TestbedEnv",
     "TestbedError",
     "evaluate",
