@@ -14,6 +14,7 @@
 
 #include "app/args.hpp"
 #include "app/keepaway_eval.hpp"
+#include "app/live_recording.hpp"
 #include "app/report/report_task.hpp"
 #include "app/task_options.hpp"
 #include "core/config.hpp"
@@ -69,6 +70,9 @@ struct TaskCommands {
   // A trajectory file (`--record`) as one scene; nullptr when the task writes none.
   Scenes (*render_trajectory)(const Json& doc, const std::string& path,
                               const render::RenderSettings& settings) = nullptr;
+  // A recording attached to `episode` (one of the task's, from its Task), which draws the
+  // state it shows now: the Python environments' render_mode="rgb_array"; nullptr: none.
+  std::unique_ptr<LiveRecording> (*record_live)(Episode& episode) = nullptr;
   // Whether `policy` names one of the task's baselines; nullptr when it has none.
   bool (*is_baseline)(std::string_view policy) = nullptr;
   // "key=value" that render sets before the command line does, and why; empty for none.

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/task_commands.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "evolve/evaluate.hpp"
@@ -36,10 +37,41 @@ namespace {
 // from Python needs (an action in range, no step before reset or after the end or close).
 class Environment {
  public:
-  Environment(const std::string& task, const py::dict& options, const std::string& where)
+  // `record`: keep a live recording for render() (the task's TaskCommands::record_live).
+  Environment(const std::string& task, const py::dict& options, const std::string& where,
+              bool record)
       : task_(make_task(task, options, where, resolved_)),
         episode_(task_->make_episode()),
-        id_(task_id(task)) {}
+        id_(task_id(task)) {
+    if (!record) return;
+    const cli::TaskCommands* commands = cli::find_task_commands(task);
+    if (commands == nullptr || commands->record_live == nullptr)
+      throw py::value_error(where + ": render_mode 'rgb_array' is not available for this task");
+    live_ = commands->record_live(*episode_);
+  }
+
+  // The state the episode shows now, drawn by the task's scene: (height, width, 3) uint8.
+  py::array_t<std::uint8_t> render(int width, int height) const {
+    check_open();
+    if (!live_) throw py::value_error("render(): the environment was made without render_mode");
+    if (!started_) throw py::value_error("render() before reset()");
+    if (width < 16 || height < 16 || width > 8192 || height > 8192)
+      throw py::value_error("render(): size " + std::to_string(width) + "x" +
+                            std::to_string(height) + " (allowed: 16 to 8192 pixels a side)");
+    render::Image image;
+    {
+      py::gil_scoped_release release;
+      image = live_->latest_frame(width, height);
+    }
+    py::array_t<std::uint8_t> out(
+        {static_cast<py::ssize_t>(height), static_cast<py::ssize_t>(width), py::ssize_t{3}});
+    std::uint8_t* o = out.mutable_data();
+    for (std::size_t p = 0; p < static_cast<std::size_t>(width) * height; ++p)
+      for (int c = 0; c < 3; ++c) o[3 * p + c] = image.rgba[4 * p + c];
+    return out;
+  }
+
+  double frame_rate() const { return live_ ? live_->frame_rate() : 0.0; }
 
   // Episode `index` of `seed`: the random stream keepaway eval and training give it.
   // Returns (observation, done): a keepaway episode can end before its first decision.
@@ -84,7 +116,10 @@ class Environment {
     return d;
   }
 
-  void close() { episode_.reset(); }
+  void close() {
+    live_.reset();
+    episode_.reset();
+  }
   bool closed() const { return episode_ == nullptr; }
   int observation_size() const { return task_->observation_size(); }
   int num_actions() const { return task_->num_actions(); }
@@ -99,6 +134,7 @@ class Environment {
   py::dict resolved_;
   std::unique_ptr<Task> task_;
   std::unique_ptr<Episode> episode_;
+  std::unique_ptr<cli::LiveRecording> live_;  // records episode_; released before it
   std::string id_;
   bool started_ = false;
   double clock_ = 0.0;
@@ -237,8 +273,10 @@ PYBIND11_MODULE(_testbed, m) {
   m.def("tasks", &tasks, "Every registered task: name, id, summary and config keys with defaults");
 
   py::class_<Environment>(m, "Environment")
-      .def(py::init<const std::string&, const py::dict&, const std::string&>(), py::arg("task"),
-           py::arg("options"), py::arg("where"))
+      .def(py::init<const std::string&, const py::dict&, const std::string&, bool>(),
+           py::arg("task"), py::arg("options"), py::arg("where"), py::arg("record") = false)
+      .def("render", &Environment::render, py::arg("width"), py::arg("height"))
+      .def_property_readonly("frame_rate", &Environment::frame_rate)
       .def("reset", &Environment::reset, py::arg("seed"), py::arg("index"), py::arg("start"))
       .def("step", &Environment::step, py::arg("action"))
       .def("info", &Environment::info)

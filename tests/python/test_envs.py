@@ -39,11 +39,29 @@ def test_gymnasium_checker_passes(task):
     gymnasium = gymnasium_or_skip()
     from gymnasium.utils.env_checker import check_env
 
-    env = gymnasium.make(testbed.gymnasium_id(task))
+    env = gymnasium.make(testbed.gymnasium_id(task), render_mode="rgb_array")
     assert isinstance(env.unwrapped, gymnasium.Env)
     # The unbounded Box warns; every other finding of the checker is an error.
-    check_env(env.unwrapped, skip_render_check=True)
+    check_env(env.unwrapped)
     env.close()
+
+
+@pytest.mark.parametrize("task", sorted(testbed.ENVIRONMENTS))
+def test_rgb_array_frames_show_the_state_now(task):
+    env = testbed.ENVIRONMENTS[task](render_mode="rgb_array")
+    env.render_size = (160, 120)
+    env.reset(seed=1)
+    first = env.render()
+    assert first.shape == (120, 160, 3) and first.dtype == np.uint8
+    assert first.std() > 0  # a drawn scene, not a blank frame
+    for _ in range(3):
+        env.step(0)
+    # The bodies moved: the frame after three steps differs from the first.
+    assert (env.render() != first).any()
+    assert env.metadata["render_fps"] > 0
+    assert testbed.ENVIRONMENTS[task]().render() is None
+    with pytest.raises(ValueError, match="render_mode='human'"):
+        testbed.ENVIRONMENTS[task](render_mode="human")
 
 
 def always_hold_episode(env, seed=None, episode=None):
@@ -134,8 +152,6 @@ def test_bad_input_is_a_python_exception_naming_what_is_allowed():
         testbed.AcrobotHeight(engine="bullet")
     with pytest.raises(TypeError, match="keepaway.length"):
         testbed.Keepaway(length={"a": 1})
-    with pytest.raises(ValueError, match="render_mode"):
-        testbed.Keepaway(render_mode="human")
     env = testbed.Keepaway()
     with pytest.raises(ValueError, match="before reset"):
         env.step(0)

@@ -115,6 +115,16 @@ Scenes render_trajectory(const Json& doc, const std::string& path,
 
 bool is_baseline(std::string_view policy) { return acrobot::find_baseline(policy).has_value(); }
 
+std::unique_ptr<LiveRecording> record_live(Episode& episode) {
+  using Live =
+      LiveRecordingOf<acrobot::AcrobotEpisode, acrobot::AcrobotTrajectory, render::AcrobotScene>;
+  return std::make_unique<Live>(
+      episode, [](const acrobot::AcrobotEpisode& e, acrobot::AcrobotTrajectory& t) {
+        const acrobot::State& s = e.state();
+        t.frames.push_back({e.time_s(), s.theta1, s.theta2, s.dtheta1, s.dtheta2, 0.0});
+      });
+}
+
 }  // namespace
 
 namespace {
@@ -130,6 +140,7 @@ const TaskCommands kAcrobotCommands{
     .add_flags = add_flags,
     .render = render,
     .render_trajectory = render_trajectory,
+    .record_live = record_live,
     .is_baseline = is_baseline,
     .check_suite = acrobot::run_crossval,
     .crossval_summary = "ODE against the RK4 reference and analytic facts",

@@ -98,6 +98,16 @@ Scenes render_trajectory(const Json& doc, const std::string& path,
   return scenes;
 }
 
+std::unique_ptr<LiveRecording> record_live(Episode& episode) {
+  using Live = LiveRecordingOf<doublepole::DoublePoleEpisode, doublepole::DoublePoleTrajectory,
+                               render::DoublePoleScene>;
+  return std::make_unique<Live>(
+      episode, [](const doublepole::DoublePoleEpisode& e, doublepole::DoublePoleTrajectory& t) {
+        const doublepole::State& s = e.state();
+        t.frames.push_back({e.outcome().simulated_s, s.x, s.theta1, s.theta2, 0.0});
+      });
+}
+
 }  // namespace
 
 // A balancing double pole would record 100 000 decisions: render draws 30 s by default.
@@ -105,6 +115,7 @@ const TaskCommands kDoublePoleCommands{.name = "doublepole",
                                        .eval = eval,
                                        .render = render,
                                        .render_trajectory = render_trajectory,
+                                       .record_live = record_live,
                                        .render_limit = "doublepole.max_decisions=1500",
                                        .render_limit_why = "testbed render (30 s by default)",
                                        .check_suite = doublepole::run_crossval,

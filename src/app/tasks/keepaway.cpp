@@ -71,6 +71,13 @@ bool is_baseline(std::string_view policy) { return keepaway::find_baseline(polic
 const Subcommand kSubcommands[] = {
     {"eval", "play keepaway episodes with a baseline or saved policy", keepaway_eval_command}};
 
+std::unique_ptr<LiveRecording> record_live(Episode& episode) {
+  // Keepaway records every cycle's frame as it reaches it: the latest is the state now.
+  using Live = LiveRecordingOf<keepaway::KeepawayEpisode, keepaway::KeepawayTrajectory,
+                               render::KeepawayScene>;
+  return std::make_unique<Live>(episode);
+}
+
 }  // namespace
 
 const TaskCommands kKeepawayCommands{.name = "keepaway",
@@ -78,6 +85,7 @@ const TaskCommands kKeepawayCommands{.name = "keepaway",
                                      .add_flags = add_flags,
                                      .render = render,
                                      .render_trajectory = render_trajectory,
+                                     .record_live = record_live,
                                      .is_baseline = is_baseline,
                                      .crossval = keepaway_crossval,
                                      .crossval_summary =

@@ -52,18 +52,23 @@ class TestbedEnv(_Base):
     reward_scale = 1.0
     # Keyword arguments that set several keys, {name: (key, key, ...)}.
     aliases = {}
-    metadata = {"render_modes": []}
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+    # The frame render() draws, (width, height) in pixels.
+    render_size = (640, 480)
 
     def __init__(self, render_mode=None, **options):
-        if render_mode is not None:
+        modes = type(self).metadata["render_modes"]
+        if render_mode is not None and render_mode not in modes:
             raise ValueError(
-                f"render_mode={render_mode!r}: rendering from Python is not built yet "
-                "(allowed: None); use 'testbed render' on a recorded episode"
+                f"render_mode={render_mode!r} (allowed: None, {', '.join(map(repr, modes))})"
             )
-        self.render_mode = None
+        self.render_mode = render_mode
         name = type(self).__name__
         config = self.config_of(options)
-        self._env = _testbed.Environment(self.task, config, f"testbed.{name}")
+        self._env = _testbed.Environment(
+            self.task, config, f"testbed.{name}", record=render_mode == "rgb_array"
+        )
+        self._fps_known = render_mode != "rgb_array"
         self.observation_space = self._observation_space(self._env.observation_size)
         self.action_space = spaces.Discrete(self._env.num_actions)
         self._seed = None
@@ -156,6 +161,10 @@ class TestbedEnv(_Base):
             skipped.append(self._index - 1)
         info = {"seed": self._seed, "episode": self._index - 1, "skipped": skipped}
         self._running = True
+        if not self._fps_known:
+            # The recorded frames' rate, which the configuration sets (the acrobot's case).
+            self.metadata = dict(type(self).metadata, render_fps=self._env.frame_rate)
+            self._fps_known = True
         info.update(self._step_info(final=False))
         return self._observation(obs), info
 
@@ -186,7 +195,13 @@ class TestbedEnv(_Base):
         return info
 
     def render(self):
-        return None
+        """With render_mode="rgb_array", the state the episode shows now as a (height,
+        width, 3) uint8 frame, drawn by the task's scene as ``testbed render`` draws it (the
+        OSMesa renderer); None without a render mode, as Gymnasium's environments."""
+        if self.render_mode is None:
+            return None
+        width, height = self.render_size
+        return self._env.render(int(width), int(height))
 
     def close(self):
         self._env.close()
@@ -210,6 +225,7 @@ class AcrobotHeight(TestbedEnv):
     (truncated)."""
 
     task = "acrobot"
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 5}
 
 
 class DoublePole(TestbedEnv):
@@ -218,6 +234,7 @@ class DoublePole(TestbedEnv):
     balancing max_decisions truncates."""
 
     task = "doublepole"
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
     truncation_causes = frozenset({"balanced"})
 
 
@@ -230,6 +247,7 @@ class AcrobotV1(TestbedEnv):
     any (theta1, theta2, dtheta1, dtheta2)."""
 
     task = "acrobot-v1"
+    metadata = {"render_modes": []}
     _HIGH = np.array([1.0, 1.0, 1.0, 1.0, 4 * np.pi, 9 * np.pi], dtype=np.float32)
 
     @classmethod
