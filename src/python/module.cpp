@@ -5,12 +5,14 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <variant>
 #include <vector>
@@ -147,15 +149,50 @@ class LoadedPolicy {
     policy_ = file_.make_policy();
   }
   int act(const py::array_t<double, py::array::c_style | py::array::forcecast>& obs) {
-    if (obs.ndim() != 1 || obs.shape(0) != file_.observation_size)
-      throw py::value_error("observation of shape " + shape_of(obs) + "; the policy takes (" +
-                            std::to_string(file_.observation_size) + ",)");
+    check_shape(obs);
     return policy_->act(std::span<const double>(obs.data(), static_cast<std::size_t>(obs.size())));
+  }
+  // The action and what the learner says made it (the lines `testbed eval --trace`
+  // prints for a decision), from a traced twin of the policy with its own state.
+  py::tuple trace(const py::array_t<double, py::array::c_style | py::array::forcecast>& obs) {
+    check_shape(obs);
+    if (!traced_) traced_ = file_.policy->make_traced_policy();
+    // The traced policy prints to stdout: its lines are caught in a temporary file.
+    std::fflush(stdout);
+    std::FILE* caught = std::tmpfile();
+    if (caught == nullptr) throw std::runtime_error("trace(): no temporary file");
+    const int saved = ::dup(1);
+    ::dup2(::fileno(caught), 1);
+    int action = 0;
+    try {
+      action =
+          traced_->act(std::span<const double>(obs.data(), static_cast<std::size_t>(obs.size())));
+    } catch (...) {
+      std::fflush(stdout);
+      ::dup2(saved, 1);
+      ::close(saved);
+      std::fclose(caught);
+      throw;
+    }
+    std::fflush(stdout);
+    ::dup2(saved, 1);
+    ::close(saved);
+    std::string text;
+    std::rewind(caught);
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, caught)) > 0;) text.append(buf, n);
+    std::fclose(caught);
+    return py::make_tuple(action, text);
   }
   const PolicyFile& file() const { return file_; }
   const std::string& path() const { return path_; }
 
  private:
+  void check_shape(const py::array& obs) const {
+    if (obs.ndim() != 1 || obs.shape(0) != file_.observation_size)
+      throw py::value_error("observation of shape " + shape_of(obs) + "; the policy takes (" +
+                            std::to_string(file_.observation_size) + ",)");
+  }
   static std::string shape_of(const py::array& a) {
     std::string s = "(";
     for (py::ssize_t i = 0; i < a.ndim(); ++i) s += std::to_string(a.shape(i)) + ",";
@@ -163,7 +200,7 @@ class LoadedPolicy {
   }
   std::string path_;
   PolicyFile file_;
-  std::unique_ptr<Policy> policy_;
+  std::unique_ptr<Policy> policy_, traced_;
 };
 
 // Episodes of the policy on its task (or `task`), set up from the policy's training keys
@@ -305,6 +342,7 @@ PYBIND11_MODULE(_testbed, m) {
   py::class_<LoadedPolicy>(m, "Policy")
       .def(py::init<const std::string&>(), py::arg("path"))
       .def("act", &LoadedPolicy::act, py::arg("observation"))
+      .def("trace", &LoadedPolicy::trace, py::arg("observation"))
       .def_property_readonly("path", &LoadedPolicy::path)
       .def_property_readonly("task", [](const LoadedPolicy& p) { return p.file().task; })
       .def_property_readonly("task_id", [](const LoadedPolicy& p) { return p.file().task_id; })

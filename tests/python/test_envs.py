@@ -181,6 +181,7 @@ def test_a_trained_policy_file_plays_as_testbed_eval_plays_it():
                                       "assets/doublepole/neat-velocity.toml"),
                 "--set", "train.generations=3", "--out", out, "--quiet")
         policy = testbed.load_policy(os.path.join(out, "champion.json"))
+        twin = testbed.load_policy(os.path.join(out, "champion.json"))
         cli = json.loads(run_cli("eval", os.path.join(out, "champion.json"), "--json"))
     assert policy.task == "doublepole" and policy.algorithm == "neat"
     assert policy.task_id == "doublepole-v1"
@@ -195,6 +196,11 @@ def test_a_trained_policy_file_plays_as_testbed_eval_plays_it():
     assert balanced == cli["balanced_decisions"]
     with pytest.raises(ValueError, match=r"shape \(2,\)"):
         policy.act(np.zeros(2))
+    # trace() gives the action and the network's outputs, as eval --trace prints them.
+    obs, _ = env.reset(seed=0)
+    action, text = policy.trace(obs)
+    assert action == twin.act(obs)
+    assert "outputs:" in text and f"-> action {action}" in text
 
 
 def test_train_and_evaluate_from_python_are_the_cli_s_runs_and_evaluations(tmp_path):
