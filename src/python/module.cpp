@@ -87,7 +87,9 @@ class Environment {
     return py::make_tuple(to_array(episode_->observation()), episode_->done());
   }
 
-  // Applies the action; returns (observation, clock difference, done).
+  // Applies the action; returns (observation, clock difference, done, the agent that
+  // decides next). The whole info() is built only when asked: keepaway's outcome computes
+  // the end-state variables.
   py::tuple step(long long action) {
     check_open();
     if (!started_) throw py::value_error("step() before reset()");
@@ -100,7 +102,8 @@ class Environment {
     const double clock = episode_->reward_clock();
     const double delta = clock - clock_;
     clock_ = clock;
-    return py::make_tuple(to_array(episode_->observation()), delta, episode_->done());
+    return py::make_tuple(to_array(episode_->observation()), delta, episode_->done(),
+                          episode_->agent());
   }
 
   py::dict info() const {
@@ -329,7 +332,7 @@ PYBIND11_MODULE(_testbed, m) {
                     std::vector<std::string>>(),
            py::arg("task"), py::arg("options"), py::arg("where"), py::arg("num_envs"),
            py::arg("threads"), py::arg("truncation_causes"))
-      .def("reset", &VectorEnvironment::reset, py::arg("seed"))
+      .def("reset", &VectorEnvironment::reset, py::arg("seed"), py::arg("restart"))
       .def("step", &VectorEnvironment::step, py::arg("actions"))
       .def("info", &VectorEnvironment::info)
       .def("close", &VectorEnvironment::close)

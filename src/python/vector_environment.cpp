@@ -44,10 +44,11 @@ void VectorEnvironment::start_episode(std::size_t i) {
   s.needs_reset = false;
 }
 
-py::array_t<double> VectorEnvironment::reset(std::uint64_t seed) {
+py::array_t<double> VectorEnvironment::reset(std::uint64_t seed, bool restart) {
   check_open();
   seed_ = seed;
-  for (Slot& s : slots_) s.next = 0;
+  if (restart)
+    for (Slot& s : slots_) s.next = 0;
   const auto d = static_cast<py::ssize_t>(observation_size());
   py::array_t<double> obs({static_cast<py::ssize_t>(num_envs_), d});
   double* out = obs.mutable_data();

@@ -26,8 +26,9 @@ class VectorEnvironment {
   VectorEnvironment(const std::string& task, const py::dict& options, const std::string& where,
                     int num_envs, int threads, std::vector<std::string> truncation_causes);
 
-  // Starts every environment's first episode of `seed`; returns the (N, d) observations.
-  py::array_t<double> reset(std::uint64_t seed);
+  // Starts a new episode in every environment: with `restart`, each one's first of
+  // `seed`, else each one's next; returns the (N, d) observations.
+  py::array_t<double> reset(std::uint64_t seed, bool restart);
   // One action per environment; returns (observations, rewards as clock differences,
   // terminated, truncated, info). info holds per environment the episode index being
   // played, the deciding agent, "autoreset" (reset instead of stepped), and for one whose

@@ -232,7 +232,8 @@ def test_train_and_evaluate_from_python_are_the_cli_s_runs_and_evaluations(tmp_p
 
 def test_named_start_sets_start_episodes_from_their_states():
     sets = testbed.AcrobotHeight.start_sets()
-    assert set(sets) == {"hanging", "generalisation"} and sets["generalisation"][1].shape == (100, 4)
+    assert set(sets) == {"hanging", "generalisation"}
+    assert sets["generalisation"][1].shape == (100, 4)
     env = testbed.AcrobotHeight(engine="rk4")
     obs, _ = env.reset(seed=1, options={"start": ("generalisation", 7)})
     assert list(obs) == list(sets["generalisation"][1][7])

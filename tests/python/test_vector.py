@@ -74,6 +74,11 @@ def test_the_step_after_an_episode_ends_resets_that_environment_only():
     obs, rewards, terminated, truncated, info = envs.step(np.array([5, 5]))  # ignored
     assert list(info["autoreset"]) == [True, True] and list(rewards) == [0.0, 0.0]
     assert not (terminated | truncated).any() and list(info["episode"]) == [2, 3]
+    # reset() without a seed goes on to each environment's next episode; with one, restarts.
+    _, info = envs.reset()
+    assert list(info["episode"]) == [4, 5]
+    _, info = envs.reset(seed=0)
+    assert list(info["episode"]) == [0, 1]
 
 
 def test_a_vector_is_a_gymnasium_vector_env_and_rejects_bad_input():

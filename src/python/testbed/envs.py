@@ -73,7 +73,7 @@ class TestbedEnv(_Base):
         self.action_space = spaces.Discrete(self._env.num_actions)
         self._seed = None
         self._index = 0
-        self._running = False
+        self._decisions = 0
 
     @staticmethod
     def _observation_space(size):
@@ -113,10 +113,14 @@ class TestbedEnv(_Base):
             name, i = start
             sets = self.start_sets()
             if name not in sets:
-                raise ValueError(f"reset(): no start set {name!r} (allowed: {', '.join(sets) or 'none'})")
+                allowed = ", ".join(sets) or "none"
+                raise ValueError(f"reset(): no start set {name!r} (allowed: {allowed})")
             starts = sets[name][1]
-            if isinstance(i, bool) or not isinstance(i, (int, np.integer)) or not 0 <= i < len(starts):
-                raise ValueError(f"reset(): start {i!r} of {name!r} (allowed: 0 to {len(starts) - 1})")
+            whole = isinstance(i, (int, np.integer)) and not isinstance(i, bool)
+            if not whole or not 0 <= i < len(starts):
+                raise ValueError(
+                    f"reset(): start {i!r} of {name!r} (allowed: 0 to {len(starts) - 1})"
+                )
             return [float(x) for x in starts[i]]
         return [float(x) for x in start]
 
@@ -134,16 +138,19 @@ class TestbedEnv(_Base):
         options = dict(options or {})
         unknown = set(options) - {"episode", "start"}
         if unknown:
-            raise ValueError(f"reset(): unknown options {sorted(unknown)} (allowed: episode, start)")
+            raise ValueError(
+                f"reset(): unknown options {sorted(unknown)} (allowed: episode, start)"
+            )
         if seed is not None:
             if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
                 raise ValueError(f"reset(): seed {seed!r} must be a non-negative integer")
         if _Base is not object:
-            super().reset(seed=seed)  # seeds np_random (and the spaces' samples) as Gymnasium does
+            super().reset(seed=seed)  # seeds np_random as Gymnasium does
         if seed is not None:
             self._seed, self._index = int(seed), 0
         elif self._seed is None:  # never seeded: a seed drawn at random
-            self._seed, self._index = _seed_draw(self.np_random if _Base is not object else None), 0
+            generator = self.np_random if _Base is not object else None
+            self._seed, self._index = _seed_draw(generator), 0
         if "episode" in options:
             index = options["episode"]
             if not isinstance(index, (int, np.integer)) or index < 0:
@@ -160,12 +167,13 @@ class TestbedEnv(_Base):
             # nothing to decide, so the learner never sees it, as in the keepaway framework.
             skipped.append(self._index - 1)
         info = {"seed": self._seed, "episode": self._index - 1, "skipped": skipped}
-        self._running = True
+        self._decisions = 0
         if not self._fps_known:
             # The recorded frames' rate, which the configuration sets (the acrobot's case).
             self.metadata = dict(type(self).metadata, render_fps=self._env.frame_rate)
             self._fps_known = True
-        info.update(self._step_info(final=False))
+        info["agent"] = self._env.info()["agent"]
+        info["decisions"] = 0
         return self._observation(obs), info
 
     def step(self, action):
@@ -178,21 +186,16 @@ class TestbedEnv(_Base):
                 raise TypeError(
                     f"step(): action {action!r} must be an integer in 0..{self.action_space.n - 1}"
                 )
-        obs, clock, done = self._env.step(int(action))
-        info = self._step_info(final=done)
+        obs, clock, done, agent = self._env.step(int(action))
+        self._decisions += 1
+        info = {"agent": agent, "decisions": self._decisions}
         terminated = truncated = False
         if done:
-            self._running = False
+            info.update(self._env.info())  # end cause, end state, the task's own score
             truncated = info["end_cause"] in self.truncation_causes
             terminated = not truncated
-        return self._observation(obs), float(clock) * self.reward_scale, terminated, truncated, info
-
-    def _step_info(self, final):
-        full = self._env.info()
-        info = {"agent": full["agent"], "decisions": full["decisions"]}
-        if final:
-            info.update(full)
-        return info
+        reward = float(clock) * self.reward_scale
+        return self._observation(obs), reward, terminated, truncated, info
 
     def render(self):
         """With render_mode="rgb_array", the state the episode shows now as a (height,

@@ -42,7 +42,8 @@ class KeepawayAgents:
 
     def _check(self, agent):
         if agent not in self.possible_agents:
-            raise ValueError(f"unknown agent {agent!r} (allowed: {', '.join(self.possible_agents)})")
+            allowed = ", ".join(self.possible_agents)
+            raise ValueError(f"unknown agent {agent!r} (allowed: {allowed})")
 
     def reset(self, seed=None, options=None):
         obs, info = self._env.reset(seed=seed, options=options)
@@ -50,7 +51,8 @@ class KeepawayAgents:
         self._last = {}
         self._pending = self.possible_agents[info["agent"]]
         self._last[self._pending] = self._clock()
-        return {self._pending: obs}, {a: dict(info) if a == self._pending else {} for a in self.agents}
+        infos = {a: dict(info) if a == self._pending else {} for a in self.agents}
+        return {self._pending: obs}, infos
 
     def step(self, actions):
         if not self.agents:

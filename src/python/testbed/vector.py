@@ -7,7 +7,8 @@
 Gymnasium 1.x's next-step autoreset: the step after environment i's episode ended resets
 it (its action is ignored; reward 0, not terminated, not truncated). After ``reset(seed=S)``
 environment i plays episodes i, i + N, i + 2N, ... of seed S, which are those of
-``testbed keepaway eval --seed S`` with the same indices, whatever ``threads`` is.
+``testbed keepaway eval --seed S`` with the same indices, whatever ``threads`` is;
+``reset()`` without a seed goes on to each environment's next episode.
 """
 
 import numpy as np
@@ -65,12 +66,17 @@ class VectorEnv(_Base):
     def reset(self, *, seed=None, options=None):
         if options:
             raise ValueError(f"reset(): options {sorted(options)} are not taken by a vector")
+        restart = seed is not None or self._seed is None
         if seed is None:
-            seed = self._seed if self._seed is not None else int(np.random.SeedSequence().entropy % 2**63)
+            # Without a seed the environments go on to their next episodes; never seeded,
+            # they start on one drawn from the OS.
+            if self._seed is None:
+                self._seed = int(np.random.SeedSequence().entropy % 2**63)
+            seed = self._seed
         if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
             raise ValueError(f"reset(): seed {seed!r} must be a non-negative integer")
         self._seed = int(seed)
-        obs = self._env.reset(self._seed)
+        obs = self._env.reset(self._seed, restart)
         info = self._env.info()
         info["seed"] = self._seed
         return self.env_class._observation(obs), info
@@ -79,7 +85,8 @@ class VectorEnv(_Base):
         actions = np.asarray(actions)
         if actions.shape != (self.num_envs,) or not np.issubdtype(actions.dtype, np.integer):
             raise TypeError(
-                f"step(): actions must be {self.num_envs} integers in 0..{self._env.num_actions - 1}, "
+                f"step(): actions must be {self.num_envs} integers in "
+                f"0..{self._env.num_actions - 1}, "
                 f"not an array of shape {actions.shape} and dtype {actions.dtype}"
             )
         obs, clock, terminated, truncated, info = self._env.step(actions)
