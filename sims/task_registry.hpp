@@ -33,6 +33,9 @@ struct TaskInfo {
   // The task's named start sets; nullptr when its episodes start only from their own
   // start (keepaway's are placed by the episode's random stream).
   std::vector<StartSet> (*start_sets)() = nullptr;
+  // A start drawn as training draws its random starts (the acrobot's point population),
+  // from `rng`; nullptr when the task has none.
+  std::vector<double> (*draw_start)(Rng& rng) = nullptr;
 };
 
 const std::vector<const TaskInfo*>& registered_tasks();

@@ -30,6 +30,10 @@ const TaskInfo kAcrobotTask{
       for (const acrobot::State& s : acrobot::generalisation_starts())
         general.starts.push_back(vector(s));
       return std::vector<StartSet>{hanging, general};
+    },
+    [](Rng& rng) {
+      const acrobot::State s = acrobot::PointPopulation::draw(rng);
+      return std::vector<double>{s.theta1, s.theta2, s.dtheta1, s.dtheta2};
     }};
 
 }  // namespace testbed

@@ -29,9 +29,10 @@ class PointPopulation {
   // Returns the replaced indices in ascending order.
   std::vector<int> replace(int gap, Rng& rng);
   const std::vector<State>& points() const { return points_; }
+  // One fresh point, as the population draws them.
+  static State draw(Rng& rng);
 
  private:
-  static State draw(Rng& rng);
   std::vector<State> points_;
 };
 

@@ -77,9 +77,21 @@ class Environment {
 
   // Episode `index` of `seed`: the random stream keepaway eval and training give it.
   // Returns (observation, done): a keepaway episode can end before its first decision.
-  py::tuple reset(std::uint64_t seed, std::uint64_t index, const std::vector<double>& start) {
+  // `drawn`: from a start the task draws as training does, on the stream (seed, index, 1).
+  py::tuple reset(std::uint64_t seed, std::uint64_t index, const std::vector<double>& start,
+                  bool drawn) {
     check_open();
-    episode_->reset(start, Rng::stream(seed, {index}));
+    if (drawn) {
+      const TaskInfo* info = find_task(task_->name());
+      if (info == nullptr || info->draw_start == nullptr)
+        throw py::value_error(
+            "reset(): this task draws no random starts (options 'start': "
+            "'drawn' is for the acrobot's point population)");
+      Rng rng = Rng::stream(seed, {index, 1});
+      episode_->reset(info->draw_start(rng), Rng::stream(seed, {index}));
+    } else {
+      episode_->reset(start, Rng::stream(seed, {index}));
+    }
     started_ = true;
     // Every task's reward clock starts at 0 with the episode, so the first step's reward
     // counts from the start (keepaway: the cycles before the first decision too).
@@ -317,7 +329,8 @@ PYBIND11_MODULE(_testbed, m) {
            py::arg("task"), py::arg("options"), py::arg("where"), py::arg("record") = false)
       .def("render", &Environment::render, py::arg("width"), py::arg("height"))
       .def_property_readonly("frame_rate", &Environment::frame_rate)
-      .def("reset", &Environment::reset, py::arg("seed"), py::arg("index"), py::arg("start"))
+      .def("reset", &Environment::reset, py::arg("seed"), py::arg("index"), py::arg("start"),
+           py::arg("drawn") = false)
       .def("step", &Environment::step, py::arg("action"))
       .def("info", &Environment::info)
       .def("close", &Environment::close)

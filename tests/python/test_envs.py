@@ -243,5 +243,14 @@ def test_named_start_sets_start_episodes_from_their_states():
         env.reset(options={"start": ("generalisation", 100)})
     with pytest.raises(ValueError, match="no start set 'upright'"):
         env.reset(options={"start": ("upright", 0)})
+    # A start drawn as the point population draws them: at rest, theta1 anywhere, and the
+    # same for the same seed and episode.
+    obs, _ = env.reset(seed=3, options={"start": "drawn"})
+    assert list(obs[1:]) == [0.0, 0.0, 0.0] and -np.pi <= obs[0] <= np.pi
+    again, _ = env.reset(seed=3, options={"start": "drawn"})
+    other, _ = env.reset(options={"start": "drawn"})
+    assert list(again) == list(obs) and other[0] != obs[0]
+    with pytest.raises(ValueError, match="draws no random starts"):
+        testbed.DoublePole().reset(options={"start": "drawn"})
     with pytest.raises(ValueError, match="needs 4 values"):
         env.reset(options={"start": [0.0, 1.0]})

@@ -9,7 +9,10 @@ next one. ``options={"episode": k}`` jumps to episode
 k of the current seed; ``options={"start": [...]}`` starts from the task's start-state
 vector (the acrobot's theta1, theta2, dtheta1, dtheta2), and ``options={"start":
 ("generalisation", i)}`` from start i of one of the task's named start sets
-(``start_sets()``: the acrobot's 100 generalisation starts, the double pole's 625).
+(``start_sets()``: the acrobot's 100 generalisation starts, the double pole's 625);
+``options={"start": "drawn"}`` draws one as training draws its random starts (the
+acrobot's point population: theta1 uniform on the circle, at rest), from the stream
+(seed, k, 1).
 
 Keyword arguments are the task's config keys without their prefix (``length=25`` is
 ``keepaway.length = 25``; ``testbed tasks`` lists them with their defaults).
@@ -156,10 +159,11 @@ class TestbedEnv(_Base):
             if not isinstance(index, (int, np.integer)) or index < 0:
                 raise ValueError(f"reset(): episode {index!r} must be a non-negative integer")
             self._index = int(index)
-        start = self._start_vector(options.get("start", []))
+        drawn = options.get("start") == "drawn"
+        start = [] if drawn else self._start_vector(options.get("start", []))
         skipped = []
         while True:
-            obs, done = self._env.reset(self._seed, self._index, start)
+            obs, done = self._env.reset(self._seed, self._index, start, drawn)
             self._index += 1
             if not done:
                 break
