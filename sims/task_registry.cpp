@@ -17,6 +17,13 @@ const TaskInfo* find_task(std::string_view name) {
   return nullptr;
 }
 
+std::map<std::string, ConfigReader::Value> task_defaults(const TaskInfo& task) {
+  const Config empty = Config::parse("", "defaults");
+  ConfigReader reader(empty);
+  task.read(reader);
+  return reader.resolved();
+}
+
 std::string task_names() {
   std::string out;
   for (const TaskInfo* t : registered_tasks())

@@ -1,8 +1,10 @@
 #pragma once
 // The tasks this build has, by name: id, a one-line card, the config keys each reads
 // with their defaults (`testbed tasks`) and a factory of the Task a config describes (the
-// Python environments'); the task names policy files, eval and render accept. Which tasks there are is trajectory/task_list.hpp's one list; each task's entry is
-// defined in its folder (sims/<task>/registration.cpp).
+// Python environments'); the task names policy files, eval and render accept. Which tasks
+// there are is trajectory/task_list.hpp's one list; each task's entry is defined in its
+// folder (sims/<task>/registration.cpp).
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -43,6 +45,8 @@ const std::vector<const TaskInfo*>& registered_tasks();
 const TaskInfo* find_task(std::string_view name);
 // "keepaway, acrobot": for messages that list what is allowed.
 std::string task_names();
+// Every config key the task reads, with its default (`testbed tasks`, Python's tasks()).
+std::map<std::string, ConfigReader::Value> task_defaults(const TaskInfo& task);
 
 #define TESTBED_DECLARE_TASK_INFO(name, Name, id) extern const TaskInfo k##Name##Task;
 TESTBED_TASKS(TESTBED_DECLARE_TASK_INFO)

@@ -1,9 +1,10 @@
 #pragma once
 // What a task brings to training, defined once per task beside its arena
-// (<task>_training.cpp) for the task's line in trajectory/task_list.hpp: its config keys, its arena
-// (which plays the games, scores and names champions), and how Sarsa codes its observation. The
-// trainer, the config reader, the learner factory and the experiment planner reach a task only
-// through this, so none of them compares task names. How to add a task: docs/architecture.md.
+// (<task>_training.cpp) for the task's line in trajectory/task_list.hpp: its config keys,
+// its arena (which plays the games, scores and names champions), and how Sarsa codes its
+// observation. The trainer, the config reader, the learner factory and the experiment
+// planner reach a task only through this, so none of them compares task names. How to
+// add a task: docs/architecture.md.
 #include <memory>
 #include <string>
 #include <string_view>

@@ -7,6 +7,15 @@
 
 namespace testbed {
 
+namespace {
+
+std::vector<double> start_vector(const acrobot::State& s) {
+  const auto a = s.as_array();
+  return {a.begin(), a.end()};
+}
+
+}  // namespace
+
 const TaskInfo kAcrobotTask{
     "acrobot",
     kAcrobotTaskId,
@@ -17,23 +26,17 @@ const TaskInfo kAcrobotTask{
       return std::make_unique<acrobot::AcrobotTask>(acrobot::read_params(c));
     },
     [] {
-      const auto vector = [](const acrobot::State& s) {
-        return std::vector<double>{s.theta1, s.theta2, s.dtheta1, s.dtheta2};
-      };
       StartSet hanging{"hanging",
                        "hanging at rest: the training's fixed start, acrobot run's",
-                       {vector(acrobot::hanging())}};
+                       {start_vector(acrobot::hanging())}};
       StartSet general{"generalisation",
                        "seed 001's 100 generalisation starts: theta1 = k pi / 100 for k = "
                        "-50..-1, 1..50, at rest",
                        {}};
       for (const acrobot::State& s : acrobot::generalisation_starts())
-        general.starts.push_back(vector(s));
+        general.starts.push_back(start_vector(s));
       return std::vector<StartSet>{hanging, general};
     },
-    [](Rng& rng) {
-      const acrobot::State s = acrobot::PointPopulation::draw(rng);
-      return std::vector<double>{s.theta1, s.theta2, s.dtheta1, s.dtheta2};
-    }};
+    [](Rng& rng) { return start_vector(acrobot::PointPopulation::draw(rng)); }};
 
 }  // namespace testbed

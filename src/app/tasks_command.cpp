@@ -21,11 +21,8 @@ int tasks_command(std::span<const std::string> args) {
   if (!parser.parse(args)) return 0;
   Json all = Json::array();
   for (const TaskInfo* t : registered_tasks()) {
-    const Config empty = Config::parse("", "defaults");
-    ConfigReader reader(empty);
-    t->read(reader);
     Json options = Json::object();
-    for (const auto& [key, value] : reader.resolved())
+    for (const auto& [key, value] : task_defaults(*t))
       std::visit([&](const auto& v) { options[key] = v; }, value);
     all.push_back({{"name", std::string(t->name)},
                    {"id", std::string(t->id)},

@@ -45,6 +45,7 @@ class Environment {
       : task_(make_task(task, options, where, resolved_)),
         episode_(task_->make_episode()),
         id_(task_id(task)) {
+    if (const TaskInfo* info = find_task(task)) draw_start_ = info->draw_start;
     if (!record) return;
     const cli::TaskCommands* commands = cli::find_task_commands(task);
     if (commands == nullptr || commands->record_live == nullptr)
@@ -82,13 +83,12 @@ class Environment {
                   bool drawn) {
     check_open();
     if (drawn) {
-      const TaskInfo* info = find_task(task_->name());
-      if (info == nullptr || info->draw_start == nullptr)
+      if (draw_start_ == nullptr)
         throw py::value_error(
             "reset(): this task draws no random starts (options 'start': "
             "'drawn' is for the acrobot's point population)");
       Rng rng = Rng::stream(seed, {index, 1});
-      episode_->reset(info->draw_start(rng), Rng::stream(seed, {index}));
+      episode_->reset(draw_start_(rng), Rng::stream(seed, {index}));
     } else {
       episode_->reset(start, Rng::stream(seed, {index}));
     }
@@ -153,6 +153,7 @@ class Environment {
   std::unique_ptr<Episode> episode_;
   std::unique_ptr<cli::LiveRecording> live_;  // records episode_; released before it
   std::string id_;
+  std::vector<double> (*draw_start_)(Rng& rng) = nullptr;  // the registry's, if any
   bool started_ = false;
   double clock_ = 0.0;
 };
@@ -281,17 +282,11 @@ int train(const std::vector<std::string>& args) {
 py::list tasks() {
   py::list out;
   for (const TaskInfo* t : registered_tasks()) {
-    const Config empty = Config::parse("", "defaults");
-    ConfigReader reader(empty);
-    t->read(reader);
-    py::dict options;
-    for (const auto& [key, value] : reader.resolved())
-      std::visit([&](const auto& v) { options[py::str(key)] = v; }, value);
     py::dict d;
     d["name"] = std::string(t->name);
     d["id"] = std::string(t->id);
     d["summary"] = std::string(t->summary);
-    d["options"] = options;
+    d["options"] = to_dict(task_defaults(*t));
     py::dict sets;
     if (t->start_sets) {
       for (const StartSet& set : t->start_sets()) {

@@ -81,9 +81,15 @@ std::unique_ptr<Task> make_task(const std::string& name, const py::dict& options
   ConfigReader reader(config);
   std::unique_ptr<Task> task = info.make_task(reader);
   reader.finish();
-  for (const auto& [key, value] : reader.resolved())
-    std::visit([&](const auto& v) { resolved[py::str(key)] = v; }, value);
+  resolved = to_dict(reader.resolved());
   return task;
+}
+
+py::dict to_dict(const std::map<std::string, ConfigReader::Value>& values) {
+  py::dict out;
+  for (const auto& [key, value] : values)
+    std::visit([&](const auto& v) { out[py::str(key)] = v; }, value);
+  return out;
 }
 
 }  // namespace testbed::python

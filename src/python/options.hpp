@@ -4,6 +4,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <map>
 #include <span>
 #include <string>
 
@@ -33,5 +34,8 @@ std::unique_ptr<Task> make_task(const std::string& name, const py::dict& options
                                 const std::string& where, py::dict& resolved);
 
 py::array_t<double> to_array(std::span<const double> values);
+
+// Config keys and values ({"keepaway.length": 20.0, ...}) as a Python dict.
+py::dict to_dict(const std::map<std::string, ConfigReader::Value>& values);
 
 }  // namespace testbed::python
