@@ -49,6 +49,8 @@ TEST(ExperimentSpec, Seed000PlansTwelveRunsOfBothVariantsOnSharedSeeds) {
     EXPECT_EQ(t.settings<KeepawaySettings>().protocol.other_fields,
               (std::vector<double>{15, 25, 30}));
     EXPECT_EQ(t.settings<KeepawaySettings>().fitness.sharing, i % 2 == 0);
+    // Seed 000 ran on rcssserver 15.1: the pre-17 dash of the v15 profile.
+    EXPECT_EQ(t.settings<KeepawaySettings>().params.profile, keepaway::Profile::v15);
   }
   EXPECT_EQ(spec.tests.baselines.size(), 3u);
 }
