@@ -36,6 +36,7 @@ add_library(testbed_evolve
   run/doublepole_training.cpp
   run/game_pool.cpp
   run/experiment.cpp
+  run/toml_fields.cpp
   run/game_result_codec.cpp
   run/keepaway_arena.cpp
   run/keepaway_training.cpp

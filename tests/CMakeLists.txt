@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(testbed_tests
   app/args_test.cpp
+  app/claims_test.cpp
   app/cli_test.cpp
   app/doublepole_cli_test.cpp
   app/experiment_cli_test.cpp

@@ -1,13 +1,12 @@
 #include "evolve/run/experiment.hpp"
 
-#include <toml++/toml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <set>
 
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "evolve/run/toml_fields.hpp"
 #include "evolve/run/train_config.hpp"
 #include "evolve/run/training_task.hpp"
 
@@ -17,40 +16,25 @@ namespace fs = std::filesystem;
 
 namespace {
 
-[[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& what) {
-  throw ConfigError(source + ": " + key + ": " + what);
-}
-
-std::string text_value(const toml::table& t, const char* key, const std::string& source,
-                       const std::string& where, bool required) {
-  const toml::node* n = t.get(key);
-  if (n == nullptr) {
-    if (required) fail(source, where + key, "missing (a string is required)");
-    return {};
-  }
-  if (!n->is_string()) fail(source, where + key, "must be a string");
-  return n->as_string()->get();
-}
-
 std::int64_t integer_value(const toml::table& t, const char* key, std::int64_t fallback,
                            std::int64_t lo, std::int64_t hi, const std::string& source,
                            const std::string& where) {
   const toml::node* n = t.get(key);
   if (n == nullptr) return fallback;
   if (!n->is_integer() || n->as_integer()->get() < lo || n->as_integer()->get() > hi)
-    fail(source, where + key,
-         "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
+    toml_fail(source, where + key,
+              "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
   return n->as_integer()->get();
 }
 
 std::vector<double> reals_value(const toml::table& t, const char* key, const std::string& source,
                                 const std::string& where) {
   const toml::array* a = t.get_as<toml::array>(key);
-  if (a == nullptr) fail(source, where + key, "must be an array of numbers");
+  if (a == nullptr) toml_fail(source, where + key, "must be an array of numbers");
   std::vector<double> out;
   for (const toml::node& n : *a) {
     const std::optional<double> v = n.value<double>();
-    if (!v || !std::isfinite(*v)) fail(source, where + key, "must be an array of numbers");
+    if (!v || !std::isfinite(*v)) toml_fail(source, where + key, "must be an array of numbers");
     out.push_back(*v);
   }
   return out;
@@ -62,22 +46,12 @@ std::vector<std::string> strings_value(const toml::table& t, const char* key,
   const toml::node* n = t.get(key);
   if (n == nullptr) return out;
   const toml::array* a = n->as_array();
-  if (a == nullptr) fail(source, where + key, "must be an array of strings");
+  if (a == nullptr) toml_fail(source, where + key, "must be an array of strings");
   for (const toml::node& item : *a) {
-    if (!item.is_string()) fail(source, where + key, "must be an array of strings");
+    if (!item.is_string()) toml_fail(source, where + key, "must be an array of strings");
     out.push_back(item.as_string()->get());
   }
   return out;
-}
-
-void reject_unknown(const toml::table& t, std::initializer_list<std::string_view> known,
-                    const std::string& source, const std::string& where) {
-  for (const auto& [key, node] : t) {
-    if (std::find(known.begin(), known.end(), key.str()) != known.end()) continue;
-    std::string allowed;
-    for (std::string_view k : known) allowed += (allowed.empty() ? "" : ", ") + std::string(k);
-    fail(source, where + std::string(key.str()), "unknown key (allowed: " + allowed + ")");
-  }
 }
 
 bool usable_name(const std::string& name) {
@@ -88,8 +62,8 @@ bool usable_name(const std::string& name) {
 
 ExperimentTests read_tests(const toml::table& t, const std::string& source) {
   const std::string where = "tests.";
-  reject_unknown(t, {"report_at", "host_games", "test_games", "other_fields", "baselines"}, source,
-                 where);
+  toml_reject_unknown(t, {"report_at", "host_games", "test_games", "other_fields", "baselines"},
+                      source, where);
   ExperimentTests tests;
   if (t.contains("report_at")) tests.report_at = reals_value(t, "report_at", source, where);
   if (t.contains("host_games"))
@@ -103,8 +77,9 @@ ExperimentTests read_tests(const toml::table& t, const std::string& source) {
   tests.baselines = strings_value(t, "baselines", source, where);
   for (const std::string& b : tests.baselines)
     if (b != "random" && b != "always-hold" && b != "hand-coded")
-      fail(source, where + "baselines",
-           "'" + b + "' is not a keepaway baseline (allowed: random, always-hold, hand-coded)");
+      toml_fail(
+          source, where + "baselines",
+          "'" + b + "' is not a keepaway baseline (allowed: random, always-hold, hand-coded)");
   return tests;
 }
 
@@ -156,50 +131,42 @@ int scaled_count(double x, double scale) {
 
 ExperimentSpec parse_experiment_spec(const std::string& text, const std::string& source,
                                      const fs::path& spec_dir) {
-  check_toml_nesting(text, source);
-  toml::table doc;
-  try {
-    doc = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    throw ConfigError(source + ":" + std::to_string(e.source().begin.line) + ":" +
-                      std::to_string(e.source().begin.column) + ": " +
-                      std::string(e.description()));
-  }
-  reject_unknown(doc, {"experiment", "tests", "config"}, source, "");
+  const toml::table doc = parse_toml_document(text, source);
+  toml_reject_unknown(doc, {"experiment", "tests", "config"}, source, "");
   ExperimentSpec spec;
   spec.source = source;
   const toml::table* e = doc.get_as<toml::table>("experiment");
-  if (e == nullptr) fail(source, "experiment", "missing table [experiment]");
-  reject_unknown(*e, {"name", "description", "runs", "first_seed"}, source, "experiment.");
-  spec.name = text_value(*e, "name", source, "experiment.", true);
-  spec.description = text_value(*e, "description", source, "experiment.", false);
+  if (e == nullptr) toml_fail(source, "experiment", "missing table [experiment]");
+  toml_reject_unknown(*e, {"name", "description", "runs", "first_seed"}, source, "experiment.");
+  spec.name = toml_text(*e, "name", source, "experiment.", true);
+  spec.description = toml_text(*e, "description", source, "experiment.", false);
   spec.runs = static_cast<int>(integer_value(*e, "runs", 1, 1, 100000, source, "experiment."));
   spec.first_seed = static_cast<std::uint64_t>(integer_value(
       *e, "first_seed", 1, 0, std::numeric_limits<std::int64_t>::max() / 2, source, "experiment."));
   if (const toml::table* t = doc.get_as<toml::table>("tests")) spec.tests = read_tests(*t, source);
   const toml::array* configs = doc.get_as<toml::array>("config");
   if (configs == nullptr || configs->empty())
-    fail(source, "config", "missing: give at least one [[config]] with name and file");
+    toml_fail(source, "config", "missing: give at least one [[config]] with name and file");
   std::set<std::string> names;
   for (std::size_t i = 0; i < configs->size(); ++i) {
     const std::string where = "config[" + std::to_string(i + 1) + "].";
     const toml::table* t = configs->get(i)->as_table();
-    if (t == nullptr) fail(source, "config", "each [[config]] must be a table");
-    reject_unknown(*t, {"name", "file", "set"}, source, where);
+    if (t == nullptr) toml_fail(source, "config", "each [[config]] must be a table");
+    toml_reject_unknown(*t, {"name", "file", "set"}, source, where);
     ExperimentConfig c;
-    c.name = text_value(*t, "name", source, where, true);
+    c.name = toml_text(*t, "name", source, where, true);
     if (!usable_name(c.name))
-      fail(source, where + "name",
-           "'" + c.name + "' must be letters, digits, '-', '_' or '.' (it names directories)");
+      toml_fail(source, where + "name",
+                "'" + c.name + "' must be letters, digits, '-', '_' or '.' (it names directories)");
     if (!names.insert(c.name).second)
-      fail(source, where + "name", "duplicate configuration name '" + c.name + "'");
-    c.file = spec_dir / text_value(*t, "file", source, where, true);
+      toml_fail(source, where + "name", "duplicate configuration name '" + c.name + "'");
+    c.file = spec_dir / toml_text(*t, "file", source, where, true);
     if (!fs::is_regular_file(c.file))
-      fail(source, where + "file", "config file " + c.file.string() + " not found");
+      toml_fail(source, where + "file", "config file " + c.file.string() + " not found");
     c.set = strings_value(*t, "set", source, where);
     for (const std::string& a : c.set)
       if (a.find('=') == std::string::npos)
-        fail(source, where + "set", "'" + a + "' must be key=value");
+        toml_fail(source, where + "set", "'" + a + "' must be key=value");
     spec.configs.push_back(std::move(c));
   }
   return spec;

@@ -77,6 +77,19 @@ RankSumResult wilcoxon_rank_sum(const std::vector<double>& a, const std::vector<
   return r;
 }
 
+double sign_test_p(int above, int below) {
+  if (above < 0 || below < 0) throw std::invalid_argument("sign_test_p: negative count");
+  const int n = above + below, k = std::min(above, below);
+  if (n == 0 || 2 * k == n) return 1.0;
+  // P(X <= k) for X ~ Binomial(n, 1/2), each term C(n, i) / 2^n in logs (2^-n underflows
+  // past n = 1074).
+  double tail = 0.0;
+  for (int i = 0; i <= k; ++i)
+    tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) -
+                     n * std::log(2.0));
+  return std::min(1.0, 2 * tail);
+}
+
 std::vector<double> holm_adjust(const std::vector<double>& p) {
   const std::size_t m = p.size();
   std::vector<std::size_t> order(m);

@@ -14,6 +14,7 @@ add_library(testbed_cli
   render_command.cpp
   report_command.cpp
   report/acrobot_report.cpp
+  report/claims.cpp
   report/doublepole_report.cpp
   report/experiment_results.cpp
   report/keepaway_report.cpp
@@ -36,7 +37,9 @@ add_library(testbed_cli
   train_bench.cpp
   train_command.cpp)
 testbed_include_root(testbed_cli app ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(testbed_cli PUBLIC testbed_evolve testbed_render)
+# PRIVATE toml++: the claims reader uses evolve/run/toml_fields.hpp, built in the same mode.
+target_link_libraries(testbed_cli PUBLIC testbed_evolve testbed_render
+  PRIVATE tomlplusplus::tomlplusplus)
 # Where `crossval keepaway` looks for the rcssserver reference when --reference is not given.
 target_compile_definitions(testbed_cli PRIVATE
   TESTBED_DEFAULT_REFERENCE="${PROJECT_SOURCE_DIR}/../shared/reference/keepaway-rcss/data")

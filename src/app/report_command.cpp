@@ -3,6 +3,7 @@
 
 #include "app/args.hpp"
 #include "app/commands.hpp"
+#include "app/report/claims.hpp"
 #include "app/report/experiment_results.hpp"
 #include "app/report/report_markdown.hpp"
 #include "app/report/report_plots.hpp"
@@ -16,15 +17,22 @@ int report_command(std::span<const std::string> args) {
                    "experiment directory: learning curves, champion box plots, the field-size\n"
                    "chart or the acrobot distributions, tables beside the published figures,\n"
                    "and Wilcoxon rank-sum tests with Holm's correction. Unfinished runs are\n"
-                   "left out and counted.\n\n"
-                   "  testbed report DIR");
-  std::string dir;
+                   "left out and counted. With --claims, a table tests a seed's claims one\n"
+                   "row each (e.g. assets/experiments/seed000-keepaway.claims.toml).\n\n"
+                   "  testbed report DIR [--claims FILE]");
+  std::string dir, claims_file;
   parser.positional("DIR", "experiment directory (testbed experiment --out DIR)", &dir, true);
+  parser.option("--claims", "FILE", "claims to test (TOML: [claims] and [[claim]] tables)",
+                [&](const std::string& v) { claims_file = v; });
   if (!parser.parse(args)) return 0;
+  // The claims are read and checked before anything is written.
+  const std::optional<ClaimSet> claims =
+      claims_file.empty() ? std::nullopt : std::optional<ClaimSet>(read_claims(claims_file));
   const ExperimentResults e = load_experiment(dir);
+  const std::string claims_text = claims ? claims_section(e, *claims) : std::string();
   const std::vector<Plot> plots = write_plots(e);
   const std::filesystem::path out = std::filesystem::path(dir) / "report.md";
-  write_file_atomic(out, report_markdown(e, plots));
+  write_file_atomic(out, report_markdown(e, plots, claims_text));
   std::printf("report: %s and %zu plots in %s\n", out.string().c_str(), plots.size(), dir.c_str());
   return 0;
 }

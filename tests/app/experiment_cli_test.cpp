@@ -152,6 +152,32 @@ TEST_F(ExperimentCli, TheReportHasItsTablesTestsAndPlots) {
   }
 }
 
+// A claims file adds its table to the report; one naming what the batch lacks is refused
+// before anything is written.
+TEST_F(ExperimentCli, AClaimsFileAddsItsTableAndABadOneWritesNothing) {
+  ASSERT_EQ(run("experiment spec.toml --out ex --quiet --threads 2").code, 0);
+  const std::string head =
+      "[claims]\ntitle = \"Tiny claims\"\n[[claim]]\ntext = \"sharing helps\"\n"
+      "measure = \"final\"\nexpect = \"greater\"\n";
+  write("bad.toml", head + "a = \"shared\"\nb = \"nobody\"\n");
+  expect_bad_input({{"report ex --claims bad.toml",
+                     "bad.toml: claim[1].b: 'nobody' is not a configuration of experiment tiny"},
+                    {"report ex --claims absent.toml", "absent.toml"}});
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "ex/report.md"));
+  write("claims.toml", head +
+                           "a = \"shared\"\nb = \"plain\"\n[[claim]]\ntext = \"beats random\"\n"
+                           "measure = \"field:15\"\na = \"plain\"\nbaseline = \"random\"\n"
+                           "expect = \"greater\"\n");
+  const Result r = run("report ex --claims claims.toml");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string md = file("ex/report.md");
+  for (const char* part : {"## Tiny claims", "| sharing helps | shared vs plain | final |",
+                           "| beats random | plain vs random | field:15 |", "rank-sum: W ",
+                           "sign test: ", "at scale 1", "## Statistical tests"})
+    EXPECT_NE(md.find(part), std::string::npos) << part << "\n" << md;
+  EXPECT_LT(md.find("## Tiny claims"), md.find("## Statistical tests"));
+}
+
 TEST_F(ExperimentCli, AnAcrobotReportHasTheDistributionsAndTheComparisonsWithinACase) {
   write("acrobot.toml", kTinyAcrobot);
   write("acrobot-spec.toml",

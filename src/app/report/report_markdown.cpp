@@ -11,12 +11,6 @@ namespace testbed::cli {
 
 namespace {
 
-std::string p_value(double p) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, p < 0.001 ? "%.1e" : "%.3f", p);
-  return buf;
-}
-
 struct Comparison {
   std::string what, a, b;
   std::size_t na = 0, nb = 0;
@@ -24,7 +18,6 @@ struct Comparison {
   RankSumResult test;
 };
 
-// Every pair of configurations on each measure; Holm over the whole family.
 // Every pair of configurations on each measure (those `comparable`, when given); Holm over
 // the whole family.
 std::string comparisons_section(const ExperimentResults& e, const Measures& measures,
@@ -64,7 +57,8 @@ std::string comparisons_section(const ExperimentResults& e, const Measures& meas
 
 }  // namespace
 
-std::string report_markdown(const ExperimentResults& e, const std::vector<Plot>& plots) {
+std::string report_markdown(const ExperimentResults& e, const std::vector<Plot>& plots,
+                            const std::string& claims) {
   std::string s = "# Experiment report: " + e.name + "\n\n";
   if (!e.description.empty()) s += e.description + "\n\n";
   std::size_t finished = 0;
@@ -96,6 +90,7 @@ std::string report_markdown(const ExperimentResults& e, const std::vector<Plot>&
   const TaskCommands* task = find_task_commands(e.task);
   Measures measures;
   if (task && task->report.tables) s += task->report.tables(e, measures);
+  s += claims;
   s += comparisons_section(e, measures, task ? task->report.comparable : nullptr);
   s += "## Plots\n\n";
   for (const Plot& p : plots) s += "![" + p.file + "](" + p.file + ")\n\n" + p.caption + "\n\n";

@@ -9,6 +9,8 @@
 
 namespace testbed::cli {
 
-std::string report_markdown(const ExperimentResults& e, const std::vector<Plot>& plots);
+// `claims`: the section claims_section() wrote (app/report/claims.hpp), or empty.
+std::string report_markdown(const ExperimentResults& e, const std::vector<Plot>& plots,
+                            const std::string& claims = {});
 
 }  // namespace testbed::cli

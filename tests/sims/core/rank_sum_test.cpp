@@ -46,6 +46,21 @@ TEST(RankSum, IdenticalSamplesShowNoDifference) {
   EXPECT_DOUBLE_EQ(wilcoxon_rank_sum({1, 2, 3, 4}, {1, 2, 3, 4}).p, 1.0);
 }
 
+TEST(SignTest, ExactBinomialTailsBothSides) {
+  // 10 of 12 above: 2 * (1 + 12 + 66) / 4096 = 158 / 4096 (binomial coefficients by hand).
+  EXPECT_NEAR(sign_test_p(10, 2), 158.0 / 4096.0, 1e-15);
+  EXPECT_NEAR(sign_test_p(2, 10), 158.0 / 4096.0, 1e-15);
+  EXPECT_NEAR(sign_test_p(5, 0), 2.0 / 32.0, 1e-15);  // the smallest p of five pairs
+  EXPECT_DOUBLE_EQ(sign_test_p(6, 6), 1.0);
+  EXPECT_DOUBLE_EQ(sign_test_p(0, 0), 1.0);
+  EXPECT_NEAR(sign_test_p(4, 3), 1.0, 1e-12);  // 2 * 64 / 128, in logs
+  // Past 2^-1074: 1200 of 2000, p = 3.505006206935645e-19 in exact integer arithmetic
+  // (Python: 2 * sum(comb(2000, i) for i in range(801)) / 2**2000). The logs of lgamma near
+  // 1.3e4 lose about 1e-12 relative each, so the product is good to well within 1e-6.
+  EXPECT_NEAR(sign_test_p(1200, 800) / 3.505006206935645e-19, 1.0, 1e-6);
+  EXPECT_THROW(sign_test_p(-1, 3), std::invalid_argument);
+}
+
 TEST(Holm, StepDownAdjustmentIsMonotoneAndCapped) {
   // Sorted 0.01, 0.03, 0.04 times 3, 2, 1: 0.03, 0.06, 0.04 -> running max 0.06.
   const std::vector<double> p = holm_adjust({0.01, 0.04, 0.03});
