@@ -70,6 +70,37 @@ TEST_F(MpiCli, AnExperimentUnderTwoRanksEqualsOneProcess) {
         << run;
 }
 
+// The cluster script (scripts/experiment.sbatch) run outside Slurm with 3 ranks: the same
+// runs, champions and baselines as one process.
+TEST_F(MpiCli, TheSlurmScriptOnThreeRanksGivesTheBatchOfOneProcess) {
+#ifdef TESTBED_MPIEXEC
+  write("spec.toml",
+        "[experiment]\nname = \"m\"\nruns = 2\n[tests]\ntest_games = 12\n"
+        "baselines = [\"random\"]\n[[config]]\nname = \"a\"\nfile = \"tiny.toml\"\n");
+  ASSERT_EQ(run("experiment spec.toml --out one --quiet --scale 0.5").code, 0);
+  const Result r =
+      run_shell(TESTBED_LAUNCHER_ENV
+                "SPEC=spec.toml OUT=three RANKS=3 THREADS=1 "
+                "SCALE=0.5 QUIET=1 TESTBED='" TESTBED_BINARY "' MPIRUN='" TESTBED_MPIEXEC
+                "' bash '" TESTBED_SOURCE_DIR "/scripts/experiment.sbatch'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("on 3 rank(s) x 1 thread(s)"), std::string::npos) << r.out;
+  for (const char* run : {"a-run01", "a-run02"}) {
+    EXPECT_EQ(file(std::string("one/runs/") + run + "/champion.json"),
+              file(std::string("three/runs/") + run + "/champion.json"))
+        << run;
+    EXPECT_EQ(read_json_file(dir_ / "three/runs" / run / "summary.json")["mpi_ranks"], 3);
+  }
+  EXPECT_EQ(file("one/baselines.json"), file("three/baselines.json"));
+  // A bad spec stops before any rank starts.
+  const Result bad =
+      run_shell("SPEC=absent.toml OUT=x TESTBED='" TESTBED_BINARY "' MPIRUN='" TESTBED_MPIEXEC
+                "' bash '" TESTBED_SOURCE_DIR "/scripts/experiment.sbatch'");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.err.find("absent.toml"), std::string::npos) << bad.err;
+#endif
+}
+
 TEST_F(MpiCli, OnlyTrainAndExperimentRunOnSeveralRanks) {
   const Result r = mpirun(2, "keepaway eval --policy random --episodes 2");
   EXPECT_NE(r.code, 0);
