@@ -16,6 +16,7 @@
 #include <string_view>
 
 #include "evolve/neat/network.hpp"
+#include "evolve/neat/params.hpp"
 #include "evolve/policy.hpp"
 
 namespace testbed::neat {
@@ -32,16 +33,29 @@ inline std::string_view decoding_name(Decoding d) {
 // The network's output count for a task of `actions` actions.
 inline int decoded_size(Decoding d, int actions) { return d == Decoding::level ? 1 : actions; }
 
+// How a genome's network meets its task: what it reads, how its outputs pick an action
+// among the task's `actions` (used by Decoding::level), and the bias sensor's value.
+struct Wiring {
+  Encoding encoding = Encoding::raw;
+  Decoding decoding = Decoding::argmax;
+  int actions = 0;
+  double bias = 1.0;
+};
+
+// The wiring a run's NEAT keys ask for, on a task of `actions` actions.
+inline Wiring wiring(const Params& p, int actions) {
+  return {p.sincos_inputs ? Encoding::sincos : Encoding::raw,
+          p.level_output ? Decoding::level : Decoding::argmax, actions, p.bias_input};
+}
+
 class NeatPolicy final : public Policy {
  public:
-  // `actions`: the task's action count (used by Decoding::level).
-  explicit NeatPolicy(const Genome& g, Encoding e = Encoding::raw, Decoding d = Decoding::argmax,
-                      int actions = 0)
-      : network_(g), id_(g.id), encoding_(e), decoding_(d), actions_(actions) {}
+  explicit NeatPolicy(const Genome& g, const Wiring& w = {})
+      : network_(g, w.bias), id_(g.id), wiring_(w) {}
   std::string name() const override { return "neat genome " + std::to_string(id_); }
   int act(std::span<const double> observation) override {
     bool ok;
-    if (encoding_ == Encoding::sincos) {
+    if (wiring_.encoding == Encoding::sincos) {
       const std::array<double, 6> in{std::sin(observation[0]), std::cos(observation[0]),
                                      std::sin(observation[1]), std::cos(observation[1]),
                                      observation[2],           observation[3]};
@@ -51,9 +65,10 @@ class NeatPolicy final : public Policy {
     }
     if (!ok)
       last_ = 0;
-    else if (decoding_ == Decoding::level)
-      last_ = std::clamp(static_cast<int>(std::lround(network_.outputs()[0] * (actions_ - 1))), 0,
-                         actions_ - 1);
+    else if (wiring_.decoding == Decoding::level)
+      last_ =
+          std::clamp(static_cast<int>(std::lround(network_.outputs()[0] * (wiring_.actions - 1))),
+                     0, wiring_.actions - 1);
     else
       last_ = network_.argmax();
     return last_;
@@ -64,9 +79,7 @@ class NeatPolicy final : public Policy {
  private:
   Network network_;
   std::uint64_t id_;
-  Encoding encoding_;
-  Decoding decoding_;
-  int actions_;
+  Wiring wiring_;
   int last_ = 0;
 };
 

@@ -28,16 +28,18 @@ class TracedNetwork final : public Policy {
 
 class StoredNeat final : public StoredPolicy {
  public:
-  StoredNeat(std::shared_ptr<const Genome> g, Encoding e, Decoding d, int actions)
-      : genome_(std::move(g)), encoding_(e), decoding_(d), actions_(actions) {}
+  StoredNeat(std::shared_ptr<const Genome> g, const Wiring& w)
+      : genome_(std::move(g)), wiring_(w) {}
   std::string_view algorithm() const override { return "neat"; }
   std::string_view kind() const override { return "a NEAT genome"; }
 
   Json to_json() const override {
     Json policy = genome_to_json(*genome_);
-    policy["input_encoding"] = encoding_name(encoding_);
-    // Written only when not the argmax, which files before the option meant.
-    if (decoding_ != Decoding::argmax) policy["output_decoding"] = decoding_name(decoding_);
+    policy["input_encoding"] = encoding_name(wiring_.encoding);
+    // Written only when not the argmax and not 1, which files before the options meant.
+    if (wiring_.decoding != Decoding::argmax)
+      policy["output_decoding"] = decoding_name(wiring_.decoding);
+    if (wiring_.bias != 1.0) policy["bias_input"] = wiring_.bias;
     return policy;
   }
 
@@ -79,13 +81,11 @@ class StoredNeat final : public StoredPolicy {
 
  private:
   std::unique_ptr<NeatPolicy> network() const {
-    return std::make_unique<NeatPolicy>(*genome_, encoding_, decoding_, actions_);
+    return std::make_unique<NeatPolicy>(*genome_, wiring_);
   }
 
   std::shared_ptr<const Genome> genome_;
-  Encoding encoding_;
-  Decoding decoding_;
-  int actions_;
+  Wiring wiring_;
 };
 
 std::shared_ptr<const StoredPolicy> read(const Json& policy, int observation_size, int num_actions,
@@ -95,26 +95,27 @@ std::shared_ptr<const StoredPolicy> read(const Json& policy, int observation_siz
     json_error(src,
                "policy: 'input_encoding' must be \"raw\", or \"sincos\" for a 4-input (acrobot) "
                "policy");
-  const Encoding encoding = e == "raw" ? Encoding::raw : Encoding::sincos;
-  Decoding decoding = Decoding::argmax;
+  Wiring w{.encoding = e == "raw" ? Encoding::raw : Encoding::sincos, .actions = num_actions};
   if (policy.contains("output_decoding")) {
     const Json& d = policy["output_decoding"];
     if (d != "argmax" && d != "level")
       json_error(src, "policy: 'output_decoding' must be \"argmax\" or \"level\"");
-    decoding = d == "level" ? Decoding::level : Decoding::argmax;
+    w.decoding = d == "level" ? Decoding::level : Decoding::argmax;
   }
-  return stored_policy(std::make_shared<const Genome>(
-                           genome_from_json(policy, encoded_size(encoding, observation_size),
-                                            decoded_size(decoding, num_actions), src, "policy: ")),
-                       encoding, decoding, num_actions);
+  // The range of the neat.bias_input key.
+  if (policy.contains("bias_input"))
+    w.bias = json_number(policy["bias_input"], src, "policy: bias_input", -1e6, 1e6);
+  return stored_policy(std::make_shared<const Genome>(genome_from_json(
+                           policy, encoded_size(w.encoding, observation_size),
+                           decoded_size(w.decoding, num_actions), src, "policy: ")),
+                       w);
 }
 
 }  // namespace
 
 std::shared_ptr<const StoredPolicy> stored_policy(std::shared_ptr<const Genome> genome,
-                                                  Encoding encoding, Decoding decoding,
-                                                  int num_actions) {
-  return std::make_shared<StoredNeat>(std::move(genome), encoding, decoding, num_actions);
+                                                  const Wiring& wiring) {
+  return std::make_shared<StoredNeat>(std::move(genome), wiring);
 }
 
 }  // namespace testbed::neat

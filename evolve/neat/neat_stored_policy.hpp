@@ -1,6 +1,6 @@
 #pragma once
 // A NEAT genome as a policy file stores it (evolve/stored_policy.hpp), with how its
-// network reads the observation and picks the action.
+// network reads the observation, picks the action and what its bias sensor holds.
 #include <memory>
 
 #include "evolve/neat/genome.hpp"
@@ -10,7 +10,6 @@
 namespace testbed::neat {
 
 std::shared_ptr<const StoredPolicy> stored_policy(std::shared_ptr<const Genome> genome,
-                                                  Encoding encoding, Decoding decoding,
-                                                  int num_actions);
+                                                  const Wiring& wiring);
 
 }  // namespace testbed::neat

@@ -6,7 +6,7 @@
 
 namespace testbed::neat {
 
-Network::Network(const Genome& g) {
+Network::Network(const Genome& g, double bias) : bias_value_(bias) {
   std::map<int, int> index;
   for (const NodeGene& n : g.nodes) {
     const int k = static_cast<int>(index.size());
@@ -42,7 +42,7 @@ bool Network::activate(std::span<const double> inputs) {
     count_[static_cast<std::size_t>(sensor_index_[static_cast<std::size_t>(i)])] = 1;
   }
   if (bias_ >= 0) {
-    value_[static_cast<std::size_t>(bias_)] = 1.0;
+    value_[static_cast<std::size_t>(bias_)] = bias_value_;
     count_[static_cast<std::size_t>(bias_)] = 1;
   }
   auto outputs_off = [&] {

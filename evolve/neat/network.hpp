@@ -17,9 +17,10 @@ inline constexpr double kSigmoidSlope = 4.924273;
 
 class Network {
  public:
-  explicit Network(const Genome& g);
-  // Loads the inputs (the bias is set to 1), activates; false when an output never
-  // activated within 20 passes.
+  // `bias`: the value the bias sensor holds at every activation.
+  explicit Network(const Genome& g, double bias = 1.0);
+  // Loads the inputs (and the bias), activates; false when an output never activated
+  // within 20 passes.
   bool activate(std::span<const double> inputs);
   std::span<const double> outputs() const { return outputs_; }
   void flush();
@@ -32,6 +33,7 @@ class Network {
   };
   int inputs_ = 0;
   int bias_ = -1;
+  double bias_value_ = 1.0;
   std::vector<int> sensor_index_;  // node index of each input
   std::vector<int> output_index_;
   std::vector<char> sensor_;

@@ -29,6 +29,7 @@ Params read_params(ConfigReader& c) {
   p.obliterate_every_30 = c.boolean("neat.obliterate_every_30", !p.canonical_paper);
   p.sincos_inputs = c.choice("neat.inputs", "raw", {"raw", "sincos"}) == "sincos";
   p.level_output = c.choice("neat.outputs", "argmax", {"argmax", "level"}) == "level";
+  p.bias_input = c.real("neat.bias_input", p.bias_input, -1e6, 1e6);
   return p;
 }
 

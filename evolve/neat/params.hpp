@@ -29,7 +29,10 @@ struct Params {
   bool obliterate_every_30 = true;
   bool canonical_paper = false;
   bool sincos_inputs = false;  // acrobot: angles as sine and cosine (neat_policy.hpp)
-  bool level_output = false;   // one output picking the action by its value (neat_policy.hpp)
+  // The bias sensor's value. 1 by default; NEAT 1.2.1's pole-balancing code feeds 0.5
+  // (docs/doublepole.md), which the double-pole configs set.
+  double bias_input = 1.0;
+  bool level_output = false;  // one output picking the action by its value (neat_policy.hpp)
 };
 
 // Reads neat.*; ConfigError names the key and what is allowed.

@@ -11,29 +11,19 @@ namespace testbed::run {
 
 namespace {
 
-neat::Encoding encoding(const neat::Params& p) {
-  return p.sincos_inputs ? neat::Encoding::sincos : neat::Encoding::raw;
-}
-
-neat::Decoding decoding(const neat::Params& p) {
-  return p.level_output ? neat::Decoding::level : neat::Decoding::argmax;
-}
-
 class Genomes final : public Contestants {
  public:
   Genomes(const std::vector<neat::Organism>& o, const neat::Params& p, int actions)
-      : organisms_(o), encoding_(encoding(p)), decoding_(decoding(p)), actions_(actions) {}
+      : organisms_(o), wiring_(neat::wiring(p, actions)) {}
   std::size_t size() const override { return organisms_.size(); }
   std::uint64_t id(std::size_t i) const override { return organisms_[i].genome.id; }
   std::unique_ptr<Policy> policy(std::size_t i, std::vector<std::uint64_t>*) const override {
-    return std::make_unique<neat::NeatPolicy>(organisms_[i].genome, encoding_, decoding_, actions_);
+    return std::make_unique<neat::NeatPolicy>(organisms_[i].genome, wiring_);
   }
 
  private:
   const std::vector<neat::Organism>& organisms_;
-  neat::Encoding encoding_;
-  neat::Decoding decoding_;
-  int actions_;
+  neat::Wiring wiring_;
 };
 
 }  // namespace
@@ -42,11 +32,11 @@ NeatLearner::NeatLearner(const neat::Params& params, const Task& task, std::uint
     : params_(params), task_(task), seed_(seed) {}
 
 int NeatLearner::outputs() const {
-  return neat::decoded_size(decoding(params_), task_.num_actions());
+  return neat::decoded_size(neat::wiring(params_, 0).decoding, task_.num_actions());
 }
 
 int NeatLearner::inputs() const {
-  return neat::encoded_size(encoding(params_), task_.observation_size());
+  return neat::encoded_size(neat::wiring(params_, 0).encoding, task_.observation_size());
 }
 
 void NeatLearner::start() {
@@ -81,11 +71,10 @@ void NeatLearner::save_policy(Id id, const std::filesystem::path& file,
                               const Json& training) const {
   for (const neat::Organism& o : evaluated_)
     if (o.genome.id == id)
-      return write_policy_file(file,
-                               *neat::stored_policy(borrowed(o.genome), encoding(params_),
-                                                    decoding(params_), task_.num_actions()),
-                               task_.name(), task_.observation_size(), task_.num_actions(),
-                               training);
+      return write_policy_file(
+          file,
+          *neat::stored_policy(borrowed(o.genome), neat::wiring(params_, task_.num_actions())),
+          task_.name(), task_.observation_size(), task_.num_actions(), training);
   throw std::logic_error("NeatLearner::save_policy: no evaluated genome " + std::to_string(id));
 }
 

@@ -65,6 +65,28 @@ TEST_F(Cli, NeatWithOneLevelOutputSolvesAndReplays) {
   EXPECT_FALSE(read_json_file(dir_ / "argmax/champion.json")["policy"].contains("output_decoding"));
 }
 
+// neat.bias_input (NEAT 1.2.1's pole code feeds 0.5): the policy file keeps it, so eval
+// replays the champion as training played it; files without the key mean 1.
+TEST_F(Cli, NeatsBiasInputIsKeptInThePolicyFileAndReplayed) {
+  write("bias.toml", kTinyDoublePole);
+  const Result r =
+      run("train bias.toml --out half --set neat.bias_input=0.5 --set train.generations=3 --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  Json policy = read_json_file(dir_ / "half/champion.json");
+  EXPECT_EQ(policy["policy"]["bias_input"], 0.5);
+  const Json trained = read_json_file(dir_ / "half/summary.json")["final_champion"];
+  const Result e = run("eval half/champion.json --json");
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_EQ(Json::parse(e.out)["balanced_decisions"], trained["balanced_decisions"]);
+  EXPECT_EQ(Json::parse(e.out)["generalisation_solved"], trained["generalisation_solved"]);
+  policy["policy"]["bias_input"] = "half";
+  write("bad.json", policy.dump());
+  expect_bad_input({{"eval bad.json", "bad.json: policy: bias_input"},
+                    {"train bias.toml --out x --set neat.bias_input=inf", "neat.bias_input"}});
+  ASSERT_EQ(run("train bias.toml --out one --set train.generations=1 --quiet").code, 0);
+  EXPECT_FALSE(read_json_file(dir_ / "one/champion.json")["policy"].contains("bias_input"));
+}
+
 TEST_F(Cli, SbbTrainsOnTheDoublePoleAndSarsaIsRefused) {
   write("sbb.toml",
         "[train]\ntask = \"doublepole\"\nlevels = 2\ngenerations = 2\n"

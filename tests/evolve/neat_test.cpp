@@ -108,6 +108,18 @@ TEST(NeatCompatibility, CountsExcessDisjointAndMeanWeightDifference) {
   EXPECT_NEAR(compatibility(a, b, p), 1.0 * 2 + 0.4 * (1.0 / 3.0), 1e-12);
 }
 
+TEST(NeatNetwork, TheBiasSensorHoldsTheValueItIsGiven) {
+  // bias(2) -> out(3) with weight 1; the input is not linked.
+  Genome g;
+  g.nodes = {{1, NodeKind::input}, {2, NodeKind::bias}, {3, NodeKind::output}};
+  g.links = {{2, 3, 1.0, true, false, 1, 1.0}};
+  Network one(g), half(g, 0.5);
+  ASSERT_TRUE(one.activate(std::vector<double>{7.0}));
+  ASSERT_TRUE(half.activate(std::vector<double>{7.0}));
+  EXPECT_DOUBLE_EQ(one.outputs()[0], sigmoid(1.0));
+  EXPECT_DOUBLE_EQ(half.outputs()[0], sigmoid(0.5));
+}
+
 TEST(NeatNetwork, SignalsThroughHiddenNodesArriveOnePassPerHiddenLayerLate) {
   // in(1) -> hidden(4) -> out(3); bias(2) unconnected. First call: passes until the
   // output activates; later calls: one pass each, so the output lags the input.
@@ -229,7 +241,7 @@ TEST(NeatPolicy, LevelDecodingPicksTheActionByTheOutputsValue) {
                                    [&](const NodeGene& n) { return n.id == l.in; });
     l.weight = from->kind == NodeKind::input ? 1.0 : 0.0;
   }
-  NeatPolicy policy(g, Encoding::raw, Decoding::level, 5);
+  NeatPolicy policy(g, {.decoding = Decoding::level, .actions = 5});
   const std::vector<double> zero{0.0}, high{5.0}, low{-5.0};
   EXPECT_EQ(policy.act(zero), 2);
   EXPECT_EQ(policy.act(high), 4);

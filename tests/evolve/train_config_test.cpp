@@ -23,12 +23,13 @@ TrainConfig load(const std::string& name, const std::string& folder = "experimen
 }
 
 // The NEAT paper's two double-pole variants (docs/doublepole.md): 150 genomes with
-// velocities, 1 000 without, one output setting one of 101 pushes.
+// velocities, 1 000 without, one output setting one of 101 pushes, the bias sensor at 0.5.
 TEST(ExperimentConfigs, DoublePoleConfigsAreTheNeatPapers) {
   const TrainConfig v = load("neat-velocity.toml", "doublepole");
   EXPECT_EQ(v.task->name, "doublepole");
   EXPECT_EQ(v.neat.population, 150);
   EXPECT_TRUE(v.neat.level_output);
+  EXPECT_DOUBLE_EQ(v.neat.bias_input, 0.5);  // NEAT 1.2.1's pole code
   EXPECT_EQ(v.settings<doublepole::Params>().force_levels, 101);
   EXPECT_TRUE(v.settings<doublepole::Params>().velocities);
   EXPECT_EQ(v.settings<doublepole::Params>().max_decisions, 100000);
@@ -36,6 +37,7 @@ TEST(ExperimentConfigs, DoublePoleConfigsAreTheNeatPapers) {
   EXPECT_EQ(nv.neat.population, 1000);
   EXPECT_DOUBLE_EQ(nv.neat.c3, 3.0);
   EXPECT_DOUBLE_EQ(nv.neat.compat_threshold, 4.0);
+  EXPECT_DOUBLE_EQ(nv.neat.bias_input, 0.5);
   EXPECT_FALSE(nv.settings<doublepole::Params>().velocities);
   EXPECT_EQ(nv.settings<doublepole::Params>().max_decisions, 1000);
 }
