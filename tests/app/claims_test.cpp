@@ -158,11 +158,24 @@ TEST(Claims, BadClaimsAreRefusedNamingFileKeyAndAllowedValues) {
     EXPECT_NE(error_of(text).find(message), std::string::npos) << error_of(text);
 }
 
-TEST(Claims, TooFewRunsAreSaidNotTested) {
+TEST(Claims, TooFewRunsOrNoBaselinesYetAreSaidNotTestedAndLeftOutOfHolm) {
   ExperimentResults e = keepaway_batch();
   e.runs.resize(2);  // one run of each configuration
   EXPECT_EQ(verdict_of(e, "measure = \"final\"\nb = \"plain\"\nexpect = \"greater\"\n"),
             "not tested: fewer than 2 finished runs |");
+  // A batch still running has no baselines.json: its baseline claims wait, the others are
+  // tested, and Holm counts only those (one row: p 0.0078 stays 0.0078).
+  ExperimentResults running = keepaway_batch();
+  running.baselines.clear();
+  const std::string text =
+      claim("measure = \"final\"\nbaseline = \"hand-coded\"\nexpect = \"greater\"\n") +
+      "[[claim]]\ntext = \"second\"\na = \"div\"\nmeasure = \"final\"\nvalue = 19.5\n"
+      "expect = \"greater\"\n";
+  const std::string section = claims_section(running, parse_claims(text, "c.toml"));
+  EXPECT_NE(section.find("not tested: the batch has no baselines yet |"), std::string::npos)
+      << section;
+  EXPECT_NE(section.find("| 0.008 | 0.008 | **reproduced** at scale 1 |"), std::string::npos)
+      << section;
 }
 
 }  // namespace

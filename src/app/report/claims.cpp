@@ -87,8 +87,10 @@ struct Outcome {
   std::string ours, test, untestable;
   double p = 1;
   int direction = 0;
-  bool enough = true;  // at least 2 runs on each side
+  std::string not_tested;  // why there is no test (too few runs, no baselines yet), or empty
 };
+
+constexpr const char* kTooFew = "fewer than 2 finished runs";
 
 int sign_of(double x) { return x > 0 ? 1 : x < 0 ? -1 : 0; }
 
@@ -132,8 +134,7 @@ Outcome test_claim(const ExperimentResults& e, const Claim& c, double alpha) {
   if (!c.b.empty()) {
     const std::vector<double> b =
         sample(e, c.b, [&](const RunResult& r) { return measure_of(r, c.measure); });
-    o.enough = a.size() >= 2 && b.size() >= 2;
-    if (!o.enough) return o;
+    if (a.size() < 2 || b.size() < 2) return {.not_tested = kTooFew};
     const RankSumResult t = wilcoxon_rank_sum(a, b);
     const double ma = five_numbers(a).median, mb = five_numbers(b).median;
     o.p = t.p;
@@ -143,12 +144,12 @@ Outcome test_claim(const ExperimentResults& e, const Claim& c, double alpha) {
     o.test = "rank-sum: W " + f2(t.w) + ", n " + std::to_string(a.size()) + " / " +
              std::to_string(b.size()) + (t.exact ? ", exact" : "");
   } else if (c.value) {
-    o.enough = a.size() >= 2;
-    if (!o.enough) return o;
+    if (a.size() < 2) return {.not_tested = kTooFew};
     o = against_value(a, *c.value, f2(*c.value));
   } else if (!c.baseline.empty()) {
-    o.enough = a.size() >= 2;
-    if (!o.enough) return o;
+    if (a.size() < 2) return {.not_tested = kTooFew};
+    // A batch writes its baselines after its last run.
+    if (e.baselines.empty()) return {.not_tested = "the batch has no baselines yet"};
     const double field = field_of(*e.finished_runs(c.a).front(), c.measure);
     const BaselineResult& b = e.baselines.at(field).at(c.baseline);  // check_against()
     o = against_value(a, b.mean,
@@ -162,8 +163,7 @@ Outcome test_claim(const ExperimentResults& e, const Claim& c, double alpha) {
       const auto x = measure_of(*r, c.measure), y = measure_of(*r, c.against);
       if (x && y) pairs.emplace_back(*x, *y);
     }
-    o.enough = pairs.size() >= 2;
-    if (!o.enough) return o;
+    if (pairs.size() < 2) return {.not_tested = kTooFew};
     std::vector<double> xs, ys;
     for (const auto& [x, y] : pairs) {
       xs.push_back(x);
@@ -195,7 +195,7 @@ Outcome test_claim(const ExperimentResults& e, const Claim& c, double alpha) {
 }
 
 std::string verdict(const Claim& c, const Outcome& o, double holm_p, double alpha, double scale) {
-  if (!o.enough) return "not tested: fewer than 2 finished runs";
+  if (!o.not_tested.empty()) return "not tested: " + o.not_tested;
   const std::string at = " at scale " + num(scale);
   if (!o.untestable.empty()) return "not testable" + at + ": " + o.untestable;
   const bool shown = holm_p < alpha;
@@ -226,7 +226,8 @@ void check_against(const ExperimentResults& e, const ClaimSet& s, std::size_t i)
                 "'" + *config + "' is not a configuration of experiment " + e.name +
                     " (allowed: " + joined(e.configs) + ")");
   }
-  if (const auto runs = e.finished_runs(c.a); !c.baseline.empty() && !runs.empty()) {
+  if (const auto runs = e.finished_runs(c.a);
+      !c.baseline.empty() && !runs.empty() && !e.baselines.empty()) {
     const double field = field_of(*runs.front(), c.measure);
     const auto at = e.baselines.find(field);
     if (at == e.baselines.end() || !at->second.count(c.baseline))
@@ -331,22 +332,28 @@ ClaimSet read_claims(const std::filesystem::path& file) {
 
 std::string claims_section(const ExperimentResults& e, const ClaimSet& s) {
   for (std::size_t i = 0; i < s.claims.size(); ++i) check_against(e, s, i);
+  // Holm over the rows that have a test; the others keep a dash.
   std::vector<Outcome> outcomes;
   std::vector<double> p;
   for (const Claim& c : s.claims) {
     outcomes.push_back(test_claim(e, c, s.alpha));
-    p.push_back(outcomes.back().p);
+    if (outcomes.back().not_tested.empty()) p.push_back(outcomes.back().p);
   }
-  const std::vector<double> holm = holm_adjust(p);
+  const std::vector<double> adjusted = holm_adjust(p);
+  std::vector<double> holm;
+  for (std::size_t i = 0, k = 0; i < outcomes.size(); ++i)
+    holm.push_back(outcomes[i].not_tested.empty() ? adjusted[k++] : 1.0);
   std::string out =
       "## " + (s.title.empty() ? std::string("The seed's claims") : s.title) +
-      "\n\nOne row per claim, tested on this batch's finished runs at scale " + num(e.scale) +
+      "\n\nOne row per claim of `" + s.source +
+      "`, tested on this batch's finished runs at scale " + num(e.scale) +
       ". Two configurations: Wilcoxon rank-sum, two-sided. One configuration against a number "
       "or a baseline's mean: the sign test of its runs' values, two-sided. A spread: the paired "
       "sign test of each run's distance to its sample's median at the two measures. p-values "
       "adjusted by Holm's method over the " +
-      std::to_string(s.claims.size()) +
-      " rows; a claim is reproduced or reversed when its Holm p is below " + num(s.alpha) +
+      std::to_string(p.size()) +
+      " rows with a test; a claim is reproduced or reversed when its Holm p is below " +
+      num(s.alpha) +
       ". At a scale below 1 a claim is not testable while a configuration it names was still "
       "improving when the scale stopped it (best score higher at the end than halfway in "
       "significantly many runs).\n\n";
@@ -356,10 +363,10 @@ std::string claims_section(const ExperimentResults& e, const ClaimSet& s) {
   for (std::size_t i = 0; i < s.claims.size(); ++i) {
     const Claim& c = s.claims[i];
     const Outcome& o = outcomes[i];
-    out +=
-        table_row({c.text, comparison_text(c), c.measure, c.seed.empty() ? "–" : c.seed,
-                   o.enough ? o.ours : "–", o.enough ? o.test : "–", o.enough ? p_value(o.p) : "–",
-                   o.enough ? p_value(holm[i]) : "–", verdict(c, o, holm[i], s.alpha, e.scale)});
+    const bool tested = o.not_tested.empty();
+    out += table_row({c.text, comparison_text(c), c.measure, c.seed.empty() ? "–" : c.seed,
+                      tested ? o.ours : "–", tested ? o.test : "–", tested ? p_value(o.p) : "–",
+                      tested ? p_value(holm[i]) : "–", verdict(c, o, holm[i], s.alpha, e.scale)});
   }
   return out + "\n";
 }
