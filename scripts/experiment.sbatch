@@ -1,13 +1,18 @@
 #!/usr/bin/env bash
-# One testbed batch (`testbed experiment`) as a Slurm job: one MPI rank per node, each with
-# every core of its node as threads, so each generation's games spread over all the job's
-# cores (docs/cli.md, "Clusters"). Results are byte-identical to one process. A job that
-# reaches its time limit (or is preempted) keeps every finished generation: submit the
-# same script again and the batch continues where it stopped, as often as it takes.
+# One testbed batch (`testbed experiment`) as Slurm jobs. Each job is one MPI rank per
+# node, each rank with every core of its node as threads, so a run's games spread over
+# the job's cores (docs/cli.md, "Clusters"); the jobs of an array share the batch with
+# --cooperate, each training the next run no other one holds. Results are byte-identical
+# to one process either way. A job that reaches its time limit (or is preempted) keeps
+# every finished generation: submit again and the batch continues where it stopped.
 #
-#   sbatch scripts/experiment.sbatch                       # seed 001 at full scale
+#   sbatch scripts/experiment.sbatch                       # seed 001, one job of 4 nodes
+#   sbatch --array=1-16 --nodes=1 scripts/experiment.sbatch  # 16 runs at a time, a node each
 #   SPEC=assets/experiments/seed000-keepaway.toml OUT=batches/seed000 sbatch scripts/experiment.sbatch
-#   sbatch --nodes=8 --export=ALL,SCALE=0.1,RUNS=20 scripts/experiment.sbatch
+#   sbatch --export=ALL,SCALE=0.1,RUNS=20 scripts/experiment.sbatch
+#
+# Runs differ in length and a generation's games wait for its slowest one, so rather more
+# array jobs of one node each than nodes per job: see docs/results.md for what a run costs.
 #
 # Outside Slurm the same script runs on this machine, e.g. RANKS=3 THREADS=1 (how it was
 # checked: tests/app/mpi_cli_test.cpp). Submit from the repository root: rank 0's working
@@ -34,7 +39,7 @@ threads=${THREADS:-${SLURM_CPUS_PER_TASK:-1}}
 testbed=${TESTBED:-build/testbed}
 mpirun=${MPIRUN:-mpirun}
 
-flags=(--out "$out" --threads "$threads")
+flags=(--out "$out" --threads "$threads" --cooperate)
 [[ -n ${SCALE:-} ]] && flags+=(--scale "$SCALE")
 [[ -n ${RUNS:-} ]] && flags+=(--runs "$RUNS")
 [[ -n ${QUIET:-} ]] && flags+=(--quiet)

@@ -33,6 +33,7 @@ add_executable(testbed_tests
   sims/acrobot/start_states_test.cpp
   sims/core/atomic_file_test.cpp
   sims/core/config_test.cpp
+  sims/core/dir_lock_test.cpp
   sims/core/json_file_test.cpp
   sims/core/rank_sum_test.cpp
   sims/core/rng_test.cpp

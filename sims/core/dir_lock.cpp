@@ -12,26 +12,42 @@
 
 namespace testbed {
 
-DirLock::DirLock(const std::filesystem::path& dir) {
+bool DirLock::acquire(const std::filesystem::path& dir, Mode mode, std::string* holder) {
   const std::filesystem::path file = dir / "lock";
   fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0)
     throw FileError(file.string() + ": cannot open the lock file: " + std::strerror(errno));
-  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+  if (::flock(fd_, (mode == Mode::shared ? LOCK_SH : LOCK_EX) | LOCK_NB) != 0) {
     const int err = errno;
     char pid[32] = {0};
     const ssize_t n = ::pread(fd_, pid, sizeof pid - 1, 0);
     ::close(fd_);
     fd_ = -1;
     if (err != EWOULDBLOCK) throw FileError(file.string() + ": cannot lock: " + std::strerror(err));
-    std::string holder = n > 0 ? std::string(pid, static_cast<std::size_t>(n)) : "unknown";
-    while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
-    throw UserError(dir.string() + " is in use by process " + holder +
-                    " (another train, --resume or experiment); wait for it to end or stop it");
+    *holder = n > 0 ? std::string(pid, static_cast<std::size_t>(n)) : "unknown";
+    while (!holder->empty() && (holder->back() == '\n' || holder->back() == ' '))
+      holder->pop_back();
+    return false;
   }
-  // Who holds it, for the message a second process gets; the lock holds without it.
+  // Who holds it (the latest of shared holders), for the message a second process gets;
+  // the lock holds without it.
   const std::string me = std::to_string(::getpid()) + "\n";
   if (::ftruncate(fd_, 0) == 0) (void)!::pwrite(fd_, me.data(), me.size(), 0);
+  return true;
+}
+
+DirLock::DirLock(const std::filesystem::path& dir, Mode mode) {
+  std::string holder;
+  if (!acquire(dir, mode, &holder))
+    throw UserError(dir.string() + " is in use by process " + holder +
+                    " (another train, --resume or experiment); wait for it to end or stop it");
+}
+
+std::unique_ptr<DirLock> DirLock::try_lock(const std::filesystem::path& dir) {
+  std::unique_ptr<DirLock> lock(new DirLock());
+  std::string holder;
+  if (!lock->acquire(dir, Mode::exclusive, &holder)) return nullptr;
+  return lock;
 }
 
 DirLock::~DirLock() {

@@ -4,9 +4,14 @@
 //   DIR/runs/<config>-runNN/   one `testbed train` run directory each
 //   DIR/baselines.json    keepaway: each baseline on the trained field and the others
 // Under MPI every rank walks the same run list; rank 0 decides what each run needs and
-// the runs' games are spread over the ranks as in `testbed train`.
+// the runs' games are spread over the ranks as in `testbed train`. With --cooperate
+// several processes (a Slurm job array, or a loop of background jobs) share one
+// directory: each claims the next run no other process holds (DIR/claims/<run>/lock,
+// released by the kernel when its holder dies), and the one that finds every run finished
+// writes the baselines.
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "app/args.hpp"
 #include "app/commands.hpp"
@@ -72,6 +77,21 @@ void check_same_experiment(const fs::path& file, const Json& planned) {
   }
 }
 
+bool finished_run(const fs::path& dir) {
+  return fs::exists(dir / "summary.json") &&
+         read_json_file(dir / "summary.json").value("status", "") == "finished";
+}
+
+// What a directory holds before its experiment.json: what cooperating processes that
+// started at the same moment have made so far (runs/, claims/ and the lock), nothing else.
+bool being_set_up(const fs::path& dir) {
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name != "runs" && name != "claims" && name != "lock") return false;
+  }
+  return true;
+}
+
 enum class RunAction { done, resume, fresh };
 
 // What run directory `dir` needs. A directory without a checkpoint never finished its
@@ -86,9 +106,7 @@ RunAction inspect_run(const fs::path& dir, const std::string& planned_config) {
     throw UserError((dir / "config.toml").string() +
                     " differs from the config the spec gives this run now; was the spec or a "
                     "config file edited? Restore it, or choose another --out");
-  const bool finished = fs::exists(dir / "summary.json") &&
-                        read_json_file(dir / "summary.json").value("status", "") == "finished";
-  return finished ? RunAction::done : RunAction::resume;
+  return finished_run(dir) ? RunAction::done : RunAction::resume;
 }
 
 void print_plan(const run::ExperimentSpec& spec, const run::Scaling& scaling,
@@ -112,7 +130,8 @@ int experiment_command(std::span<const std::string> args, run::Cluster* cluster)
       "kept, an interrupted one resumes from its checkpoint. `testbed report DIR`\n"
       "then writes the report.\n\n"
       "  testbed experiment SPEC.toml --out DIR [--scale S] [--runs N] [--threads N]\n"
-      "  mpirun -np R testbed experiment ...   (each generation's games over R ranks)");
+      "  mpirun -np R testbed experiment ...   (each generation's games over R ranks)\n"
+      "  testbed experiment ... --cooperate    (several processes, one run each at a time)");
   std::string spec_file, out;
   run::Scaling scaling;
   int threads = 1;
@@ -138,6 +157,12 @@ int experiment_command(std::span<const std::string> args, run::Cluster* cluster)
                   threads = static_cast<int>(parse_integer("--threads", v, 1, 256));
                 });
   parser.flag("--quiet", "no progress output", &quiet);
+  bool cooperate = false;
+  parser.flag("--cooperate",
+              "share DIR with other processes started with --cooperate (e.g. a Slurm job "
+              "array): each trains the next run no other one holds; the last to finish writes "
+              "the baselines",
+              &cooperate);
   bool check = false;
   parser.flag("--check",
               "read and check SPEC and every config it names, print the planned runs and exit; "
@@ -178,11 +203,14 @@ int experiment_command(std::span<const std::string> args, run::Cluster* cluster)
   const std::vector<run::PlannedRun> plan = run::plan_runs(spec, scaling);
   const fs::path dir = out;
   const Json record = experiment_record(spec, spec_text, spec_file, scaling, plan);
-  if (!fs::exists(dir / "experiment.json") && fs::exists(dir) && !fs::is_empty(dir))
+  if (!fs::exists(dir / "experiment.json") && fs::exists(dir) && !fs::is_empty(dir) &&
+      !(cooperate && being_set_up(dir)))
     throw UserError(dir.string() +
                     " exists and is not an experiment directory; choose another --out");
   fs::create_directories(dir / "runs");
-  const DirLock lock(dir);  // one experiment process per directory (its runs lock their own)
+  // One experiment process per directory, or any number of cooperating ones (their runs
+  // lock their own directories either way).
+  const DirLock lock(dir, cooperate ? DirLock::Mode::shared : DirLock::Mode::exclusive);
   if (fs::exists(dir / "experiment.json"))
     check_same_experiment(dir / "experiment.json", record);
   else
@@ -192,8 +220,21 @@ int experiment_command(std::span<const std::string> args, run::Cluster* cluster)
   std::size_t done = 0;
   for (const run::PlannedRun& p : plan) {
     options.dir = dir / "runs" / p.name;
-    const RunAction action = inspect_run(options.dir, p.config_toml);
     ++done;
+    // A cooperating process looks at a run only once it holds the run's claim: another
+    // one may be starting it this moment.
+    std::unique_ptr<DirLock> claim;
+    if (cooperate) {
+      fs::create_directories(dir / "claims" / p.name);
+      claim = DirLock::try_lock(dir / "claims" / p.name);
+      if (!claim) {
+        if (!quiet)
+          std::printf("[%zu/%zu] %s: taken by another process\n", done, plan.size(),
+                      p.name.c_str());
+        continue;
+      }
+    }
+    const RunAction action = inspect_run(options.dir, p.config_toml);
     if (action == RunAction::done) {
       if (!quiet)
         std::printf("[%zu/%zu] %s: finished earlier\n", done, plan.size(), p.name.c_str());
@@ -217,6 +258,18 @@ int experiment_command(std::span<const std::string> args, run::Cluster* cluster)
       std::printf("experiment stopped; continue with the same command\n");
       return kStoppedExit;
     }
+  }
+  std::size_t unfinished = 0;
+  if (cooperate)
+    for (const run::PlannedRun& p : plan) unfinished += !finished_run(dir / "runs" / p.name);
+  if (unfinished > 0) {
+    next(false);
+    if (!quiet)
+      std::printf(
+          "experiment %s: %zu runs still with other processes; the last of them to "
+          "finish writes the baselines\n",
+          spec.name.c_str(), unfinished);
+    return 0;
   }
   // Before the other ranks are let go: they wait for "end" napping, not spinning in
   // MPI_Finalize as they would after it.

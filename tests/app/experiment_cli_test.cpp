@@ -104,6 +104,38 @@ TEST_F(ExperimentCli, ARerunKeepsFinishedRunsAndAStoppedRunResumesToTheSameChamp
 }
 
 // --check reads the spec and every config it names, lists the runs and writes nothing.
+// Three processes with --cooperate on one directory, started together: each run is
+// trained by exactly one of them, the champions and baselines are one process's, and a
+// plain experiment is refused while they hold the directory.
+TEST_F(ExperimentCli, CooperatingProcessesShareTheRunsAndGiveOneProcesssBatch) {
+  ASSERT_EQ(run("experiment spec.toml --out one --quiet").code, 0);
+  const std::string co = "'" TESTBED_BINARY "' experiment spec.toml --out co --cooperate";
+  const Result r = run_shell("(" + co + " > a.log 2>&1 & " + co + " > b.log 2>&1 & " + co +
+                             " > c.log 2>&1 & wait) && cat a.log b.log c.log");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* run : {"shared-run01", "plain-run01", "shared-run02", "plain-run02"}) {
+    EXPECT_EQ(file(std::string("one/runs/") + run + "/champion.json"),
+              file(std::string("co/runs/") + run + "/champion.json"))
+        << run;
+    std::size_t started = 0;
+    for (std::size_t at = r.out.find(std::string(run) + ": starting"); at != std::string::npos;
+         at = r.out.find(std::string(run) + ": starting", at + 1))
+      ++started;
+    EXPECT_EQ(started, 1u) << run << "\n" << r.out;
+  }
+  EXPECT_EQ(file("one/baselines.json"), file("co/baselines.json"));
+  // A fourth finds everything finished.
+  EXPECT_EQ(run("experiment spec.toml --out co --cooperate --quiet").code, 0);
+  // A plain one is refused while a cooperating one holds the directory: it starts once the
+  // cooperating one has written its PID into the lock, seconds before its 4 runs end.
+  const Result both =
+      run_shell("(" + std::regex_replace(co, std::regex("--out co"), "--out late") +
+                " --quiet & until [ -s late/lock ]; do sleep 0.01; done; '" TESTBED_BINARY
+                "' experiment spec.toml --out late --quiet; echo plain=$?; wait)");
+  EXPECT_NE(both.out.find("plain=2"), std::string::npos) << both.out << both.err;
+  EXPECT_NE(both.err.find("is in use by process"), std::string::npos) << both.err;
+}
+
 TEST_F(ExperimentCli, CheckListsTheRunsAndWritesNothing) {
   const Result r = run("experiment spec.toml --check --runs 2");
   ASSERT_EQ(r.code, 0) << r.err;
