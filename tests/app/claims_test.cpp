@@ -99,16 +99,24 @@ TEST(Claims, ASpreadIsComparedRunByRunAgainstTheSameRunsOtherMeasure) {
   EXPECT_NE(section.find("8 closer, 0 farther (n 8)"), std::string::npos) << section;
 }
 
-TEST(Claims, AtAReducedScaleAConfigurationStillImprovingMakesTheClaimUntestable) {
+TEST(Claims, AtAReducedScaleAConfigurationStillChangingMakesTheClaimUntestable) {
   // div's best score rises from 1 to 2 over its second half in all 8 runs (p 0.0078).
   const ExperimentResults e = keepaway_batch(0.1);
   const std::string v = verdict_of(e, "measure = \"final\"\nb = \"plain\"\nexpect = \"greater\"\n");
-  EXPECT_EQ(v.rfind("not testable at scale 0.1: div still improving", 0), 0u) << v;
+  EXPECT_EQ(v.rfind("not testable at scale 0.1: div still changing", 0), 0u) << v;
   // plain's curve is flat, so its claim against a number is tested.
   ExperimentResults flat = keepaway_batch(0.1);
   for (RunResult& r : flat.runs) r.curve.back().best = r.curve[1].best;
   EXPECT_EQ(verdict_of(flat, "measure = \"final\"\nvalue = 19.5\nexpect = \"greater\"\n"),
             "**reproduced** at scale 0.1 |");
+  // A score still falling (Sarsa's decisions to the goal) counts as well.
+  ExperimentResults falling = keepaway_batch(0.1);
+  for (RunResult& r : falling.runs) r.curve.back().best = r.curve[1].best - 1;
+  EXPECT_EQ(verdict_of(falling, "measure = \"final\"\nvalue = 19.5\nexpect = \"greater\"\n")
+                .rfind("not testable at scale 0.1: div still changing (best score at the end "
+                       "above halfway's in 0 runs, below in 8",
+                       0),
+            0u);
 }
 
 TEST(Claims, HolmAdjustsOverTheRows) {

@@ -109,9 +109,11 @@ Outcome against_value(const std::vector<double>& a, double value, const std::str
   return o;
 }
 
-// Whether a configuration's runs were still improving when the batch's scale stopped
-// them: the best score at the end against the one halfway, run by run (sign test).
-std::string still_learning(const ExperimentResults& e, const std::string& config, double alpha) {
+// Whether a configuration's runs were still moving when the batch's scale stopped them:
+// the best score at the end against the one halfway, run by run (two-sided sign test).
+// Either way counts, since the score's sense differs between learners (Eq. 2 fitness
+// grows, Sarsa's decisions to the goal shrink).
+std::string still_changing(const ExperimentResults& e, const std::string& config, double alpha) {
   int higher = 0, lower = 0;
   for (const RunResult* r : e.finished_runs(config)) {
     if (r->curve.size() < 2) continue;
@@ -121,9 +123,9 @@ std::string still_learning(const ExperimentResults& e, const std::string& config
     lower += end.best < mid.best;
   }
   const double p = sign_test_p(higher, lower);
-  if (higher <= lower || p >= alpha) return {};
-  return config + " still improving (best score higher at the end than halfway in " +
-         std::to_string(higher) + " runs, lower in " + std::to_string(lower) + "; sign test p " +
+  if (p >= alpha) return {};
+  return config + " still changing (best score at the end above halfway's in " +
+         std::to_string(higher) + " runs, below in " + std::to_string(lower) + "; sign test p " +
          p_value(p) + ")";
 }
 
@@ -188,7 +190,7 @@ Outcome test_claim(const ExperimentResults& e, const Claim& c, double alpha) {
     std::vector<std::string> why;
     for (const std::string& config : {c.a, c.b})
       if (!config.empty())
-        if (std::string w = still_learning(e, config, alpha); !w.empty()) why.push_back(w);
+        if (std::string w = still_changing(e, config, alpha); !w.empty()) why.push_back(w);
     o.untestable = joined(why);
   }
   return o;
@@ -355,8 +357,8 @@ std::string claims_section(const ExperimentResults& e, const ClaimSet& s) {
       " rows with a test; a claim is reproduced or reversed when its Holm p is below " +
       num(s.alpha) +
       ". At a scale below 1 a claim is not testable while a configuration it names was still "
-      "improving when the scale stopped it (best score higher at the end than halfway in "
-      "significantly many runs).\n\n";
+      "changing when the scale stopped it (best score at the end above, or below, halfway's "
+      "in significantly many runs).\n\n";
   out +=
       "| claim | compared | measure | seed | ours | test | p | Holm p | verdict |\n"
       "|---|---|---|---|---|---|---|---|---|\n";
