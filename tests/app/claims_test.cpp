@@ -144,6 +144,10 @@ TEST(Claims, BadClaimsAreRefusedNamingFileKeyAndAllowedValues) {
        "plain)"},
       {claim("measure = \"height\"\nb = \"plain\"\nexpect = \"greater\"\n"),
        "c.toml: claim[1].measure: 'height' is not a measure (allowed: final, phase-end:N"},
+      {claim("measure = \"phase-end:1.5\"\nb = \"plain\"\nexpect = \"greater\"\n"),
+       "claim[1].measure: 'phase-end:1.5' is not a measure"},
+      {claim("measure = \"field:-3\"\nb = \"plain\"\nexpect = \"greater\"\n"),
+       "claim[1].measure: 'field:-3' is not a measure"},
       {claim("measure = \"generalisation\"\nb = \"plain\"\nexpect = \"greater\"\n"),
        "'generalisation' is not a measure of keepaway experiments (allowed: final, "
        "phase-end:N, field:F)"},

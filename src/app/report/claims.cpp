@@ -40,10 +40,14 @@ std::pair<std::string, std::string> split_measure(const std::string& m) {
 
 bool known_measure(const std::string& m) {
   const auto [name, arg] = split_measure(m);
-  if (name == "phase-end" || name == "field") {
+  if (name == "phase-end")  // a level number: 1, 2, ...
+    return !arg.empty() && arg.size() < 4 &&
+           std::all_of(arg.begin(), arg.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+           std::atoi(arg.c_str()) > 0;
+  if (name == "field") {
     char* end = nullptr;
     const double x = std::strtod(arg.c_str(), &end);
-    return !arg.empty() && end && *end == '\0' && x > 0;
+    return !arg.empty() && end && *end == '\0' && x > 0 && std::isfinite(x);
   }
   return arg.empty() && (name == "final" || name == "hanging-time" || name == "generalisation" ||
                          name == "reaches-goal" || name == "evaluations-to-solve");
