@@ -38,19 +38,44 @@ std::pair<std::string, std::string> split_measure(const std::string& m) {
   return {m.substr(0, colon), m.substr(colon + 1)};
 }
 
+// Every measure a claim may name, with its task and what follows its colon: the one list
+// the parser, the per-task check and the messages read.
+enum class Argument { none, level, side };
+struct MeasureName {
+  const char* name;
+  const char* task;
+  Argument argument;
+};
+constexpr MeasureName kMeasures[] = {{"final", "keepaway", Argument::none},
+                                     {"phase-end", "keepaway", Argument::level},
+                                     {"field", "keepaway", Argument::side},
+                                     {"hanging-time", "acrobot", Argument::none},
+                                     {"generalisation", "acrobot", Argument::none},
+                                     {"reaches-goal", "acrobot", Argument::none},
+                                     {"evaluations-to-solve", "doublepole", Argument::none}};
+
+// As the messages show it: "phase-end:N", "field:F", "final".
+std::string shown(const MeasureName& m) {
+  return std::string(m.name) + (m.argument == Argument::level  ? ":N"
+                                : m.argument == Argument::side ? ":F"
+                                                               : "");
+}
+
 bool known_measure(const std::string& m) {
   const auto [name, arg] = split_measure(m);
-  if (name == "phase-end")  // a level number: 1, 2, ...
+  const auto* k = std::find_if(std::begin(kMeasures), std::end(kMeasures),
+                               [&](const MeasureName& x) { return name == x.name; });
+  if (k == std::end(kMeasures)) return false;
+  if (k->argument == Argument::level)  // a level number: 1, 2, ...
     return !arg.empty() && arg.size() < 4 &&
            std::all_of(arg.begin(), arg.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
            std::atoi(arg.c_str()) > 0;
-  if (name == "field") {
+  if (k->argument == Argument::side) {
     char* end = nullptr;
     const double x = std::strtod(arg.c_str(), &end);
     return !arg.empty() && end && *end == '\0' && x > 0 && std::isfinite(x);
   }
-  return arg.empty() && (name == "final" || name == "hanging-time" || name == "generalisation" ||
-                         name == "reaches-goal" || name == "evaluations-to-solve");
+  return arg.empty();
 }
 
 // One value per run of the measure (see claim_measures()), or nothing for a run without it.
@@ -272,13 +297,13 @@ Claim read_claim(const toml::table& t, const std::string& source, const std::str
     if (!x || !std::isfinite(*x)) toml_fail(source, where + "value", "must be a finite number");
     c.value = x;
   }
-  const char* allowed_measures =
-      "final, phase-end:N, field:F, hanging-time, generalisation, reaches-goal, "
-      "evaluations-to-solve";
-  for (const std::string* m : {&c.measure, &c.against})
-    if (!m->empty() && !known_measure(*m))
-      toml_fail(source, where + (m == &c.measure ? "measure" : "against"),
-                "'" + *m + "' is not a measure (allowed: " + allowed_measures + ")");
+  for (const std::string* m : {&c.measure, &c.against}) {
+    if (m->empty() || known_measure(*m)) continue;
+    std::vector<std::string> allowed;
+    for (const MeasureName& k : kMeasures) allowed.push_back(shown(k));
+    toml_fail(source, where + (m == &c.measure ? "measure" : "against"),
+              "'" + *m + "' is not a measure (allowed: " + joined(allowed) + ")");
+  }
   const int compared =
       !c.b.empty() + c.value.has_value() + !c.baseline.empty() + !c.against.empty();
   if (compared != 1)
@@ -300,10 +325,10 @@ Claim read_claim(const toml::table& t, const std::string& source, const std::str
 }  // namespace
 
 std::vector<std::string> claim_measures(const std::string& task) {
-  if (task == "keepaway") return {"final", "phase-end:N", "field:F"};
-  if (task == "acrobot") return {"hanging-time", "generalisation", "reaches-goal"};
-  if (task == "doublepole") return {"evaluations-to-solve"};
-  return {};
+  std::vector<std::string> out;
+  for (const MeasureName& k : kMeasures)
+    if (task == k.task) out.push_back(shown(k));
+  return out;
 }
 
 ClaimSet parse_claims(const std::string& text, const std::string& source) {
