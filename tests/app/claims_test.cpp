@@ -5,7 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "evolve/run/experiment.hpp"
 
 namespace testbed::cli {
 namespace {
@@ -188,6 +192,34 @@ TEST(Claims, TooFewRunsOrNoBaselinesYetAreSaidNotTestedAndLeftOutOfHolm) {
       << section;
   EXPECT_NE(section.find("| 0.008 | 0.008 | **reproduced** at scale 1 |"), std::string::npos)
       << section;
+}
+
+// Every shipped claims file names only configurations of the spec it belongs to (the same
+// name without ".claims") and measures of that spec's task, so a typo shows here and not
+// at the end of a batch of many core-hours.
+TEST(Claims, ShippedClaimsFilesFitTheirSpecs) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(TESTBED_SOURCE_DIR) / "assets" / "experiments";
+  int files = 0;
+  for (const fs::directory_entry& f : fs::directory_iterator(dir)) {
+    const std::string name = f.path().filename().string();
+    const std::string suffix = ".claims.toml";
+    if (name.size() <= suffix.size() || !name.ends_with(suffix)) continue;
+    ++files;
+    const fs::path spec_file = dir / (name.substr(0, name.size() - suffix.size()) + ".toml");
+    ASSERT_TRUE(fs::exists(spec_file)) << name << " has no spec " << spec_file;
+    const run::ExperimentSpec spec =
+        run::parse_experiment_spec(read_file(spec_file), spec_file.string(), dir);
+    ExperimentResults e;
+    e.name = spec.name;
+    e.task = run::plan_runs(spec, {1.0, 1}).front().task;
+    for (const run::ExperimentConfig& c : spec.configs) e.configs.push_back(c.name);
+    const ClaimSet claims = read_claims(f.path());
+    const std::string section = claims_section(e, claims);  // throws on a name it lacks
+    for (const Claim& c : claims.claims)
+      EXPECT_NE(section.find("| " + c.text + " |"), std::string::npos) << name << ": " << c.text;
+  }
+  EXPECT_GE(files, 3);  // seed 000, seed 001 and its lc sensitivity
 }
 
 }  // namespace

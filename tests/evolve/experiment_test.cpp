@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <sstream>
+
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
@@ -90,6 +93,51 @@ TEST(ExperimentSpec, Seed001PlansEveryAlgorithmAndCase) {
   }
   EXPECT_EQ(read(plan[0]).generations, 5);   // 50 per level
   EXPECT_EQ(read(plan[2]).generations, 10);  // NEAT's 94 rounds up
+}
+
+// The lines of `a` that `b` lacks.
+std::vector<std::string> lines_not_in(const std::string& a, const std::string& b) {
+  const auto lines = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+  };
+  const std::vector<std::string> of_b = lines(b);
+  std::vector<std::string> out;
+  for (const std::string& line : lines(a))
+    if (std::find(of_b.begin(), of_b.end(), line) == of_b.end()) out.push_back(line);
+  return out;
+}
+
+// The lc sensitivity batch is seed 001's Case 2 SBB and NEAT, seed for seed, with only the
+// robot changed to Table I's lc = 1.0.
+TEST(ExperimentSpec, LcSensitivityIsSeed001sCase2WithOnlyTheRobotChanged) {
+  const std::vector<PlannedRun> lc1 = plan_runs(shipped("seed001-lc-sensitivity.toml"), {0.1, 2});
+  const std::vector<PlannedRun> seed001 = plan_runs(shipped("seed001-acrobot.toml"), {0.1, 2});
+  ASSERT_EQ(lc1.size(), 4u);
+  for (const PlannedRun& p : lc1) {
+    const std::string base = p.config.substr(0, p.config.size() - std::string("-lc1").size());
+    const auto same = std::find_if(seed001.begin(), seed001.end(), [&](const PlannedRun& q) {
+      return q.config == base && q.index == p.index;
+    });
+    ASSERT_NE(same, seed001.end()) << p.name;
+    const TrainConfig a = read(p), b = read(*same);
+    EXPECT_EQ(p.algorithm, same->algorithm);
+    EXPECT_EQ(a.seed, b.seed);
+    EXPECT_EQ(a.generations, b.generations);
+    EXPECT_EQ(a.settings<AcrobotSettings>().params.case_id, 2);
+    EXPECT_EQ(a.settings<AcrobotSettings>().params.model.lc1, 1.0);
+    EXPECT_EQ(a.settings<AcrobotSettings>().params.model.lc2, 1.0);
+    EXPECT_EQ(b.settings<AcrobotSettings>().params.model.lc1, 0.5);
+    // Everything else is equal: the resolved configs differ in the one line of acrobot.lc.
+    EXPECT_EQ(lines_not_in(p.config_toml, same->config_toml),
+              (std::vector<std::string>{"lc = 1.0"}))
+        << p.name;
+    EXPECT_EQ(lines_not_in(same->config_toml, p.config_toml),
+              (std::vector<std::string>{"lc = 0.5"}))
+        << p.name;
+  }
 }
 
 TEST(ExperimentSpec, ScaledCountRoundsUpToAtLeastOne) {
