@@ -95,6 +95,13 @@ add_test(NAME layers.include_roots
                  --compiler ${CMAKE_CXX_COMPILER}
                  --implicit "$<JOIN:${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES},:>" ${layer_targets})
 
+# scripts/pump-agreement (issue 19) on NEAT networks built to be the pump and its opposite.
+add_test(NAME scripts.pump_agreement
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/pump_agreement_test.py
+                 --testbed $<TARGET_FILE:testbed> --source ${PROJECT_SOURCE_DIR}
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/scripts/pump_agreement)
+set_tests_properties(scripts.pump_agreement PROPERTIES TIMEOUT 120 ENVIRONMENT "${test_environment}")
+
 # The Python module (issue 18): pytest on tests/python with the built package and the
 # shared Gymnasium 1.3.0 on PYTHONPATH (the checker tests skip, saying why, without it).
 if(TESTBED_PYTHON)

@@ -86,6 +86,8 @@ class SarsaAgents final : public Policy {
   // minus the clock at that decision), for the acrobot's convergence test.
   double episode_expected() const { return expected_; }
   double episode_received() const { return received_; }
+  // Q of every action at the last decision, as the choice saw them (for `eval --trace`).
+  std::span<const double> last_values() const { return q_; }
 
  private:
   struct Agent {

@@ -4,9 +4,11 @@
 
 namespace testbed::sarsa {
 
-std::unique_ptr<Policy> frozen_policy(const Model& m) {
+std::unique_ptr<SarsaAgents> frozen_agents(const Model& m) {
   return std::make_unique<SarsaAgents>(m.params, *m.coder, m.num_actions, m.num_agents, m.values);
 }
+
+std::unique_ptr<Policy> frozen_policy(const Model& m) { return frozen_agents(m); }
 
 namespace {
 Json tilings(const TileCoder& c) {

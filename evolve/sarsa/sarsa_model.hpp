@@ -25,7 +25,9 @@ Json model_to_json(const Model& m);
 Model model_from_json(const Json& doc, int inputs, int num_actions, std::string_view source,
                       const std::string& where);
 
-// A greedy policy reading the model (which must outlive it).
+// A greedy policy reading the model (which must outlive it); frozen_agents keeps the type,
+// for callers that read its values.
 std::unique_ptr<Policy> frozen_policy(const Model& m);
+std::unique_ptr<SarsaAgents> frozen_agents(const Model& m);
 
 }  // namespace testbed::sarsa

@@ -6,6 +6,26 @@ namespace testbed::sarsa {
 
 namespace {
 
+// After each decision: every action's Q and the action taken (greedy unless
+// frozen_epsilon explores), in the format of NEAT's trace.
+class TracedSarsa final : public Policy {
+ public:
+  explicit TracedSarsa(std::unique_ptr<SarsaAgents> agents) : agents_(std::move(agents)) {}
+  std::string name() const override { return agents_->name(); }
+  void begin_decision(int agent, double clock) override { agents_->begin_decision(agent, clock); }
+  void end_episode(double clock) override { agents_->end_episode(clock); }
+  int act(std::span<const double> observation) override {
+    const int a = agents_->act(observation);
+    std::printf("  values:");
+    for (double q : agents_->last_values()) std::printf(" %.6g", q);
+    std::printf("  -> action %d\n", a);
+    return a;
+  }
+
+ private:
+  std::unique_ptr<SarsaAgents> agents_;
+};
+
 class StoredSarsa final : public StoredPolicy {
  public:
   explicit StoredSarsa(std::shared_ptr<const Model> m) : model_(std::move(m)) {}
@@ -15,8 +35,9 @@ class StoredSarsa final : public StoredPolicy {
   // Greedy on its learned Q (the model outlives the policy: this object holds it, and
   // the policy file holds this).
   std::unique_ptr<Policy> make_policy() const override { return frozen_policy(*model_); }
-  // The state line says all it sees.
-  std::unique_ptr<Policy> make_traced_policy() const override { return make_policy(); }
+  std::unique_ptr<Policy> make_traced_policy() const override {
+    return std::make_unique<TracedSarsa>(frozen_agents(*model_));
+  }
 
   std::string describe() const override {
     long nonzero = 0;

@@ -1,7 +1,10 @@
 // End-to-end tests of `testbed train` and `testbed eval`: the run directory, thread-count
 // determinism, resume equivalence (after --stop-after and after SIGINT), bad input, and
 // that a tiny run learns something.
+#include <algorithm>
+#include <iterator>
 #include <regex>
+#include <sstream>
 
 #include "app/cli_fixture.hpp"
 #include "app/tiny_configs.hpp"
@@ -436,6 +439,23 @@ TEST_F(TrainCli, SarsaLearnsKeepawayWellPastRandomAndResumesExactly) {
   EXPECT_LT(read_json_file(dir_ / "one/summary.json")["sim_hours"].get<double>(), 3.0);
   EXPECT_NE(run("inspect one/champion.json").out.find("linear Sarsa value function"),
             std::string::npos);
+  // The trace shows every decision's Q values and the greedy action they gave.
+  const Result t = run("eval one/champion.json --trace");
+  ASSERT_EQ(t.code, 0) << t.err;
+  std::istringstream trace(t.out);
+  int decisions = 0, traced = 0;
+  for (std::string line; std::getline(trace, line);) {
+    if (line.rfind("decision ", 0) == 0) ++decisions;
+    if (line.rfind("  values:", 0) != 0) continue;
+    ++traced;
+    std::istringstream fields(line.substr(9, line.find("->") - 9));
+    const std::vector<double> q{std::istream_iterator<double>(fields), {}};
+    const int action = std::stoi(line.substr(line.find("action ") + 7));
+    ASSERT_EQ(q.size(), 3u) << line;
+    EXPECT_EQ(q[static_cast<std::size_t>(action)], *std::max_element(q.begin(), q.end())) << line;
+  }
+  EXPECT_GT(traced, 0);
+  EXPECT_EQ(traced, decisions);
   // A budget in simulated hours ends the run within the block that reaches it.
   ASSERT_EQ(run("train sarsa.toml --out hours --quiet --set sarsa.max_simulated_hours=0.5").code,
             0);
