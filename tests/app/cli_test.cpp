@@ -17,9 +17,10 @@ TEST_F(Cli, VersionNamesTheCommit) {
 }
 
 TEST_F(Cli, EveryCommandHasHelp) {
-  for (const char* cmd : {"--help", "acrobot --help", "acrobot run --help", "keepaway --help",
-                          "keepaway eval --help", "crossval --help", "bench --help", "train --help",
-                          "eval --help", "inspect --help", "tasks --help"}) {
+  for (const char* cmd :
+       {"--help", "acrobot --help", "acrobot run --help", "acrobot eval --help", "keepaway --help",
+        "keepaway eval --help", "crossval --help", "bench --help", "train --help", "eval --help",
+        "inspect --help", "tasks --help"}) {
     const Result r = run(cmd);
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("usage: testbed"), std::string::npos) << cmd;
@@ -86,6 +87,47 @@ TEST_F(Cli, ConfigFileAndSetAndFlagsCompose) {
   EXPECT_EQ(j["engine"], "rk4");
   EXPECT_EQ(j["lc"], 1.0);
   EXPECT_EQ(j["decisions"], 108);  // spec section 2: lc = 1.0 needs 21.6 s in Case 1
+}
+
+// `acrobot eval` plays a baseline through seed 001's test (evolve's acrobot_generalisation);
+// the pump's counts must equal those of the cross-validation's own pump ensemble (sims'
+// pump_ensemble, a second implementation), and its hanging episode `acrobot run`'s.
+TEST_F(Cli, AcrobotEvalTestsABaselineAsTheCrossValidationCountsIt) {
+  const Result xv = run("crossval acrobot --json");
+  ASSERT_EQ(xv.code, 0) << xv.err;
+  const Json checks = Json::parse(xv.out)["checks"];
+  for (const int c : {1, 2}) {
+    const std::string flags = " --case " + std::to_string(c) + " --json";
+    const Result r = run("acrobot eval" + flags);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const Json j = Json::parse(r.out);
+    std::string detail;
+    for (const Json& check : checks)
+      if (check["name"] == "ensemble.case" + std::to_string(c) + ".solved_gap")
+        detail = check["detail"];
+    const std::string ode = detail.substr(detail.find("ode: "));
+    const int solved = std::lround(j["generalisation_solved"].get<double>() * 100);
+    EXPECT_EQ(ode.rfind("ode: " + std::to_string(solved) + " solved within 20 s", 0), 0u) << ode;
+    EXPECT_EQ(j["hanging_decisions"], Json::parse(run("acrobot run" + flags).out)["decisions"]);
+    EXPECT_EQ(j["lc"], 0.5);
+  }
+  // Table I's robot: the same test on lc = 1.0, its hanging episode as `acrobot run`'s.
+  const Json lc1 = Json::parse(run("acrobot eval --set acrobot.lc=1.0 --json").out);
+  EXPECT_EQ(lc1["lc"], 1.0);
+  EXPECT_EQ(lc1["hanging_decisions"],
+            Json::parse(run("acrobot run --set acrobot.lc=1.0 --json").out)["decisions"]);
+  EXPECT_LT(lc1["generalisation_solved"].get<double>(), 0.5);  // spec section 2: 40-44 of 100
+  // The random policy: one stream per episode from --seed, so a seed repeats exactly.
+  const Result a = run("acrobot eval --policy random --seed 3 --json");
+  ASSERT_EQ(a.code, 0) << a.err;
+  Json ja = Json::parse(a.out),
+       jb = Json::parse(run("acrobot eval --policy random --seed 3 --json").out);
+  ja.erase("provenance");
+  jb.erase("provenance");
+  EXPECT_EQ(ja, jb);
+  expect_bad_input(
+      {{"acrobot eval --policy best", "unknown policy 'best' (allowed: pump, zero, random)"},
+       {"acrobot eval --seed x", "--seed"}});
 }
 
 TEST_F(Cli, RecordWritesALoadableTrajectoryRelativeToTheWorkingDirectory) {

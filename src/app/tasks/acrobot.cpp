@@ -1,5 +1,6 @@
-// The acrobot on the command line: `testbed eval` reports the decisions from hanging and
-// the share of the 100 generalisation starts solved within 20 s (seed 001); `render`
+// The acrobot on the command line: `testbed eval` (and `acrobot eval` for a baseline)
+// reports the decisions from hanging and the share of the 100 generalisation starts solved
+// within 20 s (seed 001); `render`
 // draws episodes from those starts, and --record files; `crossval acrobot` is its
 // ODE-against-RK4 suite.
 #include "render/scenes/acrobot.hpp"
@@ -20,10 +21,9 @@
 
 namespace testbed::cli {
 
-namespace {
-
-int report(const PolicyFile& file, const acrobot::Params& params, bool json) {
-  const GeneralisationResult g = acrobot_generalisation(params, [&] { return file.make_policy(); });
+int acrobot_report(const std::function<std::unique_ptr<Policy>()>& make_policy,
+                   const acrobot::Params& params, bool json) {
+  const GeneralisationResult g = acrobot_generalisation(params, make_policy);
   const int solved = g.solved, reached = g.reached;
   const Outcome& h = g.hanging;
   if (json) {
@@ -35,13 +35,15 @@ int report(const PolicyFile& file, const acrobot::Params& params, bool json) {
                              {"generalisation_mean_time_s", g.mean_time_s},
                              {"engine", acrobot::engine_name(params.engine)},
                              {"case", params.case_id},
+                             {"lc", params.model.lc1},
                              {"provenance", provenance()}}
                             .dump(2)
                             .c_str());
     return 0;
   }
-  std::printf("acrobot eval: engine %s, case %d\n",
-              std::string(acrobot::engine_name(params.engine)).c_str(), params.case_id);
+  std::printf("acrobot eval: engine %s, case %d, lc %g m\n",
+              std::string(acrobot::engine_name(params.engine)).c_str(), params.case_id,
+              params.model.lc1);
   std::printf("result: from hanging %s in %lld decisions (%.2f s)\n",
               h.success ? "goal reached" : "goal not reached", static_cast<long long>(h.decisions),
               h.simulated_s);
@@ -51,6 +53,8 @@ int report(const PolicyFile& file, const acrobot::Params& params, bool json) {
       acrobot::kGeneralisationLimitS, solved, reached, g.mean_time_s);
   return 0;
 }
+
+namespace {
 
 void add_flags(ArgParser& parser, TaskOptions& task) {
   task.alias(parser, "--engine", {"acrobot.engine"}, "ode|rk4",
@@ -69,7 +73,7 @@ int eval(const EvalRequest& r) {
     print_trace(r.file, episode, acrobot::hanging().as_array(), Rng(0));
     return 0;
   }
-  return report(r.file, params, r.options.json);
+  return acrobot_report([&] { return r.file.make_policy(); }, params, r.options.json);
 }
 
 // Episode 0 starts hanging (policy stream (seed, 0), as `acrobot run`), episode i > 0 from
@@ -130,7 +134,9 @@ std::unique_ptr<LiveRecording> record_live(Episode& episode) {
 namespace {
 
 const Subcommand kSubcommands[] = {
-    {"run", "run one acrobot episode with a baseline policy", acrobot_run_command}};
+    {"run", "run one acrobot episode with a baseline policy", acrobot_run_command},
+    {"eval", "seed 001's test (hanging and the 100 generalisation starts) of a baseline policy",
+     acrobot_eval_command}};
 
 }  // namespace
 

@@ -1,4 +1,5 @@
-// testbed acrobot run: one episode of the acrobot height task with a baseline policy.
+// testbed acrobot run: one episode of the acrobot height task with a baseline policy;
+// testbed acrobot eval: seed 001's test of a baseline policy (hanging and 100 starts).
 #include <cstdio>
 #include <optional>
 
@@ -125,6 +126,40 @@ int acrobot_run_command(std::span<const std::string> args) {
   }
   if (!json && !record.empty()) std::printf("trajectory written to %s\n", record.c_str());
   return 0;
+}
+
+int acrobot_eval_command(std::span<const std::string> args) {
+  ArgParser parser(
+      "testbed acrobot eval",
+      "Tests a baseline policy as `testbed eval` tests a champion: one episode from\n"
+      "hanging and one from each of seed 001's 100 generalisation starts (theta1\n"
+      "within pi/2 of hanging, at rest), solved when the goal is reached within 20 s.");
+  TaskOptions task;
+  kAcrobotCommands.add_flags(parser, task);
+  std::string policy_name = "pump";
+  parser.option("--policy", "pump|zero|random", "policy (default pump: tau = -sign(dtheta1))",
+                [&](const std::string& v) { policy_name = v; });
+  std::uint64_t seed = 1;
+  parser.option("--seed", "S", "seed of the random policy's streams, one per episode (default 1)",
+                [&](const std::string& v) { seed = parse_seed("--seed", v); });
+  bool json = false;
+  parser.flag("--json", "print one JSON object instead of text", &json);
+  task.add_to(parser);
+  if (!parser.parse(args)) return 0;
+
+  const Baseline baseline = parse_baseline(policy_name, "--policy");
+  const Config config = task.build();
+  ConfigReader reader(config);
+  const Params params = read_params(reader);
+  reader.finish();
+  if (auto warning = params.coarse_ode_warning()) std::fprintf(stderr, "%s\n", warning->c_str());
+  std::uint64_t episode = 0;
+  return acrobot_report(
+      [&] {
+        return std::make_unique<AcrobotBaselinePolicy>(baseline,
+                                                       Rng::stream(seed, {2 * episode++}));
+      },
+      params, json);
 }
 
 }  // namespace testbed::cli
