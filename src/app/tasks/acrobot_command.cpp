@@ -28,42 +28,58 @@ Json state_json(const State& s) {
       {"theta1", s.theta1}, {"theta2", s.theta2}, {"dtheta1", s.dtheta1}, {"dtheta2", s.dtheta2}};
 }
 
+// What both subcommands take: the task's flags, a baseline and the seed of its streams.
+struct BaselineFlags {
+  TaskOptions task;
+  std::string policy = "pump";
+  std::uint64_t seed = 1;
+
+  void add_to(ArgParser& parser, const char* seed_help) {
+    kAcrobotCommands.add_flags(parser, task);
+    parser.option("--policy", "pump|zero|random", "policy (default pump: tau = -sign(dtheta1))",
+                  [this](const std::string& v) { policy = v; });
+    parser.option("--seed", "S", seed_help,
+                  [this](const std::string& v) { seed = parse_seed("--seed", v); });
+  }
+  Baseline baseline() const { return parse_baseline(policy, "--policy"); }
+  // The robot and timing the flags, --config and --set give (a coarse ODE step warns).
+  Params params() const {
+    const Config config = task.build();
+    ConfigReader reader(config);
+    const Params p = read_params(reader);
+    reader.finish();
+    if (auto warning = p.coarse_ode_warning()) std::fprintf(stderr, "%s\n", warning->c_str());
+    return p;
+  }
+};
+
 }  // namespace
 
 int acrobot_run_command(std::span<const std::string> args) {
   ArgParser parser("testbed acrobot run",
                    "Runs one acrobot episode (height task) and prints its result. Angles are\n"
                    "Sutton & Barto radians: theta1 = 0 hanging, counter-clockwise positive.");
-  TaskOptions task;
-  kAcrobotCommands.add_flags(parser, task);
-  std::string policy_name = "pump";
-  parser.option("--policy", "pump|zero|random", "policy (default pump: tau = -sign(dtheta1))",
-                [&](const std::string& v) { policy_name = v; });
+  BaselineFlags flags;
+  flags.add_to(parser, "seed of the random policy's stream (default 1)");
   std::optional<double> theta1, theta1_seed;
   parser.option("--theta1", "X", "start angle of link 1 in radians (default 0, hanging)",
                 [&](const std::string& v) { theta1 = parse_finite("--theta1", v); });
   parser.option("--theta1-seed", "X",
                 "start angle in seed 001's convention (1.5 pi = hanging), converted",
                 [&](const std::string& v) { theta1_seed = parse_finite("--theta1-seed", v); });
-  std::uint64_t seed = 1;
-  parser.option("--seed", "S", "seed of the random policy's stream (default 1)",
-                [&](const std::string& v) { seed = parse_seed("--seed", v); });
   std::string record;
   parser.option("--record", "FILE", "write the trajectory (JSON, versioned) to FILE",
                 [&](const std::string& v) { record = v; });
   bool json = false;
   parser.flag("--json", "print one JSON object instead of text", &json);
-  task.add_to(parser);
+  flags.task.add_to(parser);
   if (!parser.parse(args)) return 0;
 
   if (theta1 && theta1_seed)
     throw UsageError("testbed acrobot run: give --theta1 or --theta1-seed, not both");
-  const Baseline baseline = parse_baseline(policy_name, "--policy");
-  const Config config = task.build();
-  ConfigReader reader(config);
-  const Params params = read_params(reader);
-  reader.finish();
-  if (auto warning = params.coarse_ode_warning()) std::fprintf(stderr, "%s\n", warning->c_str());
+  const Baseline baseline = flags.baseline();
+  const Params params = flags.params();
+  const std::uint64_t seed = flags.seed;
 
   State start = hanging();
   if (theta1) start.theta1 = wrap_angle(*theta1);
@@ -134,30 +150,20 @@ int acrobot_eval_command(std::span<const std::string> args) {
       "Tests a baseline policy as `testbed eval` tests a champion: one episode from\n"
       "hanging and one from each of seed 001's 100 generalisation starts (theta1\n"
       "within pi/2 of hanging, at rest), solved when the goal is reached within 20 s.");
-  TaskOptions task;
-  kAcrobotCommands.add_flags(parser, task);
-  std::string policy_name = "pump";
-  parser.option("--policy", "pump|zero|random", "policy (default pump: tau = -sign(dtheta1))",
-                [&](const std::string& v) { policy_name = v; });
-  std::uint64_t seed = 1;
-  parser.option("--seed", "S", "seed of the random policy's streams, one per episode (default 1)",
-                [&](const std::string& v) { seed = parse_seed("--seed", v); });
+  BaselineFlags flags;
+  flags.add_to(parser, "seed of the random policy's streams, one per episode (default 1)");
   bool json = false;
   parser.flag("--json", "print one JSON object instead of text", &json);
-  task.add_to(parser);
+  flags.task.add_to(parser);
   if (!parser.parse(args)) return 0;
 
-  const Baseline baseline = parse_baseline(policy_name, "--policy");
-  const Config config = task.build();
-  ConfigReader reader(config);
-  const Params params = read_params(reader);
-  reader.finish();
-  if (auto warning = params.coarse_ode_warning()) std::fprintf(stderr, "%s\n", warning->c_str());
+  const Baseline baseline = flags.baseline();
+  const Params params = flags.params();
   std::uint64_t episode = 0;
   return acrobot_report(
       [&] {
         return std::make_unique<AcrobotBaselinePolicy>(baseline,
-                                                       Rng::stream(seed, {2 * episode++}));
+                                                       Rng::stream(flags.seed, {2 * episode++}));
       },
       params, json);
 }
