@@ -86,6 +86,13 @@ def main():
         os.makedirs(run_dir)
         with open(os.path.join(run_dir, "champion.json"), "w") as f:
             json.dump(champion, f)
+        with open(os.path.join(run_dir, "summary.json"), "w") as f:
+            json.dump({"status": "finished", "final_champion": {"generalisation_solved": 0.5}}, f)
+    # A run still going (its summary says so) is left out, not counted with its latest champion.
+    going = os.path.join(batch, "runs", "pump-run02")
+    shutil.copytree(os.path.join(batch, "runs", "pump-run01"), going)
+    with open(os.path.join(going, "summary.json"), "w") as f:
+        json.dump({"status": "running", "final_champion": {"generalisation_solved": 0.5}}, f)
 
     script = os.path.join(args.source, "scripts", "pump-agreement")
     out = run([sys.executable, script, batch, "--testbed", args.testbed]).stdout
@@ -93,6 +100,9 @@ def main():
     shares = {m.group(1): float(m.group(2))
               for m in re.finditer(r"^(\w+)-run01\s+\d+\s+(\S+)", out, re.M)}
     failures = []
+    if "pump-run02                   (not finished: left out)" not in out or \
+            "pump: median 100.0 % of decisions as the pump (1 run," not in out:
+        failures.append("the unfinished run was not left out")
     if shares.get("pump") != 100.0:
         failures.append(f"the pump itself agrees on {shares.get('pump')} %, not 100 %")
     if shares.get("opposite") is None or shares["opposite"] > 5.0:
