@@ -1,8 +1,7 @@
 // The acrobot on the command line: `testbed eval` (and `acrobot eval` for a baseline)
 // reports the decisions from hanging and the share of the 100 generalisation starts solved
-// within 20 s (seed 001); `render`
-// draws episodes from those starts, and --record files; `crossval acrobot` is its
-// ODE-against-RK4 suite.
+// within 20 s (seed 001); `render` draws episodes from those starts, and --record files;
+// `crossval acrobot` is its ODE-against-RK4 suite.
 #include "render/scenes/acrobot.hpp"
 
 #include <cstdio>
