@@ -102,6 +102,13 @@ add_test(NAME scripts.pump_agreement
                  --work ${CMAKE_CURRENT_BINARY_DIR}/scripts/pump_agreement)
 set_tests_properties(scripts.pump_agreement PROPERTIES TIMEOUT 120 ENVIRONMENT "${test_environment}")
 
+# scripts/batch-archive (issue 19): a tiny batch saved, restored and finished elsewhere.
+add_test(NAME scripts.batch_archive
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/batch_archive_test.py
+                 --testbed $<TARGET_FILE:testbed> --source ${PROJECT_SOURCE_DIR}
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/scripts/batch_archive)
+set_tests_properties(scripts.batch_archive PROPERTIES TIMEOUT 120 ENVIRONMENT "${test_environment}")
+
 # The Python module (issue 18): pytest on tests/python with the built package and the
 # shared Gymnasium 1.3.0 on PYTHONPATH (the checker tests skip, saying why, without it).
 if(TESTBED_PYTHON)
