@@ -6,55 +6,30 @@ same champions as the batch that never stopped (runs are deterministic for a see
   batch_archive_test.py --testbed build/testbed --source . --work /tmp/ba
 Standard library only.
 """
-import argparse
 import filecmp
 import json
 import os
 import shutil
-import subprocess
 import sys
 
-# 2 phases x 3 generations of 10 hosts: well under a second a run.
-TINY = """[train]
-task = "keepaway"
-levels = 2
-generations = 6
-[sbb]
-hosts = 10
-gap = 5
-[fitness]
-games = 2
-history = 6
-[protocol]
-report_at = [1, 6]
-host_games = 4
-test_games = 40
-other_fields = [15]
-"""
+from script_test_kit import arguments, finish, run
 
-SPEC = """[experiment]
-name = "tiny-archive"
-runs = 2
-[tests]
-test_games = 30
-baselines = ["random"]
-[[config]]
-name = "shared"
-file = "tiny.toml"
-[[config]]
-name = "plain"
-file = "tiny.toml"
-set = ["fitness.sharing=false"]
-"""
+# The README's main job cut to 2 phases x 3 generations of 10 hosts: well under a second a run.
+TINY = ["train.generations=6", "sbb.hosts=10", "sbb.gap=5", "fitness.games=2",
+        "fitness.history=6"]
+
+
+def spec(name, runs, quick):
+    def config(label, extra):
+        sets = ", ".join(json.dumps(x) for x in TINY + extra)
+        return f'[[config]]\nname = "{label}"\nfile = {json.dumps(quick)}\nset = [{sets}]\n'
+    return (f'[experiment]\nname = "{name}"\nruns = {runs}\n'
+            '[tests]\nreport_at = [1, 6]\nhost_games = 4\ntest_games = 30\n'
+            'other_fields = [15]\nbaselines = ["random"]\n' +
+            config("shared", []) + config("plain", ["fitness.sharing=false"]))
+
 
 RUNS = ["shared-run01", "plain-run01", "shared-run02", "plain-run02"]
-
-
-def run(args, check=True):
-    out = subprocess.run(args, capture_output=True, text=True)
-    if check and out.returncode != 0:
-        sys.exit(f"{' '.join(args)} failed ({out.returncode}): {out.stdout}{out.stderr}")
-    return out
 
 
 def files_under(directory):
@@ -63,16 +38,11 @@ def files_under(directory):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--testbed", required=True)
-    parser.add_argument("--source", required=True)
-    parser.add_argument("--work", required=True)
-    args = parser.parse_args()
-    args.testbed, args.source = os.path.abspath(args.testbed), os.path.abspath(args.source)
-    shutil.rmtree(args.work, ignore_errors=True)
-    os.makedirs(args.work)
+    args = arguments()
     os.chdir(args.work)
-    for name, text in (("tiny.toml", TINY), ("spec.toml", SPEC)):
+    quick = os.path.join(args.source, "assets", "experiments", "quick.toml")
+    for name, text in (("spec.toml", spec("tiny-archive", 2, quick)),
+                       ("other.toml", spec("another", 1, quick))):
         with open(name, "w") as f:
             f.write(text)
     script = [sys.executable, os.path.join(args.source, "scripts", "batch-archive")]
@@ -126,8 +96,6 @@ def main():
         failures.append("the resumed batch wrote no baselines")
 
     # Bad input: exit 2 naming the file, nothing changed.
-    with open("other.toml", "w") as f:
-        f.write(SPEC.replace("tiny-archive", "another").replace("runs = 2", "runs = 1"))
     run([args.testbed, "experiment", "other.toml", "--out", "other", "--quiet"])
     before = files_under("archive")
     bad = run(script + ["save", "other", "archive"], check=False)
@@ -152,9 +120,7 @@ def main():
     if bad.returncode != 2 or "nowhere: no experiment.json" not in bad.stderr:
         failures.append(f"not a batch: exit {bad.returncode}: {bad.stderr}")
 
-    if failures:
-        sys.exit("\n".join(failures))
-    print("batch-archive: ok")
+    finish(failures, "batch-archive")
 
 
 if __name__ == "__main__":

@@ -14,13 +14,13 @@ rest is one of those.
   pump_agreement_test.py --testbed build/testbed --source . --work /tmp/pa
 Standard library only.
 """
-import argparse
 import json
 import os
 import re
 import shutil
-import subprocess
 import sys
+
+from script_test_kit import arguments, finish, run
 
 TINY_NEAT_ACROBOT = """[train]
 task = "acrobot"
@@ -50,21 +50,8 @@ def genome(pump):
     return nodes, links
 
 
-def run(args, check=True):
-    out = subprocess.run(args, capture_output=True, text=True)
-    if check and out.returncode != 0:
-        sys.exit(f"{' '.join(args)} failed ({out.returncode}): {out.stderr}")
-    return out
-
-
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--testbed", required=True)
-    parser.add_argument("--source", required=True)
-    parser.add_argument("--work", required=True)
-    args = parser.parse_args()
-    shutil.rmtree(args.work, ignore_errors=True)
-    os.makedirs(args.work)
+    args = arguments()
     config = os.path.join(args.work, "tiny.toml")
     with open(config, "w") as f:
         f.write(TINY_NEAT_ACROBOT)
@@ -111,9 +98,7 @@ def main():
     bad = run([sys.executable, script, args.work, "--testbed", args.testbed], check=False)
     if bad.returncode != 2 or args.work not in bad.stderr:
         failures.append(f"a directory without runs/ gave exit {bad.returncode}: {bad.stderr}")
-    if failures:
-        sys.exit("\n".join(failures))
-    print("pump-agreement: ok")
+    finish(failures, "pump-agreement")
 
 
 if __name__ == "__main__":
