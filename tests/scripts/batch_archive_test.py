@@ -6,6 +6,7 @@ same champions as the batch that never stopped (runs are deterministic for a see
   batch_archive_test.py --testbed build/testbed --source . --work /tmp/ba
 Standard library only.
 """
+import fcntl
 import filecmp
 import json
 import os
@@ -116,6 +117,12 @@ def main():
     if bad.returncode != 2 or "torn/runs/shared-run01.tar.xz: not a readable run archive" \
             not in bad.stderr or os.path.exists("fresh/runs/shared-run01"):
         failures.append(f"a torn archive: exit {bad.returncode}: {bad.stderr}")
+    # A batch an experiment is training in (it holds DIR/lock) is not touched.
+    with open("resumed/lock", "w") as held:
+        fcntl.flock(held, fcntl.LOCK_SH)
+        bad = run(script + ["restore", "archive", "resumed"], check=False)
+    if bad.returncode != 2 or "resumed/lock: a testbed experiment is running" not in bad.stderr:
+        failures.append(f"restoring into a batch in use: exit {bad.returncode}: {bad.stderr}")
     bad = run(script + ["save", "nowhere", "archive"], check=False)
     if bad.returncode != 2 or "nowhere: no experiment.json" not in bad.stderr:
         failures.append(f"not a batch: exit {bad.returncode}: {bad.stderr}")
