@@ -17,7 +17,7 @@ set ylabel 'champion test mean (s)'
 set title 'Champion test games at each reporting point (one box per run set)'
 set boxwidth 0.36 absolute
 set xrange [0.4:6.6]
-set xtics ("phase 1\ngen 1" 1, "phase 1\ngen 25" 2, "phase 1\ngen 50" 3, "phase 2\ngen 1" 4, "phase 2\ngen 25" 5, "phase 2\ngen 50" 6)
+set xtics ("phase 1\ngen 1" 1, "phase 1\ngen 125" 2, "phase 1\ngen 250" 3, "phase 2\ngen 1" 4, "phase 2\ngen 125" 5, "phase 2\ngen 250" 6)
 set bmargin 6
 plot 'champions-sbb-diversity.tsv' using 1:3:2:6:5 with candlesticks whiskerbars lc rgb '#1f5fbf' title 'sbb-diversity', '' using 1:4:4:4:4 with candlesticks lw 2 lc rgb 'black' notitle, 'champions-sbb-no-diversity.tsv' using 1:3:2:6:5 with candlesticks whiskerbars lc rgb '#c0392b' title 'sbb-no-diversity', '' using 1:4:4:4:4 with candlesticks lw 2 lc rgb 'black' notitle
 set xtics autofreq
