@@ -9,10 +9,10 @@ namespace testbed {
 
 namespace {
 
-// P(U <= u) under the null for samples of na and nb without ties: the number of
-// arrangements with U = k satisfies f(na, nb, k) = f(na - 1, nb, k - nb) + f(na, nb - 1, k).
-double exact_lower_tail(int na, int nb, double u) {
-  const int max_u = na * nb;
+// The null distribution of U for samples of na and nb without ties, P(U = k) for k = 0 ..
+// na nb: the number of arrangements with U = k satisfies f(na, nb, k) = f(na - 1, nb, k -
+// nb) + f(na, nb - 1, k).
+std::vector<double> exact_null_distribution(int na, int nb) {
   // counts[i][k] for the current nb column, built up over nb.
   std::vector<std::vector<double>> prev(static_cast<std::size_t>(na) + 1),
       cur(static_cast<std::size_t>(na) + 1);
@@ -29,12 +29,39 @@ double exact_lower_tail(int na, int nb, double u) {
     }
     std::swap(prev, cur);
   }
-  const std::vector<double>& f = prev[static_cast<std::size_t>(na)];
+  std::vector<double> f = std::move(prev[static_cast<std::size_t>(na)]);
   const double total = std::accumulate(f.begin(), f.end(), 0.0);
+  for (double& x : f) x /= total;
+  return f;
+}
+
+// P(U <= u) under the null, without ties.
+double exact_lower_tail(int na, int nb, double u) {
+  const std::vector<double> f = exact_null_distribution(na, nb);
   double below = 0.0;
-  for (int k = 0; k <= max_u && k <= static_cast<int>(std::floor(u + 1e-9)); ++k)
+  for (int k = 0; k < static_cast<int>(f.size()) && k <= static_cast<int>(std::floor(u + 1e-9));
+       ++k)
     below += f[static_cast<std::size_t>(k)];
-  return below / total;
+  return below;
+}
+
+// The exact null distribution applies (no ties in the pooled sample) and is small enough.
+bool exact_applies(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() * b.size() > 2500) return false;
+  std::vector<double> all(a);
+  all.insert(all.end(), b.begin(), b.end());
+  std::sort(all.begin(), all.end());
+  return std::adjacent_find(all.begin(), all.end()) == all.end();
+}
+
+// z with P(Z > z) = tail for a standard normal Z, 0 < tail < 1/2, by bisection on erfc.
+double normal_upper_quantile(double tail) {
+  double lo = 0.0, hi = 40.0;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (0.5 * std::erfc(mid / std::sqrt(2.0)) > tail ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
 }
 
 }  // namespace
@@ -60,7 +87,7 @@ RankSumResult wilcoxon_rank_sum(const std::vector<double>& a, const std::vector<
   const double dna = static_cast<double>(na), dnb = static_cast<double>(nb);
   r.u = r.w - dna * (dna + 1) / 2;
   const double mean_u = dna * dnb / 2;
-  if (tie_term == 0.0 && na * nb <= 2500) {
+  if (exact_applies(a, b)) {
     r.exact = true;
     // Two-sided: twice the smaller tail (the null distribution of U is symmetric).
     const double lower = exact_lower_tail(static_cast<int>(na), static_cast<int>(nb),
@@ -75,6 +102,43 @@ RankSumResult wilcoxon_rank_sum(const std::vector<double>& a, const std::vector<
   r.z = (r.u > mean_u ? 1 : -1) * std::max(0.0, d - 0.5) / std::sqrt(var);
   r.p = std::min(1.0, std::erfc(std::abs(r.z) / std::sqrt(2.0)));
   return r;
+}
+
+ShiftEstimate hodges_lehmann_shift(const std::vector<double>& a, const std::vector<double>& b,
+                                   double confidence) {
+  if (a.empty() || b.empty()) throw std::invalid_argument("hodges_lehmann_shift: empty sample");
+  if (!(confidence > 0 && confidence < 1))
+    throw std::invalid_argument("hodges_lehmann_shift: confidence must lie in (0, 1)");
+  std::vector<double> d;
+  d.reserve(a.size() * b.size());
+  for (double x : a)
+    for (double y : b) d.push_back(x - y);
+  std::sort(d.begin(), d.end());
+  const std::size_t n = d.size();
+  ShiftEstimate s;
+  s.estimate = n % 2 ? d[n / 2] : 0.5 * (d[n / 2 - 1] + d[n / 2]);
+  const double tail = (1 - confidence) / 2;
+  long c = 0;  // the count C of the interval [D(C), D(n + 1 - C)], 1-based
+  if (exact_applies(a, b)) {
+    s.exact = true;
+    const std::vector<double> f =
+        exact_null_distribution(static_cast<int>(a.size()), static_cast<int>(b.size()));
+    // P(U < c); the slack keeps a level like 0.1 / 2, which 1 - 0.9 leaves just under 0.05,
+    // from losing a tail probability of exactly 1/20.
+    double below = 0.0;
+    while (c < static_cast<long>(f.size()) &&
+           below + f[static_cast<std::size_t>(c)] <= tail + 1e-12)
+      below += f[static_cast<std::size_t>(c++)];
+  } else {
+    const double dn = static_cast<double>(n);
+    const double spread = std::sqrt(dn * static_cast<double>(a.size() + b.size() + 1) / 12);
+    c = std::lround(dn / 2 - normal_upper_quantile(tail) * spread);
+  }
+  if (c >= 1 && static_cast<std::size_t>(c) <= (n + 1) / 2) {
+    s.low = d[static_cast<std::size_t>(c - 1)];
+    s.high = d[n - static_cast<std::size_t>(c)];
+  }
+  return s;
 }
 
 double sign_test_p(int above, int below) {

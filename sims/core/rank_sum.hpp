@@ -2,10 +2,13 @@
 // The statistics the seeds compare runs with: the Wilcoxon rank-sum (Mann-Whitney U)
 // test of two independent samples, the sign test of one sample or of pairs, and Holm's
 // step-down correction of a family of
-// p-values. References: Hollander, Wolfe & Chicken, Nonparametric Statistical Methods
-// (3rd ed.), section 4.1 (exact null distribution, normal approximation with the tie
-// correction of the variance and a continuity correction of 1/2); Holm (1979),
+// p-values, and the Hodges-Lehmann estimate of the shift between two samples with its
+// distribution-free confidence interval. References: Hollander, Wolfe & Chicken,
+// Nonparametric Statistical Methods (3rd ed.), section 4.1 (exact null distribution,
+// normal approximation with the tie correction of the variance and a continuity correction
+// of 1/2) and sections 4.2-4.3 (the shift's estimate and interval); Holm (1979),
 // Scand. J. Statist. 6:65-70.
+#include <optional>
 #include <vector>
 
 namespace testbed {
@@ -21,6 +24,21 @@ struct RankSumResult {
 // Exact p when there are no ties and na * nb <= 2500; the normal approximation otherwise.
 // Both samples must be non-empty.
 RankSumResult wilcoxon_rank_sum(const std::vector<double>& a, const std::vector<double>& b);
+
+// How far sample a lies above sample b: the median of the na * nb differences a_i - b_j
+// (Hodges-Lehmann), and the interval [D(C), D(na nb + 1 - C)] between order statistics of
+// those differences that covers the shift with at least `confidence` under the shift model.
+// C is the largest count with P(U < C) <= (1 - confidence) / 2 under the exact null
+// distribution when the test above would be exact, otherwise na nb / 2 - z sqrt(na nb
+// (na + nb + 1) / 12) rounded to the nearest integer. Samples too small for any such
+// interval leave `low` and `high` empty. Both samples must be non-empty.
+struct ShiftEstimate {
+  double estimate = 0;
+  std::optional<double> low, high;
+  bool exact = false;
+};
+ShiftEstimate hodges_lehmann_shift(const std::vector<double>& a, const std::vector<double>& b,
+                                   double confidence = 0.95);
 
 // The exact two-sided sign test (Hollander, Wolfe & Chicken, section 3.4): the chance
 // under Binomial(above + below, 1/2) of a split at least as uneven as the one seen; 1 when

@@ -158,6 +158,21 @@ std::string still_changing(const ExperimentResults& e, const std::string& config
          p_value(p) + ")";
 }
 
+std::string with_sign(double x) { return (x >= 0 ? "+" : "") + f2(x); }
+
+// The size of the difference a claim like "about 3 s longer" names: the Hodges-Lehmann
+// shift with its distribution-free (1 - alpha) interval, not adjusted over the rows.
+std::string shift_of(const std::vector<double>& a, const std::vector<double>& b, double alpha) {
+  const ShiftEstimate h = hodges_lehmann_shift(a, b, 1 - alpha);
+  std::string out = "shift " + with_sign(h.estimate);
+  if (h.low && h.high)
+    out += ", " + num(100 * (1 - alpha)) + " % interval " + with_sign(*h.low) + " to " +
+           with_sign(*h.high);
+  else
+    out += " (too few runs for a " + num(100 * (1 - alpha)) + " % interval)";
+  return out + " (Hodges-Lehmann)";
+}
+
 Outcome test_claim(const ExperimentResults& e, const Claim& c, double alpha) {
   const std::vector<double> a =
       sample(e, c.a, [&](const RunResult& r) { return measure_of(r, c.measure); });
@@ -170,8 +185,8 @@ Outcome test_claim(const ExperimentResults& e, const Claim& c, double alpha) {
     const double ma = five_numbers(a).median, mb = five_numbers(b).median;
     o.p = t.p;
     o.direction = sign_of(t.u - 0.5 * static_cast<double>(a.size() * b.size()));
-    o.ours = f2(ma) + " vs " + f2(mb) + " (medians; difference " + (ma >= mb ? "+" : "") +
-             f2(ma - mb) + ")";
+    o.ours = f2(ma) + " vs " + f2(mb) + " (medians; difference " + with_sign(ma - mb) + "); " +
+             shift_of(a, b, alpha);
     o.test = "rank-sum: W " + f2(t.w) + ", n " + std::to_string(a.size()) + " / " +
              std::to_string(b.size()) + (t.exact ? ", exact" : "");
   } else if (c.value) {
@@ -378,7 +393,9 @@ std::string claims_section(const ExperimentResults& e, const ClaimSet& s) {
       "## " + (s.title.empty() ? std::string("The seed's claims") : s.title) +
       "\n\nOne row per claim of `" + s.source +
       "`, tested on this batch's finished runs at scale " + num(e.scale) +
-      ". Two configurations: Wilcoxon rank-sum, two-sided. One configuration against a number "
+      ". Two configurations: Wilcoxon rank-sum, two-sided, with the Hodges-Lehmann shift (the "
+      "median of the differences between their runs' values) and its distribution-free "
+      "interval at the claims' level, not adjusted. One configuration against a number "
       "or a baseline's mean: the sign test of its runs' values, two-sided. A spread: the paired "
       "sign test of each run's distance to its sample's median at the two measures. p-values "
       "adjusted by Holm's method over the " +

@@ -1,5 +1,5 @@
-// The rank-sum test and Holm's correction against values computed by hand from their
-// definitions (Hollander, Wolfe & Chicken, section 4.1; Holm 1979).
+// The rank-sum test, the Hodges-Lehmann shift and Holm's correction against values computed
+// by hand from their definitions (Hollander, Wolfe & Chicken, sections 4.1-4.3; Holm 1979).
 #include "core/rank_sum.hpp"
 
 #include <gtest/gtest.h>
@@ -59,6 +59,62 @@ TEST(SignTest, ExactBinomialTailsBothSides) {
   // 1.3e4 lose about 1e-12 relative each, so the product is good to well within 1e-6.
   EXPECT_NEAR(sign_test_p(1200, 800) / 3.505006206935645e-19, 1.0, 1e-6);
   EXPECT_THROW(sign_test_p(-1, 3), std::invalid_argument);
+}
+
+TEST(HodgesLehmann, ShiftIsTheMedianDifferenceAndTheIntervalNeedsEnoughRuns) {
+  // a - b over {1,2,3} x {4,5,6}: -5, -4, -4, -3, -3, -3, -2, -2, -1; median -3.
+  const ShiftEstimate s = hodges_lehmann_shift({1, 2, 3}, {4, 5, 6});
+  EXPECT_TRUE(s.exact);
+  EXPECT_DOUBLE_EQ(s.estimate, -3.0);
+  // P(U = 0) = 1/20 exceeds 0.025, so no interval of 95 % exists with 3 and 3 runs ...
+  EXPECT_FALSE(s.low.has_value());
+  EXPECT_FALSE(s.high.has_value());
+  // ... but P(U < 1) = 0.05 allows C = 1 at 90 %: the extreme differences.
+  const ShiftEstimate t = hodges_lehmann_shift({1, 2, 3}, {4, 5, 6}, 0.90);
+  ASSERT_TRUE(t.low && t.high);
+  EXPECT_DOUBLE_EQ(*t.low, -5.0);
+  EXPECT_DOUBLE_EQ(*t.high, -1.0);
+  // An even count of differences averages the middle two: {0, 1} - {0.5, 10} -> -10, -9,
+  // -0.5, 0.5.
+  EXPECT_DOUBLE_EQ(hodges_lehmann_shift({0, 1}, {0.5, 10}).estimate, -4.75);
+  EXPECT_THROW(hodges_lehmann_shift({}, {1}), std::invalid_argument);
+  EXPECT_THROW(hodges_lehmann_shift({1}, {2}, 1.0), std::invalid_argument);
+}
+
+TEST(HodgesLehmann, ExactIntervalOfEightAgainstEightMatchesTheTable) {
+  // a = 20..27 (steps of 1, offset by 0.5 to avoid ties), b = 10..17: the 64 differences
+  // are 10.5 + k, k = i - j, with 8 - |k| of each k. Two-sided 5 %: the tabled lower critical
+  // U of 8 and 8 is 13 (P(U <= 13) <= 0.025 < P(U <= 14)), so C = 14. Counting up from
+  // k = -7: 1, 3, 6, 10, 15 differences, so D(14) is at k = -3 and D(51) at k = +3.
+  std::vector<double> a, b;
+  for (int i = 0; i < 8; ++i) {
+    a.push_back(20.5 + i);
+    b.push_back(10 + i);
+  }
+  const ShiftEstimate s = hodges_lehmann_shift(a, b);
+  ASSERT_TRUE(s.low && s.high);
+  EXPECT_TRUE(s.exact);
+  EXPECT_DOUBLE_EQ(s.estimate, 10.5);
+  EXPECT_DOUBLE_EQ(*s.low, 7.5);
+  EXPECT_DOUBLE_EQ(*s.high, 13.5);
+}
+
+TEST(HodgesLehmann, LargeSamplesUseTheNormalApproximationOfC) {
+  // 60 against 60 (3600 differences, past the exact limit): C = round(1800 - 1.959964 *
+  // sqrt(3600 * 121 / 12)) = round(1426.58) = 1427. The differences 5.25 + k come 60 - |k|
+  // of each k = i - j; counting up from k = -59 the first 53 values of k hold 53 * 54 / 2 =
+  // 1431 >= 1427 differences (52 values hold 1378), so D(1427) is at k = -59 + 52 = -7.
+  std::vector<double> a, b;
+  for (int i = 0; i < 60; ++i) {
+    a.push_back(5.25 + i);
+    b.push_back(i);
+  }
+  const ShiftEstimate s = hodges_lehmann_shift(a, b);
+  ASSERT_TRUE(s.low && s.high);
+  EXPECT_FALSE(s.exact);
+  EXPECT_DOUBLE_EQ(s.estimate, 5.25);
+  EXPECT_DOUBLE_EQ(*s.low, 5.25 - 7);
+  EXPECT_DOUBLE_EQ(*s.high, 5.25 + 7);
 }
 
 TEST(Holm, StepDownAdjustmentIsMonotoneAndCapped) {
