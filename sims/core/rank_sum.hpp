@@ -1,9 +1,8 @@
 #pragma once
 // The statistics the seeds compare runs with: the Wilcoxon rank-sum (Mann-Whitney U)
-// test of two independent samples, the sign test of one sample or of pairs, and Holm's
-// step-down correction of a family of
-// p-values, and the Hodges-Lehmann estimate of the shift between two samples with its
-// distribution-free confidence interval. References: Hollander, Wolfe & Chicken,
+// test of two independent samples with the Hodges-Lehmann estimate of their shift and its
+// distribution-free confidence interval, the sign test of one sample or of pairs, and
+// Holm's step-down correction of a family of p-values. References: Hollander, Wolfe & Chicken,
 // Nonparametric Statistical Methods (3rd ed.), section 4.1 (exact null distribution,
 // normal approximation with the tie correction of the variance and a continuity correction
 // of 1/2) and sections 4.2-4.3 (the shift's estimate and interval); Holm (1979),

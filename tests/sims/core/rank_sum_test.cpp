@@ -82,7 +82,7 @@ TEST(HodgesLehmann, ShiftIsTheMedianDifferenceAndTheIntervalNeedsEnoughRuns) {
 }
 
 TEST(HodgesLehmann, ExactIntervalOfEightAgainstEightMatchesTheTable) {
-  // a = 20..27 (steps of 1, offset by 0.5 to avoid ties), b = 10..17: the 64 differences
+  // a = 20.5..27.5 (off the integers, so no value ties), b = 10..17: the 64 differences
   // are 10.5 + k, k = i - j, with 8 - |k| of each k. Two-sided 5 %: the tabled lower critical
   // U of 8 and 8 is 13 (P(U <= 13) <= 0.025 < P(U <= 14)), so C = 14. Counting up from
   // k = -7: 1, 3, 6, 10, 15 differences, so D(14) is at k = -3 and D(51) at k = +3.
