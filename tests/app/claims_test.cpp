@@ -74,8 +74,8 @@ TEST(Claims, TwoConfigurationsWhollyApartAreReproducedOrReversedByDirection) {
   // The size beside the test: the 64 differences are 10 + (i - j), so the Hodges-Lehmann
   // shift is 10 and the exact 95 % interval of 8 and 8 runs (C = 14) runs from 7 to 13.
   const std::string section = claims_section(
-      e, parse_claims(claim("measure = \"final\"\nb = \"plain\"\nexpect = \"greater\"\n"),
-                      "c.toml"));
+      e,
+      parse_claims(claim("measure = \"final\"\nb = \"plain\"\nexpect = \"greater\"\n"), "c.toml"));
   EXPECT_NE(section.find("(medians; difference +10.00); shift +10.00, 95 % interval +7.00 to "
                          "+13.00 (Hodges-Lehmann)"),
             std::string::npos)
