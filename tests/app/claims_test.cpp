@@ -82,6 +82,38 @@ TEST(Claims, TwoConfigurationsWhollyApartAreReproducedOrReversedByDirection) {
       << section;
 }
 
+TEST(Claims, AYesNoMeasureIsCountedInRunsNotInMediansOrShifts) {
+  // "div" reaches the goal from hanging in 3 of 4 runs, "plain" in 1 of 4.
+  ExperimentResults e;
+  e.name = "batch";
+  e.task = "acrobot";
+  e.scale = 1;
+  e.configs = {"div", "plain"};
+  for (int i = 0; i < 4; ++i) {
+    for (const char* config : {"div", "plain"}) {
+      RunResult r;
+      r.name = r.config = config;
+      r.finished = true;
+      r.generalisation_solved = 0.5;
+      if (i < (std::string(config) == "div" ? 3 : 1)) r.hanging_time_s = 20;
+      e.runs.push_back(r);
+    }
+  }
+  const auto row = [&](const std::string& body) {
+    const std::string section = claims_section(e, parse_claims(claim(body), "c.toml"));
+    return section.substr(section.find("| the claim |"));
+  };
+  const std::string two = row("measure = \"reaches-goal\"\nb = \"plain\"\nexpect = \"at-least\"\n");
+  EXPECT_NE(two.find("| 3 of 4 runs vs 1 of 4 runs |"), std::string::npos) << two;
+  EXPECT_EQ(two.find("shift"), std::string::npos) << two;
+  const std::string one = row("measure = \"reaches-goal\"\nvalue = 0.5\nexpect = \"greater\"\n");
+  EXPECT_NE(one.find("| 3 of 4 runs vs 0.50 |"), std::string::npos) << one;
+  // A measured quantity keeps its medians and shift.
+  EXPECT_NE(row("measure = \"generalisation\"\nb = \"plain\"\nexpect = \"greater\"\n")
+                .find("shift +0.00"),
+            std::string::npos);
+}
+
 TEST(Claims, AgainstANumberOrABaselineTheSignTestDecides) {
   const ExperimentResults e = keepaway_batch();
   // Finals 20..27 against 19.5: 8 of 8 above, p = 2 / 256 = 0.0078.

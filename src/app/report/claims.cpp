@@ -40,19 +40,33 @@ std::pair<std::string, std::string> split_measure(const std::string& m) {
 
 // Every measure a claim may name, with its task and what follows its colon: the one list
 // the parser, the per-task check and the messages read.
+// A yes/no measure (1 or 0 per run) is shown as a count of runs, not as medians or a shift.
 enum class Argument { none, level, side };
 struct MeasureName {
   const char* name;
   const char* task;
   Argument argument;
+  bool yes_no = false;
 };
 constexpr MeasureName kMeasures[] = {{"final", "keepaway", Argument::none},
                                      {"phase-end", "keepaway", Argument::level},
                                      {"field", "keepaway", Argument::side},
                                      {"hanging-time", "acrobot", Argument::none},
                                      {"generalisation", "acrobot", Argument::none},
-                                     {"reaches-goal", "acrobot", Argument::none},
+                                     {"reaches-goal", "acrobot", Argument::none, true},
                                      {"evaluations-to-solve", "doublepole", Argument::none}};
+
+bool yes_no_measure(const std::string& m) {
+  const std::string name = split_measure(m).first;
+  return std::any_of(std::begin(kMeasures), std::end(kMeasures),
+                     [&](const MeasureName& x) { return name == x.name && x.yes_no; });
+}
+
+// "3 of 4 runs": how many of a yes/no measure's runs say yes.
+std::string runs_saying_yes(const std::vector<double>& v) {
+  return std::to_string(std::count(v.begin(), v.end(), 1.0)) + " of " + std::to_string(v.size()) +
+         " runs";
+}
 
 // As the messages show it: "phase-end:N", "field:F", "final".
 std::string shown(const MeasureName& m) {
@@ -123,7 +137,8 @@ constexpr const char* kTooFew = "fewer than 2 finished runs";
 
 int sign_of(double x) { return x > 0 ? 1 : x < 0 ? -1 : 0; }
 
-Outcome against_value(const std::vector<double>& a, double value, const std::string& what) {
+Outcome against_value(const std::vector<double>& a, double value, const std::string& what,
+                      bool yes_no) {
   Outcome o;
   int above = 0, below = 0;
   for (double x : a) {
@@ -132,7 +147,7 @@ Outcome against_value(const std::vector<double>& a, double value, const std::str
   }
   o.p = sign_test_p(above, below);
   o.direction = sign_of(above - below);
-  o.ours = "median " + f2(five_numbers(a).median) + " vs " + what;
+  o.ours = (yes_no ? runs_saying_yes(a) : "median " + f2(five_numbers(a).median)) + " vs " + what;
   o.test = "sign test: " + std::to_string(above) + " above, " + std::to_string(below) +
            " below (n " + std::to_string(a.size()) + ")";
   return o;
@@ -185,13 +200,14 @@ Outcome test_claim(const ExperimentResults& e, const Claim& c, double alpha) {
     const double ma = five_numbers(a).median, mb = five_numbers(b).median;
     o.p = t.p;
     o.direction = sign_of(t.u - 0.5 * static_cast<double>(a.size() * b.size()));
-    o.ours = f2(ma) + " vs " + f2(mb) + " (medians; difference " + with_sign(ma - mb) + "); " +
-             shift_of(a, b, alpha);
+    o.ours = yes_no_measure(c.measure) ? runs_saying_yes(a) + " vs " + runs_saying_yes(b)
+                                       : f2(ma) + " vs " + f2(mb) + " (medians; difference " +
+                                             with_sign(ma - mb) + "); " + shift_of(a, b, alpha);
     o.test = "rank-sum: W " + f2(t.w) + ", n " + std::to_string(a.size()) + " / " +
              std::to_string(b.size()) + (t.exact ? ", exact" : "");
   } else if (c.value) {
     if (a.size() < 2) return {.not_tested = kTooFew};
-    o = against_value(a, *c.value, f2(*c.value));
+    o = against_value(a, *c.value, f2(*c.value), yes_no_measure(c.measure));
   } else if (!c.baseline.empty()) {
     if (a.size() < 2) return {.not_tested = kTooFew};
     // A batch writes its baselines after its last run.
@@ -200,7 +216,8 @@ Outcome test_claim(const ExperimentResults& e, const Claim& c, double alpha) {
     const BaselineResult& b = e.baselines.at(field).at(c.baseline);  // check_against()
     o = against_value(a, b.mean,
                       c.baseline + " " + f2(b.mean) + " ± " + f2(b.stderr_) + " (" +
-                          std::to_string(e.baseline_games) + " games)");
+                          std::to_string(e.baseline_games) + " games)",
+                      false);  // baselines are keepaway's, in seconds
   } else {
     // Spread at `measure` against spread at `against`, run by run: a run counts toward
     // "narrower" when it lies closer to its sample's median at `measure` than at `against`.
@@ -395,7 +412,8 @@ std::string claims_section(const ExperimentResults& e, const ClaimSet& s) {
       "`, tested on this batch's finished runs at scale " + num(e.scale) +
       ". Two configurations: Wilcoxon rank-sum, two-sided, with the Hodges-Lehmann shift (the "
       "median of the differences between their runs' values) and its distribution-free "
-      "interval at the claims' level, not adjusted. One configuration against a number "
+      "interval at the claims' level, not adjusted (a yes/no measure shows its counts of runs "
+      "instead). One configuration against a number "
       "or a baseline's mean: the sign test of its runs' values, two-sided. A spread: the paired "
       "sign test of each run's distance to its sample's median at the two measures. p-values "
       "adjusted by Holm's method over the " +
