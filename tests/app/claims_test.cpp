@@ -77,9 +77,19 @@ TEST(Claims, TwoConfigurationsWhollyApartAreReproducedOrReversedByDirection) {
       e,
       parse_claims(claim("measure = \"final\"\nb = \"plain\"\nexpect = \"greater\"\n"), "c.toml"));
   EXPECT_NE(section.find("(medians; difference +10.00); shift +10.00, 95 % interval +7.00 to "
-                         "+13.00 (Hodges-Lehmann)"),
+                         "+13.00 (Hodges-Lehmann) |"),
             std::string::npos)
       << section;
+  // A size the seed states is read against that interval.
+  const auto with_size = [&](const std::string& size) {
+    return claims_section(e, parse_claims(claim("measure = \"final\"\nb = \"plain\"\nsize = " +
+                                                size + "\nexpect = \"greater\"\n"),
+                                          "c.toml"));
+  };
+  EXPECT_NE(with_size("3").find("(Hodges-Lehmann); the seed's +3.00 outside it |"),
+            std::string::npos);
+  EXPECT_NE(with_size("13").find("the seed's +13.00 inside it |"), std::string::npos);
+  EXPECT_NE(with_size("13.5").find("the seed's +13.50 outside it |"), std::string::npos);
 }
 
 TEST(Claims, AYesNoMeasureIsCountedInRunsNotInMediansOrShifts) {
@@ -198,6 +208,10 @@ TEST(Claims, BadClaimsAreRefusedNamingFileKeyAndAllowedValues) {
        "phase-end:N, field:F)"},
       {claim("measure = \"final\"\nb = \"plain\"\nvalue = 3\nexpect = \"greater\"\n"),
        "claim[1].b: give exactly one of b, value, baseline or against"},
+      {claim("measure = \"final\"\nvalue = 3\nsize = 1\nexpect = \"greater\"\n"),
+       "c.toml: claim[1].size: goes with 'b' only"},
+      {claim("measure = \"final\"\nb = \"plain\"\nsize = \"3 s\"\nexpect = \"greater\"\n"),
+       "c.toml: claim[1].size: must be a finite number"},
       {claim("measure = \"final\"\nb = \"plain\"\nexpect = \"bigger\"\n"),
        "claim[1].expect: 'bigger' is not allowed (allowed: greater, less, at-least, at-most, "
        "narrower)"},

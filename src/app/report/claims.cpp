@@ -177,15 +177,20 @@ std::string with_sign(double x) { return (x >= 0 ? "+" : "") + f2(x); }
 
 // The size of the difference a claim like "about 3 s longer" names: the Hodges-Lehmann
 // shift with its distribution-free (1 - alpha) interval, not adjusted over the rows.
-std::string shift_of(const std::vector<double>& a, const std::vector<double>& b, double alpha) {
+// With the seed's own size, whether the interval holds it.
+std::string shift_of(const std::vector<double>& a, const std::vector<double>& b, double alpha,
+                     std::optional<double> seed_size) {
   const ShiftEstimate h = hodges_lehmann_shift(a, b, 1 - alpha);
+  const std::string level = num(100 * (1 - alpha)) + " %";
   std::string out = "shift " + with_sign(h.estimate);
-  if (h.low && h.high)
-    out += ", " + num(100 * (1 - alpha)) + " % interval " + with_sign(*h.low) + " to " +
-           with_sign(*h.high);
-  else
-    out += " (too few runs for a " + num(100 * (1 - alpha)) + " % interval)";
-  return out + " (Hodges-Lehmann)";
+  if (!h.low || !h.high)
+    return out + " (Hodges-Lehmann; too few runs for a " + level + " interval)";
+  out += ", " + level + " interval " + with_sign(*h.low) + " to " + with_sign(*h.high) +
+         " (Hodges-Lehmann)";
+  if (seed_size)
+    out += "; the seed's " + with_sign(*seed_size) +
+           (*seed_size >= *h.low && *seed_size <= *h.high ? " inside it" : " outside it");
+  return out;
 }
 
 Outcome test_claim(const ExperimentResults& e, const Claim& c, double alpha) {
@@ -200,9 +205,10 @@ Outcome test_claim(const ExperimentResults& e, const Claim& c, double alpha) {
     const double ma = five_numbers(a).median, mb = five_numbers(b).median;
     o.p = t.p;
     o.direction = sign_of(t.u - 0.5 * static_cast<double>(a.size() * b.size()));
-    o.ours = yes_no_measure(c.measure) ? runs_saying_yes(a) + " vs " + runs_saying_yes(b)
-                                       : f2(ma) + " vs " + f2(mb) + " (medians; difference " +
-                                             with_sign(ma - mb) + "); " + shift_of(a, b, alpha);
+    o.ours = yes_no_measure(c.measure)
+                 ? runs_saying_yes(a) + " vs " + runs_saying_yes(b)
+                 : f2(ma) + " vs " + f2(mb) + " (medians; difference " + with_sign(ma - mb) +
+                       "); " + shift_of(a, b, alpha, c.size);
     o.test = "rank-sum: W " + f2(t.w) + ", n " + std::to_string(a.size()) + " / " +
              std::to_string(b.size()) + (t.exact ? ", exact" : "");
   } else if (c.value) {
@@ -314,8 +320,8 @@ void check_against(const ExperimentResults& e, const ClaimSet& s, std::size_t i)
 
 Claim read_claim(const toml::table& t, const std::string& source, const std::string& where) {
   toml_reject_unknown(
-      t, {"text", "seed", "measure", "a", "b", "value", "baseline", "against", "expect"}, source,
-      where);
+      t, {"text", "seed", "measure", "a", "b", "value", "baseline", "against", "expect", "size"},
+      source, where);
   Claim c;
   c.text = toml_text(t, "text", source, where, true);
   c.seed = toml_text(t, "seed", source, where, false);
@@ -324,10 +330,12 @@ Claim read_claim(const toml::table& t, const std::string& source, const std::str
   c.b = toml_text(t, "b", source, where, false);
   c.baseline = toml_text(t, "baseline", source, where, false);
   c.against = toml_text(t, "against", source, where, false);
-  if (const toml::node* v = t.get("value")) {
+  for (auto [key, field] : {std::pair{"value", &c.value}, std::pair{"size", &c.size}}) {
+    const toml::node* v = t.get(key);
+    if (!v) continue;
     const std::optional<double> x = v->value<double>();
-    if (!x || !std::isfinite(*x)) toml_fail(source, where + "value", "must be a finite number");
-    c.value = x;
+    if (!x || !std::isfinite(*x)) toml_fail(source, where + key, "must be a finite number");
+    *field = x;
   }
   for (const std::string* m : {&c.measure, &c.against}) {
     if (m->empty() || known_measure(*m)) continue;
@@ -340,6 +348,8 @@ Claim read_claim(const toml::table& t, const std::string& source, const std::str
       !c.b.empty() + c.value.has_value() + !c.baseline.empty() + !c.against.empty();
   if (compared != 1)
     toml_fail(source, where + "b", "give exactly one of b, value, baseline or against");
+  if (c.size && c.b.empty())
+    toml_fail(source, where + "size", "goes with 'b' only (the size of a - b)");
   const std::string expect = toml_text(t, "expect", source, where, true);
   const auto* e = std::find_if(std::begin(kExpectNames), std::end(kExpectNames),
                                [&](const auto& p) { return expect == p.first; });

@@ -26,6 +26,9 @@ struct Claim {
   std::string baseline;         // a keepaway baseline's mean on the measure's field (sign test)
   std::string against;          // a's own spread at this other measure (paired sign test)
   Expect expect = Expect::greater;
+  // With b only: the size of a - b the seed states ("about 3 s longer": 3), checked
+  // against the interval of the Hodges-Lehmann shift.
+  std::optional<double> size;
 };
 
 struct ClaimSet {
