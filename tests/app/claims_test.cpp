@@ -212,6 +212,8 @@ TEST(Claims, BadClaimsAreRefusedNamingFileKeyAndAllowedValues) {
        "c.toml: claim[1].size: goes with 'b' only"},
       {claim("measure = \"final\"\nb = \"plain\"\nsize = \"3 s\"\nexpect = \"greater\"\n"),
        "c.toml: claim[1].size: must be a finite number"},
+      {claim("measure = \"reaches-goal\"\nb = \"plain\"\nsize = 1\nexpect = \"greater\"\n"),
+       "c.toml: claim[1].size: does not go with a yes/no measure (reaches-goal)"},
       {claim("measure = \"final\"\nb = \"plain\"\nexpect = \"bigger\"\n"),
        "claim[1].expect: 'bigger' is not allowed (allowed: greater, less, at-least, at-most, "
        "narrower)"},

@@ -350,6 +350,8 @@ Claim read_claim(const toml::table& t, const std::string& source, const std::str
     toml_fail(source, where + "b", "give exactly one of b, value, baseline or against");
   if (c.size && c.b.empty())
     toml_fail(source, where + "size", "goes with 'b' only (the size of a - b)");
+  if (c.size && yes_no_measure(c.measure))
+    toml_fail(source, where + "size", "does not go with a yes/no measure (" + c.measure + ")");
   const std::string expect = toml_text(t, "expect", source, where, true);
   const auto* e = std::find_if(std::begin(kExpectNames), std::end(kExpectNames),
                                [&](const auto& p) { return expect == p.first; });
