@@ -9,6 +9,7 @@ add_executable(testbed_tests
   app/experiment_cli_test.cpp
   app/kill_resume_test.cpp
   app/mpi_cli_test.cpp
+  app/report_markdown_test.cpp
   app/render_cli_test.cpp
   app/task_registries_test.cpp
   app/train_cli_test.cpp

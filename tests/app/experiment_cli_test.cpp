@@ -174,7 +174,9 @@ TEST_F(ExperimentCli, TheReportHasItsTablesTestsAndPlots) {
   const std::string md = file("ex/report.md");
   for (const char* part :
        {"Scale: **1**", "| phase 2 gen 6 |", "final champion on 15.00 m", "| always-hold |",
-        "Wilcoxon rank-sum", "Holm", "learning-generations.png", "champions-box.png", "fields.png"})
+        "Wilcoxon rank-sum", "Holm", "learning-generations.png", "champions-box.png", "fields.png",
+        // 2 runs against 2 allow no 95 % interval of the shift (P(U = 0) = 1/6).
+        "| shift A - B [95 %] |", " (too few runs) |"})
     EXPECT_NE(md.find(part), std::string::npos) << part;
   for (const char* png :
        {"learning-generations.png", "learning-hours.png", "champions-box.png", "fields.png"}) {

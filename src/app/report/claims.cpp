@@ -173,8 +173,6 @@ std::string still_changing(const ExperimentResults& e, const std::string& config
          p_value(p) + ")";
 }
 
-std::string with_sign(double x) { return (x >= 0 ? "+" : "") + f2(x); }
-
 // The size of the difference a claim like "about 3 s longer" names: the Hodges-Lehmann
 // shift with its distribution-free (1 - alpha) interval, not adjusted over the rows.
 // With the seed's own size, whether the interval holds it.

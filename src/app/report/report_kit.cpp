@@ -26,6 +26,8 @@ std::string f2(double x) {
 
 std::string num(double x) { return fmt("%.10g", x); }
 
+std::string with_sign(double x) { return (x >= 0 ? "+" : "") + f2(x); }
+
 std::string p_value(double p) { return fmt(p < 0.001 ? "%.1e" : "%.3f", p); }
 
 std::string describe(const std::vector<double>& v) {

@@ -16,7 +16,14 @@ struct Comparison {
   std::size_t na = 0, nb = 0;
   double median_a = 0, median_b = 0;
   RankSumResult test;
+  ShiftEstimate shift;
 };
+
+// "+0.92 [-0.16, +2.34]", or the shift alone when the runs are too few for an interval.
+std::string shift_cell(const ShiftEstimate& h) {
+  if (!h.low || !h.high) return with_sign(h.estimate) + " (too few runs)";
+  return with_sign(h.estimate) + " [" + with_sign(*h.low) + ", " + with_sign(*h.high) + "]";
+}
 
 // Every pair of configurations on each measure (those `comparable`, when given); Holm over
 // the whole family.
@@ -30,7 +37,8 @@ std::string comparisons_section(const ExperimentResults& e, const Measures& meas
         const auto a = sample(e, e.configs[i], m), b = sample(e, e.configs[j], m);
         if (a.size() < 2 || b.size() < 2) continue;
         all.push_back({what, e.configs[i], e.configs[j], a.size(), b.size(), five_numbers(a).median,
-                       five_numbers(b).median, wilcoxon_rank_sum(a, b)});
+                       five_numbers(b).median, wilcoxon_rank_sum(a, b),
+                       hodges_lehmann_shift(a, b)});
       }
   std::string s = "## Statistical tests\n\n";
   if (all.empty())
@@ -42,15 +50,19 @@ std::string comparisons_section(const ExperimentResults& e, const Measures& meas
        "distribution without ties, otherwise the normal approximation with tie and "
        "continuity corrections); p-values adjusted by Holm's method over all " +
        std::to_string(all.size()) +
-       " comparisons of this table.\n\n"
-       "| measure | A | B | median A | median B | n A / n B | W (A) | p | Holm p | at 5 % |\n"
-       "|---|---|---|---|---|---|---|---|---|---|\n";
+       " comparisons of this table. Shift: the Hodges-Lehmann estimate of A - B (the median "
+       "of the differences between their runs' values) with its distribution-free 95 % "
+       "interval, not adjusted.\n\n"
+       "| measure | A | B | median A | median B | shift A - B [95 %] | n A / n B | W (A) | p | "
+       "Holm p | at 5 % |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < all.size(); ++k) {
     const Comparison& c = all[k];
     s += "| " + c.what + " | " + c.a + " | " + c.b + " | " + f2(c.median_a) + " | " +
-         f2(c.median_b) + " | " + std::to_string(c.na) + " / " + std::to_string(c.nb) + " | " +
-         f2(c.test.w) + " | " + p_value(c.test.p) + (c.test.exact ? " (exact)" : "") + " | " +
-         p_value(holm[k]) + " | " + (holm[k] < 0.05 ? "differ" : "not shown to differ") + " |\n";
+         f2(c.median_b) + " | " + shift_cell(c.shift) + " | " + std::to_string(c.na) + " / " +
+         std::to_string(c.nb) + " | " + f2(c.test.w) + " | " + p_value(c.test.p) +
+         (c.test.exact ? " (exact)" : "") + " | " + p_value(holm[k]) + " | " +
+         (holm[k] < 0.05 ? "differ" : "not shown to differ") + " |\n";
   }
   return s + "\n";
 }
