@@ -134,10 +134,8 @@ ShiftEstimate hodges_lehmann_shift(const std::vector<double>& a, const std::vect
     const double spread = std::sqrt(dn * static_cast<double>(a.size() + b.size() + 1) / 12);
     c = std::lround(dn / 2 - normal_upper_quantile(tail) * spread);
   }
-  if (c >= 1 && static_cast<std::size_t>(c) <= (n + 1) / 2) {
-    s.low = d[static_cast<std::size_t>(c - 1)];
-    s.high = d[n - static_cast<std::size_t>(c)];
-  }
+  if (c >= 1 && static_cast<std::size_t>(c) <= (n + 1) / 2)
+    s.interval = {d[static_cast<std::size_t>(c - 1)], d[n - static_cast<std::size_t>(c)]};
   return s;
 }
 

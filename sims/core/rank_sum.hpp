@@ -30,10 +30,13 @@ RankSumResult wilcoxon_rank_sum(const std::vector<double>& a, const std::vector<
 // C is the largest count with P(U < C) <= (1 - confidence) / 2 under the exact null
 // distribution when the test above would be exact, otherwise na nb / 2 - z sqrt(na nb
 // (na + nb + 1) / 12) rounded to the nearest integer. Samples too small for any such
-// interval leave `low` and `high` empty. Both samples must be non-empty.
+// interval leave `interval` empty. Both samples must be non-empty.
 struct ShiftEstimate {
+  struct Interval {
+    double low = 0, high = 0;
+  };
   double estimate = 0;
-  std::optional<double> low, high;
+  std::optional<Interval> interval;
   bool exact = false;
 };
 ShiftEstimate hodges_lehmann_shift(const std::vector<double>& a, const std::vector<double>& b,

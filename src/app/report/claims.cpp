@@ -181,13 +181,13 @@ std::string shift_of(const std::vector<double>& a, const std::vector<double>& b,
   const ShiftEstimate h = hodges_lehmann_shift(a, b, 1 - alpha);
   const std::string level = num(100 * (1 - alpha)) + " %";
   std::string out = "shift " + with_sign(h.estimate);
-  if (!h.low || !h.high)
-    return out + " (Hodges-Lehmann; too few runs for a " + level + " interval)";
-  out += ", " + level + " interval " + with_sign(*h.low) + " to " + with_sign(*h.high) +
-         " (Hodges-Lehmann)";
+  if (!h.interval) return out + " (Hodges-Lehmann; too few runs for a " + level + " interval)";
+  out += ", " + level + " interval " + with_sign(h.interval->low) + " to " +
+         with_sign(h.interval->high) + " (Hodges-Lehmann)";
   if (seed_size)
     out += "; the seed's " + with_sign(*seed_size) +
-           (*seed_size >= *h.low && *seed_size <= *h.high ? " inside it" : " outside it");
+           (*seed_size >= h.interval->low && *seed_size <= h.interval->high ? " inside it"
+                                                                            : " outside it");
   return out;
 }
 

@@ -21,8 +21,9 @@ struct Comparison {
 
 // "+0.92 [-0.16, +2.34]", or the shift alone when the runs are too few for an interval.
 std::string shift_cell(const ShiftEstimate& h) {
-  if (!h.low || !h.high) return with_sign(h.estimate) + " (too few runs)";
-  return with_sign(h.estimate) + " [" + with_sign(*h.low) + ", " + with_sign(*h.high) + "]";
+  if (!h.interval) return with_sign(h.estimate) + " (too few runs)";
+  return with_sign(h.estimate) + " [" + with_sign(h.interval->low) + ", " +
+         with_sign(h.interval->high) + "]";
 }
 
 // Every pair of configurations on each measure (those `comparable`, when given); Holm over

@@ -67,13 +67,12 @@ TEST(HodgesLehmann, ShiftIsTheMedianDifferenceAndTheIntervalNeedsEnoughRuns) {
   EXPECT_TRUE(s.exact);
   EXPECT_DOUBLE_EQ(s.estimate, -3.0);
   // P(U = 0) = 1/20 exceeds 0.025, so no interval of 95 % exists with 3 and 3 runs ...
-  EXPECT_FALSE(s.low.has_value());
-  EXPECT_FALSE(s.high.has_value());
+  EXPECT_FALSE(s.interval.has_value());
   // ... but P(U < 1) = 0.05 allows C = 1 at 90 %: the extreme differences.
   const ShiftEstimate t = hodges_lehmann_shift({1, 2, 3}, {4, 5, 6}, 0.90);
-  ASSERT_TRUE(t.low && t.high);
-  EXPECT_DOUBLE_EQ(*t.low, -5.0);
-  EXPECT_DOUBLE_EQ(*t.high, -1.0);
+  ASSERT_TRUE(t.interval);
+  EXPECT_DOUBLE_EQ(t.interval->low, -5.0);
+  EXPECT_DOUBLE_EQ(t.interval->high, -1.0);
   // An even count of differences averages the middle two: {0, 1} - {0.5, 10} -> -10, -9,
   // -0.5, 0.5.
   EXPECT_DOUBLE_EQ(hodges_lehmann_shift({0, 1}, {0.5, 10}).estimate, -4.75);
@@ -92,11 +91,11 @@ TEST(HodgesLehmann, ExactIntervalOfEightAgainstEightMatchesTheTable) {
     b.push_back(10 + i);
   }
   const ShiftEstimate s = hodges_lehmann_shift(a, b);
-  ASSERT_TRUE(s.low && s.high);
+  ASSERT_TRUE(s.interval);
   EXPECT_TRUE(s.exact);
   EXPECT_DOUBLE_EQ(s.estimate, 10.5);
-  EXPECT_DOUBLE_EQ(*s.low, 7.5);
-  EXPECT_DOUBLE_EQ(*s.high, 13.5);
+  EXPECT_DOUBLE_EQ(s.interval->low, 7.5);
+  EXPECT_DOUBLE_EQ(s.interval->high, 13.5);
 }
 
 TEST(HodgesLehmann, LargeSamplesUseTheNormalApproximationOfC) {
@@ -110,11 +109,11 @@ TEST(HodgesLehmann, LargeSamplesUseTheNormalApproximationOfC) {
     b.push_back(i);
   }
   const ShiftEstimate s = hodges_lehmann_shift(a, b);
-  ASSERT_TRUE(s.low && s.high);
+  ASSERT_TRUE(s.interval);
   EXPECT_FALSE(s.exact);
   EXPECT_DOUBLE_EQ(s.estimate, 5.25);
-  EXPECT_DOUBLE_EQ(*s.low, 5.25 - 7);
-  EXPECT_DOUBLE_EQ(*s.high, 5.25 + 7);
+  EXPECT_DOUBLE_EQ(s.interval->low, 5.25 - 7);
+  EXPECT_DOUBLE_EQ(s.interval->high, 5.25 + 7);
 }
 
 TEST(Holm, StepDownAdjustmentIsMonotoneAndCapped) {
