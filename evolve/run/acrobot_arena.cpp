@@ -70,7 +70,9 @@ double AcrobotArena::eq2(Id host) const {
   const double m = task_.params().max_decisions;
   double sum = 0.0;
   for (std::uint64_t id : point_ids_) sum += m - o.at(id);
-  return (m - o.at(kHangingPoint)) + sum / static_cast<double>(point_ids_.size());
+  // With no point population (the ablation) only the hanging term is left.
+  const double points = point_ids_.empty() ? 0.0 : sum / static_cast<double>(point_ids_.size());
+  return (m - o.at(kHangingPoint)) + points;
 }
 
 double AcrobotArena::solved_share(Id host) const {

@@ -12,7 +12,7 @@ namespace testbed::run {
 namespace {
 
 void read_fitness(ConfigReader& c, AcrobotFitness& f) {
-  f.points = static_cast<int>(c.integer("fitness.points", f.points, 1, 100000));
+  f.points = static_cast<int>(c.integer("fitness.points", f.points, 0, 100000));
   f.point_gap = static_cast<int>(c.integer("fitness.point_gap", f.point_gap, 0, 100000));
   if (f.point_gap > f.points)
     throw ConfigError("fitness.point_gap = " + std::to_string(f.point_gap) +

@@ -59,7 +59,7 @@ Evaluation KeepawayArena::evaluate(const Contestants& who, int level, int genera
     e.score[who.id(c)] = h.empty() ? 0.0 : sum / static_cast<double>(h.size());
     spans.emplace_back(h);
   }
-  if (fitness_.sharing && level == 0) {
+  if (fitness_.sharing && (level == 0 || fitness_.sharing_both_phases)) {
     const std::vector<double> shared = sbb::shared_fitness(spans, fitness_.share, threads_);
     for (std::size_t c = 0; c < who.size(); ++c) e.selection[who.id(c)] = shared[c];
   } else {

@@ -2,7 +2,8 @@
 // Keepaway scoring (specs/sbb.md 9.3, 9.4): every host plays P games per generation into
 // a history of at most Phist games (sliding: the oldest drop out; fill: a full history
 // stops playing). The score is the mean duration over the history; in phase 1 selection
-// uses phenotypic fitness sharing on the games' end states, in phase 2 the score itself.
+// uses phenotypic fitness sharing on the games' end states, in phase 2 the score itself (or
+// sharing again, with fitness.sharing_phases = "both").
 // Champions: seed 000's protocol (protocol.hpp) at protocol.report_at and each phase's end.
 #include <map>
 #include <vector>

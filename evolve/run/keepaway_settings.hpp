@@ -13,7 +13,8 @@ struct KeepawayFitness {
   int games = 10;       // P: games per host per generation
   int history = 100;    // Phist
   bool sliding = true;  // history_mode: "sliding" (seed 000) or "fill" (Kelly's later code)
-  bool sharing = true;  // phase 1 only; phase 2 uses the plain mean (seed 000)
+  bool sharing = true;  // phase 1; phase 2 uses the plain mean (seed 000) ...
+  bool sharing_both_phases = false;  // ... unless sharing_phases = "both" (seed 000's remark)
   sbb::SharingOptions share;
 };
 

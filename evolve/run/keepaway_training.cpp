@@ -26,6 +26,12 @@ void read_fitness(ConfigReader& c, KeepawayFitness& f, bool sharing_keys) {
   f.sliding = c.choice("fitness.history_mode", "sliding", {"sliding", "fill"}) == "sliding";
   f.sharing = sharing_keys && c.boolean("fitness.sharing", f.sharing);
   if (!sharing_keys) return;
+  // Seed 000 shares in phase 1 only; sharing in both phases "did not reach this level of
+  // performance or consistency" (its section 5), the configuration that remark compares.
+  if (!f.sharing && c.given("fitness.sharing_phases"))
+    throw ConfigError("fitness.sharing_phases applies only with fitness.sharing = true");
+  f.sharing_both_phases = c.choice("fitness.sharing_phases", "first", {"first", "both"}) == "both";
+  c.omit_when_default("fitness.sharing_phases", std::string("first"));
   f.share.squared_distance =
       c.choice("fitness.sharing_distance", "rms", {"rms", "squared"}) == "squared";
   f.share.include_self = c.boolean("fitness.share_include_self", f.share.include_self);

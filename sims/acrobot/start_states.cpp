@@ -17,7 +17,7 @@ std::vector<State> generalisation_starts() {
 }
 
 PointPopulation::PointPopulation(int size, Rng& rng) {
-  if (size < 1) throw std::invalid_argument("point population size must be at least 1");
+  if (size < 0) throw std::invalid_argument("point population size must not be negative");
   points_.reserve(static_cast<std::size_t>(size));
   for (int i = 0; i < size; ++i) points_.push_back(draw(rng));
 }

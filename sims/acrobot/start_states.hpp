@@ -19,7 +19,8 @@ inline constexpr double kGeneralisationLimitS = 20.0;
 
 // The training point population: `size` starts at rest with theta1 uniform on the full
 // circle, theta2 = 0. The fixed hanging start is kept apart (it has its own term in the
-// fitness), so it is never replaced.
+// fitness), so it is never replaced. An empty population trains on hanging alone (seed 001's
+// ablation: without the points there is "no basis for engaging the policy learners").
 class PointPopulation {
  public:
   PointPopulation(int size, Rng& rng);

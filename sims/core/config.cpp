@@ -235,6 +235,11 @@ std::vector<double> ConfigReader::reals(std::string_view key, const std::vector<
   return v;
 }
 
+void ConfigReader::omit_when_default(std::string_view key, const Value& fallback) {
+  const auto it = resolved_.find(std::string(key));
+  if (it != resolved_.end() && it->second == fallback) resolved_.erase(it);
+}
+
 void ConfigReader::finish() const {
   for (const auto& [key, entry] : config_.impl_->entries) {
     if (known_.count(key) != 0) continue;

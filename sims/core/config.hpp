@@ -78,6 +78,10 @@ class ConfigReader {
   // True when the key was given (by file or --set); marks it known.
   bool given(std::string_view key);
 
+  // Leaves `key` out of the resolved config while it holds `fallback`: for keys added after
+  // run directories were written, whose config text (and so its hash) must stay as it was.
+  void omit_when_default(std::string_view key, const Value& fallback);
+
   // Throws ConfigError for the first key given but never read, listing the known keys.
   void finish() const;
 

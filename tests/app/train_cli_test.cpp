@@ -3,8 +3,10 @@
 // that a tiny run learns something.
 #include <algorithm>
 #include <iterator>
+#include <map>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 #include "app/cli_fixture.hpp"
 #include "app/tiny_configs.hpp"
@@ -352,6 +354,48 @@ TEST_F(TrainCli, AnAcrobotRunReportsBothLevelsAndItsChampionReplays) {
   EXPECT_EQ(j["engine"], "rk4");
   EXPECT_EQ(j["hanging_decisions"], summary["final_champion"]["hanging_decisions"]);
   EXPECT_EQ(j["generalisation_solved"], summary["final_champion"]["generalisation_solved"]);
+}
+
+// Seed 001's ablation (issue 31): no point population, so Eq. 2 keeps its hanging term
+// alone and every report's training points are the hanging start only.
+TEST_F(TrainCli, WithoutPointsAnAcrobotRunTrainsOnHangingAlone) {
+  write("acrobot.toml", kTinyAcrobot);
+  const Result r = run(
+      "train acrobot.toml --out run --quiet --set fitness.points=0 --set fitness.point_gap=0");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Json summary = read_json_file(dir_ / "run/summary.json");
+  EXPECT_EQ(summary["status"], "finished");
+  ASSERT_EQ(summary["reports"].size(), 2u);
+  for (const Json& rep : summary["reports"]) {
+    const double points = rep["training_points_solved"].get<double>();
+    EXPECT_TRUE(points == 0.0 || points == 1.0) << rep;
+    // tiny: 300 decisions at most; an episode that never reaches the goal counts all 300.
+    EXPECT_EQ(rep["fitness"].get<double>(), 300.0 - rep["hanging_decisions"].get<double>())
+        << rep;
+  }
+  EXPECT_NE(file("run/config.toml").find("points = 0"), std::string::npos);
+}
+
+// Sharing in both phases (issue 31) leaves phase 1 as it was and changes phase 2's selection.
+TEST_F(TrainCli, SharingInBothPhasesChangesPhaseTwoOnly) {
+  write("tiny.toml", kTinyKeepaway);
+  ASSERT_EQ(run("train tiny.toml --out first --quiet").code, 0);
+  ASSERT_EQ(run("train tiny.toml --out both --quiet --set fitness.sharing_phases=both").code, 0);
+  const auto phases = [&](const std::string& run_dir) {
+    std::map<int, std::vector<Json>> by_phase;
+    std::istringstream log(file(run_dir + "/generations.jsonl"));
+    for (std::string line; std::getline(log, line);) {
+      Json j = Json::parse(line);
+      j.erase("wall_s");
+      by_phase[j["phase"].get<int>()].push_back(j);
+    }
+    return by_phase;
+  };
+  const auto first = phases("first"), both = phases("both");
+  EXPECT_EQ(first.at(1), both.at(1));
+  EXPECT_NE(first.at(2), both.at(2));
+  EXPECT_EQ(file("first/config.toml").find("sharing_phases"), std::string::npos);
+  EXPECT_NE(file("both/config.toml").find("sharing_phases = 'both'"), std::string::npos);
 }
 
 TEST_F(TrainCli, TheDecisionBudgetEndsTheRunWithAFinalChampion) {

@@ -35,33 +35,56 @@ TrainConfig read(const PlannedRun& p) {
   return t;
 }
 
-TEST(ExperimentSpec, Seed000PlansTwelveRunsOfBothVariantsOnSharedSeeds) {
+// The lines of `a` that `b` lacks.
+std::vector<std::string> lines_not_in(const std::string& a, const std::string& b) {
+  const auto lines = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+  };
+  const std::vector<std::string> of_b = lines(b);
+  std::vector<std::string> out;
+  for (const std::string& line : lines(a))
+    if (std::find(of_b.begin(), of_b.end(), line) == of_b.end()) out.push_back(line);
+  return out;
+}
+
+// The lc sensitivity batch is seed 001's Case 2 SBB and NEAT, seed for seed, with only the
+// robot changed to Table I's lc = 1.0.
+
+TEST(ExperimentSpec, Seed000PlansTwelveRunsOfEachVariantOnSharedSeeds) {
   const ExperimentSpec spec = shipped("seed000-keepaway.toml");
   const std::vector<PlannedRun> plan = plan_runs(spec, {});
-  ASSERT_EQ(plan.size(), 24u);
+  ASSERT_EQ(plan.size(), 36u);
   EXPECT_EQ(plan[0].name, "sbb-diversity-run01");
   EXPECT_EQ(plan[1].name, "sbb-no-diversity-run01");
-  EXPECT_EQ(plan[23].name, "sbb-no-diversity-run12");
+  EXPECT_EQ(plan[2].name, "sbb-sharing-both-run01");
+  EXPECT_EQ(plan[35].name, "sbb-sharing-both-run12");
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const TrainConfig t = read(plan[i]);
-    EXPECT_EQ(t.seed, 1 + i / 2);
+    EXPECT_EQ(t.seed, 1 + i / 3);
     EXPECT_EQ(t.generations, 250);
     EXPECT_EQ(t.settings<KeepawaySettings>().protocol.report_at,
               (std::vector<double>{1, 125, 250}));
     EXPECT_EQ(t.settings<KeepawaySettings>().protocol.test_games, 1000);
     EXPECT_EQ(t.settings<KeepawaySettings>().protocol.other_fields,
               (std::vector<double>{15, 25, 30}));
-    EXPECT_EQ(t.settings<KeepawaySettings>().fitness.sharing, i % 2 == 0);
+    EXPECT_EQ(t.settings<KeepawaySettings>().fitness.sharing, i % 3 != 1);
+    EXPECT_EQ(t.settings<KeepawaySettings>().fitness.sharing_both_phases, i % 3 == 2);
     // Seed 000 ran on rcssserver 15.1: the pre-17 dash of the v15 profile.
     EXPECT_EQ(t.settings<KeepawaySettings>().params.profile, keepaway::Profile::v15);
   }
+  // Sharing in both phases differs from sbb-diversity in that key alone.
+  EXPECT_EQ(lines_not_in(plan[2].config_toml, plan[0].config_toml),
+            (std::vector<std::string>{"sharing_phases = 'both'"}));
   EXPECT_EQ(spec.tests.baselines.size(), 3u);
 }
 
 TEST(ExperimentSpec, ScaleShrinksGenerationsReportsAndTestGamesOnly) {
   const ExperimentSpec spec = shipped("seed000-keepaway.toml");
   const std::vector<PlannedRun> plan = plan_runs(spec, {0.1, 2});
-  ASSERT_EQ(plan.size(), 4u);
+  ASSERT_EQ(plan.size(), 6u);
   const TrainConfig t = read(plan[0]);
   EXPECT_EQ(t.generations, 25);
   EXPECT_EQ(t.settings<KeepawaySettings>().protocol.report_at,
@@ -71,7 +94,7 @@ TEST(ExperimentSpec, ScaleShrinksGenerationsReportsAndTestGamesOnly) {
   EXPECT_EQ(t.sbb.hosts, 80);                                   // population stays
   EXPECT_EQ(t.settings<KeepawaySettings>().fitness.games, 10);  // P stays
   EXPECT_EQ(t.levels, 2);
-  EXPECT_EQ(read(plan[2]).seed, 2u);
+  EXPECT_EQ(read(plan[3]).seed, 2u);
   // A tiny scale still leaves at least one of everything.
   const TrainConfig tiny = read(plan_runs(spec, {1e-6, 1})[0]);
   EXPECT_EQ(tiny.generations, 1);
@@ -95,23 +118,37 @@ TEST(ExperimentSpec, Seed001PlansEveryAlgorithmAndCase) {
   EXPECT_EQ(read(plan[2]).generations, 10);  // NEAT's 94 rounds up
 }
 
-// The lines of `a` that `b` lacks.
-std::vector<std::string> lines_not_in(const std::string& a, const std::string& b) {
-  const auto lines = [](const std::string& text) {
-    std::vector<std::string> out;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);) out.push_back(line);
-    return out;
-  };
-  const std::vector<std::string> of_b = lines(b);
-  std::vector<std::string> out;
-  for (const std::string& line : lines(a))
-    if (std::find(of_b.begin(), of_b.end(), line) == of_b.end()) out.push_back(line);
-  return out;
+// Issue 31: seed 001 at full scale on RK4, with the ablation of the point population, and
+// Case 2 on ODE; each configuration is the shipped config with only the keys named changed.
+TEST(ExperimentSpec, Seed001FullScaleBatchesChangeOnlyTheEngineAndThePoints) {
+  const ExperimentSpec rk4 = shipped("seed001-acrobot-rk4.toml");
+  EXPECT_EQ(rk4.runs, 20);
+  const std::vector<PlannedRun> plan = plan_runs(rk4, {1, 1});
+  ASSERT_EQ(plan.size(), 8u);
+  const std::vector<PlannedRun> ode = plan_runs(shipped("seed001-acrobot.toml"), {1, 1});
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(plan[i].name, ode[i].name);
+    EXPECT_EQ(lines_not_in(plan[i].config_toml, ode[i].config_toml),
+              (std::vector<std::string>{"engine = 'rk4'"}))
+        << plan[i].name;
+  }
+  for (std::size_t i : {6u, 7u}) {
+    const TrainConfig t = read(plan[i]);
+    EXPECT_EQ(t.settings<AcrobotSettings>().fitness.points, 0) << plan[i].name;
+    EXPECT_EQ(t.settings<AcrobotSettings>().params.case_id, 2);
+    EXPECT_EQ(t.generations, read(plan[i - 5]).generations);  // sbb/neat-case2: same tmax
+    EXPECT_EQ(t.decision_budget, read(plan[i - 5]).decision_budget);
+  }
+  EXPECT_EQ(plan[6].algorithm, "sbb");
+  EXPECT_EQ(plan[7].algorithm, "neat");
+  const ExperimentSpec case2 = shipped("seed001-ode-case2.toml");
+  EXPECT_EQ(case2.runs, 10);
+  const std::vector<PlannedRun> c2 = plan_runs(case2, {1, 1});
+  ASSERT_EQ(c2.size(), 2u);
+  EXPECT_EQ(c2[0].config_toml, ode[1].config_toml);  // sbb-case2, as seed001-scale1 ran it
+  EXPECT_EQ(c2[1].config_toml, ode[3].config_toml);  // neat-case2
 }
 
-// The lc sensitivity batch is seed 001's Case 2 SBB and NEAT, seed for seed, with only the
-// robot changed to Table I's lc = 1.0.
 TEST(ExperimentSpec, LcSensitivityIsSeed001sCase2WithOnlyTheRobotChanged) {
   const std::vector<PlannedRun> lc1 = plan_runs(shipped("seed001-lc-sensitivity.toml"), {0.1, 2});
   const std::vector<PlannedRun> seed001 = plan_runs(shipped("seed001-acrobot.toml"), {0.1, 2});

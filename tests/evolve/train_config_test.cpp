@@ -212,5 +212,41 @@ TEST(TrainConfig, OldRunDirectoriesDefaultSarsaTableIsAccepted) {
   expect_rejected(old_table, "unknown", ConfigSource::user);
 }
 
+// Issue 31's two keys. The seed-000 runs already archived must keep their config text, so
+// fitness.sharing_phases reaches config.toml only when it is not the default; and the
+// acrobot ablation needs an empty point population.
+TEST(TrainConfig, SharingInBothPhasesIsAKeyThatOldConfigsNeverShow) {
+  const auto resolved = [](const std::string& text, bool* both) {
+    const Config c = Config::parse(text, "t");
+    ConfigReader r(c);
+    *both = read_train_config(r).settings<KeepawaySettings>().fitness.sharing_both_phases;
+    r.finish();
+    return r.resolved_toml();
+  };
+  bool both = true;
+  const std::string plain = resolved("[fitness]\nsharing = true\n", &both);
+  EXPECT_FALSE(both);
+  EXPECT_EQ(plain.find("sharing_phases"), std::string::npos) << plain;
+  EXPECT_EQ(resolved("[fitness]\nsharing_phases = 'first'\n", &both), plain);
+  const std::string shared = resolved("[fitness]\nsharing_phases = 'both'\n", &both);
+  EXPECT_TRUE(both);
+  EXPECT_NE(shared.find("sharing_phases = 'both'"), std::string::npos) << shared;
+  expect_rejected("[fitness]\nsharing_phases = 'second'\n", "fitness.sharing_phases");
+  expect_rejected("[fitness]\nsharing = false\nsharing_phases = 'both'\n",
+                  "fitness.sharing_phases applies only with fitness.sharing = true");
+  expect_rejected("[train]\nalgorithm = 'neat'\n[fitness]\nsharing_phases = 'both'\n",
+                  "fitness.sharing_phases");
+}
+
+TEST(TrainConfig, AnAcrobotRunMayHaveNoPointPopulation) {
+  const Config c =
+      Config::parse("[train]\ntask = 'acrobot'\n[fitness]\npoints = 0\npoint_gap = 0\n", "t");
+  ConfigReader r(c);
+  EXPECT_EQ(read_train_config(r).settings<AcrobotSettings>().fitness.points, 0);
+  r.finish();
+  expect_rejected("[train]\ntask = 'acrobot'\n[fitness]\npoints = 0\n", "fitness.point_gap = 10");
+  expect_rejected("[train]\ntask = 'acrobot'\n[fitness]\npoints = -1\n", "fitness.points");
+}
+
 }  // namespace
 }  // namespace testbed::run
