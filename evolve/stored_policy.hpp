@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/json_file.hpp"
@@ -25,6 +26,9 @@ class StoredPolicy {
   virtual std::unique_ptr<Policy> make_traced_policy() const = 0;
   // Lines for `testbed inspect` about its structure (each "  ..." and a newline).
   virtual std::string describe() const = 0;
+  // Its size by named counts (SBB: symbionts and instructions over every level; NEAT:
+  // nodes and links), as reports compare the complexity of champions (seed 001 Fig. 6).
+  virtual std::vector<std::pair<std::string, double>> sizes() const = 0;
   // Its structure as a Graphviz graph, or "" when it has none.
   virtual std::string dot() const = 0;
   // What it is, for messages ("a Sarsa value function").

@@ -35,6 +35,7 @@ add_executable(testbed_tests
   sims/core/atomic_file_test.cpp
   sims/core/config_test.cpp
   sims/core/dir_lock_test.cpp
+  sims/core/equivalence_test.cpp
   sims/core/json_file_test.cpp
   sims/core/rank_sum_test.cpp
   sims/core/rng_test.cpp

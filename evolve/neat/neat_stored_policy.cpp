@@ -61,6 +61,13 @@ class StoredNeat final : public StoredPolicy {
         genome_->links.size(), enabled, recurrent);
   }
 
+  // Every gene, enabled or not: the genome's size as NEAT counts it.
+  std::vector<std::pair<std::string, double>> sizes() const override {
+    const auto nodes = static_cast<double>(genome_->nodes.size());
+    const auto links = static_cast<double>(genome_->links.size());
+    return {{"nodes", nodes}, {"links", links}, {"nodes-links", nodes + links}};
+  }
+
   // Sensors on the left, outputs on the right; disabled links dashed, recurrent ones red.
   std::string dot() const override {
     std::string s = "digraph genome {\n  rankdir=LR;\n";

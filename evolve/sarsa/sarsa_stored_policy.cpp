@@ -40,9 +40,7 @@ class StoredSarsa final : public StoredPolicy {
   }
 
   std::string describe() const override {
-    long nonzero = 0;
-    for (const auto& w : model_->values.weights)
-      for (double x : w) nonzero += x != 0.0;
+    const long nonzero = nonzero_weights();
     char buf[256];
     std::snprintf(buf, sizeof buf,
                   "  linear Sarsa value function: %zu weight set%s of 2^%d, %ld nonzero; %d "
@@ -50,6 +48,15 @@ class StoredSarsa final : public StoredPolicy {
                   model_->values.weights.size(), model_->values.weights.size() == 1 ? "" : "s",
                   model_->params.memory_bits, nonzero, model_->params.tilings);
     return buf;
+  }
+  std::vector<std::pair<std::string, double>> sizes() const override {
+    return {{"nonzero-weights", static_cast<double>(nonzero_weights())}};
+  }
+  long nonzero_weights() const {
+    long nonzero = 0;
+    for (const auto& w : model_->values.weights)
+      for (double x : w) nonzero += x != 0.0;
+    return nonzero;
   }
   std::string dot() const override { return ""; }
 

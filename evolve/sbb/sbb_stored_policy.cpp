@@ -46,6 +46,18 @@ class StoredSbb final : public StoredPolicy {
     return s;
   }
 
+  std::vector<std::pair<std::string, double>> sizes() const override {
+    double symbionts = 0, instructions = 0;
+    for (const Population& p : model_->levels())
+      for (const auto& [id, symbiont] : p.symbionts) {
+        ++symbionts;
+        instructions += static_cast<double>(symbiont.program.code().size());
+      }
+    return {{"symbionts", symbionts},
+            {"instructions", instructions},
+            {"instructions-per-symbiont", symbionts > 0 ? instructions / symbionts : 0.0}};
+  }
+
   // Hosts are boxes, symbionts ellipses labelled with their action and program size; an
   // edge from a level-1 symbiont leads to the library host it names.
   std::string dot() const override {

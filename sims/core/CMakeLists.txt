@@ -5,6 +5,7 @@ add_library(testbed_core
   config.cpp
   json_file.cpp
   parallel.cpp
+  equivalence.cpp
   rank_sum.cpp
   rng.cpp
   ${TESTBED_VERSION_CPP})

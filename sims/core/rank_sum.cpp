@@ -54,20 +54,29 @@ bool exact_applies(const std::vector<double>& a, const std::vector<double>& b) {
   return std::adjacent_find(all.begin(), all.end()) == all.end();
 }
 
-// z with P(Z > z) = tail for a standard normal Z, 0 < tail < 1/2, by bisection on erfc.
+}  // namespace
+
+double normal_upper_tail(double z) { return 0.5 * std::erfc(z / std::sqrt(2.0)); }
+
 double normal_upper_quantile(double tail) {
-  double lo = 0.0, hi = 40.0;
+  if (!(tail > 0 && tail < 1)) throw std::invalid_argument("normal_upper_quantile: tail in (0, 1)");
+  double lo = -40.0, hi = 40.0;
   for (int i = 0; i < 200; ++i) {
     const double mid = 0.5 * (lo + hi);
-    (0.5 * std::erfc(mid / std::sqrt(2.0)) > tail ? lo : hi) = mid;
+    (normal_upper_tail(mid) > tail ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
 }
 
-}  // namespace
-
 RankSumResult wilcoxon_rank_sum(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.empty() || b.empty()) throw std::invalid_argument("wilcoxon_rank_sum: empty sample");
+  return wilcoxon_rank_sum(a, b, 0.0, Tail::two_sided);
+}
+
+RankSumResult wilcoxon_rank_sum(const std::vector<double>& a_in, const std::vector<double>& b,
+                                double mu, Tail tail) {
+  if (a_in.empty() || b.empty()) throw std::invalid_argument("wilcoxon_rank_sum: empty sample");
+  std::vector<double> a(a_in);
+  for (double& x : a) x -= mu;
   const std::size_t na = a.size(), nb = b.size(), n = na + nb;
   std::vector<std::pair<double, int>> all;
   for (double x : a) all.emplace_back(x, 0);
@@ -89,18 +98,32 @@ RankSumResult wilcoxon_rank_sum(const std::vector<double>& a, const std::vector<
   const double mean_u = dna * dnb / 2;
   if (exact_applies(a, b)) {
     r.exact = true;
-    // Two-sided: twice the smaller tail (the null distribution of U is symmetric).
-    const double lower = exact_lower_tail(static_cast<int>(na), static_cast<int>(nb),
-                                          std::min(r.u, dna * dnb - r.u));
-    r.p = std::min(1.0, 2 * lower);
+    const int ia = static_cast<int>(na), ib = static_cast<int>(nb);
+    // P(U >= u) = P(U <= na nb - u): the null distribution of U is symmetric.
+    const double lower = exact_lower_tail(ia, ib, r.u);
+    const double upper = exact_lower_tail(ia, ib, dna * dnb - r.u);
+    r.p = tail == Tail::greater ? upper
+          : tail == Tail::less  ? lower
+                                : std::min(1.0, 2 * std::min(lower, upper));
     return r;
   }
   const double dn = static_cast<double>(n);
   const double var = dna * dnb / 12 * ((dn + 1) - tie_term / (dn * (dn - 1)));
-  if (var <= 0) return r;  // every value equal: no evidence either way
-  const double d = std::abs(r.u - mean_u);
-  r.z = (r.u > mean_u ? 1 : -1) * std::max(0.0, d - 0.5) / std::sqrt(var);
-  r.p = std::min(1.0, std::erfc(std::abs(r.z) / std::sqrt(2.0)));
+  if (var <= 0) {  // every value equal: no evidence either way
+    r.p = tail == Tail::two_sided ? 1.0 : 0.5;
+    return r;
+  }
+  const double d = r.u - mean_u;
+  if (tail == Tail::two_sided) {
+    r.z = (d > 0 ? 1 : -1) * std::max(0.0, std::abs(d) - 0.5) / std::sqrt(var);
+    r.p = std::min(1.0, 2 * normal_upper_tail(std::abs(r.z)));
+  } else if (tail == Tail::greater) {
+    r.z = (d - 0.5) / std::sqrt(var);
+    r.p = normal_upper_tail(r.z);
+  } else {
+    r.z = (d + 0.5) / std::sqrt(var);
+    r.p = normal_upper_tail(-r.z);
+  }
   return r;
 }
 

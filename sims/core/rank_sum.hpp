@@ -24,6 +24,21 @@ struct RankSumResult {
 // Both samples must be non-empty.
 RankSumResult wilcoxon_rank_sum(const std::vector<double>& a, const std::vector<double>& b);
 
+// The alternative of a test of the shift of a over b: it differs from mu, lies above it,
+// or below it.
+enum class Tail { two_sided, greater, less };
+
+// The rank-sum test of a - mu against b under the alternative `tail`: what R's
+// wilcox.test(a, b, mu = mu, alternative = ..., exact = TRUE, correct = TRUE) computes
+// (exact without ties in the shifted pooled sample, else the normal approximation with
+// the tie correction and a continuity correction of 1/2 toward the mean).
+RankSumResult wilcoxon_rank_sum(const std::vector<double>& a, const std::vector<double>& b,
+                                double mu, Tail tail);
+
+// P(Z > z) for a standard normal Z, and its inverse for 0 < tail < 1 (bisection).
+double normal_upper_tail(double z);
+double normal_upper_quantile(double tail);
+
 // How far sample a lies above sample b: the median of the na * nb differences a_i - b_j
 // (Hodges-Lehmann), and the interval [D(C), D(na nb + 1 - C)] between order statistics of
 // those differences that covers the shift with at least `confidence` under the shift model.

@@ -14,6 +14,9 @@ add_library(testbed_cli
   render_command.cpp
   report_command.cpp
   report/acrobot_report.cpp
+  report/claim_measures.cpp
+  report/claim_spec.cpp
+  report/claim_tests.cpp
   report/claims.cpp
   report/doublepole_report.cpp
   report/experiment_results.cpp

@@ -1,6 +1,7 @@
 // The claims table of `testbed report --claims`: each kind of comparison on runs whose
 // values are set by hand, so every verdict below follows from the sign test's or the
-// rank-sum test's exact p-values, and bad claims files are refused by name.
+// rank-sum test's exact p-values (or TOST's, issue 31), and bad claims files are refused by
+// name.
 #include "app/report/claims.hpp"
 
 #include <gtest/gtest.h>
@@ -22,7 +23,7 @@ RunResult keepaway_run(const std::string& config, double p1, double final, doubl
   r.config = config;
   r.finished = true;
   r.trained_field = 20;
-  r.champions = {{1, 250, p1, 0.5}, {2, 250, final, 0.5}};
+  r.champions = {{1, 250, p1, 0.5}, {2, 125, final, 0.5}, {2, 250, final, 0.5}};
   r.other_fields[25] = final + 5;
   r.curve = {{1, 0, 0}, {2, 0, best_mid}, {3, 0, best_end}};
   return r;
@@ -50,6 +51,20 @@ std::string claim(const std::string& body) {
   return "[claims]\ntitle = \"T\"\n[[claim]]\ntext = \"the claim\"\na = \"div\"\n" + body;
 }
 
+// A finished acrobot run: its champions' times from hanging (`limit` when it failed) and
+// generalisation starts solved, level by level.
+RunResult acrobot_run(const std::string& config, std::vector<double> times, double limit,
+                      std::vector<double> solved) {
+  RunResult r;
+  r.name = r.config = config;
+  r.finished = true;
+  for (std::size_t i = 0; i < times.size(); ++i)
+    r.acrobot_reports.push_back({times[i], times[i] < limit, solved[i] / 100});
+  r.generalisation_solved = solved.back() / 100;
+  if (times.back() < limit) r.hanging_time_s = times.back();
+  return r;
+}
+
 // The verdict cell of the table's only row.
 std::string verdict_of(const ExperimentResults& e, const std::string& body) {
   const std::string section = claims_section(e, parse_claims(claim(body), "c.toml"));
@@ -62,24 +77,24 @@ std::string verdict_of(const ExperimentResults& e, const std::string& body) {
 TEST(Claims, TwoConfigurationsWhollyApartAreReproducedOrReversedByDirection) {
   const ExperimentResults e = keepaway_batch();
   EXPECT_EQ(verdict_of(e, "measure = \"final\"\nb = \"plain\"\nexpect = \"greater\"\n"),
-            "**reproduced** at scale 1 |");
+            "**reproduced** |");
   EXPECT_EQ(verdict_of(e, "measure = \"final\"\nb = \"plain\"\nexpect = \"less\"\n"),
-            "**reversed** at scale 1 |");
-  // "As good as": ahead is reproduced, behind reversed.
-  EXPECT_EQ(verdict_of(e, "measure = \"final\"\nb = \"plain\"\nexpect = \"at-most\"\n"),
-            "**reversed** at scale 1 |");
+            "**reversed** |");
+  EXPECT_EQ(verdict_of(e, "measure = \"final\"\nb = \"plain\"\nexpect = \"differs\"\n"),
+            "**reproduced** |");
   // Field 25 m: the same order, read from each run's other fields.
   EXPECT_EQ(verdict_of(e, "measure = \"field:25\"\nb = \"plain\"\nexpect = \"greater\"\n"),
-            "**reproduced** at scale 1 |");
+            "**reproduced** |");
   // The size beside the test: the 64 differences are 10 + (i - j), so the Hodges-Lehmann
   // shift is 10 and the exact 95 % interval of 8 and 8 runs (C = 14) runs from 7 to 13.
   const std::string section = claims_section(
       e,
       parse_claims(claim("measure = \"final\"\nb = \"plain\"\nexpect = \"greater\"\n"), "c.toml"));
-  EXPECT_NE(section.find("(medians; difference +10.00); shift +10.00, 95 % interval +7.00 to "
+  EXPECT_NE(section.find("23.50 vs 13.50 (medians); shift +10.00, 95 % interval +7.00 to "
                          "+13.00 (Hodges-Lehmann) |"),
             std::string::npos)
       << section;
+  EXPECT_NE(section.find("| 8 / 8 (scale 1) |"), std::string::npos) << section;
   // A size the seed states is read against that interval.
   const auto with_size = [&](const std::string& size) {
     return claims_section(e, parse_claims(claim("measure = \"final\"\nb = \"plain\"\nsize = " +
@@ -92,30 +107,82 @@ TEST(Claims, TwoConfigurationsWhollyApartAreReproducedOrReversedByDirection) {
   EXPECT_NE(with_size("13.5").find("the seed's +13.50 outside it |"), std::string::npos);
 }
 
-TEST(Claims, AYesNoMeasureIsCountedInRunsNotInMediansOrShifts) {
+// Issue 31: "as good as" needs equivalence shown, never a failed difference test. div and
+// plain lie 10 s apart, so no margin of 1 s makes them equivalent; a copy of div shifted
+// by 0.1 s is within it (8 against 8 runs, both one-sided tests exact).
+TEST(Claims, AsGoodAsIsEquivalenceWithinTheMarginNotTheAbsenceOfADifference) {
+  ExperimentResults e = keepaway_batch();
+  EXPECT_EQ(verdict_of(e, "measure = \"final\"\nb = \"plain\"\nexpect = \"at-most\"\n"),
+            "**differs** (a above) |");
+  EXPECT_EQ(verdict_of(e, "measure = \"final\"\nb = \"plain\"\nexpect = \"at-least\"\n"),
+            "**equivalent** (a difference inside the margin is significant too) |");
+  e.configs.push_back("twin");
+  for (int i = 0; i < 8; ++i) e.runs.push_back(keepaway_run("twin", 10, 20.1 + i));
+  // Finals 20..27 against 20.1..27.1: a shift of -0.1, but with 8 runs a side spread over
+  // 7 s the one-sided tests at -1 and +1 give p 0.36 and 0.14 (R's wilcox.test agrees).
+  EXPECT_EQ(verdict_of(e, "measure = \"final\"\nb = \"twin\"\nexpect = \"equivalent\"\n"),
+            "not shown equivalent |");
+  // Twenty a side spread over 3.8 s show it: p 0.015 and 0.0047 (R's wilcox.test agrees).
+  ExperimentResults wide;
+  wide.name = "batch";
+  wide.task = "keepaway";
+  wide.configs = {"div", "twin"};
+  for (int i = 0; i < 20; ++i) {
+    wide.runs.push_back(keepaway_run("div", 10, 20 + 0.2 * i));
+    wide.runs.push_back(keepaway_run("twin", 10, 20.1 + 0.2 * i));
+  }
+  EXPECT_EQ(verdict_of(wide, "measure = \"final\"\nb = \"twin\"\nexpect = \"equivalent\"\n"),
+            "**equivalent** |");
+  const std::string section = claims_section(
+      wide, parse_claims(claim("measure = \"final\"\nb = \"twin\"\nexpect = \"equivalent\"\n"),
+                         "c.toml"));
+  EXPECT_NE(section.find("shift, TOST within ±1.00 s (rank-sum)"), std::string::npos) << section;
+}
+
+TEST(Claims, TimeToGoalCountsEveryRunAFailureAtTheEpisodeLimit) {
+  // "fast" reaches the goal in 10..13 s in 4 runs; "slow" in 8 s in one run and never in
+  // three (50 s). Dropping the failures would make slow the faster.
+  ExperimentResults e;
+  e.name = "batch";
+  e.task = "acrobot";
+  e.configs = {"fast", "slow"};
+  for (int i = 0; i < 4; ++i) {
+    e.runs.push_back(acrobot_run("fast", {10.0 + i}, 50, {80}));
+    e.runs.push_back(acrobot_run("slow", {i == 0 ? 8.0 : 50.0}, 50, {60}));
+  }
+  const std::string section = claims_section(
+      e, parse_claims("[[claim]]\ntext = \"the claim\"\na = \"fast\"\nb = \"slow\"\n"
+                      "measure = \"hanging-time\"\nexpect = \"less\"\n",
+                      "c.toml"));
+  EXPECT_NE(section.find("11.50 vs 50.00 (medians); fast 0 of 4 failed; slow 3 of 4 failed"),
+            std::string::npos)
+      << section;
+}
+
+TEST(Claims, AYesNoMeasureIsCountedInRunsAndTestedForEquivalenceAsProportions) {
   // "div" reaches the goal from hanging in 3 of 4 runs, "plain" in 1 of 4.
   ExperimentResults e;
   e.name = "batch";
   e.task = "acrobot";
   e.scale = 1;
   e.configs = {"div", "plain"};
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < 4; ++i)
     for (const char* config : {"div", "plain"}) {
-      RunResult r;
-      r.name = r.config = config;
-      r.finished = true;
-      r.generalisation_solved = 0.5;
-      if (i < (std::string(config) == "div" ? 3 : 1)) r.hanging_time_s = 20;
-      e.runs.push_back(r);
+      const bool reached = i < (std::string(config) == "div" ? 3 : 1);
+      e.runs.push_back(acrobot_run(config, {reached ? 20.0 : 50.0}, 50, {50}));
     }
-  }
   const auto row = [&](const std::string& body) {
     const std::string section = claims_section(e, parse_claims(claim(body), "c.toml"));
     return section.substr(section.find("| the claim |"));
   };
-  const std::string two = row("measure = \"reaches-goal\"\nb = \"plain\"\nexpect = \"at-least\"\n");
+  const std::string two = row("measure = \"reaches-goal\"\nb = \"plain\"\nexpect = \"greater\"\n");
   EXPECT_NE(two.find("| 3 of 4 runs vs 1 of 4 runs |"), std::string::npos) << two;
   EXPECT_EQ(two.find("shift"), std::string::npos) << two;
+  const std::string at_least =
+      row("measure = \"reaches-goal\"\nb = \"plain\"\nexpect = \"at-least\"\n");
+  EXPECT_NE(at_least.find("difference +0.50, 95 % interval"), std::string::npos) << at_least;
+  EXPECT_NE(at_least.find("one-sided against -0.15 of the runs (Newcombe)"), std::string::npos)
+      << at_least;
   const std::string one = row("measure = \"reaches-goal\"\nvalue = 0.5\nexpect = \"greater\"\n");
   EXPECT_NE(one.find("| 3 of 4 runs vs 0.50 |"), std::string::npos) << one;
   // A measured quantity keeps its medians and shift.
@@ -128,16 +195,95 @@ TEST(Claims, AgainstANumberOrABaselineTheSignTestDecides) {
   const ExperimentResults e = keepaway_batch();
   // Finals 20..27 against 19.5: 8 of 8 above, p = 2 / 256 = 0.0078.
   EXPECT_EQ(verdict_of(e, "measure = \"final\"\nvalue = 19.5\nexpect = \"greater\"\n"),
-            "**reproduced** at scale 1 |");
+            "**reproduced** |");
+  // Several thresholds: tested against the hardest (21.5: 6 above, 2 below, p 0.29).
+  EXPECT_EQ(verdict_of(e, "measure = \"final\"\nvalue = [12, 19.5, 21.5]\nexpect = \"greater\"\n"),
+            "not reproduced |");
   // Against Hand-coded's 21.5: 6 above, 2 below, p = 0.29.
   EXPECT_EQ(verdict_of(e, "measure = \"final\"\nbaseline = \"hand-coded\"\nexpect = \"greater\"\n"),
-            "**not reproduced** at scale 1 (no difference shown) |");
-  EXPECT_EQ(
-      verdict_of(e, "measure = \"final\"\nbaseline = \"hand-coded\"\nexpect = \"at-least\"\n"),
-      "**reproduced** at scale 1 (no difference shown) |");
+            "not reproduced |");
   // Phase 1 ends at 10..24 s: 4 above 16.5 and 4 below.
   EXPECT_EQ(verdict_of(e, "measure = \"phase-end:1\"\nvalue = 16.5\nexpect = \"greater\"\n"),
-            "**not reproduced** at scale 1 (no difference shown) |");
+            "not reproduced |");
+  // Run by run against its own other measure: the 25 m field is 5 s above the final.
+  EXPECT_EQ(verdict_of(e, "measure = \"field:25\"\nagainst = \"final\"\nexpect = \"greater\"\n"),
+            "**reproduced** |");
+}
+
+// A claim of several parts holds only if each does: its p is the largest part's, and
+// parts that lean different ways reproduce nothing.
+TEST(Claims, PartsAreAnIntersectionUnionTest) {
+  const ExperimentResults e = keepaway_batch();
+  const std::string both =
+      claim("expect = \"greater\"\n[[claim.part]]\nmeasure = \"final\"\nb = \"plain\"\n"
+            "[[claim.part]]\nmeasure = \"final\"\nvalue = 21.5\n");
+  const std::string section = claims_section(e, parse_claims(both, "c.toml"));
+  // Parts: rank-sum p 1.6e-4 and sign test p 0.29; the row's p is 0.29.
+  EXPECT_NE(section.find("| 0.289 | 0.289 |"), std::string::npos) << section;
+  EXPECT_NE(section.find("div vs plain: rank-sum"), std::string::npos) << section;
+  const std::string mixed =
+      claim("expect = \"greater\"\n[[claim.part]]\nmeasure = \"final\"\nb = \"plain\"\n"
+            "[[claim.part]]\nmeasure = \"final\"\nvalue = 30\n");
+  EXPECT_NE(claims_section(e, parse_claims(mixed, "c.toml"))
+                .find("not reproduced (its parts lean different ways) |"),
+            std::string::npos);
+}
+
+TEST(Claims, EstimatesReadTheSeedsFigureAgainstOurIntervalAndStayOutOfHolm) {
+  const ExperimentResults e = keepaway_batch();
+  // div's finals 20..27: with 8 runs the 95 % median interval is [x(1), x(8)] = [20, 27]
+  // (P(B <= 0) = 0.004; P(B <= 1) = 0.035 > 0.025).
+  EXPECT_EQ(verdict_of(e, "measure = \"final\"\nexpect = \"estimate\"\nsize = 26\n"),
+            "the seed's figure inside our interval |");
+  EXPECT_EQ(verdict_of(e, "measure = \"final\"\nexpect = \"estimate\"\nsize = 28\n"),
+            "the seed's figure outside our interval |");
+  EXPECT_EQ(verdict_of(e, "measure = \"final\"\nexpect = \"estimate\"\npublished = "
+                          "[{ name = \"X\", low = 27.5, high = 30 }]\n"),
+            "overlaps none |");
+  const std::string text =
+      claim("measure = \"final\"\nexpect = \"estimate\"\nsize = 26\n") +
+      "[[claim]]\ntext = \"second\"\na = \"div\"\nmeasure = \"final\"\nvalue = 19.5\n"
+      "expect = \"greater\"\n[[claim]]\ntext = \"third\"\na = \"div\"\nmeasure = \"final\"\n"
+      "expect = \"describe\"\n";
+  const std::string section = claims_section(e, parse_claims(text, "c.toml"));
+  EXPECT_NE(section.find("Holm's correction over the 1 rows with a test"), std::string::npos)
+      << section;
+  EXPECT_NE(section.find("| 0.008 | 0.008 | 8 (scale 1) | – | **reproduced** |"),
+            std::string::npos)
+      << section;
+  EXPECT_NE(section.find("| description (no test) |"), std::string::npos) << section;
+}
+
+TEST(Claims, AMeasureStillMovingIsSaidBesideAVerdictThatStands) {
+  ExperimentResults e = keepaway_batch();
+  // div's champion tested at phase 2 gen 125 scored 1 s less than its final in every run.
+  for (RunResult& r : e.runs)
+    if (r.config == "div") r.champions[1].mean -= 1;
+  const std::string section = claims_section(
+      e, parse_claims(claim("measure = \"final\"\nb = \"plain\"\nexpect = \"greater\"\n"),
+                      "c.toml"));
+  EXPECT_NE(section.find("| div: final up in 8 runs, down in 0 since the reporting point before "
+                         "(sign test p 0.008) | **reproduced** |"),
+            std::string::npos)
+      << section;
+}
+
+TEST(Claims, TheJsonTableHoldsWhatTheMarkdownShows) {
+  const ExperimentResults e = keepaway_batch();
+  const ClaimSet s = parse_claims(
+      claim("id = \"1\"\nmeasure = \"final\"\nb = \"plain\"\nexpect = \"greater\"\nsize = 3\n"),
+      "c.toml");
+  const Json j = claims_json(test_claims(e, s));
+  EXPECT_EQ(j["format"], "testbed-claims");
+  EXPECT_EQ(j["holm_family"], 1);
+  const Json& row = j["rows"].at(0);
+  EXPECT_EQ(row["id"], "1");
+  EXPECT_EQ(row["outcome"], "reproduced");
+  EXPECT_NEAR(row["p"].get<double>(), 2.0 / 12870, 1e-12);  // 2 / C(16, 8)
+  EXPECT_EQ(row["parts"][0]["shift"], 10.0);
+  EXPECT_EQ(row["parts"][0]["shift_interval"], (Json{7.0, 13.0}));
+  EXPECT_EQ(row["parts"][0]["inside"], false);
+  EXPECT_EQ(row["parts"][0]["runs"], (Json{8, 8}));
 }
 
 TEST(Claims, ASpreadIsComparedRunByRunAgainstTheSameRunsOtherMeasure) {
@@ -146,32 +292,12 @@ TEST(Claims, ASpreadIsComparedRunByRunAgainstTheSameRunsOtherMeasure) {
   // 2.5, 1.5, 0.5, 0.5, 1.5, 2.5, 3.5. Closer in all 8 runs: p = 0.0078.
   EXPECT_EQ(
       verdict_of(e, "measure = \"final\"\nagainst = \"phase-end:1\"\nexpect = \"narrower\"\n"),
-      "**reproduced** at scale 1 |");
+      "**reproduced** |");
   const std::string section = claims_section(
       e, parse_claims(claim("measure = \"final\"\nagainst = \"phase-end:1\"\nexpect = "
                             "\"narrower\"\n"),
                       "c.toml"));
   EXPECT_NE(section.find("8 closer, 0 farther (n 8)"), std::string::npos) << section;
-}
-
-TEST(Claims, AtAReducedScaleAConfigurationStillChangingMakesTheClaimUntestable) {
-  // div's best score rises from 1 to 2 over its second half in all 8 runs (p 0.0078).
-  const ExperimentResults e = keepaway_batch(0.1);
-  const std::string v = verdict_of(e, "measure = \"final\"\nb = \"plain\"\nexpect = \"greater\"\n");
-  EXPECT_EQ(v.rfind("not testable at scale 0.1: div still changing", 0), 0u) << v;
-  // plain's curve is flat, so its claim against a number is tested.
-  ExperimentResults flat = keepaway_batch(0.1);
-  for (RunResult& r : flat.runs) r.curve.back().best = r.curve[1].best;
-  EXPECT_EQ(verdict_of(flat, "measure = \"final\"\nvalue = 19.5\nexpect = \"greater\"\n"),
-            "**reproduced** at scale 0.1 |");
-  // A score still falling (Sarsa's decisions to the goal) counts as well.
-  ExperimentResults falling = keepaway_batch(0.1);
-  for (RunResult& r : falling.runs) r.curve.back().best = r.curve[1].best - 1;
-  EXPECT_EQ(verdict_of(falling, "measure = \"final\"\nvalue = 19.5\nexpect = \"greater\"\n")
-                .rfind("not testable at scale 0.1: div still changing (best score at the end "
-                       "above halfway's in 0 runs, below in 8",
-                       0),
-            0u);
 }
 
 TEST(Claims, HolmAdjustsOverTheRows) {
@@ -180,7 +306,7 @@ TEST(Claims, HolmAdjustsOverTheRows) {
                            "[[claim]]\ntext = \"second\"\na = \"div\"\nmeasure = \"final\"\n"
                            "value = 19.5\nexpect = \"greater\"\n";
   const std::string section = claims_section(keepaway_batch(), parse_claims(text, "c.toml"));
-  EXPECT_NE(section.find("| 0.008 | 0.016 | **reproduced** at scale 1 |"), std::string::npos)
+  EXPECT_NE(section.find("| 0.008 | 0.016 | 8 (scale 1) | – | **reproduced** |"), std::string::npos)
       << section;
 }
 
@@ -205,18 +331,31 @@ TEST(Claims, BadClaimsAreRefusedNamingFileKeyAndAllowedValues) {
        "claim[1].measure: 'field:-3' is not a measure"},
       {claim("measure = \"generalisation\"\nb = \"plain\"\nexpect = \"greater\"\n"),
        "'generalisation' is not a measure of keepaway experiments (allowed: final, "
-       "phase-end:N, field:F)"},
+       "phase-end:N, field:F, phase-hours:N)"},
       {claim("measure = \"final\"\nb = \"plain\"\nvalue = 3\nexpect = \"greater\"\n"),
        "claim[1].b: give exactly one of b, value, baseline or against"},
       {claim("measure = \"final\"\nvalue = 3\nsize = 1\nexpect = \"greater\"\n"),
-       "c.toml: claim[1].size: goes with 'b' only"},
+       "c.toml: claim[1].size: goes with 'estimate', or with greater / less against 'b'"},
       {claim("measure = \"final\"\nb = \"plain\"\nsize = \"3 s\"\nexpect = \"greater\"\n"),
        "c.toml: claim[1].size: must be a finite number"},
       {claim("measure = \"reaches-goal\"\nb = \"plain\"\nsize = 1\nexpect = \"greater\"\n"),
        "c.toml: claim[1].size: does not go with a yes/no measure (reaches-goal)"},
       {claim("measure = \"final\"\nb = \"plain\"\nexpect = \"bigger\"\n"),
-       "claim[1].expect: 'bigger' is not allowed (allowed: greater, less, at-least, at-most, "
-       "narrower)"},
+       "claim[1].expect: 'bigger' is not allowed (allowed: greater, less, differs, narrower, "
+       "equivalent, at-least, at-most, estimate, describe)"},
+      {claim("measure = \"final\"\nvalue = 3\nexpect = \"at-least\"\n"),
+       "claim[1].expect: 'at-least' compares two configurations: give 'b'"},
+      {claim("measure = \"phase-hours:1\"\nb = \"plain\"\nexpect = \"equivalent\"\n"),
+       "claim[1].measure: 'phase-hours:1' has no margin of equivalence (measures with one: "
+       "final, phase-end:N, field:F, hanging-time, generalisation, reaches-goal)"},
+      {claim("measure = \"final\"\nexpect = \"estimate\"\n"),
+       "claim[1].size: an estimate needs the seed's 'size' or 'published'"},
+      {claim("measure = \"final\"\nb = \"plain\"\n"), "claim[1].expect: missing"},
+      {claim("expect = \"greater\"\n[[claim.part]]\nmeasure = \"final\"\nb = \"plain\"\n"
+             "[[claim.part]]\nmeasure = \"final\"\nb = \"plain\"\nexpect = \"equivalent\"\n"),
+       "claim[1].part[2].expect: a claim's parts must be of one kind (the claim's: greater)"},
+      {claim("expect = \"greater\"\n[[claim.part]]\nb = \"plain\"\n"),
+       "claim[1].part[1].measure: missing"},
       {claim("measure = \"final\"\nb = \"plain\"\nexpect = \"narrower\"\n"),
        "'narrower' goes with 'against'"},
       {claim("measure = \"final\"\nb = \"plain\"\nexpect = \"greater\"\ncolour = 1\n"),
@@ -247,7 +386,7 @@ TEST(Claims, TooFewRunsOrNoBaselinesYetAreSaidNotTestedAndLeftOutOfHolm) {
   const std::string section = claims_section(running, parse_claims(text, "c.toml"));
   EXPECT_NE(section.find("not tested: the batch has no baselines yet |"), std::string::npos)
       << section;
-  EXPECT_NE(section.find("| 0.008 | 0.008 | **reproduced** at scale 1 |"), std::string::npos)
+  EXPECT_NE(section.find("| 0.008 | 0.008 | 8 (scale 1) | – | **reproduced** |"), std::string::npos)
       << section;
 }
 
@@ -276,7 +415,7 @@ TEST(Claims, ShippedClaimsFilesFitTheirSpecs) {
     for (const Claim& c : claims.claims)
       EXPECT_NE(section.find("| " + c.text + " |"), std::string::npos) << name << ": " << c.text;
   }
-  EXPECT_GE(files, 3);  // seed 000, seed 001 and its lc sensitivity
+  EXPECT_GE(files, 4);  // seed 000, seed 001 on RK4 and on ODE, and its lc sensitivity
 }
 
 }  // namespace

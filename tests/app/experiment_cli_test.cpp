@@ -205,11 +205,19 @@ TEST_F(ExperimentCli, AClaimsFileAddsItsTableAndABadOneWritesNothing) {
   const Result r = run("report ex --claims claims.toml");
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string md = file("ex/report.md");
-  for (const char* part : {"## Tiny claims", "| sharing helps | shared vs plain | final |",
-                           "| beats random | plain vs random | field:15 |", "rank-sum: W ",
-                           "sign test: ", "at scale 1", "## Statistical tests"})
+  for (const char* part : {"## Tiny claims", "| – | sharing helps | – |", "| – | beats random | – |",
+                           "rank-sum: W ", "sign test: ", "(scale 1)", "## Statistical tests"})
     EXPECT_NE(md.find(part), std::string::npos) << part << "\n" << md;
   EXPECT_LT(md.find("## Tiny claims"), md.find("## Statistical tests"));
+  // The same table for machines: written beside the report, and printed with --json.
+  const Result j = run("report ex --claims claims.toml --json");
+  ASSERT_EQ(j.code, 0) << j.err;
+  const Json printed = Json::parse(j.out);
+  EXPECT_EQ(printed, read_json_file(dir_ / "ex/claims.json"));
+  ASSERT_EQ(printed["rows"].size(), 2u);
+  EXPECT_EQ(printed["rows"][0]["text"], "sharing helps");
+  EXPECT_EQ(printed["rows"][1]["parts"][0]["compared"], "plain vs random");
+  expect_bad_input({{"report ex --json", "--json goes with --claims FILE"}});
 }
 
 TEST_F(ExperimentCli, AnAcrobotReportHasTheDistributionsAndTheComparisonsWithinACase) {

@@ -1,52 +1,51 @@
 #pragma once
-// A seed's claims tested on an experiment's runs (`testbed report DIR --claims FILE`):
-// one table row per claim with its test, p-value (Holm over the table) and verdict:
-// reproduced, not reproduced, reversed, or not testable at the batch's scale. The claims
-// live in their own TOML file (assets/experiments/*.claims.toml), so a batch already
-// running keeps its spec, and one batch can be read against several sets of claims.
-#include <filesystem>
-#include <optional>
+// A seed's claims tested on an experiment's runs (`testbed report DIR --claims FILE`), one
+// table row per claim (claim_spec.hpp), each part tested as claim_tests.hpp says. Verdicts:
+// - a difference: reproduced (significant in the claimed direction), reversed
+//   (significant against it), or not reproduced (neither);
+// - an equivalence: equivalent (inside the measure's margin, even when a two-sided test
+//   also finds a difference, which the row then says), differs (a two-sided test is
+//   significant), or not shown equivalent;
+// - an estimate: the seed's figure inside or outside our interval; a description: none.
+// Holm's correction runs over the rows with a test; estimates and descriptions stay out.
+// A row whose measure still moved between the last two reporting points says so in a
+// column, and its verdict stands. The same table is written as JSON for machines.
 #include <string>
 #include <vector>
 
+#include "app/report/claim_spec.hpp"
+#include "app/report/claim_tests.hpp"
 #include "app/report/experiment_results.hpp"
+#include "core/json_file.hpp"
 
 namespace testbed::cli {
 
-enum class Expect { greater, less, at_least, at_most, narrower };
-
-struct Claim {
-  std::string text;     // the claim in words
-  std::string seed;     // the seed's own figure, shown beside ours ("" when none)
-  std::string measure;  // see claim_measures(): final, phase-end:N, field:F, generalisation, ...
-  std::string a;        // the configuration the claim is about
-  // What `a` is compared with: exactly one of these is set.
-  std::string b;                // another configuration (rank-sum test)
-  std::optional<double> value;  // a number, e.g. a published figure (sign test)
-  std::string baseline;         // a keepaway baseline's mean on the measure's field (sign test)
-  std::string against;          // a's own spread at this other measure (paired sign test)
-  Expect expect = Expect::greater;
-  // With b only: the size of a - b the seed states ("about 3 s longer": 3), checked
-  // against the interval of the Hodges-Lehmann shift.
-  std::optional<double> size;
+struct ClaimRow {
+  const Claim* claim = nullptr;
+  std::vector<PartResult> parts;
+  bool tested = false;      // a difference or equivalence row with every part tested
+  double p = 1, holm_p = 1;  // the row's test (intersection-union over its parts) and Holm's
+  double p_differs = 1, holm_differs = 1;  // equivalence rows: the two-sided difference
+  std::string lean;         // "+" every part's effect above, "-" every part's below, "mixed"
+  std::string verdict;      // as the table shows it
+  std::string outcome;      // reproduced, reversed, not reproduced, equivalent, differs,
+                            // not shown equivalent, inside, outside, description, not tested
 };
 
-struct ClaimSet {
-  std::string source;  // the file, for messages
-  std::string title;
-  double alpha = 0.05;  // family-wise, over the table (Holm)
-  std::vector<Claim> claims;
+struct ClaimsTable {
+  const ClaimSet* claims = nullptr;
+  double scale = 1;
+  std::size_t family = 0;  // rows in Holm's family
+  std::vector<ClaimRow> rows;
 };
 
-// The measure names a task's claims may use, e.g. {"final", "phase-end:N", "field:F"}.
-std::vector<std::string> claim_measures(const std::string& task);
+// A claim naming a configuration, measure or baseline the experiment lacks is an error
+// naming the claims file.
+ClaimsTable test_claims(const ExperimentResults& e, const ClaimSet& claims);
+std::string claims_markdown(const ClaimsTable& t);
+Json claims_json(const ClaimsTable& t);
 
-// Errors name the file, the claim's index and key, and the allowed values.
-ClaimSet parse_claims(const std::string& text, const std::string& source);
-ClaimSet read_claims(const std::filesystem::path& file);
-
-// The report's section; a claim naming a configuration or measure the experiment lacks is
-// an error naming the claims file.
+// The report's section: test_claims, then claims_markdown.
 std::string claims_section(const ExperimentResults& e, const ClaimSet& claims);
 
 }  // namespace testbed::cli

@@ -6,6 +6,7 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
+#include "evolve/policy_file.hpp"
 
 namespace testbed::cli {
 
@@ -41,6 +42,7 @@ void read_summary(const Json& s, const fs::path& file, RunResult& run) {
   run.finished = json_field(s, "status", src) == "finished";
   run.sim_hours = json_number_field(s, "sim_hours", src, "", 0, 1e300);
   run.wall_s = json_number_field(s, "wall_s", src, "", 0, 1e300);
+  if (s.contains("provenance")) run.commit = s["provenance"].value("git_commit", "");
   for (const Json& r : json_field(s, "reports", src)) {
     if (r.contains("test")) {
       ChampionTest t;
@@ -57,6 +59,12 @@ void read_summary(const Json& s, const fs::path& file, RunResult& run) {
       if (r.contains("evaluations_to_solve"))
         run.evaluations_to_solve = r.at("evaluations_to_solve").get<double>();
       run.generalisation_starts = r.at("generalisation_solved").get<int>();
+    }
+    if (r.contains("hanging_decisions")) {
+      const double interval = r.value("decision_interval_s", 0.0);
+      run.acrobot_reports.push_back(
+          {static_cast<double>(r.at("hanging_decisions").get<long>()) * interval,
+           r.at("hanging_solved").get<bool>(), r.at("generalisation_solved").get<double>()});
     }
     if (r.contains("final") && r.contains("hanging_decisions")) {
       if (r.at("hanging_solved").get<bool>())
@@ -129,6 +137,10 @@ ExperimentResults load_experiment(const fs::path& dir) {
           run.trained_field = t->report.trained_field(reader);
         if (fs::exists(run_dir / "generations.jsonl"))
           read_curve(run_dir / "generations.jsonl", run);
+        if (run.finished && fs::exists(run_dir / "champion.json"))
+          for (const auto& [name, value] :
+               read_policy_file(run_dir / "champion.json").policy->sizes())
+            run.sizes[name] = value;
       } catch (const Json::exception& ex) {
         throw FileError(run_dir.string() + ": malformed run files: " + ex.what());
       }

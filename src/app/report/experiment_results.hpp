@@ -20,6 +20,14 @@ struct ChampionTest {
   double mean = 0, stderr_ = 0;  // keepaway test games, seconds
 };
 
+// An acrobot champion's report: its time from hanging (the episode's length, so the
+// episode limit when it never reached the goal) and the generalisation starts it solves.
+struct AcrobotReport {
+  double hanging_s = 0;
+  bool hanging_solved = false;
+  double generalisation_solved = 0;  // share of the 100 starts
+};
+
 struct RunResult {
   std::string name, config;
   unsigned long long seed = 0;
@@ -31,9 +39,12 @@ struct RunResult {
   std::map<double, double> other_fields;       // keepaway final champion: field (m) -> mean s
   std::optional<double> hanging_time_s;        // acrobot: reached from hanging (else empty)
   double generalisation_solved = 0;            // acrobot: share of the 100 starts
+  std::vector<AcrobotReport> acrobot_reports;  // acrobot: each level's champion, in order
   std::optional<double> evaluations_to_solve;  // double pole: when solved (else empty)
   int generalisation_starts = 0;               // double pole: of the 625 the champion balances
   double sim_hours = 0, wall_s = 0;
+  std::string commit;                         // the build that wrote its summary
+  std::map<std::string, double> sizes;        // the final champion's (StoredPolicy::sizes)
 };
 
 struct BaselineResult {

@@ -1,5 +1,5 @@
 // testbed report on keepaway experiments: champion tests at each reporting point (seed 000
-// Table 2 layout), final champions on other fields, the baselines, and their plots.
+// Fig. 1 layout), final champions on other fields, the baselines, and their plots.
 #include <set>
 
 #include "app/report/report_task.hpp"
@@ -15,7 +15,7 @@ std::string keepaway_tables(const ExperimentResults& e, Measures& measures) {
   for (const RunResult& r : e.runs)
     for (const ChampionTest& t : r.champions) points.insert({t.phase, t.generation});
   std::string s =
-      "## Champion tests (seed 000 Table 2 layout)\n\n"
+      "## Champion tests (seed 000 Fig. 1 layout)\n\n"
       "Each cell: median [quartiles]; mean ± standard error over runs of the champion's mean "
       "episode duration in seconds over its test games.\n\n| reporting point |";
   for (const std::string& c : e.configs) s += " " + c + " |";
@@ -65,20 +65,25 @@ std::string keepaway_tables(const ExperimentResults& e, Measures& measures) {
     s += "\n";
   }
   s += "### Published figures (3v2, 20 × 20 m)\n\n"
-       "Seed 000's own Table 2 values are not in the specs this project was given "
-       "(specs/keepaway.md, specs/sbb.md), so they are not quoted here. For scale, the "
-       "figures the keepaway spec does record (section 7; [U] = unverified secondary "
-       "source):\n\n"
-       "| policy / learner | published mean episode duration | source |\n|---|---|---|\n"
-       "| Always Hold (rcssserver v19) | 2.91 ± 0.05 s | specs/keepaway.md §7, measured |\n"
-       "| Random (rcssserver v19) | 5.08 ± 0.08 s | specs/keepaway.md §7, measured |\n"
-       "| Hand-coded (rcssserver v19) | 11.3 ± 0.35 s | specs/keepaway.md §7, measured |\n"
-       "| Sarsa(λ), linear tile coding | ≈ 12–14 s after 15–30 simulated h | AB05 [U] |\n"
-       "| NEAT | 14.1 s | TWS06 via VS10 [U] |\n"
-       "| EANT | 14.9 s | Metzen et al. 2008 via VS10 [U] |\n"
-       "| HyperNEAT, bird's-eye view | 15.4 s | VS10 [U] |\n\n"
-       "This simulator's own baselines are in the table above (README \"Keepaway "
-       "calibration\" compares them with the rcssserver figures).\n\n";
+       "Seed 000's Table 2 (each learner's champion, averaged over 1000 test games; the "
+       "simulated hours its training took), beside the rcssserver v19 baselines of "
+       "specs/keepaway.md §7. Table 2's learners ran on older soccer servers than this "
+       "simulator models, so their absolute seconds compare across simulators:\n\n"
+       "| policy / learner | published mean episode duration | simulated hours | source |\n"
+       "|---|---|---|---|\n"
+       "| HyperNEAT, bird's-eye view | 15.4 s | unknown | seed 000 Table 2 |\n"
+       "| EANT | 14.9 s | ≈ 200 h | seed 000 Table 2 |\n"
+       "| NEAT | 14.1 s | ≈ 800 h | seed 000 Table 2 |\n"
+       "| Sarsa with RBF | 12.5 s | ≈ 50 h | seed 000 Table 2 |\n"
+       "| Hand-coded (rcssserver v19) | 11.3 ± 0.35 s | – | specs/keepaway.md §7, measured |\n"
+       "| Random (rcssserver v19) | 5.08 ± 0.08 s | – | specs/keepaway.md §7, measured |\n"
+       "| Always Hold (rcssserver v19) | 2.91 ± 0.05 s | – | specs/keepaway.md §7, measured |\n\n";
+  if (!e.baselines.empty())
+    s += "This simulator's own baselines are in the table above (docs/keepaway.md's "
+         "calibration compares them with the rcssserver figures).\n\n";
+  else
+    s += "This simulator's own baselines are written when the batch's last run has "
+         "finished (baselines.json); this batch has none yet.\n\n";
   return s;
 }
 
