@@ -80,9 +80,18 @@ TEST(AcrobotStarts, SameStreamSamePopulation) {
 
 TEST(AcrobotStarts, BadSizesThrow) {
   Rng rng(0);
-  EXPECT_THROW(PointPopulation(0, rng), std::invalid_argument);
+  EXPECT_THROW(PointPopulation(-1, rng), std::invalid_argument);
   PointPopulation p(5, rng);
   EXPECT_THROW(p.replace(6, rng), std::invalid_argument);
+}
+
+// Seed 001's ablation trains on hanging alone: an empty population, nothing to replace.
+TEST(AcrobotStarts, AnEmptyPopulationIsAllowedAndReplacesNothing) {
+  Rng rng(0);
+  PointPopulation p(0, rng);
+  EXPECT_TRUE(p.points().empty());
+  EXPECT_TRUE(p.replace(0, rng).empty());
+  EXPECT_THROW(p.replace(1, rng), std::invalid_argument);
 }
 
 }  // namespace
