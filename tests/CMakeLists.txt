@@ -111,6 +111,13 @@ add_test(NAME scripts.batch_archive
                  --work ${CMAKE_CURRENT_BINARY_DIR}/scripts/batch_archive)
 set_tests_properties(scripts.batch_archive PROPERTIES TIMEOUT 300 ENVIRONMENT "${test_environment}")
 
+# scripts/compare-runs (issue 31): what counts as a reproduced run.
+add_test(NAME scripts.compare_runs
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_runs_test.py
+                 --testbed $<TARGET_FILE:testbed> --source ${PROJECT_SOURCE_DIR}
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/scripts/compare_runs)
+set_tests_properties(scripts.compare_runs PROPERTIES TIMEOUT 120 ENVIRONMENT "${test_environment}")
+
 # The Python module (issue 18): pytest on tests/python with the built package and the
 # shared Gymnasium 1.3.0 on PYTHONPATH (the checker tests skip, saying why, without it).
 if(TESTBED_PYTHON)

@@ -53,7 +53,25 @@ UserError taken(const fs::path& dir) {
 }  // namespace
 
 void RunDirectory::check_absent(const fs::path& dir) {
-  if (fs::exists(dir)) throw taken(dir);
+  check_name(dir);
+  std::error_code ec;
+  const bool there = fs::exists(dir, ec);
+  if (ec)
+    throw UserError("--out " + dir.string() + ": not a usable run directory (" + ec.message() +
+                    "); choose another --out");
+  if (there) throw taken(dir);
+}
+
+void RunDirectory::check_name(const fs::path& dir) {
+  // The directory is built under its name plus ".tmp-PID" (create()), which must fit the
+  // file system's NAME_MAX of 255 bytes too.
+  constexpr std::size_t kLongest = 255 - std::char_traits<char>::length(".tmp-4294967295");
+  const std::string name = dir.filename().string();
+  if (name.size() > kLongest)
+    throw UserError("--out: the name '" + name.substr(0, 40) + "...' is " +
+                    std::to_string(name.size()) + " bytes; at most " + std::to_string(kLongest) +
+                    " (the file system's 255, less the room for the temporary name a run "
+                    "directory is built under)");
 }
 
 RunDirectory RunDirectory::create(const fs::path& out, const std::string& config_toml) {

@@ -16,8 +16,11 @@ class RunDirectory {
  public:
   // The directory `out` names: "runs/x/" is runs/x.
   static std::filesystem::path normalised(const std::filesystem::path& out);
-  // UserError, naming how to continue it, when `dir` exists already.
+  // UserError, naming how to continue it, when `dir` exists already; naming --out when
+  // its name cannot be a directory here (check_name, or the file system refuses it).
   static void check_absent(const std::filesystem::path& dir);
+  // UserError naming --out when the last component is too long for a run directory.
+  static void check_name(const std::filesystem::path& dir);
   // Makes `dir` (which must not exist: UserError naming how to continue it) holding
   // `config_toml`, and locks it.
   static RunDirectory create(const std::filesystem::path& dir, const std::string& config_toml);

@@ -43,10 +43,14 @@ DirLock::DirLock(const std::filesystem::path& dir, Mode mode) {
                     " (another train, --resume or experiment); wait for it to end or stop it");
 }
 
-std::unique_ptr<DirLock> DirLock::try_lock(const std::filesystem::path& dir) {
+std::unique_ptr<DirLock> DirLock::try_lock(const std::filesystem::path& dir,
+                                           std::string* holder) {
   std::unique_ptr<DirLock> lock(new DirLock());
-  std::string holder;
-  if (!lock->acquire(dir, Mode::exclusive, &holder)) return nullptr;
+  std::string who;
+  if (!lock->acquire(dir, Mode::exclusive, &who)) {
+    if (holder) *holder = who;
+    return nullptr;
+  }
   return lock;
 }
 

@@ -7,6 +7,7 @@
 // `testbed experiment` excludes them all.
 #include <filesystem>
 #include <memory>
+#include <string>
 
 namespace testbed {
 
@@ -15,8 +16,10 @@ class DirLock {
   enum class Mode { exclusive, shared };
   // Locks `dir` (which must exist), or throws UserError when another process holds it.
   explicit DirLock(const std::filesystem::path& dir, Mode mode = Mode::exclusive);
-  // An exclusive lock of `dir`, or null when another process holds it.
-  static std::unique_ptr<DirLock> try_lock(const std::filesystem::path& dir);
+  // An exclusive lock of `dir`, or null when another process holds it (its PID, as the
+  // holder wrote it, in `holder` when given).
+  static std::unique_ptr<DirLock> try_lock(const std::filesystem::path& dir,
+                                           std::string* holder = nullptr);
   ~DirLock();
   DirLock(const DirLock&) = delete;
   DirLock& operator=(const DirLock&) = delete;

@@ -9,9 +9,15 @@
 // directory: each claims the next run no other process holds (DIR/claims/<run>/lock,
 // released by the kernel when its holder dies), and the one that finds every run finished
 // writes the baselines.
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <thread>
+#include <utility>
+#include <vector>
 
 #include "app/args.hpp"
 #include "app/commands.hpp"
@@ -83,14 +89,38 @@ bool finished_run(const fs::path& dir) {
 }
 
 // What a directory holds before its experiment.json: what cooperating processes that
-// started at the same moment have made so far (runs/, claims/ and the lock), nothing else.
+// started at the same moment have made so far (runs/, claims/, the lock, and
+// experiment.json being written through its temporary file), nothing else.
 bool being_set_up(const fs::path& dir) {
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
-    if (name != "runs" && name != "claims" && name != "lock") return false;
+    if (name != "runs" && name != "claims" && name != "lock" &&
+        !name.starts_with("experiment.json.tmp-"))
+      return false;
   }
   return true;
 }
+
+// A cooperating process must be the batch's build: runs of two builds in one batch would
+// be one batch in name only.
+void check_same_build(const fs::path& file, const Json& planned) {
+  const Json old = read_json_file(file);
+  const auto commit = [](const Json& record) {
+    return record.contains("provenance") ? record["provenance"].value("git_commit", "")
+                                         : std::string();
+  };
+  if (commit(old) != commit(planned))
+    throw UserError(file.string() + ": this batch is built by " + commit(old) +
+                    "; this process is " + commit(planned) +
+                    ": cooperating processes must run the batch's own build");
+}
+
+// How one pass over the plan ended: runs trained, and the unfinished runs other live
+// processes hold (name and holder).
+struct Pass {
+  bool trained = false;
+  std::vector<std::pair<std::string, std::string>> held;
+};
 
 enum class RunAction { done, resume, fresh };
 
@@ -163,6 +193,12 @@ int experiment_command(std::span<const std::string> args, run::Cluster* cluster)
               "array): each trains the next run no other one holds; the last to finish writes "
               "the baselines",
               &cooperate);
+  bool wait = false;
+  parser.flag("--wait",
+              "with --cooperate: when the runs left are all held by other processes, wait for "
+              "them (polling every 2 to 30 s) instead of leaving, and take over any whose "
+              "process dies",
+              &wait);
   bool check = false;
   parser.flag("--check",
               "read and check SPEC and every config it names, print the planned runs and exit; "
@@ -179,6 +215,7 @@ int experiment_command(std::span<const std::string> args, run::Cluster* cluster)
     return 0;
   }
   if (out.empty()) throw UsageError("testbed experiment: --out DIR is required");
+  if (wait && !cooperate) throw UsageError("testbed experiment: --wait goes with --cooperate");
 
   run::TrainOptions options;
   options.threads = threads;
@@ -203,77 +240,122 @@ int experiment_command(std::span<const std::string> args, run::Cluster* cluster)
   const std::vector<run::PlannedRun> plan = run::plan_runs(spec, scaling);
   const fs::path dir = out;
   const Json record = experiment_record(spec, spec_text, spec_file, scaling, plan);
-  if (!fs::exists(dir / "experiment.json") && fs::exists(dir) && !fs::is_empty(dir) &&
+  std::error_code looked;
+  const bool dir_exists = fs::exists(dir, looked);
+  if (looked)
+    throw UserError("--out " + dir.string() + ": not a usable experiment directory (" +
+                    looked.message() + "); choose another --out");
+  if (dir_exists && !fs::exists(dir / "experiment.json") && !fs::is_empty(dir) &&
       !(cooperate && being_set_up(dir)))
     throw UserError(dir.string() +
                     " exists and is not an experiment directory; choose another --out");
-  fs::create_directories(dir / "runs");
+  std::error_code made;
+  fs::create_directories(dir / "runs", made);
+  if (made)
+    throw UserError("--out " + dir.string() + ": cannot create the experiment directory (" +
+                    made.message() + "); choose another --out");
   // One experiment process per directory, or any number of cooperating ones (their runs
   // lock their own directories either way).
   const DirLock lock(dir, cooperate ? DirLock::Mode::shared : DirLock::Mode::exclusive);
-  if (fs::exists(dir / "experiment.json"))
+  if (fs::exists(dir / "experiment.json")) {
     check_same_experiment(dir / "experiment.json", record);
-  else
+    if (cooperate) check_same_build(dir / "experiment.json", record);
+  } else
     write_json_file(dir / "experiment.json", record);
   if (!quiet) print_plan(spec, scaling, plan, dir, threads, cluster);
 
-  std::size_t done = 0;
-  for (const run::PlannedRun& p : plan) {
-    options.dir = dir / "runs" / p.name;
-    ++done;
-    // A cooperating process looks at a run only once it holds the run's claim: another
-    // one may be starting it this moment.
-    std::unique_ptr<DirLock> claim;
-    if (cooperate) {
-      fs::create_directories(dir / "claims" / p.name);
-      claim = DirLock::try_lock(dir / "claims" / p.name);
-      if (!claim) {
-        if (!quiet)
-          std::printf("[%zu/%zu] %s: taken by another process\n", done, plan.size(),
-                      p.name.c_str());
+  // One pass trains what it can claim; a cooperating process rescans the plan after each
+  // run it trained, so a run released by a process that died is picked up, and leaves
+  // only when every unfinished run is held by a live process (or, with --wait, when every
+  // run has finished).
+  const auto pass = [&]() -> std::optional<Pass> {
+    Pass result;
+    std::size_t at = 0;
+    for (const run::PlannedRun& p : plan) {
+      options.dir = dir / "runs" / p.name;
+      ++at;
+      // A cooperating process looks at a run only once it holds the run's claim: another
+      // one may be starting it this moment.
+      std::unique_ptr<DirLock> claim;
+      if (cooperate) {
+        if (finished_run(options.dir)) continue;
+        fs::create_directories(dir / "claims" / p.name);
+        std::string holder;
+        claim = DirLock::try_lock(dir / "claims" / p.name, &holder);
+        if (!claim) {
+          result.held.emplace_back(p.name, holder);
+          continue;
+        }
+      }
+      const RunAction action = inspect_run(options.dir, p.config_toml);
+      if (action == RunAction::done) {
+        if (!quiet && !cooperate)
+          std::printf("[%zu/%zu] %s: finished earlier\n", at, plan.size(), p.name.c_str());
         continue;
       }
-    }
-    const RunAction action = inspect_run(options.dir, p.config_toml);
-    if (action == RunAction::done) {
       if (!quiet)
-        std::printf("[%zu/%zu] %s: finished earlier\n", done, plan.size(), p.name.c_str());
+        std::printf("[%zu/%zu] %s: %s (%s %s, seed %llu)\n", at, plan.size(), p.name.c_str(),
+                    action == RunAction::resume ? "resuming" : "starting", p.algorithm.c_str(),
+                    p.task.c_str(), static_cast<unsigned long long>(p.seed));
+      std::fflush(stdout);
+      if (options.interrupt->load()) return std::nullopt;  // stopped between runs
+      next(true);
+      const run::TrainStatus status = action == RunAction::resume
+                                          ? run::train_resume(options)
+                                          : run::train_new(p.config_toml, options);
+      if (status == run::TrainStatus::stopped) return std::nullopt;
+      result.trained = true;
+      if (cooperate) return result;  // rescan from the start
+    }
+    return result;
+  };
+  const auto stopped = [&] {
+    next(false);
+    std::printf("experiment stopped; continue with the same command\n");
+    return kStoppedExit;
+  };
+  std::optional<Pass> last;
+  for (int idle_polls = 0;;) {
+    last = pass();
+    if (!last) return stopped();
+    if (last->trained) {
+      idle_polls = 0;
       continue;
     }
-    if (!quiet)
-      std::printf("[%zu/%zu] %s: %s (%s %s, seed %llu)\n", done, plan.size(), p.name.c_str(),
-                  action == RunAction::resume ? "resuming" : "starting", p.algorithm.c_str(),
-                  p.task.c_str(), static_cast<unsigned long long>(p.seed));
-    std::fflush(stdout);
-    if (options.interrupt->load()) {  // stopped between runs: start no other
-      next(false);
-      std::printf("experiment stopped; continue with the same command\n");
-      return kStoppedExit;
+    if (last->held.empty() || !wait) break;
+    // --wait: the runs others hold, polled every 2 to 30 s (no busy loop), one line a poll.
+    if (!quiet) {
+      std::printf("experiment %s: waiting for %zu run%s held by other processes (%s ...)\n",
+                  spec.name.c_str(), last->held.size(), last->held.size() == 1 ? "" : "s",
+                  last->held.front().first.c_str());
+      std::fflush(stdout);
     }
-    next(true);
-    const run::TrainStatus status = action == RunAction::resume
-                                        ? run::train_resume(options)
-                                        : run::train_new(p.config_toml, options);
-    if (status == run::TrainStatus::stopped) {
-      std::printf("experiment stopped; continue with the same command\n");
-      return kStoppedExit;
-    }
+    const int seconds = std::min(30, 2 << std::min(idle_polls++, 4));
+    for (int i = 0; i < 10 * seconds && !options.interrupt->load(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (options.interrupt->load()) return stopped();
   }
-  std::size_t unfinished = 0;
-  if (cooperate)
-    for (const run::PlannedRun& p : plan) unfinished += !finished_run(dir / "runs" / p.name);
-  if (unfinished > 0) {
+  if (!last->held.empty()) {
     next(false);
-    if (!quiet)
-      std::printf(
-          "experiment %s: %zu runs still with other processes; the last of them to "
-          "finish writes the baselines\n",
-          spec.name.c_str(), unfinished);
+    if (!quiet) {
+      std::printf("experiment %s: %zu runs still held by other live processes:",
+                  spec.name.c_str(), last->held.size());
+      for (const auto& [name, holder] : last->held)
+        std::printf(" %s (process %s)", name.c_str(), holder.c_str());
+      std::printf("; the last of them to finish writes the baselines\n");
+    }
     return 0;
   }
-  // Before the other ranks are let go: they wait for "end" napping, not spinning in
-  // MPI_Finalize as they would after it.
-  write_experiment_baselines(dir, spec, plan, threads, quiet);
+  // The baselines once: by the one process that finds every run finished and holds their
+  // claim, unless they are written already. Before the other ranks are let go: they wait
+  // for "end" napping, not spinning in MPI_Finalize as they would after it.
+  std::unique_ptr<DirLock> baselines_claim;
+  if (cooperate) {
+    fs::create_directories(dir / "claims" / "baselines");
+    baselines_claim = DirLock::try_lock(dir / "claims" / "baselines");
+  }
+  if ((!cooperate || baselines_claim) && !fs::exists(dir / "baselines.json"))
+    write_experiment_baselines(dir, spec, plan, threads, quiet);
   next(false);
   if (!quiet)
     std::printf("experiment %s: all %zu runs finished; write the report with: testbed report %s\n",

@@ -136,6 +136,100 @@ TEST_F(ExperimentCli, CooperatingProcessesShareTheRunsAndGiveOneProcesssBatch) {
   EXPECT_NE(both.err.find("is in use by process"), std::string::npos) << both.err;
 }
 
+// Issue 32, D1: two cooperating processes started together on a new directory both set it
+// up; neither may take the other's half-written experiment.json for a stranger's files.
+// Before the fix 9 of 39 such starts failed; 20 pairs miss that at (30/39)^20 < 1 %.
+TEST_F(ExperimentCli, CooperatingProcessesStartedTogetherNeverRefuseEachOther) {
+  const std::string co = "'" TESTBED_BINARY "' experiment spec.toml --out race --cooperate --quiet";
+  const Result r = run_shell("for i in $(seq 20); do rm -rf race; " + co + " 2>>race.err & a=$!; " +
+                             co + " 2>>race.err & b=$!; sleep 0.25; kill -9 $a $b; wait; done; "
+                             "cat race.err");
+  EXPECT_EQ(r.out.find("error"), std::string::npos) << r.out;
+}
+
+// Issue 32, D2: a survivor comes back to a run whose holder died. A holds a run and is
+// stopped (alive, holding it); B trains the rest and, without --wait, leaves naming the run
+// and its holder; with --wait it waits, and once A is killed it takes the run over and
+// writes the baselines: the batch of one process.
+TEST_F(ExperimentCli, ASurvivorTakesOverTheRunOfAProcessThatDied) {
+  ASSERT_EQ(run("experiment spec.toml --out one --quiet").code, 0);
+  const std::string co = "'" TESTBED_BINARY "' experiment spec.toml --out co --cooperate";
+  // Each wait for a log line is bounded (20 s), so a failure ends the test.
+  const auto until = [](const std::string& what, const std::string& log) {
+    return "for i in $(seq 2000); do grep -q " + what + " " + log +
+           " 2>/dev/null && break; sleep 0.01; done; ";
+  };
+  const Result r = run_shell("(" + co + " > a.log 2>&1 & a=$!; " + until("starting", "a.log") +
+                             "kill -STOP $a; " + co + " > b.log 2>&1; echo b=$?; " + co +
+                             " --wait > c.log 2>&1 & c=$!; " + until("waiting", "c.log") +
+                             "kill -9 $a; wait $c; echo c=$?; echo a=$a; cat b.log c.log)");
+  ASSERT_NE(r.out.find("b=0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("c=0"), std::string::npos) << r.out;
+  const std::string pid = r.out.substr(r.out.find("a=") + 2, r.out.find('\n', r.out.find("a=")) -
+                                                                  r.out.find("a=") - 2);
+  EXPECT_NE(r.out.find("1 runs still held by other live processes: shared-run01 (process " + pid +
+                       ")"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("waiting for 1 run held by other processes"), std::string::npos) << r.out;
+  // C takes the run over (from A's checkpoint, or afresh when A had written none yet).
+  const std::string after_wait = r.out.substr(r.out.find("waiting for 1 run"));
+  EXPECT_TRUE(after_wait.find("shared-run01: resuming") != std::string::npos ||
+              after_wait.find("shared-run01: starting") != std::string::npos)
+      << r.out;
+  for (const char* run : {"shared-run01", "plain-run01", "shared-run02", "plain-run02"})
+    EXPECT_EQ(file(std::string("one/runs/") + run + "/champion.json"),
+              file(std::string("co/runs/") + run + "/champion.json"))
+        << run;
+  EXPECT_EQ(file("one/baselines.json"), file("co/baselines.json"));
+}
+
+// The baselines are written once, and a cooperating process of another build is refused.
+TEST_F(ExperimentCli, BaselinesAreWrittenOnceAndAnotherBuildMayNotCooperate) {
+  ASSERT_EQ(run("experiment spec.toml --out co --cooperate --quiet").code, 0);
+  write("co/baselines.json", file("co/baselines.json") + "\n");  // a mark of this write
+  const std::string marked = file("co/baselines.json");
+  ASSERT_EQ(run("experiment spec.toml --out co --cooperate --quiet").code, 0);
+  ASSERT_EQ(run("experiment spec.toml --out co --quiet").code, 0);
+  EXPECT_EQ(file("co/baselines.json"), marked);
+  Json record = read_json_file(dir_ / "co/experiment.json");
+  record["provenance"]["git_commit"] = "0123456789abcdef0123456789abcdef01234567";
+  write("co/experiment.json", record.dump(2));
+  expect_bad_input({{"experiment spec.toml --out co --cooperate",
+                     "this batch is built by 0123456789abcdef0123456789abcdef01234567; this "
+                     "process is "}});
+  expect_bad_input({{"experiment spec.toml --out co --wait", "--wait goes with --cooperate"}});
+}
+
+// D4: a report of a batch still without baselines says so, and points at no table.
+TEST_F(ExperimentCli, AReportBeforeTheBaselinesSaysTheyAreToCome) {
+  ASSERT_EQ(run("experiment spec.toml --out ex --quiet").code, 0);
+  std::filesystem::remove(dir_ / "ex/baselines.json");
+  ASSERT_EQ(run("report ex").code, 0);
+  const std::string md = file("ex/report.md");
+  EXPECT_EQ(md.find("baselines are in the table above"), std::string::npos);
+  EXPECT_NE(md.find("this batch has none yet"), std::string::npos) << md;
+}
+
+// D3: a run killed between its finished checkpoint and its summary is finished again by
+// resuming it, to the summary it would have written (its wall times aside).
+TEST_F(ExperimentCli, AFinishedRunWithoutItsSummaryIsRecovered) {
+  ASSERT_EQ(run("experiment spec.toml --out ex --quiet").code, 0);
+  Json summary = read_json_file(dir_ / "ex/runs/plain-run02/summary.json");
+  std::filesystem::remove(dir_ / "ex/runs/plain-run02/summary.json");
+  const Result again = run("experiment spec.toml --out ex");
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.out.find("plain-run02: resuming"), std::string::npos) << again.out;
+  Json recovered = read_json_file(dir_ / "ex/runs/plain-run02/summary.json");
+  for (Json* j : {&summary, &recovered})
+    for (const char* key : {"wall_s", "games_per_s", "x_realtime"}) j->erase(key);
+  EXPECT_EQ(recovered, summary);
+  std::filesystem::remove(dir_ / "ex/runs/shared-run01/summary.json");
+  ASSERT_EQ(run("train --resume ex/runs/shared-run01 --quiet").code, 0);
+  EXPECT_EQ(read_json_file(dir_ / "ex/runs/shared-run01/summary.json")["status"], "finished");
+  expect_bad_input({{"train --resume ex/runs/shared-run01", "the run has already finished"}});
+}
+
 TEST_F(ExperimentCli, CheckListsTheRunsAndWritesNothing) {
   const Result r = run("experiment spec.toml --check --runs 2");
   ASSERT_EQ(r.code, 0) << r.err;

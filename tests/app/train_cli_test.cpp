@@ -398,6 +398,26 @@ TEST_F(TrainCli, SharingInBothPhasesChangesPhaseTwoOnly) {
   EXPECT_NE(file("both/config.toml").find("sharing_phases = 'both'"), std::string::npos);
 }
 
+// Issue 32, D5: a name the file system cannot hold is bad input naming --out, not an
+// internal error, for a run and for a batch.
+TEST_F(TrainCli, AnOutNameTooLongIsBadInputNamingOut) {
+  write("tiny.toml", kTinyKeepaway);
+  const std::string name(300, 'x');
+  Result r = run("train tiny.toml --out " + name);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--out: the name 'xxxx"), std::string::npos) << r.err;
+  r = run("train tiny.toml --out " + std::string(245, 'y'));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("is 245 bytes; at most 240"), std::string::npos) << r.err;
+  write("spec.toml", "[experiment]\nname = \"e\"\nruns = 1\n[[config]]\nname = \"c\"\n"
+                     "file = \"tiny.toml\"\n");
+  r = run("experiment spec.toml --out " + name);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("not a usable experiment directory (File name too long)"),
+            std::string::npos)
+      << r.err;
+}
+
 TEST_F(TrainCli, TheDecisionBudgetEndsTheRunWithAFinalChampion) {
   write("acrobot.toml", kTinyAcrobot);
   const Result r = run("train acrobot.toml --out run --set train.decision_budget=1000");
