@@ -118,6 +118,15 @@ add_test(NAME scripts.compare_runs
                  --work ${CMAKE_CURRENT_BINARY_DIR}/scripts/compare_runs)
 set_tests_properties(scripts.compare_runs PROPERTIES TIMEOUT 120 ENVIRONMENT "${test_environment}")
 
+# testbed experiment --cooperate under a preempting scheduler (issue 32): 20 seeded kill
+# schedules of four cooperating processes, each batch equal to one process's (about 25 s
+# in Release on 2 cores; the sanitizer stage's binary is several times slower).
+add_test(NAME scripts.cooperate_faults
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/cooperate_faults_test.py
+                 --testbed $<TARGET_FILE:testbed> --source ${PROJECT_SOURCE_DIR}
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/scripts/cooperate_faults)
+set_tests_properties(scripts.cooperate_faults PROPERTIES TIMEOUT 600 ENVIRONMENT "${test_environment}")
+
 # The Python module (issue 18): pytest on tests/python with the built package and the
 # shared Gymnasium 1.3.0 on PYTHONPATH (the checker tests skip, saying why, without it).
 if(TESTBED_PYTHON)

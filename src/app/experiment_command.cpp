@@ -318,6 +318,7 @@ int experiment_command(std::span<const std::string> args, run::Cluster* cluster)
   for (int idle_polls = 0;;) {
     last = pass();
     if (!last) return stopped();
+    if (!cooperate) break;  // one process: its one pass trained every run
     if (last->trained) {
       idle_polls = 0;
       continue;
