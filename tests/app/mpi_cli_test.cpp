@@ -124,19 +124,21 @@ class MpiFailure : public MpiCli {
     ASSERT_EQ(run("train long.toml --out whole --threads 2 --quiet").code, 0);
   }
   // Runs a 40-generation job on 3 ranks into `out` and sends rank 2 `signal` once three
-  // generations are logged (the launcher's environment tells the ranks apart).
-  Struck strike(const std::string& out, const std::string& signal) {
+  // generations are logged in `log` (the launcher's environment tells the ranks apart).
+  // The job trains `out` from long.toml, or runs `command` (an experiment) when given.
+  Struck strike(const std::string& out, const std::string& signal,
+                const std::string& command = "", const std::string& log = "") {
     std::ofstream(dir_ / "strike.sh")
         << TESTBED_LAUNCHER_ENV "'"
 #ifdef TESTBED_MPIEXEC
         TESTBED_MPIEXEC
 #endif
-                                "' -n 3 '" TESTBED_BINARY "' train long.toml --out "
-        << out
+                                "' -n 3 '" TESTBED_BINARY "' "
+        << (command.empty() ? "train long.toml" : command) << " --out " << out
         << " --quiet --rank-timeout 2 >job.out 2>job.err & job=$!\n"
            "n=0; while [ \"$(wc -l < "
-        << out
-        << "/generations.jsonl 2>/dev/null || echo 0)\" -lt 3 ] && [ $n -lt 3000 ]; do sleep "
+        << (log.empty() ? out + "/generations.jsonl" : log)
+        << " 2>/dev/null || echo 0)\" -lt 3 ] && [ $n -lt 3000 ]; do sleep "
            "0.01; n=$((n+1)); done\n"
            "rank2() { tr '\\0' '\\n' < /proc/$1/environ 2>/dev/null | "
            "grep -Eq '^(PMI_RANK|OMPI_COMM_WORLD_RANK)=2$'; }\n"
@@ -192,6 +194,35 @@ TEST_F(MpiFailure, ADeadRankStopsTheJobAndTheRunResumes) {
             std::string::npos);
   EXPECT_LT(s.seconds, 60.0);
   expect_resumable("killed");
+}
+
+// Issue 32: a rank killed mid-batch under `mpiexec testbed experiment` ends the job naming
+// the rank, and running the experiment again resumes to the batch of one process.
+TEST_F(MpiFailure, ADeadRankStopsAnExperimentAndRerunningItGivesTheSameBatch) {
+  write("long-spec.toml",
+        "[experiment]\nname = \"long\"\nruns = 2\n[[config]]\nname = \"c\"\n"
+        "file = \"long.toml\"\n");
+  ASSERT_EQ(run("experiment long-spec.toml --out one --threads 2 --quiet").code, 0);
+  // Struck during its second run, after the first has finished.
+  const Struck s = strike("batch", "KILL", "experiment long-spec.toml",
+                          "batch/runs/c-run02/generations.jsonl");
+  ASSERT_TRUE(s.found) << "rank 2 was not found";
+  EXPECT_NE(s.code, 0);
+  EXPECT_NE(file("job.err").find("MPI rank 2 of 3 (PID " +
+                                 file("struck.pid").substr(0, file("struck.pid").size() - 1) +
+                                 ") was killed by signal 9"),
+            std::string::npos)
+      << file("job.err");
+  EXPECT_NE(file("job.err").find("run the same testbed experiment command again"),
+            std::string::npos)
+      << file("job.err");
+  EXPECT_LT(s.seconds, 60.0);
+  const Result again = run("experiment long-spec.toml --out batch --quiet");
+  ASSERT_EQ(again.code, 0) << again.err;
+  for (const char* r : {"c-run01", "c-run02"})
+    EXPECT_EQ(file(std::string("one/runs/") + r + "/champion.json"),
+              file(std::string("batch/runs/") + r + "/champion.json"))
+        << r;
 }
 
 }  // namespace
