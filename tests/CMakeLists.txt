@@ -97,35 +97,25 @@ add_test(NAME layers.include_roots
                  --compiler ${CMAKE_CXX_COMPILER}
                  --implicit "$<JOIN:${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES},:>" ${layer_targets})
 
+# The tests of scripts/: tests/scripts/NAME_test.py with the testbed binary, the source
+# tree and a work folder of its own, as scripts.NAME.
+function(testbed_script_test name timeout)
+  add_test(NAME scripts.${name}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/${name}_test.py
+                   --testbed $<TARGET_FILE:testbed> --source ${PROJECT_SOURCE_DIR}
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/scripts/${name})
+  set_tests_properties(scripts.${name} PROPERTIES TIMEOUT ${timeout} ENVIRONMENT "${test_environment}")
+endfunction()
 # scripts/pump-agreement (issue 19) on NEAT networks built to be the pump and its opposite.
-add_test(NAME scripts.pump_agreement
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/pump_agreement_test.py
-                 --testbed $<TARGET_FILE:testbed> --source ${PROJECT_SOURCE_DIR}
-                 --work ${CMAKE_CURRENT_BINARY_DIR}/scripts/pump_agreement)
-set_tests_properties(scripts.pump_agreement PROPERTIES TIMEOUT 120 ENVIRONMENT "${test_environment}")
-
+testbed_script_test(pump_agreement 120)
 # scripts/batch-archive (issue 19): a tiny batch saved, restored and finished elsewhere.
-add_test(NAME scripts.batch_archive
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/batch_archive_test.py
-                 --testbed $<TARGET_FILE:testbed> --source ${PROJECT_SOURCE_DIR}
-                 --work ${CMAKE_CURRENT_BINARY_DIR}/scripts/batch_archive)
-set_tests_properties(scripts.batch_archive PROPERTIES TIMEOUT 300 ENVIRONMENT "${test_environment}")
-
+testbed_script_test(batch_archive 300)
 # scripts/compare-runs (issue 31): what counts as a reproduced run.
-add_test(NAME scripts.compare_runs
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_runs_test.py
-                 --testbed $<TARGET_FILE:testbed> --source ${PROJECT_SOURCE_DIR}
-                 --work ${CMAKE_CURRENT_BINARY_DIR}/scripts/compare_runs)
-set_tests_properties(scripts.compare_runs PROPERTIES TIMEOUT 120 ENVIRONMENT "${test_environment}")
-
+testbed_script_test(compare_runs 120)
 # testbed experiment --cooperate under a preempting scheduler (issue 32): 20 seeded kill
 # schedules of four cooperating processes, each batch equal to one process's (about 25 s
 # in Release on 2 cores; the sanitizer stage's binary is several times slower).
-add_test(NAME scripts.cooperate_faults
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/cooperate_faults_test.py
-                 --testbed $<TARGET_FILE:testbed> --source ${PROJECT_SOURCE_DIR}
-                 --work ${CMAKE_CURRENT_BINARY_DIR}/scripts/cooperate_faults)
-set_tests_properties(scripts.cooperate_faults PROPERTIES TIMEOUT 600 ENVIRONMENT "${test_environment}")
+testbed_script_test(cooperate_faults 600)
 
 # The Python module (issue 18): pytest on tests/python with the built package and the
 # shared Gymnasium 1.3.0 on PYTHONPATH (the checker tests skip, saying why, without it).

@@ -161,6 +161,14 @@ class MpiFailure : public MpiCli {
     s.code = std::stoi(file("rc"));
     return s;
   }
+  // The job's error names rank 2, its PID and the signal that killed it.
+  void expect_rank_2_named_killed() {
+    EXPECT_NE(file("job.err").find("MPI rank 2 of 3 (PID " +
+                                   file("struck.pid").substr(0, file("struck.pid").size() - 1) +
+                                   ") was killed by signal 9"),
+              std::string::npos)
+        << file("job.err");
+  }
   // The checkpoint of the last finished generation is there, and resuming it (one
   // process) reaches the champion of the uninterrupted run.
   void expect_resumable(const std::string& out) {
@@ -185,11 +193,7 @@ TEST_F(MpiFailure, ADeadRankStopsTheJobAndTheRunResumes) {
   ASSERT_TRUE(s.found) << "rank 2 was not found";
   EXPECT_NE(s.code, 0);
   // Named by its supervisor (issue 16: only the launcher's message, with another rank's PID).
-  EXPECT_NE(file("job.err").find("MPI rank 2 of 3 (PID " +
-                                 file("struck.pid").substr(0, file("struck.pid").size() - 1) +
-                                 ") was killed by signal 9"),
-            std::string::npos)
-      << file("job.err");
+  expect_rank_2_named_killed();
   EXPECT_NE(file("job.err").find("continue it with: testbed train --resume killed"),
             std::string::npos);
   EXPECT_LT(s.seconds, 60.0);
@@ -208,11 +212,7 @@ TEST_F(MpiFailure, ADeadRankStopsAnExperimentAndRerunningItGivesTheSameBatch) {
                           "batch/runs/c-run02/generations.jsonl");
   ASSERT_TRUE(s.found) << "rank 2 was not found";
   EXPECT_NE(s.code, 0);
-  EXPECT_NE(file("job.err").find("MPI rank 2 of 3 (PID " +
-                                 file("struck.pid").substr(0, file("struck.pid").size() - 1) +
-                                 ") was killed by signal 9"),
-            std::string::npos)
-      << file("job.err");
+  expect_rank_2_named_killed();
   EXPECT_NE(file("job.err").find("run the same testbed experiment command again"),
             std::string::npos)
       << file("job.err");

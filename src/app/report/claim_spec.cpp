@@ -39,41 +39,39 @@ std::string allowed_expects() {
 #define PART_KEYS \
   "measure", "a", "b", "b_measure", "value", "baseline", "against", "expect", "size", "published"
 
+// One value, or a non-empty array of them, each checked by `one` (which throws the message).
+template <typename T, typename Read>
+std::vector<T> one_or_many(const toml::node& n, const std::string& source, const std::string& key,
+                           Read one) {
+  std::vector<T> out;
+  if (const toml::array* a = n.as_array()) {
+    for (const toml::node& x : *a) out.push_back(one(x));
+    if (out.empty()) toml_fail(source, key, "must not be empty");
+  } else {
+    out.push_back(one(n));
+  }
+  return out;
+}
+
 // A number or an array of numbers.
 std::vector<double> numbers(const toml::node& n, const std::string& source,
                             const std::string& key) {
-  std::vector<double> out;
-  const auto one = [&](const toml::node& x) {
+  return one_or_many<double>(n, source, key, [&](const toml::node& x) {
     const std::optional<double> v = x.value<double>();
     if (!x.is_number() || !v || !std::isfinite(*v))
       toml_fail(source, key, "must be a finite number or an array of them");
-    out.push_back(*v);
-  };
-  if (const toml::array* a = n.as_array()) {
-    for (const toml::node& x : *a) one(x);
-    if (out.empty()) toml_fail(source, key, "must not be empty");
-  } else {
-    one(n);
-  }
-  return out;
+    return *v;
+  });
 }
 
 // A string or an array of strings.
 std::vector<std::string> names(const toml::node& n, const std::string& source,
                                const std::string& key) {
-  std::vector<std::string> out;
-  const auto one = [&](const toml::node& x) {
+  return one_or_many<std::string>(n, source, key, [&](const toml::node& x) {
     if (!x.is_string() || x.value<std::string>()->empty())
       toml_fail(source, key, "must be a name or an array of names");
-    out.push_back(*x.value<std::string>());
-  };
-  if (const toml::array* a = n.as_array()) {
-    for (const toml::node& x : *a) one(x);
-    if (out.empty()) toml_fail(source, key, "must not be empty");
-  } else {
-    one(n);
-  }
-  return out;
+    return *x.value<std::string>();
+  });
 }
 
 std::vector<Published> published_intervals(const toml::node& n, const std::string& source,
