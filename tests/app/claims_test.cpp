@@ -351,6 +351,10 @@ TEST(Claims, BadClaimsAreRefusedNamingFileKeyAndAllowedValues) {
       {claim("measure = \"final\"\nexpect = \"estimate\"\n"),
        "claim[1].size: an estimate needs the seed's 'size' or 'published'"},
       {claim("measure = \"final\"\nb = \"plain\"\n"), "claim[1].expect: missing"},
+      {claim("measure = \"size:instrucshuns\"\nexpect = \"describe\"\n"),
+       "claim[1].measure: 'size:instrucshuns' is not a measure"},
+      {claim("measure = \"final\"\nagainst = \"phase-end:1\"\nexpect = \"describe\"\n"),
+       "claim[1].against: goes with greater, less, differs or narrower"},
       {claim("expect = \"greater\"\n[[claim.part]]\nmeasure = \"final\"\nb = \"plain\"\n"
              "[[claim.part]]\nmeasure = \"final\"\nb = \"plain\"\nexpect = \"equivalent\"\n"),
        "claim[1].part[2].expect: a claim's parts must be of one kind (the claim's: greater)"},

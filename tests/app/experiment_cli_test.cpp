@@ -333,6 +333,19 @@ TEST_F(ExperimentCli, AnAcrobotReportHasTheDistributionsAndTheComparisonsWithinA
   EXPECT_NE(md.find("| sbb-case1 | small-case1 |"), std::string::npos) << md;
   EXPECT_EQ(md.find("| sbb-case1 | sbb-case2 |"), std::string::npos) << md;
   EXPECT_EQ(file("ac/acrobot-generalisation.png").substr(1, 3), "PNG");
+  // The champions' sizes reach the claims (issue 31): an SBB champion's symbionts of both
+  // levels hold at least one instruction each.
+  write("sizes.toml",
+        "[[claim]]\ntext = \"sizes\"\na = \"sbb-case2\"\nexpect = \"describe\"\n"
+        "[[claim.part]]\nmeasure = \"size:instructions\"\n"
+        "[[claim.part]]\nmeasure = \"size:symbionts\"\n");
+  const Result c = run("report ac --claims sizes.toml --json");
+  ASSERT_EQ(c.code, 0) << c.err;
+  const Json parts = Json::parse(c.out)["rows"][0]["parts"];
+  ASSERT_EQ(parts.size(), 2u);
+  const double instructions = parts[0]["five_numbers"][0], symbionts = parts[1]["five_numbers"][0];
+  EXPECT_GE(symbionts, 2.0);  // a host holds two symbionts at least
+  EXPECT_GE(instructions, symbionts);
 }
 
 // A double-pole experiment reports its own champions: runs solved, evaluations to solve

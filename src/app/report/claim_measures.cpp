@@ -20,6 +20,11 @@ constexpr MeasureInfo kMeasures[] = {
     {"evaluations-to-solve", "doublepole", MeasureArgument::none, ""},
 };
 
+// The names of StoredPolicy::sizes() over the learners (evolve/*/..._stored_policy.cpp).
+constexpr const char* kSizeNames[] = {"symbionts", "instructions", "instructions-per-symbiont",
+                                      "nodes",     "links",        "nodes-links",
+                                      "nonzero-weights"};
+
 // A measure name with its argument ("field:25" -> "field", "25").
 std::pair<std::string, std::string> split(const std::string& m) {
   const auto colon = m.find(':');
@@ -41,9 +46,8 @@ bool valid_argument(MeasureArgument kind, const std::string& arg) {
       return !arg.empty() && end && *end == '\0' && x > 0 && std::isfinite(x);
     }
     case MeasureArgument::name:
-      return !arg.empty() && std::all_of(arg.begin(), arg.end(), [](char c) {
-        return (c >= 'a' && c <= 'z') || c == '-';
-      });
+      return std::any_of(std::begin(kSizeNames), std::end(kSizeNames),
+                         [&](const char* n) { return arg == n; });
   }
   return false;
 }

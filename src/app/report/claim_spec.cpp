@@ -154,7 +154,7 @@ void check_part(const ClaimPart& p, const std::string& source, const std::string
     toml_fail(source, where + "b_measure", "goes with 'b' only");
   if (p.expect == Expect::narrower && p.against.empty())
     toml_fail(source, where + "expect", "'narrower' goes with 'against'");
-  if (!p.against.empty() && kind != ClaimKind::difference && kind != ClaimKind::describe)
+  if (!p.against.empty() && kind != ClaimKind::difference)
     toml_fail(source, where + "against", "goes with greater, less, differs or narrower");
   if (kind == ClaimKind::equivalence) {
     if (p.b.empty())
