@@ -39,5 +39,16 @@ TEST(ReportMarkdown, EachRankSumRowGivesTheShiftWithItsInterval) {
   EXPECT_NE(row, std::string::npos) << md.substr(table);
 }
 
+// Issue 31: runs brought into a batch from another build's are named with their build.
+TEST(ReportMarkdown, RunsOfAnotherBuildAreCountedByBuild) {
+  ExperimentResults e = two_configurations();
+  e.commit = "c4f4e8407f05d68dbb0d655b76df554cf530e4f0";
+  EXPECT_EQ(report_markdown(e, {}).find("other builds"), std::string::npos);
+  for (std::size_t i = 0; i < e.runs.size(); ++i)
+    e.runs[i].commit = i < 6 ? "69396504afb0597f317fb870c9a315a973212da2" : e.commit;
+  EXPECT_NE(report_markdown(e, {}).find("- Finished runs written by other builds: 6 by 6939650\n"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace testbed::cli

@@ -1,6 +1,7 @@
 #include "app/report/report_markdown.hpp"
 
 #include <cstdio>
+#include <map>
 
 #include "app/report/report_kit.hpp"
 #include "app/report/summary_stats.hpp"
@@ -91,9 +92,21 @@ std::string report_markdown(const ExperimentResults& e, const std::vector<Plot>&
   s += buf;
   std::snprintf(buf, sizeof buf,
                 "- Made with: `testbed experiment %s --out DIR --scale %g --runs %d` (build of "
-                "commit %s), then `testbed report DIR`\n\n",
+                "commit %s), then `testbed report DIR`\n",
                 e.spec_file.c_str(), e.scale, e.runs_per_config, e.commit.c_str());
   s += buf;
+  // Runs brought in from a batch of another build (after it reproduced some of them) are
+  // named with their own build.
+  std::map<std::string, int> by_build;
+  for (const RunResult& r : e.runs)
+    if (r.finished && !r.commit.empty() && r.commit != e.commit) ++by_build[r.commit];
+  if (!by_build.empty()) {
+    s += "- Finished runs written by other builds:";
+    for (const auto& [commit, n] : by_build)
+      s += " " + std::to_string(n) + " by " + commit.substr(0, 7) + ";";
+    s.back() = '\n';
+  }
+  s += "\n";
   s += "| configuration | algorithm | finished runs |\n|---|---|---|\n";
   for (const std::string& c : e.configs)
     s += "| " + c + " | " + e.algorithm_of.at(c) + " | " +
