@@ -278,7 +278,11 @@ int experiment_command(std::span<const std::string> args, run::Cluster* cluster)
       // one may be starting it this moment.
       std::unique_ptr<DirLock> claim;
       if (cooperate) {
-        if (finished_run(options.dir)) continue;
+        // A finished run no longer changes: checked against the plan without its claim.
+        if (finished_run(options.dir)) {
+          inspect_run(options.dir, p.config_toml);
+          continue;
+        }
         fs::create_directories(dir / "claims" / p.name);
         std::string holder;
         claim = DirLock::try_lock(dir / "claims" / p.name, &holder);
