@@ -88,13 +88,14 @@ bool finished_run(const fs::path& dir) {
          read_json_file(dir / "summary.json").value("status", "") == "finished";
 }
 
-// What a directory holds before its experiment.json: what cooperating processes that
-// started at the same moment have made so far (runs/, claims/, the lock, and
-// experiment.json being written through its temporary file), nothing else.
+// What a directory holds while cooperating processes that started at the same moment set
+// it up: runs/, claims/, the lock, experiment.json being written through its temporary
+// file, and experiment.json itself (renamed into place between a look for it and this
+// look at the rest), nothing else.
 bool being_set_up(const fs::path& dir) {
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
-    if (name != "runs" && name != "claims" && name != "lock" &&
+    if (name != "runs" && name != "claims" && name != "lock" && name != "experiment.json" &&
         !name.starts_with("experiment.json.tmp-"))
       return false;
   }

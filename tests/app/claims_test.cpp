@@ -237,6 +237,11 @@ TEST(Claims, EstimatesReadTheSeedsFigureAgainstOurIntervalAndStayOutOfHolm) {
             "the seed's figure inside our interval |");
   EXPECT_EQ(verdict_of(e, "measure = \"final\"\nexpect = \"estimate\"\nsize = 28\n"),
             "the seed's figure outside our interval |");
+  // Two runs hold no 95 % interval of a median: not tested, rather than "outside".
+  ExperimentResults two = e;
+  two.runs.resize(4);
+  EXPECT_EQ(verdict_of(two, "measure = \"final\"\nexpect = \"estimate\"\nsize = 26\n"),
+            "not tested: too few runs for a 95 % interval |");
   EXPECT_EQ(verdict_of(e, "measure = \"final\"\nexpect = \"estimate\"\npublished = "
                           "[{ name = \"X\", low = 27.5, high = 30 }]\n"),
             "overlaps none |");

@@ -139,6 +139,7 @@ void two_configurations(const ExperimentResults& e, const ClaimPart& p, PartResu
     if (const std::string f = failures(e, config, measure); !f.empty())
       r.ours += "; " + config + " " + f;
   r.ours += "; " + shift_words(hodges_lehmann_shift(a, b, kConfidence), p.size, r);
+  if (kind == ClaimKind::estimate && !r.inside) r.not_tested = "too few runs for a 95 % interval";
   if (kind == ClaimKind::equivalence) {
     r.p = equivalence_p(
         p.expect, [&] { return shift_at_least_p(a, b, m.margin); },
@@ -288,6 +289,7 @@ void one_configuration(const ExperimentResults& e, const ClaimPart& p, PartResul
   r.json["median"] = m.median;
   if (!m.interval) {
     r.ours += " (too few runs for an interval)";
+    if (p.expect == Expect::estimate) r.not_tested = "too few runs for a 95 % interval";
     return;
   }
   r.json["median_interval"] = {m.interval->low, m.interval->high};
