@@ -62,6 +62,11 @@ void RunDirectory::check_absent(const fs::path& dir) {
   if (there) throw taken(dir);
 }
 
+bool RunDirectory::finished(const fs::path& dir) {
+  return fs::exists(dir / "summary.json") &&
+         read_json_file(dir / "summary.json").value("status", "") == "finished";
+}
+
 void RunDirectory::check_name(const fs::path& dir) {
   // The directory is built under its name plus ".tmp-PID" (create()), which must fit the
   // file system's NAME_MAX of 255 bytes too.

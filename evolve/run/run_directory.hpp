@@ -21,6 +21,9 @@ class RunDirectory {
   static void check_absent(const std::filesystem::path& dir);
   // UserError naming --out when the last component is too long for a run directory.
   static void check_name(const std::filesystem::path& dir);
+  // Whether the run directory's summary.json says it finished (as `testbed experiment`
+  // counts a run done); false without one.
+  static bool finished(const std::filesystem::path& dir);
   // Makes `dir` (which must not exist: UserError naming how to continue it) holding
   // `config_toml`, and locks it.
   static RunDirectory create(const std::filesystem::path& dir, const std::string& config_toml);

@@ -298,17 +298,6 @@ void send_start(const TrainOptions& options, const std::string& config_toml,
   options.cluster->broadcast(Json{{"config", config_toml}, {"checkpoint", checkpoint}}.dump());
 }
 
-// Whether the run's summary.json says it finished, as `testbed experiment` counts it.
-bool finished_summary(const RunDirectory& dir) {
-  const fs::path file = dir.path() / "summary.json";
-  if (!fs::exists(file)) return false;
-  try {
-    return read_json_file(file).value("status", "") == "finished";
-  } catch (const std::exception&) {
-    return false;  // torn or unreadable: it is written again
-  }
-}
-
 }  // namespace
 
 TrainStatus train_new(const std::string& config_toml, const TrainOptions& options) {
@@ -344,7 +333,7 @@ TrainStatus train_resume(const TrainOptions& options) {
                     ", generation " + std::to_string(s.generation) +
                     " lies past the run's train.levels = " + std::to_string(config.train.levels) +
                     " x train.generations = " + std::to_string(generations));
-  if (s.finished && finished_summary(dir))
+  if (s.finished && RunDirectory::finished(dir.path()))
     throw UserError(options.dir.string() + ": the run has already finished");
   // A finished checkpoint without a finished summary: the run was stopped between writing
   // the two. Loading it and running no generation writes the summary it lacks.

@@ -29,6 +29,7 @@
 #include "core/hash.hpp"
 #include "core/json_file.hpp"
 #include "evolve/run/experiment.hpp"
+#include "evolve/run/run_directory.hpp"
 #include "evolve/run/trainer.hpp"
 
 namespace testbed::cli {
@@ -83,10 +84,7 @@ void check_same_experiment(const fs::path& file, const Json& planned) {
   }
 }
 
-bool finished_run(const fs::path& dir) {
-  return fs::exists(dir / "summary.json") &&
-         read_json_file(dir / "summary.json").value("status", "") == "finished";
-}
+bool finished_run(const fs::path& dir) { return run::RunDirectory::finished(dir); }
 
 // What a directory holds while cooperating processes that started at the same moment set
 // it up: runs/, claims/, the lock, experiment.json being written through its temporary

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "app/report/claim_measures.hpp"
+#include "app/report/report_kit.hpp"
 #include "core/atomic_file.hpp"
 #include "evolve/run/toml_fields.hpp"
 
@@ -22,12 +23,6 @@ constexpr std::pair<const char*, Expect> kExpectNames[] = {
     {"equivalent", Expect::equivalent}, {"at-least", Expect::at_least},
     {"at-most", Expect::at_most},     {"estimate", Expect::estimate},
     {"describe", Expect::describe}};
-
-std::string joined(const std::vector<std::string>& v) {
-  std::string s;
-  for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s;
-}
 
 std::string allowed_expects() {
   std::vector<std::string> names;

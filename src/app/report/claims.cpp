@@ -14,12 +14,6 @@ namespace {
 
 using run::toml_fail;
 
-std::string joined(const std::vector<std::string>& v, const std::string& by = ", ") {
-  std::string s;
-  for (const std::string& x : v) s += (s.empty() ? "" : by) + x;
-  return s;
-}
-
 void check_part_against(const ExperimentResults& e, const ClaimSet& s, const ClaimPart& p,
                         const std::string& where) {
   for (const std::string* config : {&p.a, &p.b}) {

@@ -28,6 +28,12 @@ std::string num(double x) { return fmt("%.10g", x); }
 
 std::string with_sign(double x) { return (x >= 0 ? "+" : "") + f2(x); }
 
+std::string joined(const std::vector<std::string>& v, const std::string& by) {
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : by) + x;
+  return s;
+}
+
 std::string p_value(double p) { return fmt(p < 0.001 ? "%.1e" : "%.3f", p); }
 
 std::string describe(const std::vector<double>& v) {

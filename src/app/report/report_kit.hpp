@@ -18,6 +18,8 @@ std::string f2(double x);
 std::string with_sign(double x);  // f2 with a leading "+" for x >= 0
 std::string num(double x);        // %.10g, for plot data
 std::string p_value(double p);    // %.3f, or %.1e below 0.001
+// "a, b, c" (or with another separator).
+std::string joined(const std::vector<std::string>& v, const std::string& by = ", ");
 // "median [q1, q3]; mean ± se (n N)" of a sample, or a dash.
 std::string describe(const std::vector<double>& v);
 // "| a | b |\n".
