@@ -5,7 +5,8 @@
 # tests/layers checks that it does.
 function(testbed_include_root target name folder)
   set(root "${CMAKE_BINARY_DIR}/include/${target}")
-  file(MAKE_DIRECTORY "${root}")
+  get_filename_component(parent "${root}/${name}" DIRECTORY)  # evolve/ for evolve/play
+  file(MAKE_DIRECTORY "${parent}")
   file(CREATE_LINK "${folder}" "${root}/${name}" SYMBOLIC)  # replaces a stale link
   target_include_directories(${target} PUBLIC "${root}")
 endfunction()

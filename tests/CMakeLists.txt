@@ -91,7 +91,12 @@ endforeach()
 
 # The layers (issue 17): each target's include path reaches only the folders below it.
 set(layer_targets "")
-foreach(t testbed_core testbed_trajectory testbed_sims testbed_render testbed_evolve testbed_cli)
+set(evolve_parts "")
+foreach(part IN LISTS testbed_evolve_parts)
+  list(APPEND evolve_parts testbed_evolve_${part})
+endforeach()
+foreach(t testbed_core testbed_trajectory testbed_sims testbed_render ${evolve_parts}
+          testbed_evolve testbed_cli)
   list(APPEND layer_targets --target "${t}=$<JOIN:$<TARGET_PROPERTY:${t},INCLUDE_DIRECTORIES>,:>")
 endforeach()
 add_test(NAME layers.include_roots
@@ -132,3 +137,7 @@ if(TESTBED_PYTHON)
   set_tests_properties(python.envs PROPERTIES TIMEOUT 300 ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${shared_python};TESTBED_BINARY=$<TARGET_FILE:testbed>;TESTBED_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
+# The README is a front page (issue 34): the two commands, short parts lines, no histories.
+add_test(NAME docs.front_page
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_front_page.py
+                 ${PROJECT_SOURCE_DIR})

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "evolve/cmaes/cmaes_stored_policy.hpp"
-#include "evolve/policy_file.hpp"
+#include "evolve/play/policy_file.hpp"
 
 namespace testbed::run {
 

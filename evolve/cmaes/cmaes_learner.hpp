@@ -11,7 +11,7 @@
 
 #include "evolve/cmaes/cmaes.hpp"
 #include "evolve/cmaes/network.hpp"
-#include "evolve/run/learner.hpp"
+#include "evolve/training/learner.hpp"
 #include "sims/task.hpp"
 
 namespace testbed::run {

@@ -1,10 +1,10 @@
 #pragma once
-// A CMA-ES network as a policy file stores it (evolve/stored_policy.hpp): its shape and
+// A CMA-ES network as a policy file stores it (evolve/play/stored_policy.hpp): its shape and
 // weights (network.hpp).
 #include <memory>
 
 #include "evolve/cmaes/network.hpp"
-#include "evolve/stored_policy.hpp"
+#include "evolve/play/stored_policy.hpp"
 
 namespace testbed::cmaes {
 

@@ -1,11 +1,11 @@
-// CMA-ES's registration for training (evolve/run/training_learner.hpp): cmaes.* keys, one
+// CMA-ES's registration for training (evolve/training/training_learner.hpp): cmaes.* keys, one
 // level, scored by the task's fitness keys as NEAT is; added only through the registries
 // (issue 33).
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "evolve/cmaes/cmaes_learner.hpp"
-#include "evolve/run/train_config.hpp"
-#include "evolve/run/training_learner.hpp"
+#include "evolve/training/train_config.hpp"
+#include "evolve/training/training_learner.hpp"
 
 namespace testbed::run {
 
@@ -32,10 +32,6 @@ void read_config(ConfigReader& c, TrainConfig& t) {
   t.learner_settings = s;
 }
 
-std::unique_ptr<Learner> make(const TrainConfig& t, const Task& task) {
-  return std::make_unique<CmaEsLearner>(t.learner_params<CmaEsSettings>(), task, t.seed);
-}
-
 std::string population(const TrainConfig& t) {
   const CmaEsSettings& s = t.learner_params<CmaEsSettings>();
   return s.lambda > 0 ? std::to_string(s.lambda) + " networks"
@@ -48,13 +44,8 @@ const TrainingLearner kCmaEsLearner{
     .name = "cmaes",
     .id = "cmaes-v1",
     .summary = "CMA-ES on the weights of a fixed network (CMA-NeuroES), IPOP restarts",
-    .default_levels = 1,
-    .max_levels = 1,
-    .scored_population = true,
-    .fitness_sharing = false,
-    .trains_on = nullptr,
     .read_config = read_config,
-    .make = make,
+    .make = construct<CmaEsLearner, CmaEsSettings>,
     .population = population,
     .policy_format = &kCmaEsPolicyFormat};
 

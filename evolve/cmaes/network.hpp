@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/json_file.hpp"
-#include "evolve/policy.hpp"
+#include "evolve/play/policy.hpp"
 
 namespace testbed::cmaes {
 

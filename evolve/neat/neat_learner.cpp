@@ -5,7 +5,7 @@
 
 #include "evolve/neat/neat_policy.hpp"
 #include "evolve/neat/neat_stored_policy.hpp"
-#include "evolve/policy_file.hpp"
+#include "evolve/play/policy_file.hpp"
 
 namespace testbed::run {
 

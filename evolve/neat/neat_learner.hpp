@@ -7,7 +7,7 @@
 
 #include "evolve/neat/params.hpp"
 #include "evolve/neat/population.hpp"
-#include "evolve/run/learner.hpp"
+#include "evolve/training/learner.hpp"
 #include "sims/task.hpp"
 
 namespace testbed::run {

@@ -17,7 +17,7 @@
 
 #include "evolve/neat/network.hpp"
 #include "evolve/neat/params.hpp"
-#include "evolve/policy.hpp"
+#include "evolve/play/policy.hpp"
 
 namespace testbed::neat {
 

@@ -1,11 +1,11 @@
 #pragma once
-// A NEAT genome as a policy file stores it (evolve/stored_policy.hpp), with how its
+// A NEAT genome as a policy file stores it (evolve/play/stored_policy.hpp), with how its
 // network reads the observation, picks the action and what its bias sensor holds.
 #include <memory>
 
 #include "evolve/neat/genome.hpp"
 #include "evolve/neat/neat_policy.hpp"
-#include "evolve/stored_policy.hpp"
+#include "evolve/play/stored_policy.hpp"
 
 namespace testbed::neat {
 

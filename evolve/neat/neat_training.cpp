@@ -1,11 +1,11 @@
-// NEAT's registration for training (evolve/run/training_learner.hpp): neat.* keys, one
+// NEAT's registration for training (evolve/training/training_learner.hpp): neat.* keys, one
 // level; it shares fitness within its species, not by keepaway's sharing keys.
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "evolve/neat/neat_learner.hpp"
-#include "evolve/run/train_config.hpp"
-#include "evolve/run/training_learner.hpp"
-#include "evolve/run/training_task.hpp"
+#include "evolve/training/train_config.hpp"
+#include "evolve/training/training_learner.hpp"
+#include "evolve/training/training_task.hpp"
 
 namespace testbed::run {
 
@@ -25,10 +25,6 @@ void read_config(ConfigReader& c, TrainConfig& t) {
   t.learner_settings = p;
 }
 
-std::unique_ptr<Learner> make(const TrainConfig& t, const Task& task) {
-  return std::make_unique<NeatLearner>(t.learner_params<neat::Params>(), task, t.seed);
-}
-
 std::string population(const TrainConfig& t) {
   return std::to_string(t.learner_params<neat::Params>().population) + " genomes";
 }
@@ -39,13 +35,8 @@ const TrainingLearner kNeatLearner{
     .name = "neat",
     .id = "neat-v1",
     .summary = "NeuroEvolution of Augmenting Topologies (Stanley & Miikkulainen 2002; specs/neat.md)",
-    .default_levels = 1,
-    .max_levels = 1,
-    .scored_population = true,
-    .fitness_sharing = false,
-    .trains_on = nullptr,
     .read_config = read_config,
-    .make = make,
+    .make = construct<NeatLearner, neat::Params>,
     .population = population,
     .policy_format = &kNeatPolicyFormat};
 

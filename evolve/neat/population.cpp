@@ -52,8 +52,19 @@ void Population::speciate(std::size_t organism, std::vector<Species>& into) {
 }
 
 void Population::epoch(Rng& rng) {
-  const int n = params_.population;
-  // Adjust fitness per species (section 7, steps 1-7).
+  adjust_fitness();
+  allot_offspring();
+  rank_and_mark();
+  const std::size_t old_count = organisms_.size();
+  std::vector<Species> next_species = reproduce(rng);
+  retire_parents(old_count, next_species);
+  innovations_.end_generation();
+  ++generation_;
+}
+
+// Fitness adjusted per species (section 7, steps 1-7): sorted, stagnant and obliterated
+// species penalised, shared by size; who survives to mate.
+void Population::adjust_fitness() {
   for (Species& s : species_) {
     std::stable_sort(s.members.begin(), s.members.end(), [&](int a, int b) {
       return organisms_[static_cast<std::size_t>(a)].fitness >
@@ -78,7 +89,11 @@ void Population::epoch(Rng& rng) {
     for (std::size_t k = 0; k < s.members.size(); ++k)
       organisms_[static_cast<std::size_t>(s.members[k])].eliminate = k >= survivors;
   }
-  // Offspring allocation, with the fractional remainder carried across species.
+}
+
+// Offspring allocation, with the fractional remainder carried across species.
+void Population::allot_offspring() {
+  const int n = params_.population;
   double total = 0.0;
   for (const Organism& o : organisms_) total += o.adjusted;
   const double average = total / static_cast<double>(organisms_.size());
@@ -116,7 +131,13 @@ void Population::epoch(Rng& rng) {
       most->expected = n;
     }
   }
-  // Species ranked by their best raw fitness (for delta coding, obliteration, mating).
+}
+
+// Species ranked by their best raw fitness: the champion marked, delta coding when the
+// best has not improved for dropoff_age + 5 generations, and every 30 generations the
+// worst old species marked for obliteration.
+void Population::rank_and_mark() {
+  const int n = params_.population;
   std::vector<Species*> ranked;
   for (Species& s : species_) ranked.push_back(&s);
   std::stable_sort(ranked.begin(), ranked.end(), [&](const Species* a, const Species* b) {
@@ -151,8 +172,11 @@ void Population::epoch(Rng& rng) {
       }
     mark->obliterate = true;
   }
-  // Reproduction; children are speciated at birth against the old representatives.
-  const std::size_t old_count = organisms_.size();
+}
+
+// Reproduction; children are appended after the parents and speciated at birth against
+// the old representatives. Returns the next generation's species.
+std::vector<Species> Population::reproduce(Rng& rng) {
   std::vector<Species> next_species = species_;
   for (Species& s : next_species) s.members = {s.members.front()};  // representative only, for now
   for (std::size_t si = 0; si < species_.size(); ++si) {
@@ -165,7 +189,12 @@ void Population::epoch(Rng& rng) {
       speciate(organisms_.size() - 1, next_species);
     }
   }
-  // Drop the parents: renumber children to 0.., remove representatives and empty species.
+  return next_species;
+}
+
+// Drops the parents (the first `old_count` organisms): renumbers children to 0.., removes
+// representatives and empty species, ages the rest.
+void Population::retire_parents(std::size_t old_count, std::vector<Species>& next_species) {
   std::vector<Organism> children(
       std::make_move_iterator(organisms_.begin() + static_cast<std::ptrdiff_t>(old_count)),
       std::make_move_iterator(organisms_.end()));
@@ -185,8 +214,6 @@ void Population::epoch(Rng& rng) {
   }
   organisms_ = std::move(children);
   species_ = std::move(survivors);
-  innovations_.end_generation();
-  ++generation_;
 }
 
 Genome Population::offspring_of(const Species& s, std::size_t index, Rng& rng, Innovations& inn) {

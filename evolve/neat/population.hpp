@@ -58,6 +58,12 @@ class Population {
 
  private:
   void speciate(std::size_t organism, std::vector<Species>& into);
+  // epoch()'s steps, in order.
+  void adjust_fitness();
+  void allot_offspring();
+  void rank_and_mark();
+  std::vector<Species> reproduce(Rng& rng);
+  void retire_parents(std::size_t old_count, std::vector<Species>& next_species);
   void load_json(const Json& doc, int inputs, int outputs, std::string_view source);
   Genome offspring_of(const Species& s, std::size_t index, Rng& rng, Innovations& inn);
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "core/rng.hpp"
-#include "evolve/policy.hpp"
+#include "evolve/play/policy.hpp"
 
 namespace testbed::sarsa {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "evolve/policy_file.hpp"
-#include "evolve/rollout.hpp"
+#include "evolve/play/policy_file.hpp"
+#include "evolve/play/rollout.hpp"
 #include "evolve/sarsa/sarsa_stored_policy.hpp"
 
 namespace testbed::run {

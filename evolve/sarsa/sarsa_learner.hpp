@@ -7,8 +7,8 @@
 // by less than the tolerance for that many consecutive episodes.
 #include <memory>
 
-#include "evolve/run/learner.hpp"
 #include "evolve/sarsa/sarsa_model.hpp"
+#include "evolve/training/learner.hpp"
 #include "sims/task.hpp"
 
 namespace testbed::run {

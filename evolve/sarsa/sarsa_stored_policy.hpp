@@ -1,9 +1,9 @@
 #pragma once
-// A frozen Sarsa value function as a policy file stores it (evolve/stored_policy.hpp).
+// A frozen Sarsa value function as a policy file stores it (evolve/play/stored_policy.hpp).
 #include <memory>
 
+#include "evolve/play/stored_policy.hpp"
 #include "evolve/sarsa/sarsa_model.hpp"
-#include "evolve/stored_policy.hpp"
 
 namespace testbed::sarsa {
 

@@ -1,12 +1,12 @@
-// Sarsa's registration for training (evolve/run/training_learner.hpp): sarsa.* keys, one
+// Sarsa's registration for training (evolve/training/training_learner.hpp): sarsa.* keys, one
 // level, its own episodes scored (no fitness keys); it trains on the tasks that give it a
 // tile coding (TrainingTask::sarsa_coding).
 #include "core/config.hpp"
-#include "evolve/run/train_config.hpp"
-#include "evolve/run/training_learner.hpp"
-#include "evolve/run/training_task.hpp"
 #include "evolve/sarsa/sarsa_learner.hpp"
 #include "evolve/sarsa/sarsa_settings.hpp"
+#include "evolve/training/train_config.hpp"
+#include "evolve/training/training_learner.hpp"
+#include "evolve/training/training_task.hpp"
 
 namespace testbed::run {
 
@@ -50,10 +50,7 @@ const TrainingLearner kSarsaLearner{
     .name = "sarsa",
     .id = "sarsa-v1",
     .summary = "linear Sarsa(lambda) over tile coding, the value-function baseline (specs/keepaway.md 7)",
-    .default_levels = 1,
-    .max_levels = 1,
     .scored_population = false,
-    .fitness_sharing = false,
     .trains_on = trains_on,
     .read_config = read_config,
     .make = make,

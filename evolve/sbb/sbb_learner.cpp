@@ -2,9 +2,9 @@
 
 #include <limits>
 
-#include "evolve/baseline_policies.hpp"
-#include "evolve/policy_file.hpp"
-#include "evolve/rollout.hpp"
+#include "evolve/play/baseline_policies.hpp"
+#include "evolve/play/policy_file.hpp"
+#include "evolve/play/rollout.hpp"
 #include "evolve/sbb/policy_model.hpp"
 #include "evolve/sbb/population_json.hpp"
 #include "evolve/sbb/sbb_stored_policy.hpp"

@@ -4,11 +4,11 @@
 // survivors become the frozen library of the next level.
 #include <memory>
 
-#include "evolve/run/learner.hpp"
 #include "evolve/sbb/model.hpp"
 #include "evolve/sbb/params.hpp"
 #include "evolve/sbb/profiles.hpp"
 #include "evolve/sbb/team.hpp"
+#include "evolve/training/learner.hpp"
 #include "sims/task.hpp"
 
 namespace testbed::run {

@@ -1,9 +1,9 @@
 #pragma once
-// An SBB host hierarchy as a policy file stores it (evolve/stored_policy.hpp).
+// An SBB host hierarchy as a policy file stores it (evolve/play/stored_policy.hpp).
 #include <memory>
 
+#include "evolve/play/stored_policy.hpp"
 #include "evolve/sbb/policy_model.hpp"
-#include "evolve/stored_policy.hpp"
 
 namespace testbed::sbb {
 

@@ -1,19 +1,15 @@
-// SBB's registration for training (evolve/run/training_learner.hpp): sbb.* keys, two
+// SBB's registration for training (evolve/training/training_learner.hpp): sbb.* keys, two
 // levels, keepaway's fitness sharing.
 #include "core/config.hpp"
-#include "evolve/run/train_config.hpp"
-#include "evolve/run/training_learner.hpp"
 #include "evolve/sbb/sbb_learner.hpp"
+#include "evolve/training/train_config.hpp"
+#include "evolve/training/training_learner.hpp"
 
 namespace testbed::run {
 
 namespace {
 
 void read_config(ConfigReader& c, TrainConfig& t) { t.learner_settings = sbb::read_params(c); }
-
-std::unique_ptr<Learner> make(const TrainConfig& t, const Task& task) {
-  return std::make_unique<SbbLearner>(t.learner_params<sbb::Params>(), task, t.seed);
-}
 
 std::string population(const TrainConfig& t) {
   return std::to_string(t.learner_params<sbb::Params>().hosts) + " hosts";
@@ -27,11 +23,9 @@ const TrainingLearner kSbbLearner{
     .summary = "symbiotic bid-based GP: teams of bidding programs, two levels (specs/sbb.md)",
     .default_levels = 2,
     .max_levels = 2,
-    .scored_population = true,
     .fitness_sharing = true,
-    .trains_on = nullptr,
     .read_config = read_config,
-    .make = make,
+    .make = construct<SbbLearner, sbb::Params>,
     .population = population,
     .policy_format = &kSbbPolicyFormat};
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "evolve/policy.hpp"
+#include "evolve/play/policy.hpp"
 #include "evolve/sbb/model.hpp"
 
 namespace testbed::sbb {

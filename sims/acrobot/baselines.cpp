@@ -6,31 +6,6 @@
 
 namespace testbed::acrobot {
 
-std::optional<Baseline> find_baseline(std::string_view name) {
-  if (name == "pump") return Baseline::pump;
-  if (name == "zero") return Baseline::zero;
-  if (name == "random") return Baseline::random;
-  return std::nullopt;
-}
-
-Baseline parse_baseline(std::string_view name, std::string_view what) {
-  if (const std::optional<Baseline> b = find_baseline(name)) return *b;
-  throw UsageError(std::string(what) + ": unknown policy '" + std::string(name) +
-                   "' (allowed: pump, zero, random)");
-}
-
-std::string_view baseline_name(Baseline b) {
-  switch (b) {
-    case Baseline::pump:
-      return "pump";
-    case Baseline::zero:
-      return "zero";
-    case Baseline::random:
-      return "random";
-  }
-  return "?";
-}
-
 int baseline_action(Baseline b, const State& s, Rng& rng) {
   switch (b) {
     case Baseline::pump:

@@ -3,6 +3,7 @@
 #include <optional>
 #include <string_view>
 
+#include "core/named_enum.hpp"
 #include "core/rng.hpp"
 #include "sims/acrobot/state.hpp"
 
@@ -14,11 +15,8 @@ enum class Baseline {
   random,  // each action with probability 1/3
 };
 
-// The baseline called `name`, if there is one.
-std::optional<Baseline> find_baseline(std::string_view name);
-// Parses "pump" | "zero" | "random"; throws UsageError naming `what` and the choices.
-Baseline parse_baseline(std::string_view name, std::string_view what);
-std::string_view baseline_name(Baseline b);
+// The baselines by name, in Baseline's order: what the command line and configs call them.
+inline constexpr NamedEnum<Baseline, 3> kBaselines({"pump", "zero", "random"});
 
 // Action index in [0, 3) (see torque_of_action).
 int baseline_action(Baseline b, const State& s, Rng& rng);

@@ -8,28 +8,6 @@
 
 namespace testbed::keepaway {
 
-std::optional<Baseline> find_baseline(std::string_view name) {
-  if (name == "random") return Baseline::random;
-  if (name == "always-hold") return Baseline::always_hold;
-  if (name == "hand-coded") return Baseline::hand_coded;
-  return std::nullopt;
-}
-
-Baseline parse_baseline(std::string_view name, std::string_view what) {
-  if (const std::optional<Baseline> b = find_baseline(name)) return *b;
-  throw UsageError(std::string(what) + ": unknown policy '" + std::string(name) +
-                   "' (allowed: random, always-hold, hand-coded)");
-}
-
-std::string_view baseline_name(Baseline b) {
-  switch (b) {
-    case Baseline::random: return "random";
-    case Baseline::always_hold: return "always-hold";
-    case Baseline::hand_coded: return "hand-coded";
-  }
-  return "?";
-}
-
 int baseline_action(Baseline b, std::span<const double> state, const Params& p, Rng& rng) {
   switch (b) {
     case Baseline::random: return static_cast<int>(rng.below(static_cast<std::uint64_t>(p.keepers)));

@@ -5,6 +5,7 @@
 #include <span>
 #include <string_view>
 
+#include "core/named_enum.hpp"
 #include "core/rng.hpp"
 #include "sims/keepaway/params.hpp"
 
@@ -12,11 +13,8 @@ namespace testbed::keepaway {
 
 enum class Baseline { random, always_hold, hand_coded };
 
-// The baseline called `name`, if there is one.
-std::optional<Baseline> find_baseline(std::string_view name);
-// "random" | "always-hold" | "hand-coded"; throws UsageError naming `what` otherwise.
-Baseline parse_baseline(std::string_view name, std::string_view what);
-std::string_view baseline_name(Baseline b);
+// The baselines by name, in Baseline's order: what the command line and configs call them.
+inline constexpr NamedEnum<Baseline, 3> kBaselines({"random", "always-hold", "hand-coded"});
 
 // Hand-coded constants [AB05]: hold when the nearest taker is farther than 5 m; else
 // hold scores alpha = 90, a pass to Ki scores beta * min_j dist(Ki, Tj) [m] +

@@ -148,30 +148,34 @@ EpisodeFrames episode_from_trajectory(const KeepawayTrajectory& t) {
   return e;
 }
 
-std::vector<StatisticValue> episode_statistics(const std::vector<EpisodeFrames>& episodes) {
-  enum Index {
-    duration,
-    out_fraction,
-    passes,
-    releases_rate,
-    outcome_keeper,
-    outcome_taker,
-    outcome_self,
-    outcome_end,
-    slow_taker,
-    slow_self,
-    slow_cycles,
-    flight,
-    nearest_taker,
-    spread,
-    keeper_speed,
-    taker_speed,
-    loss_holding,
-    loss_taker,
-    loss_release,
-    loss_other,
-    count
-  };
+namespace {
+
+// The statistics episode_statistics returns, in its order.
+enum Statistic : std::size_t {
+  duration,
+  out_fraction,
+  passes,
+  releases_rate,
+  outcome_keeper,
+  outcome_taker,
+  outcome_self,
+  outcome_end,
+  slow_taker,
+  slow_self,
+  slow_cycles,
+  flight,
+  nearest_taker,
+  spread,
+  keeper_speed,
+  taker_speed,
+  loss_holding,
+  loss_taker,
+  loss_release,
+  loss_other,
+  count
+};
+
+std::vector<StatisticValue> named_statistics() {
   std::vector<StatisticValue> v(count);
   v[duration] = {"duration mean", "s", {}};
   v[out_fraction] = {"out fraction", "frac", {}};
@@ -193,7 +197,87 @@ std::vector<StatisticValue> episode_statistics(const std::vector<EpisodeFrames>&
   v[loss_taker] = {"loss rate: a taker holds", "1/s", {}};
   v[loss_release] = {"loss rate: after a release, untouched", "1/s", {}};
   v[loss_other] = {"loss rate: loose otherwise", "1/s", {}};
+  return v;
+}
 
+// What the releases of an episode of `seconds` add: passes, outcomes, slow releases,
+// flight times.
+void add_release_statistics(const EpisodeFrames& e, const std::vector<Release>& rel, double seconds,
+                            std::vector<StatisticValue>& v) {
+  double completed = 0, by_keeper = 0, by_taker = 0, by_self = 0, by_end = 0;
+  double slow = 0, slow_by_taker = 0, slow_by_self = 0, slow_wait = 0, slow_touched = 0;
+  double flight_sum = 0;
+  for (const Release& r : rel) {
+    const bool keeper = r.next >= 0 && r.next < e.keepers && r.next != r.kicker;
+    completed += keeper;
+    by_keeper += keeper;
+    by_taker += r.next >= e.keepers;
+    by_self += r.next == r.kicker;
+    by_end += r.next < 0;
+    if (keeper) flight_sum += static_cast<double>(r.cycles);
+    if (r.speed < kSlowRelease) {
+      ++slow;
+      slow_by_taker += r.next >= e.keepers;
+      slow_by_self += r.next == r.kicker;
+      if (r.next >= 0) {
+        slow_wait += static_cast<double>(r.cycles);
+        ++slow_touched;
+      }
+    }
+  }
+  const double n = static_cast<double>(rel.size());
+  v[passes].ratio.add(completed, seconds);
+  v[releases_rate].ratio.add(n, seconds);
+  v[outcome_keeper].ratio.add(by_keeper, n);
+  v[outcome_taker].ratio.add(by_taker, n);
+  v[outcome_self].ratio.add(by_self, n);
+  v[outcome_end].ratio.add(by_end, n);
+  v[slow_taker].ratio.add(slow_by_taker, slow);
+  v[slow_self].ratio.add(slow_by_self, slow);
+  v[slow_cycles].ratio.add(slow_wait, slow_touched);
+  v[flight].ratio.add(flight_sum, completed);
+}
+
+// What the players' positions add, over the episode's `d` cycles: the nearest taker to the
+// holder, the keepers' spread, the players' speeds.
+void add_position_statistics(const EpisodeFrames& e, long d, std::vector<StatisticValue>& v) {
+  double near_sum = 0, near_n = 0, spread_sum = 0, kspeed = 0, tspeed = 0;
+  for (long f = 0; f < d; ++f) {
+    const auto& ps = e.players[static_cast<std::size_t>(f)];
+    const int h = holder(e, f);
+    if (h >= 0) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (int t = e.keepers; t < e.keepers + e.takers; ++t)
+        nearest = std::min(nearest,
+                           ps[static_cast<std::size_t>(t)].dist(ps[static_cast<std::size_t>(h)]));
+      near_sum += nearest;
+      ++near_n;
+    }
+    double pair_sum = 0, pairs = 0;
+    for (int a = 0; a < e.keepers; ++a)
+      for (int b = a + 1; b < e.keepers; ++b) {
+        pair_sum += ps[static_cast<std::size_t>(a)].dist(ps[static_cast<std::size_t>(b)]);
+        ++pairs;
+      }
+    spread_sum += pairs > 0 ? pair_sum / pairs : 0.0;
+    if (f > 0) {
+      const auto& prev = e.players[static_cast<std::size_t>(f - 1)];
+      for (int i = 0; i < e.keepers + e.takers; ++i) {
+        const double s = ps[static_cast<std::size_t>(i)].dist(prev[static_cast<std::size_t>(i)]);
+        (i < e.keepers ? kspeed : tspeed) += s;
+      }
+    }
+  }
+  v[nearest_taker].ratio.add(near_sum, near_n);
+  v[spread].ratio.add(spread_sum, static_cast<double>(d));
+  v[keeper_speed].ratio.add(kspeed, static_cast<double>((d - 1) * e.keepers));
+  v[taker_speed].ratio.add(tspeed, static_cast<double>((d - 1) * e.takers));
+}
+
+}  // namespace
+
+std::vector<StatisticValue> episode_statistics(const std::vector<EpisodeFrames>& episodes) {
+  std::vector<StatisticValue> v = named_statistics();
   for (const EpisodeFrames& e : episodes) {
     const long d = e.cycles();
     if (d < 2) continue;
@@ -201,70 +285,8 @@ std::vector<StatisticValue> episode_statistics(const std::vector<EpisodeFrames>&
     v[duration].ratio.add(seconds, 1);
     v[out_fraction].ratio.add(e.out ? 1 : 0, 1);
     const std::vector<Release> rel = releases(e);
-    double completed = 0, by_keeper = 0, by_taker = 0, by_self = 0, by_end = 0;
-    double slow = 0, slow_by_taker = 0, slow_by_self = 0, slow_wait = 0, slow_touched = 0;
-    double flight_sum = 0;
-    for (const Release& r : rel) {
-      const bool keeper = r.next >= 0 && r.next < e.keepers && r.next != r.kicker;
-      completed += keeper;
-      by_keeper += keeper;
-      by_taker += r.next >= e.keepers;
-      by_self += r.next == r.kicker;
-      by_end += r.next < 0;
-      if (keeper) flight_sum += static_cast<double>(r.cycles);
-      if (r.speed < kSlowRelease) {
-        ++slow;
-        slow_by_taker += r.next >= e.keepers;
-        slow_by_self += r.next == r.kicker;
-        if (r.next >= 0) {
-          slow_wait += static_cast<double>(r.cycles);
-          ++slow_touched;
-        }
-      }
-    }
-    const double n = static_cast<double>(rel.size());
-    v[passes].ratio.add(completed, seconds);
-    v[releases_rate].ratio.add(n, seconds);
-    v[outcome_keeper].ratio.add(by_keeper, n);
-    v[outcome_taker].ratio.add(by_taker, n);
-    v[outcome_self].ratio.add(by_self, n);
-    v[outcome_end].ratio.add(by_end, n);
-    v[slow_taker].ratio.add(slow_by_taker, slow);
-    v[slow_self].ratio.add(slow_by_self, slow);
-    v[slow_cycles].ratio.add(slow_wait, slow_touched);
-    v[flight].ratio.add(flight_sum, completed);
-
-    double near_sum = 0, near_n = 0, spread_sum = 0, kspeed = 0, tspeed = 0;
-    for (long f = 0; f < d; ++f) {
-      const auto& ps = e.players[static_cast<std::size_t>(f)];
-      const int h = holder(e, f);
-      if (h >= 0) {
-        double nearest = std::numeric_limits<double>::infinity();
-        for (int t = e.keepers; t < e.keepers + e.takers; ++t)
-          nearest = std::min(nearest,
-                             ps[static_cast<std::size_t>(t)].dist(ps[static_cast<std::size_t>(h)]));
-        near_sum += nearest;
-        ++near_n;
-      }
-      double pair_sum = 0, pairs = 0;
-      for (int a = 0; a < e.keepers; ++a)
-        for (int b = a + 1; b < e.keepers; ++b) {
-          pair_sum += ps[static_cast<std::size_t>(a)].dist(ps[static_cast<std::size_t>(b)]);
-          ++pairs;
-        }
-      spread_sum += pairs > 0 ? pair_sum / pairs : 0.0;
-      if (f > 0) {
-        const auto& prev = e.players[static_cast<std::size_t>(f - 1)];
-        for (int i = 0; i < e.keepers + e.takers; ++i) {
-          const double s = ps[static_cast<std::size_t>(i)].dist(prev[static_cast<std::size_t>(i)]);
-          (i < e.keepers ? kspeed : tspeed) += s;
-        }
-      }
-    }
-    v[nearest_taker].ratio.add(near_sum, near_n);
-    v[spread].ratio.add(spread_sum, static_cast<double>(d));
-    v[keeper_speed].ratio.add(kspeed, static_cast<double>((d - 1) * e.keepers));
-    v[taker_speed].ratio.add(tspeed, static_cast<double>((d - 1) * e.takers));
+    add_release_statistics(e, rel, seconds, v);
+    add_position_statistics(e, d, v);
     const EndPhase phase = end_phase(e, rel);
     v[loss_holding].ratio.add(phase == EndPhase::keeper_holds, seconds);
     v[loss_taker].ratio.add(phase == EndPhase::taker_holds, seconds);

@@ -6,7 +6,7 @@
 // each layer defines its part under a name the macro derives, and the linker names any
 // part that is missing:
 //   sims/<name>/registration.cpp          const TaskInfo testbed::k<Name>Task
-//   evolve/run/<name>_training.cpp        const run::TrainingTask testbed::run::k<Name>Training
+//   evolve/arenas/<name>_training.cpp     const run::TrainingTask testbed::run::k<Name>Training
 //   src/app/tasks/<name>.cpp              const cli::TaskCommands testbed::cli::k<Name>Commands
 // docs/architecture.md ("Adding a task") walks through the parts. The version history
 // of each id is in the task's card (sims/<name>/episode.hpp).

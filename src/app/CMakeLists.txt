@@ -41,7 +41,7 @@ add_library(testbed_cli
   train_bench.cpp
   train_command.cpp)
 testbed_include_root(testbed_cli app ${CMAKE_CURRENT_SOURCE_DIR})
-# PRIVATE toml++: the claims reader uses evolve/run/toml_fields.hpp, built in the same mode.
+# PRIVATE toml++: the claims reader uses evolve/training/toml_fields.hpp, built in the same mode.
 target_link_libraries(testbed_cli PUBLIC testbed_evolve testbed_render
   PRIVATE tomlplusplus::tomlplusplus)
 # Where `crossval keepaway` looks for the rcssserver reference when --reference is not given.

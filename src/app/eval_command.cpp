@@ -11,7 +11,7 @@
 #include "app/task_options.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
-#include "evolve/policy_file.hpp"
+#include "evolve/play/policy_file.hpp"
 #include "sims/task_registry.hpp"
 
 namespace testbed::cli {
@@ -19,13 +19,12 @@ namespace testbed::cli {
 int eval_command(std::span<const std::string> args) {
   ArgParser parser("testbed eval",
                    "Evaluates a saved policy (from testbed train) on its task.\n\n"
-                   "  testbed eval POLICY.json [--task keepaway|acrobot|doublepole] [task flags] "
-                   "[--episodes "
-                   "N] [--json] [--trace]");
+                   "  testbed eval POLICY.json [--task " +
+                       task_choices() + "] [task flags] [--episodes N] [--json] [--trace]");
   TaskOptions task;
   std::string policy_path, task_name;
   parser.positional("POLICY", "policy file (JSON, format testbed-policy)", &policy_path, true);
-  parser.option("--task", "keepaway|acrobot|doublepole",
+  parser.option("--task", task_choices(),
                 "task to evaluate on (default: the one the policy was trained for)",
                 [&](const std::string& v) { task_name = v; });
   KeepawayEvalOptions keepaway_options;

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "evolve/run/experiment.hpp"
+#include "evolve/experiment/experiment.hpp"
 
 namespace testbed::cli {
 

@@ -28,9 +28,9 @@
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "core/json_file.hpp"
-#include "evolve/run/experiment.hpp"
-#include "evolve/run/run_directory.hpp"
-#include "evolve/run/trainer.hpp"
+#include "evolve/experiment/experiment.hpp"
+#include "evolve/training/run_directory.hpp"
+#include "evolve/training/trainer.hpp"
 
 namespace testbed::cli {
 
@@ -146,9 +146,17 @@ void print_plan(const run::ExperimentSpec& spec, const run::Scaling& scaling,
               cluster ? (", " + std::to_string(cluster->size()) + " MPI ranks").c_str() : "");
 }
 
-}  // namespace
+// What the command line asks for.
+struct ExperimentArgs {
+  std::string spec_file, out;
+  run::Scaling scaling;
+  int threads = 1;
+  bool quiet = false, cooperate = false, wait = false, check = false;
+};
 
-int experiment_command(std::span<const std::string> args, run::Cluster* cluster) {
+// Parses the command line; nullopt when it asked for --help.
+std::optional<ExperimentArgs> parse_experiment_args(std::span<const std::string> args,
+                                                    run::Cluster* cluster) {
   ArgParser parser(
       "testbed experiment",
       "Runs every training run an experiment spec names (configurations x runs, each\n"
@@ -159,84 +167,63 @@ int experiment_command(std::span<const std::string> args, run::Cluster* cluster)
       "  testbed experiment SPEC.toml --out DIR [--scale S] [--runs N] [--threads N]\n"
       "  mpirun -np R testbed experiment ...   (each generation's games over R ranks)\n"
       "  testbed experiment ... --cooperate    (several processes, one run each at a time)");
-  std::string spec_file, out;
-  run::Scaling scaling;
-  int threads = 1;
-  bool quiet = false;
+  ExperimentArgs a;
   parser.positional("SPEC", "experiment spec (e.g. assets/experiments/seed000-keepaway.toml)",
-                    &spec_file, true);
+                    &a.spec_file, true);
   parser.option("--out", "DIR", "experiment directory (created, or continued)",
-                [&](const std::string& v) { out = v; });
+                [&](const std::string& v) { a.out = v; });
   parser.option("--scale", "S",
                 "0 < S <= 1: multiply generations, reporting generations and test-game counts "
                 "by S, rounding up (default 1)",
                 [&](const std::string& v) {
-                  scaling.scale = parse_finite("--scale", v);
-                  if (!(scaling.scale > 0.0 && scaling.scale <= 1.0))
+                  a.scaling.scale = parse_finite("--scale", v);
+                  if (!(a.scaling.scale > 0.0 && a.scaling.scale <= 1.0))
                     throw UsageError("--scale: '" + v + "' must be in (0, 1]");
                 });
   parser.option("--runs", "N", "runs per configuration (default: the spec's)",
                 [&](const std::string& v) {
-                  scaling.runs = static_cast<int>(parse_integer("--runs", v, 1, 100000));
+                  a.scaling.runs = static_cast<int>(parse_integer("--runs", v, 1, 100000));
                 });
   parser.option("--threads", "N", "worker threads per process (default 1)",
                 [&](const std::string& v) {
-                  threads = static_cast<int>(parse_integer("--threads", v, 1, 256));
+                  a.threads = static_cast<int>(parse_integer("--threads", v, 1, 256));
                 });
-  parser.flag("--quiet", "no progress output", &quiet);
-  bool cooperate = false;
+  parser.flag("--quiet", "no progress output", &a.quiet);
   parser.flag("--cooperate",
               "share DIR with other processes started with --cooperate (e.g. a Slurm job "
               "array): each trains the next run no other one holds; the last to finish writes "
               "the baselines",
-              &cooperate);
-  bool wait = false;
+              &a.cooperate);
   parser.flag("--wait",
               "with --cooperate: when the runs left are all held by other processes, wait for "
               "them (polling every 2 to 30 s) instead of leaving, and take over any whose "
               "process dies",
-              &wait);
-  bool check = false;
+              &a.wait);
   parser.flag("--check",
               "read and check SPEC and every config it names, print the planned runs and exit; "
               "nothing is written",
-              &check);
+              &a.check);
   add_rank_timeout_option(parser, cluster);
-  if (!parser.parse(args)) return 0;
-  if (check) {
-    const run::ExperimentSpec spec = run::parse_experiment_spec(read_file(spec_file), spec_file,
-                                                                fs::path(spec_file).parent_path());
-    for (const run::PlannedRun& p : run::plan_runs(spec, scaling))
-      std::printf("%s: %s on %s, seed %llu\n", p.name.c_str(), p.algorithm.c_str(), p.task.c_str(),
-                  static_cast<unsigned long long>(p.seed));
-    return 0;
-  }
-  if (out.empty()) throw UsageError("testbed experiment: --out DIR is required");
-  if (wait && !cooperate) throw UsageError("testbed experiment: --wait goes with --cooperate");
+  if (!parser.parse(args)) return std::nullopt;
+  if (!a.check && a.out.empty()) throw UsageError("testbed experiment: --out DIR is required");
+  if (a.wait && !a.cooperate) throw UsageError("testbed experiment: --wait goes with --cooperate");
+  return a;
+}
 
-  run::TrainOptions options;
-  options.threads = threads;
-  options.quiet = quiet;
-  options.interrupt = install_stop_signals();
-  options.cluster = cluster;
-  const bool root = cluster == nullptr || cluster->root();
-  // Rank 0 says, before each run, whether another one follows.
-  auto next = [&](bool more) {
-    if (cluster) return cluster->broadcast(more ? "run" : "end") == "run";
-    return more;
-  };
-  if (!root) {
-    while (next(false))
-      if (run::train_worker(options) == run::TrainStatus::stopped) return kStoppedExit;
-    return 0;
-  }
+// --check: the planned runs, nothing written.
+void print_planned_runs(const ExperimentArgs& a) {
+  const run::ExperimentSpec spec = run::parse_experiment_spec(read_file(a.spec_file), a.spec_file,
+                                                              fs::path(a.spec_file).parent_path());
+  for (const run::PlannedRun& p : run::plan_runs(spec, a.scaling))
+    std::printf("%s: %s on %s, seed %llu\n", p.name.c_str(), p.algorithm.c_str(), p.task.c_str(),
+                static_cast<unsigned long long>(p.seed));
+}
 
-  const std::string spec_text = read_file(spec_file);
-  const run::ExperimentSpec spec =
-      run::parse_experiment_spec(spec_text, spec_file, fs::path(spec_file).parent_path());
-  const std::vector<run::PlannedRun> plan = run::plan_runs(spec, scaling);
-  const fs::path dir = out;
-  const Json record = experiment_record(spec, spec_text, spec_file, scaling, plan);
+// Creates `dir` (or checks that it holds this experiment) and locks it: one experiment
+// process per directory, or any number of cooperating ones (their runs lock their own
+// directories either way).
+std::unique_ptr<DirLock> open_experiment_dir(const fs::path& dir, const Json& record,
+                                             bool cooperate) {
   std::error_code looked;
   const bool dir_exists = fs::exists(dir, looked);
   if (looked)
@@ -251,135 +238,200 @@ int experiment_command(std::span<const std::string> args, run::Cluster* cluster)
   if (made)
     throw UserError("--out " + dir.string() + ": cannot create the experiment directory (" +
                     made.message() + "); choose another --out");
-  // One experiment process per directory, or any number of cooperating ones (their runs
-  // lock their own directories either way).
-  const DirLock lock(dir, cooperate ? DirLock::Mode::shared : DirLock::Mode::exclusive);
+  auto lock =
+      std::make_unique<DirLock>(dir, cooperate ? DirLock::Mode::shared : DirLock::Mode::exclusive);
   if (fs::exists(dir / "experiment.json")) {
     check_same_experiment(dir / "experiment.json", record);
     if (cooperate) check_same_build(dir / "experiment.json", record);
   } else
     write_json_file(dir / "experiment.json", record);
-  if (!quiet) print_plan(spec, scaling, plan, dir, threads, cluster);
+  return lock;
+}
 
+// The root process's walk over the plan: train what it can claim, wait (--wait) for what
+// others hold, and write the baselines once every run has finished.
+class Batch {
+ public:
+  Batch(const ExperimentArgs& a, const run::ExperimentSpec& spec,
+        const std::vector<run::PlannedRun>& plan, run::TrainOptions& options)
+      : a_(a), spec_(spec), plan_(plan), options_(options), dir_(a.out) {}
+
+  int run() {
+    const std::optional<Pass> last = train_what_is_claimable();
+    if (!last) return stopped();
+    if (!last->held.empty()) {
+      next(false);
+      if (!a_.quiet) {
+        std::printf("experiment %s: %zu runs still held by other live processes:",
+                    spec_.name.c_str(), last->held.size());
+        for (const auto& [name, holder] : last->held)
+          std::printf(" %s (process %s)", name.c_str(), holder.c_str());
+        std::printf("; the last of them to finish writes the baselines\n");
+      }
+      return 0;
+    }
+    return finish();
+  }
+
+  // Rank 0 says, before each run, whether another one follows.
+  bool next(bool more) const {
+    if (options_.cluster) return options_.cluster->broadcast(more ? "run" : "end") == "run";
+    return more;
+  }
+
+ private:
   // One pass trains what it can claim; a cooperating process rescans the plan after each
   // run it trained, so a run released by a process that died is picked up, and leaves
   // only when every unfinished run is held by a live process (or, with --wait, when every
-  // run has finished).
-  const auto pass = [&]() -> std::optional<Pass> {
+  // run has finished). nullopt: stopped by a signal.
+  std::optional<Pass> train_what_is_claimable() {
+    for (int idle_polls = 0;;) {
+      std::optional<Pass> last = pass();
+      if (!last || !a_.cooperate) return last;  // one process: its one pass trained every run
+      if (last->trained) {
+        idle_polls = 0;
+        continue;
+      }
+      if (last->held.empty() || !a_.wait) return last;
+      // --wait: the runs others hold, polled every 2 to 30 s (no busy loop), one line a poll.
+      if (!a_.quiet) {
+        std::printf("experiment %s: waiting for %zu run%s held by other processes (%s ...)\n",
+                    spec_.name.c_str(), last->held.size(), last->held.size() == 1 ? "" : "s",
+                    last->held.front().first.c_str());
+        std::fflush(stdout);
+      }
+      if (interrupted_nap(std::min(30, 2 << std::min(idle_polls++, 4)))) return std::nullopt;
+    }
+  }
+
+  std::optional<Pass> pass() {
     Pass result;
     std::size_t at = 0;
-    for (const run::PlannedRun& p : plan) {
-      options.dir = dir / "runs" / p.name;
+    for (const run::PlannedRun& p : plan_) {
+      options_.dir = dir_ / "runs" / p.name;
       ++at;
       // A cooperating process looks at a run only once it holds the run's claim: another
       // one may be starting it this moment.
       std::unique_ptr<DirLock> claim;
-      if (cooperate) {
+      if (a_.cooperate) {
         // A finished run no longer changes: checked against the plan without its claim.
-        if (run::RunDirectory::finished(options.dir)) {
-          inspect_run(options.dir, p.config_toml);
+        if (run::RunDirectory::finished(options_.dir)) {
+          inspect_run(options_.dir, p.config_toml);
           continue;
         }
-        fs::create_directories(dir / "claims" / p.name);
+        fs::create_directories(dir_ / "claims" / p.name);
         std::string holder;
-        claim = DirLock::try_lock(dir / "claims" / p.name, &holder);
+        claim = DirLock::try_lock(dir_ / "claims" / p.name, &holder);
         if (!claim) {
           result.held.emplace_back(p.name, holder);
           continue;
         }
       }
-      const RunAction action = inspect_run(options.dir, p.config_toml);
+      const RunAction action = inspect_run(options_.dir, p.config_toml);
       if (action == RunAction::done) {
-        if (!quiet && !cooperate)
-          std::printf("[%zu/%zu] %s: finished earlier\n", at, plan.size(), p.name.c_str());
+        if (!a_.quiet && !a_.cooperate)
+          std::printf("[%zu/%zu] %s: finished earlier\n", at, plan_.size(), p.name.c_str());
         continue;
       }
-      if (!quiet)
-        std::printf("[%zu/%zu] %s: %s (%s %s, seed %llu)\n", at, plan.size(), p.name.c_str(),
+      if (!a_.quiet)
+        std::printf("[%zu/%zu] %s: %s (%s %s, seed %llu)\n", at, plan_.size(), p.name.c_str(),
                     action == RunAction::resume ? "resuming" : "starting", p.algorithm.c_str(),
                     p.task.c_str(), static_cast<unsigned long long>(p.seed));
       std::fflush(stdout);
-      if (options.interrupt->load()) return std::nullopt;  // stopped between runs
+      if (options_.interrupt->load()) return std::nullopt;  // stopped between runs
       next(true);
       const run::TrainStatus status = action == RunAction::resume
-                                          ? run::train_resume(options)
-                                          : run::train_new(p.config_toml, options);
+                                          ? run::train_resume(options_)
+                                          : run::train_new(p.config_toml, options_);
       if (status == run::TrainStatus::stopped) return std::nullopt;
       result.trained = true;
-      if (cooperate) return result;  // rescan from the start
+      if (a_.cooperate) return result;  // rescan from the start
     }
     return result;
-  };
-  const auto stopped = [&] {
-    next(false);
-    std::printf("experiment stopped; continue with the same command\n");
-    return kStoppedExit;
-  };
-  // Sleeps `seconds` in steps of 0.1 s; true when SIGINT/SIGTERM came meanwhile.
-  const auto interrupted_nap = [&](int seconds) {
-    for (int i = 0; i < 10 * seconds && !options.interrupt->load(); ++i)
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    return options.interrupt->load();
-  };
-  std::optional<Pass> last;
-  for (int idle_polls = 0;;) {
-    last = pass();
-    if (!last) return stopped();
-    if (!cooperate) break;  // one process: its one pass trained every run
-    if (last->trained) {
-      idle_polls = 0;
-      continue;
-    }
-    if (last->held.empty() || !wait) break;
-    // --wait: the runs others hold, polled every 2 to 30 s (no busy loop), one line a poll.
-    if (!quiet) {
-      std::printf("experiment %s: waiting for %zu run%s held by other processes (%s ...)\n",
-                  spec.name.c_str(), last->held.size(), last->held.size() == 1 ? "" : "s",
-                  last->held.front().first.c_str());
-      std::fflush(stdout);
-    }
-    if (interrupted_nap(std::min(30, 2 << std::min(idle_polls++, 4)))) return stopped();
   }
-  if (!last->held.empty()) {
-    next(false);
-    if (!quiet) {
-      std::printf("experiment %s: %zu runs still held by other live processes:",
-                  spec.name.c_str(), last->held.size());
-      for (const auto& [name, holder] : last->held)
-        std::printf(" %s (process %s)", name.c_str(), holder.c_str());
-      std::printf("; the last of them to finish writes the baselines\n");
-    }
-    return 0;
-  }
+
   // The baselines once: by the one process that finds every run finished and holds their
   // claim, unless they are written already. Before the other ranks are let go: they wait
   // for "end" napping, not spinning in MPI_Finalize as they would after it.
   // A process that finds the claim held while the file is missing leaves them to their
   // writer, naming it as it names the holders of runs (with --wait, it waits for them).
-  std::unique_ptr<DirLock> baselines_claim;
-  if (cooperate) {
-    fs::create_directories(dir / "claims" / "baselines");
-    std::string holder;
-    while (!(baselines_claim = DirLock::try_lock(dir / "claims" / "baselines", &holder)) &&
-           !fs::exists(dir / "baselines.json")) {
-      if (!wait) {
-        next(false);
-        if (!quiet)
-          std::printf("experiment %s: all %zu runs finished; the baselines are being written "
-                      "by another live process: baselines (process %s)\n",
-                      spec.name.c_str(), plan.size(), holder.c_str());
-        return 0;
+  int finish() {
+    std::unique_ptr<DirLock> baselines_claim;
+    if (a_.cooperate) {
+      fs::create_directories(dir_ / "claims" / "baselines");
+      std::string holder;
+      while (!(baselines_claim = DirLock::try_lock(dir_ / "claims" / "baselines", &holder)) &&
+             !fs::exists(dir_ / "baselines.json")) {
+        if (!a_.wait) {
+          next(false);
+          if (!a_.quiet)
+            std::printf(
+                "experiment %s: all %zu runs finished; the baselines are being written "
+                "by another live process: baselines (process %s)\n",
+                spec_.name.c_str(), plan_.size(), holder.c_str());
+          return 0;
+        }
+        if (interrupted_nap(2)) return stopped();
       }
-      if (interrupted_nap(2)) return stopped();
     }
+    if ((!a_.cooperate || baselines_claim) && !fs::exists(dir_ / "baselines.json"))
+      write_experiment_baselines(dir_, spec_, plan_, a_.threads, a_.quiet);
+    next(false);
+    if (!a_.quiet)
+      std::printf(
+          "experiment %s: all %zu runs finished; write the report with: testbed report %s\n",
+          spec_.name.c_str(), plan_.size(), dir_.string().c_str());
+    return 0;
   }
-  if ((!cooperate || baselines_claim) && !fs::exists(dir / "baselines.json"))
-    write_experiment_baselines(dir, spec, plan, threads, quiet);
-  next(false);
-  if (!quiet)
-    std::printf("experiment %s: all %zu runs finished; write the report with: testbed report %s\n",
-                spec.name.c_str(), plan.size(), dir.string().c_str());
-  return 0;
+
+  int stopped() const {
+    next(false);
+    std::printf("experiment stopped; continue with the same command\n");
+    return kStoppedExit;
+  }
+
+  // Sleeps `seconds` in steps of 0.1 s; true when SIGINT/SIGTERM came meanwhile.
+  bool interrupted_nap(int seconds) const {
+    for (int i = 0; i < 10 * seconds && !options_.interrupt->load(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    return options_.interrupt->load();
+  }
+
+  const ExperimentArgs& a_;
+  const run::ExperimentSpec& spec_;
+  const std::vector<run::PlannedRun>& plan_;
+  run::TrainOptions& options_;
+  const fs::path dir_;
+};
+
+}  // namespace
+
+int experiment_command(std::span<const std::string> args, run::Cluster* cluster) {
+  const std::optional<ExperimentArgs> a = parse_experiment_args(args, cluster);
+  if (!a) return 0;
+  if (a->check) {
+    print_planned_runs(*a);
+    return 0;
+  }
+  run::TrainOptions options;
+  options.threads = a->threads;
+  options.quiet = a->quiet;
+  options.interrupt = install_stop_signals();
+  options.cluster = cluster;
+  if (cluster != nullptr && !cluster->root()) {
+    // The other ranks play the games of whichever run rank 0 says comes next.
+    while (cluster->broadcast("end") == "run")
+      if (run::train_worker(options) == run::TrainStatus::stopped) return kStoppedExit;
+    return 0;
+  }
+  const std::string spec_text = read_file(a->spec_file);
+  const run::ExperimentSpec spec =
+      run::parse_experiment_spec(spec_text, a->spec_file, fs::path(a->spec_file).parent_path());
+  const std::vector<run::PlannedRun> plan = run::plan_runs(spec, a->scaling);
+  const Json record = experiment_record(spec, spec_text, a->spec_file, a->scaling, plan);
+  const std::unique_ptr<DirLock> lock = open_experiment_dir(a->out, record, a->cooperate);
+  if (!a->quiet) print_plan(spec, a->scaling, plan, a->out, a->threads, cluster);
+  return Batch(*a, spec, plan, options).run();
 }
 
 }  // namespace testbed::cli

@@ -8,7 +8,7 @@
 #include "app/args.hpp"
 #include "app/commands.hpp"
 #include "core/error.hpp"
-#include "evolve/policy_file.hpp"
+#include "evolve/play/policy_file.hpp"
 #include "sims/keepaway/rcss_log.hpp"
 
 namespace testbed::cli {

@@ -8,7 +8,7 @@
 
 #include "app/args.hpp"
 #include "app/task_options.hpp"
-#include "evolve/evaluate.hpp"
+#include "evolve/distribution/evaluate.hpp"
 #include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/params.hpp"
 #include "trajectory/keepaway.hpp"

@@ -7,8 +7,8 @@
 #include "app/args.hpp"
 #include "app/commands.hpp"
 #include "core/json_file.hpp"
-#include "evolve/run/training_learner.hpp"
-#include "evolve/run/training_task.hpp"
+#include "evolve/training/training_learner.hpp"
+#include "evolve/training/training_task.hpp"
 
 namespace testbed::cli {
 

@@ -14,7 +14,7 @@
 #include "app/task_commands.hpp"
 #include "core/error.hpp"
 #include "core/version.hpp"
-#include "evolve/run/cluster.hpp"
+#include "evolve/distribution/cluster.hpp"
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/json_file.hpp"
-#include "evolve/recording.hpp"
+#include "evolve/arenas/recording.hpp"
 #include "render/image.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/scenes/keepaway.hpp"

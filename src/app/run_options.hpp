@@ -4,7 +4,7 @@
 #include <atomic>
 
 #include "app/args.hpp"
-#include "evolve/run/cluster.hpp"
+#include "evolve/distribution/cluster.hpp"
 
 namespace testbed::cli {
 

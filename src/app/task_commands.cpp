@@ -1,8 +1,11 @@
 #include "app/task_commands.hpp"
 
 #include <cstdio>
+#include <string>
+#include <vector>
 
-#include "evolve/rollout.hpp"
+#include "core/names.hpp"
+#include "evolve/play/rollout.hpp"
 
 namespace testbed::cli {
 
@@ -26,8 +29,22 @@ void add_task_flags(ArgParser& parser, TaskOptions& task) {
 
 const TaskCommands* task_of_baseline(std::string_view policy) {
   for (const TaskCommands* t : task_commands())
-    if (t->is_baseline && t->is_baseline(policy)) return t;
+    if (index_of(t->baselines, policy)) return t;
   return nullptr;
+}
+
+std::string task_choices() {
+  std::vector<std::string_view> names;
+  for (const TaskCommands* t : task_commands()) names.push_back(t->name);
+  return joined(names, "|");
+}
+
+std::string baseline_choices() {
+  std::vector<std::string_view> names;
+  for (const TaskCommands* t : task_commands())
+    for (std::string_view b : t->baselines)
+      if (!index_of(names, b)) names.push_back(b);
+  return joined(names, "|");
 }
 
 namespace {

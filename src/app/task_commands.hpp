@@ -19,8 +19,8 @@
 #include "app/task_options.hpp"
 #include "core/config.hpp"
 #include "core/json_file.hpp"
-#include "evolve/policy_file.hpp"
-#include "evolve/run/experiment.hpp"
+#include "evolve/experiment/experiment.hpp"
+#include "evolve/play/policy_file.hpp"
 #include "render/render.hpp"
 #include "render/scene.hpp"
 #include "sims/check.hpp"
@@ -73,8 +73,9 @@ struct TaskCommands {
   // A recording attached to `episode` (one of the task's, from its Task), which draws the
   // state it shows now: the Python environments' render_mode="rgb_array"; nullptr: none.
   std::unique_ptr<LiveRecording> (*record_live)(Episode& episode) = nullptr;
-  // Whether `policy` names one of the task's baselines; nullptr when it has none.
-  bool (*is_baseline)(std::string_view policy) = nullptr;
+  // The names of the task's baseline policies (eval, render and experiments take them
+  // for POLICY); empty when it has none.
+  std::span<const std::string_view> baselines = {};
   // "key=value" that render sets before the command line does, and why; empty for none.
   std::string_view render_limit = {}, render_limit_why = {};
   // `testbed crossval NAME`: a suite that is a list of checks (check_suite; the command
@@ -105,6 +106,10 @@ const TaskCommands* find_task_commands(std::string_view name);
 void add_task_flags(ArgParser& parser, TaskOptions& task);
 // The first task (in task_commands() order) with a baseline called `policy`, or nullptr.
 const TaskCommands* task_of_baseline(std::string_view policy);
+// For usage texts: "keepaway|acrobot|doublepole", and every task's baselines likewise
+// (each name once, in task order).
+std::string task_choices();
+std::string baseline_choices();
 
 // kKeepawayCommands, ...: each task's entry, defined in src/app/tasks/<task>.cpp.
 #define TESTBED_DECLARE_COMMANDS(name, Name, id) extern const TaskCommands k##Name##Commands;

@@ -9,9 +9,9 @@
 
 #include "core/json_file.hpp"
 #include "core/stats.hpp"
-#include "evolve/baseline_policies.hpp"
-#include "evolve/evaluate.hpp"
-#include "evolve/run/trainer.hpp"
+#include "evolve/distribution/evaluate.hpp"
+#include "evolve/play/baseline_policies.hpp"
+#include "evolve/training/trainer.hpp"
 #include "sims/keepaway/episode.hpp"
 
 namespace testbed::cli {

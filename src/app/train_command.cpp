@@ -9,10 +9,10 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
-#include "evolve/run/train_config.hpp"
-#include "evolve/run/trainer.hpp"
-#include "evolve/run/training_learner.hpp"
-#include "evolve/run/training_task.hpp"
+#include "evolve/training/train_config.hpp"
+#include "evolve/training/trainer.hpp"
+#include "evolve/training/training_learner.hpp"
+#include "evolve/training/training_task.hpp"
 
 namespace testbed::cli {
 

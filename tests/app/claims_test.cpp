@@ -10,7 +10,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
-#include "evolve/run/experiment.hpp"
+#include "evolve/experiment/experiment.hpp"
 
 namespace testbed::cli {
 namespace {

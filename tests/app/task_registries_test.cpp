@@ -1,6 +1,6 @@
 // Each layer expands the one list of tasks (trajectory/task_list.hpp) into its own
 // registry: the simulation's (sims/task_registry.cpp), training's
-// (evolve/run/training_tasks.cpp) and the command line's (src/app/task_commands.cpp). The
+// (evolve/training/training_tasks.cpp) and the command line's (src/app/task_commands.cpp). The
 // entries are defined in each task's own files, and one copied from another task's and
 // not renamed would put a task in the list under another task's name or id.
 #include <gtest/gtest.h>
@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "app/task_commands.hpp"
-#include "evolve/learner_list.hpp"
-#include "evolve/run/training_learner.hpp"
-#include "evolve/run/training_task.hpp"
-#include "evolve/stored_policy.hpp"
+#include "evolve/play/learner_list.hpp"
+#include "evolve/play/stored_policy.hpp"
+#include "evolve/training/training_learner.hpp"
+#include "evolve/training/training_task.hpp"
 #include "sims/task_registry.hpp"
 #include "trajectory/task_list.hpp"
 
@@ -50,7 +50,7 @@ TEST(TaskRegistries, EveryTaskCanBeEvaluatedAndRendered) {
   }
 }
 
-// The learners' list (evolve/learner_list.hpp) likewise: the training registration and the
+// The learners' list (evolve/play/learner_list.hpp) likewise: the training registration and the
 // policy-file format of each line carry its name and id, in the list's order.
 TEST(LearnerRegistries, EveryLearnersEntryCarriesTheNameAndIdOfItsLineInTheList) {
   std::vector<std::string> names, ids, training, training_ids, formats, own_formats;

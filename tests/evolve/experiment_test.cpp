@@ -1,6 +1,6 @@
 // Experiment specs: the shipped seed protocols plan the runs they describe, --scale and
 // --runs change exactly what they promise, and bad specs are rejected by name.
-#include "evolve/run/experiment.hpp"
+#include "evolve/experiment/experiment.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,10 +10,10 @@
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
-#include "evolve/run/acrobot_settings.hpp"
-#include "evolve/run/keepaway_settings.hpp"
-#include "evolve/run/train_config.hpp"
+#include "evolve/arenas/acrobot_settings.hpp"
+#include "evolve/arenas/keepaway_settings.hpp"
 #include "evolve/sbb/params.hpp"
+#include "evolve/training/train_config.hpp"
 #include "sims/doublepole/params.hpp"
 
 namespace testbed::run {

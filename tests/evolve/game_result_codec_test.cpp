@@ -1,6 +1,6 @@
 // What MPI ranks send each other: a share of a batch's results must come back exactly,
 // and a share of another batch must be refused.
-#include "evolve/run/game_result_codec.hpp"
+#include "evolve/distribution/game_result_codec.hpp"
 
 #include <gtest/gtest.h>
 

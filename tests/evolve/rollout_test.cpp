@@ -1,4 +1,4 @@
-#include "evolve/rollout.hpp"
+#include "evolve/play/rollout.hpp"
 
 #include <gtest/gtest.h>
 

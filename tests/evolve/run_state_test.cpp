@@ -1,6 +1,6 @@
 // Checkpoint round trips: the run state, and each learner's state, load back to the same
 // bytes, and a restored learner continues exactly as the original.
-#include "evolve/run/run_state.hpp"
+#include "evolve/training/run_state.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -1,18 +1,18 @@
 // The experiment configs hold the seeds' parameters, and impossible parameters are
 // rejected with the key named.
-#include "evolve/run/train_config.hpp"
+#include "evolve/training/train_config.hpp"
 
 #include <gtest/gtest.h>
 
 #include "core/config.hpp"
 #include "core/error.hpp"
-#include "evolve/run/acrobot_settings.hpp"
-#include "evolve/run/keepaway_settings.hpp"
-#include "evolve/run/training_learner.hpp"
-#include "evolve/run/training_task.hpp"
+#include "evolve/arenas/acrobot_settings.hpp"
+#include "evolve/arenas/keepaway_settings.hpp"
 #include "evolve/neat/params.hpp"
-#include "evolve/sbb/params.hpp"
 #include "evolve/sarsa/sarsa_settings.hpp"
+#include "evolve/sbb/params.hpp"
+#include "evolve/training/training_learner.hpp"
+#include "evolve/training/training_task.hpp"
 #include "sims/doublepole/params.hpp"
 
 namespace testbed::run {

@@ -16,16 +16,9 @@ std::string acrobot_tables(const ExperimentResults& e, Measures& measures) {
   measures.push_back({"generalisation starts solved (%)", share});
   std::string s =
       "## Champions (seed 001 Figs. 2–5 as tables)\n\n"
-      "Each cell: median [quartiles]; mean ± standard error over runs.\n\n"
-      "| configuration | finished runs | champion reaches the goal from hanging | time to goal "
-      "(s) | generalisation starts solved (%) |\n|---|---|---|---|---|\n";
-  for (const std::string& c : e.configs) {
-    const auto runs = e.finished_runs(c);
-    std::size_t reached = 0;
-    for (const RunResult* r : runs) reached += r->hanging_time_s.has_value();
-    s += "| " + c + " | " + std::to_string(runs.size()) + " | " + std::to_string(reached) + " | " +
-         describe(sample(e, c, time)) + " | " + describe(sample(e, c, share)) + " |\n";
-  }
+      "Each cell: median [quartiles]; mean ± standard error over runs.\n\n" +
+      champions_table(e, "champion reaches the goal from hanging", time,
+                      {{"time to goal (s)", time}, {"generalisation starts solved (%)", share}});
   s += "\n### Published figures\n\n"
        "Seed 001 reports, for its value-function comparators (attributed to its reference "
        "[9]; specs/acrobot.md §4), 95 % confidence intervals of the time to goal: Sarsa with "

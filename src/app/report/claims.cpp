@@ -6,7 +6,7 @@
 #include "app/report/claim_measures.hpp"
 #include "app/report/report_kit.hpp"
 #include "core/rank_sum.hpp"
-#include "evolve/run/toml_fields.hpp"
+#include "evolve/training/toml_fields.hpp"
 
 namespace testbed::cli {
 

@@ -16,16 +16,8 @@ std::string doublepole_tables(const ExperimentResults& e, Measures& measures) {
   std::string s =
       "## Champions (docs/doublepole.md)\n\n"
       "Each cell: median [quartiles]; mean ± standard error over runs (evaluations: over the "
-      "solved runs).\n\n"
-      "| configuration | finished runs | solved | evaluations to solve | generalisation starts "
-      "balanced (of 625) |\n|---|---|---|---|---|\n";
-  for (const std::string& c : e.configs) {
-    const auto runs = e.finished_runs(c);
-    std::size_t solved = 0;
-    for (const RunResult* r : runs) solved += r->evaluations_to_solve.has_value();
-    s += table_row({c, std::to_string(runs.size()), std::to_string(solved),
-                    describe(sample(e, c, evaluations)), describe(sample(e, c, general))});
-  }
+      "solved runs).\n\n" +
+      champions_table(e, "solved", evaluations, measures);
   s += "\n### Published figures\n\n"
        "Stanley & Miikkulainen 2002 (Evolutionary Computation 10(2)), as recalled in issue 17 "
        "(not checked against the paper): NEAT solves double-pole balancing with velocities in "

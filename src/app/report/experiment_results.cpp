@@ -6,7 +6,7 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
-#include "evolve/policy_file.hpp"
+#include "evolve/play/policy_file.hpp"
 
 namespace testbed::cli {
 

@@ -28,12 +28,6 @@ std::string num(double x) { return fmt("%.10g", x); }
 
 std::string with_sign(double x) { return (x >= 0 ? "+" : "") + f2(x); }
 
-std::string joined(const std::vector<std::string>& v, const std::string& by) {
-  std::string s;
-  for (const std::string& x : v) s += (s.empty() ? "" : by) + x;
-  return s;
-}
-
 std::string p_value(double p) { return fmt(p < 0.001 ? "%.1e" : "%.3f", p); }
 
 std::string describe(const std::vector<double>& v) {
@@ -56,6 +50,24 @@ std::vector<double> sample(const ExperimentResults& e, const std::string& config
   for (const RunResult* r : e.finished_runs(config))
     if (const auto x = m(*r)) v.push_back(*x);
   return v;
+}
+
+std::string champions_table(const ExperimentResults& e, const std::string& counted_header,
+                            const Measure& counted, const Measures& columns) {
+  std::vector<std::string> header{"configuration", "finished runs", counted_header};
+  for (const auto& column : columns) header.push_back(column.first);
+  std::string s = table_row(header);
+  for (std::size_t i = 0; i < header.size(); ++i) s += i == 0 ? "|---|" : "---|";
+  s += "\n";
+  for (const std::string& c : e.configs) {
+    const auto runs = e.finished_runs(c);
+    std::size_t with = 0;
+    for (const RunResult* r : runs) with += counted(*r).has_value();
+    std::vector<std::string> row{c, std::to_string(runs.size()), std::to_string(with)};
+    for (const auto& column : columns) row.push_back(describe(sample(e, c, column.second)));
+    s += table_row(row);
+  }
+  return s;
 }
 
 std::string colour(std::size_t i) { return kPalette[i % (sizeof kPalette / sizeof *kPalette)]; }

@@ -11,6 +11,7 @@
 
 #include "app/report/experiment_results.hpp"
 #include "core/atomic_file.hpp"
+#include "core/names.hpp"
 
 namespace testbed::cli {
 
@@ -18,8 +19,7 @@ std::string f2(double x);
 std::string with_sign(double x);  // f2 with a leading "+" for x >= 0
 std::string num(double x);        // %.10g, for plot data
 std::string p_value(double p);    // %.3f, or %.1e below 0.001
-// "a, b, c" (or with another separator).
-std::string joined(const std::vector<std::string>& v, const std::string& by = ", ");
+// joined(): core/names.hpp.
 // "median [q1, q3]; mean ± se (n N)" of a sample, or a dash.
 std::string describe(const std::vector<double>& v);
 // "| a | b |\n".
@@ -31,6 +31,11 @@ using Measure = std::function<std::optional<double>(const RunResult&)>;
 using Measures = std::vector<std::pair<std::string, Measure>>;
 // The measure over the finished runs of one configuration.
 std::vector<double> sample(const ExperimentResults& e, const std::string& config, const Measure& m);
+// The champions' table: its header row and, per configuration, its finished runs, how
+// many of them have `counted` (reached the goal, solved), and each column's measure
+// described (columns: header and measure).
+std::string champions_table(const ExperimentResults& e, const std::string& counted_header,
+                            const Measure& counted, const Measures& columns);
 
 std::string colour(std::size_t i);  // the i-th configuration's plot colour
 // "x min q1 median q3 max label" of a sample, one box of a candlestick plot.

@@ -10,9 +10,9 @@
 #include "app/tasks/acrobot.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
-#include "evolve/acrobot_generalisation.hpp"
-#include "evolve/baseline_policies.hpp"
-#include "evolve/recording.hpp"
+#include "evolve/arenas/acrobot_generalisation.hpp"
+#include "evolve/arenas/recording.hpp"
+#include "evolve/play/baseline_policies.hpp"
 #include "sims/acrobot/baselines.hpp"
 #include "sims/acrobot/crossval.hpp"
 #include "sims/acrobot/episode.hpp"
@@ -85,7 +85,7 @@ Scenes render(const RenderRequest& r) {
     check_policy_fits(*r.file, r.policy, "acrobot", 4, acrobot::kNumActions);
     make = [&](std::size_t) { return r.file->make_policy(); };
   } else {
-    const acrobot::Baseline b = acrobot::parse_baseline(r.policy, "POLICY for --task acrobot");
+    const acrobot::Baseline b = acrobot::kBaselines.parse(r.policy, "POLICY for --task acrobot", "policy");
     make = [&, b](std::size_t i) -> std::unique_ptr<Policy> {
       return std::make_unique<AcrobotBaselinePolicy>(b, Rng::stream(r.seed, {2 * i}));
     };
@@ -116,8 +116,6 @@ Scenes render_trajectory(const Json& doc, const std::string& path,
   return scenes;
 }
 
-bool is_baseline(std::string_view policy) { return acrobot::find_baseline(policy).has_value(); }
-
 std::unique_ptr<LiveRecording> record_live(Episode& episode) {
   using Live =
       LiveRecordingOf<acrobot::AcrobotEpisode, acrobot::AcrobotTrajectory, render::AcrobotScene>;
@@ -146,7 +144,7 @@ const TaskCommands kAcrobotCommands{
     .render = render,
     .render_trajectory = render_trajectory,
     .record_live = record_live,
-    .is_baseline = is_baseline,
+    .baselines = acrobot::kBaselines.names(),
     .check_suite = acrobot::run_crossval,
     .crossval_summary = "ODE against the RK4 reference and analytic facts",
     .bench = acrobot_bench,

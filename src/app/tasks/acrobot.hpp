@@ -6,7 +6,7 @@
 #include <span>
 #include <string>
 
-#include "evolve/policy.hpp"
+#include "evolve/play/policy.hpp"
 #include "sims/acrobot/params.hpp"
 
 namespace testbed::cli {

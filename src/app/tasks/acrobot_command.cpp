@@ -9,8 +9,9 @@
 #include "app/tasks/acrobot.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
-#include "evolve/baseline_policies.hpp"
-#include "evolve/rollout.hpp"
+#include "core/names.hpp"
+#include "evolve/play/baseline_policies.hpp"
+#include "evolve/play/rollout.hpp"
 #include "sims/acrobot/baselines.hpp"
 #include "sims/acrobot/dynamics.hpp"
 #include "sims/acrobot/episode.hpp"
@@ -36,12 +37,12 @@ struct BaselineFlags {
 
   void add_to(ArgParser& parser, const char* seed_help) {
     kAcrobotCommands.add_flags(parser, task);
-    parser.option("--policy", "pump|zero|random", "policy (default pump: tau = -sign(dtheta1))",
+    parser.option("--policy", joined(acrobot::kBaselines.names(), "|"), "policy (default pump: tau = -sign(dtheta1))",
                   [this](const std::string& v) { policy = v; });
     parser.option("--seed", "S", seed_help,
                   [this](const std::string& v) { seed = parse_seed("--seed", v); });
   }
-  Baseline baseline() const { return parse_baseline(policy, "--policy"); }
+  Baseline baseline() const { return kBaselines.parse(policy, "--policy", "policy"); }
   // The robot and timing the flags, --config and --set give (a coarse ODE step warns).
   Params params() const {
     const Config config = task.build();

@@ -10,8 +10,8 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
-#include "evolve/doublepole_tests.hpp"
-#include "evolve/recording.hpp"
+#include "evolve/arenas/doublepole_generalisation.hpp"
+#include "evolve/arenas/recording.hpp"
 #include "sims/doublepole/crossval.hpp"
 #include "sims/doublepole/episode.hpp"
 

@@ -4,7 +4,7 @@
 #include "render/scenes/keepaway.hpp"
 
 #include "app/tasks/keepaway.hpp"
-#include "evolve/recording.hpp"
+#include "evolve/arenas/recording.hpp"
 #include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/episode.hpp"
 
@@ -46,7 +46,7 @@ Scenes render(const RenderRequest& r) {
     check_policy_fits(*r.file, r.policy, "keepaway", params.num_state_vars(), params.keepers);
     make = [&](std::size_t) { return r.file->make_policy(); };
   } else {
-    const keepaway::Baseline b = keepaway::parse_baseline(r.policy, "POLICY for --task keepaway");
+    const keepaway::Baseline b = keepaway::kBaselines.parse(r.policy, "POLICY for --task keepaway", "policy");
     make = keepaway_baseline_factory(b, params, r.seed);
   }
   Scenes scenes;
@@ -66,8 +66,6 @@ Scenes render_trajectory(const Json& doc, const std::string& path,
   return scenes;
 }
 
-bool is_baseline(std::string_view policy) { return keepaway::find_baseline(policy).has_value(); }
-
 const Subcommand kSubcommands[] = {
     {"eval", "play keepaway episodes with a baseline or saved policy", keepaway_eval_command}};
 
@@ -86,7 +84,7 @@ const TaskCommands kKeepawayCommands{.name = "keepaway",
                                      .render = render,
                                      .render_trajectory = render_trajectory,
                                      .record_live = record_live,
-                                     .is_baseline = is_baseline,
+                                     .baselines = keepaway::kBaselines.names(),
                                      .crossval = keepaway_crossval,
                                      .crossval_summary =
                                          "against rcssserver 19's logs: transition replay of a "

@@ -7,11 +7,11 @@
 #include "app/tasks/keepaway.hpp"
 #include "core/config.hpp"
 #include "core/json_file.hpp"
-#include "evolve/episode_stats.hpp"
-#include "evolve/evaluate.hpp"
-#include "evolve/recording.hpp"
-#include "evolve/run/keepaway_settings.hpp"
-#include "evolve/run/train_config.hpp"
+#include "evolve/arenas/keepaway_settings.hpp"
+#include "evolve/arenas/recording.hpp"
+#include "evolve/distribution/evaluate.hpp"
+#include "evolve/play/episode_stats.hpp"
+#include "evolve/training/train_config.hpp"
 #include "sims/keepaway/episode.hpp"
 
 namespace testbed::cli {
@@ -44,7 +44,7 @@ void keepaway_experiment_baselines(const BaselinesRequest& r) {
     const keepaway::KeepawayTask task(p);
     Json row{{"field_m", side}};
     for (const std::string& name : spec.tests.baselines) {
-      const keepaway::Baseline baseline = keepaway::parse_baseline(name, "tests.baselines");
+      const keepaway::Baseline baseline = keepaway::kBaselines.parse(name, "tests.baselines", "policy");
       // Episode i on the world stream (seed, i), as `testbed keepaway eval --seed` plays it.
       const PolicyFactory make = keepaway_baseline_factory(baseline, p, spec.first_seed);
       const EpisodeStats s = summarise(

@@ -11,8 +11,10 @@
 #include "app/tasks/keepaway.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
-#include "evolve/policy_file.hpp"
-#include "evolve/recording.hpp"
+#include "core/names.hpp"
+#include "evolve/arenas/recording.hpp"
+#include "evolve/play/policy_file.hpp"
+#include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/episode.hpp"
 
 namespace testbed::cli {
@@ -28,7 +30,7 @@ int keepaway_eval_command(std::span<const std::string> args) {
   TaskOptions task;
   std::string policy_name = "hand-coded";
   parser.option(
-      "--policy", "random|always-hold|hand-coded|FILE.json",
+      "--policy", joined(keepaway::kBaselines.names(), "|") + "|FILE.json",
       "keeper policy: a baseline, or a policy file from testbed train (default hand-coded)",
       [&](const std::string& v) { policy_name = v; });
   KeepawayEvalOptions options;
@@ -37,7 +39,7 @@ int keepaway_eval_command(std::span<const std::string> args) {
   task.add_to(parser);
   if (!parser.parse(args)) return 0;
 
-  const std::optional<Baseline> baseline = find_baseline(policy_name);
+  const std::optional<Baseline> baseline = kBaselines.find(policy_name);
   if (!baseline && (policy_name.ends_with(".json") || std::filesystem::exists(policy_name))) {
     // A saved policy: the task is set up as in its training unless flags say otherwise.
     const PolicyFile file = read_policy_file(policy_name);

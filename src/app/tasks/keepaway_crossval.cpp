@@ -11,7 +11,7 @@
 #include "app/tasks/keepaway.hpp"
 #include "core/config.hpp"
 #include "core/json_file.hpp"
-#include "evolve/recording.hpp"
+#include "evolve/arenas/recording.hpp"
 #include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/crossval.hpp"
 
@@ -87,7 +87,7 @@ int keepaway_crossval(std::span<const std::string> args) {
   reader.finish();
   const keepaway::Params params = options.params;
   const keepaway::OurEpisodes ours = [&](const std::string& policy, long n) {
-    const keepaway::Baseline b = *keepaway::find_baseline(policy);
+    const keepaway::Baseline b = *keepaway::kBaselines.find(policy);
     const PolicyFactory factory = keepaway_baseline_factory(b, params, 1);
     std::vector<keepaway::EpisodeFrames> out;
     for (long i = 0; i < n; ++i)

@@ -17,9 +17,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "evolve/baseline_policies.hpp"
-#include "evolve/episode_stats.hpp"
-#include "evolve/evaluate.hpp"
+#include "evolve/distribution/evaluate.hpp"
+#include "evolve/play/baseline_policies.hpp"
+#include "evolve/play/episode_stats.hpp"
 #include "sims/keepaway/episode.hpp"
 
 namespace testbed::keepaway {

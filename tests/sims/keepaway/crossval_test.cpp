@@ -10,8 +10,8 @@
 #include <functional>
 
 #include "core/error.hpp"
-#include "evolve/baseline_policies.hpp"
-#include "evolve/rollout.hpp"
+#include "evolve/play/baseline_policies.hpp"
+#include "evolve/play/rollout.hpp"
 #include "sims/keepaway/episode.hpp"
 #include "sims/keepaway/episode_stats.hpp"
 #include "sims/keepaway/rcss_log.hpp"
