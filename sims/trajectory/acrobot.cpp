@@ -20,19 +20,16 @@ Json to_json(const AcrobotTrajectory& t) {
   for (const auto& f : t.frames) {
     frames.push_back({f.t, f.theta1, f.theta2, f.dtheta1, f.dtheta2, f.torque});
   }
-  Json doc = trajectory::file_header("acrobot");
-  doc.update(Json{{"case", t.case_id},
-                  {"engine", t.engine},
-                  {"policy", t.policy},
-                  {"l1", t.l1},
-                  {"l2", t.l2},
-                  {"lc", t.lc},
-                  {"decision_interval_s", t.decision_interval_s},
-                  {"reached", t.reached},
-                  {"decisions", t.decisions},
-                  {"columns", kColumns},
-                  {"frames", std::move(frames)}});
-  return doc;
+  return trajectory::frame_table_file("acrobot",
+                                      Json{{"case", t.case_id},
+                                           {"engine", t.engine},
+                                           {"policy", t.policy},
+                                           {"l1", t.l1},
+                                           {"l2", t.l2},
+                                           {"lc", t.lc},
+                                           {"decision_interval_s", t.decision_interval_s},
+                                           {"reached", t.reached}},
+                                      t.decisions, kColumns, std::move(frames));
 }
 
 AcrobotTrajectory acrobot_trajectory_from_json(const Json& doc, std::string_view source) {

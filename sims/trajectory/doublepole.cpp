@@ -20,21 +20,18 @@ using trajectory::string_field;
 Json to_json(const DoublePoleTrajectory& t) {
   Json frames = Json::array();
   for (const auto& f : t.frames) frames.push_back({f.t, f.x, f.theta1, f.theta2, f.force});
-  Json doc = trajectory::file_header("doublepole");
-  doc.update(Json{{"engine", t.engine},
-                  {"policy", t.policy},
-                  {"velocities", t.velocities},
-                  {"pole1_half_m", t.pole1_half},
-                  {"pole2_half_m", t.pole2_half},
-                  {"track_limit_m", t.track_limit_m},
-                  {"failure_angle_rad", t.failure_angle},
-                  {"force_n", t.force_n},
-                  {"decision_interval_s", t.decision_interval_s},
-                  {"balanced", t.balanced},
-                  {"decisions", t.decisions},
-                  {"columns", kColumns},
-                  {"frames", std::move(frames)}});
-  return doc;
+  return trajectory::frame_table_file("doublepole",
+                                      Json{{"engine", t.engine},
+                                           {"policy", t.policy},
+                                           {"velocities", t.velocities},
+                                           {"pole1_half_m", t.pole1_half},
+                                           {"pole2_half_m", t.pole2_half},
+                                           {"track_limit_m", t.track_limit_m},
+                                           {"failure_angle_rad", t.failure_angle},
+                                           {"force_n", t.force_n},
+                                           {"decision_interval_s", t.decision_interval_s},
+                                           {"balanced", t.balanced}},
+                                      t.decisions, kColumns, std::move(frames));
 }
 
 DoublePoleTrajectory doublepole_trajectory_from_json(const Json& doc, std::string_view source) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "trajectory/task_ids.hpp"
@@ -14,6 +15,16 @@ Json file_header(std::string_view task) {
               {"task", std::string(task)},
               {"task_id", std::string(task_id(task))},
               {"provenance", provenance()}};
+}
+
+Json frame_table_file(std::string_view task, Json fields, int decisions,
+                      std::span<const char* const> columns, Json frames) {
+  Json doc = file_header(task);
+  doc.update(fields);
+  doc["decisions"] = decisions;
+  doc["columns"] = Json(std::vector<std::string>(columns.begin(), columns.end()));
+  doc["frames"] = std::move(frames);
+  return doc;
 }
 
 void check_file_header(const Json& doc, std::string_view task, std::string_view source) {

@@ -18,6 +18,10 @@ inline constexpr int kVersion = 1;
 // The header every trajectory file opens with (the task id is the task's current one,
 // task_ids.hpp); the task's own fields are added to it.
 Json file_header(std::string_view task);
+// A file with a frame table: the header, the task's own `fields`, the episode's
+// `decisions`, and the `frames` (one array of numbers each) under their `columns`.
+Json frame_table_file(std::string_view task, Json fields, int decisions,
+                      std::span<const char* const> columns, Json frames);
 // Checks the header: the format and version, doc["task"] == `task` and its task id.
 void check_file_header(const Json& doc, std::string_view task, std::string_view source);
 

@@ -22,6 +22,7 @@ add_library(testbed_cli
   report/experiment_results.cpp
   report/keepaway_report.cpp
   report/report_kit.cpp
+  report/report_task.cpp
   report/report_markdown.cpp
   report/report_plots.cpp
   report/summary_stats.cpp

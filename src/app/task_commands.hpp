@@ -1,7 +1,8 @@
 #pragma once
 // What the command line does with each task: `testbed eval`, its named flags, `render`
 // (played episodes and saved trajectories), `crossval`, `bench`, its own subcommands
-// (`testbed keepaway eval`), `experiment`'s baselines and `report`. Each task fills one
+// (`testbed keepaway eval`) and `experiment`'s baselines (`report` has its own registry,
+// app/report/report_task.hpp). Each task fills one
 // TaskCommands in its own file (src/app/tasks/<task>.cpp) for its line in trajectory/task_list.hpp;
 // the commands find it by name and compare no task names themselves.
 #include <cstdint>
@@ -15,7 +16,6 @@
 #include "app/args.hpp"
 #include "app/keepaway_eval.hpp"
 #include "app/live_recording.hpp"
-#include "app/report/report_task.hpp"
 #include "app/task_options.hpp"
 #include "core/config.hpp"
 #include "core/json_file.hpp"
@@ -94,8 +94,6 @@ struct TaskCommands {
   std::span<const Subcommand> subcommands = {};
   // `testbed experiment`: writes the baselines' results; nullptr: the task has none.
   void (*experiment_baselines)(const BaselinesRequest& request) = nullptr;
-  // `testbed report` on an experiment of this task.
-  const ReportTask& report;
 };
 
 // Every task the command line knows, in the order `testbed tasks` lists them.

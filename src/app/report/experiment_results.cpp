@@ -2,7 +2,7 @@
 
 #include <fstream>
 
-#include "app/task_commands.hpp"
+#include "app/report/report_task.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
@@ -136,8 +136,8 @@ ExperimentResults load_experiment(const fs::path& dir) {
         read_summary(s, run_dir / "summary.json", run);
         const Config config = Config::load(run_dir / "config.toml");
         ConfigReader reader(config);
-        if (const TaskCommands* t = find_task_commands(task); t && t->report.trained_field)
-          run.trained_field = t->report.trained_field(reader);
+        if (const ReportTask* t = find_report_task(task); t && t->trained_field)
+          run.trained_field = t->trained_field(reader);
         if (fs::exists(run_dir / "generations.jsonl"))
           read_curve(run_dir / "generations.jsonl", run);
         if (run.finished && fs::exists(run_dir / "champion.json"))

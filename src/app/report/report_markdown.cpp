@@ -5,7 +5,7 @@
 
 #include "app/report/report_kit.hpp"
 #include "app/report/summary_stats.hpp"
-#include "app/task_commands.hpp"
+#include "app/report/report_task.hpp"
 #include "core/rank_sum.hpp"
 
 namespace testbed::cli {
@@ -113,11 +113,11 @@ std::string report_markdown(const ExperimentResults& e, const std::vector<Plot>&
          std::to_string(e.finished_runs(c).size()) + " |\n";
   s += "\n";
   // An experiment mixing tasks gets the common parts only.
-  const TaskCommands* task = find_task_commands(e.task);
+  const ReportTask* task = find_report_task(e.task);
   Measures measures;
-  if (task && task->report.tables) s += task->report.tables(e, measures);
+  if (task && task->tables) s += task->tables(e, measures);
   s += claims;
-  s += comparisons_section(e, measures, task ? task->report.comparable : nullptr);
+  s += comparisons_section(e, measures, task ? task->comparable : nullptr);
   s += "## Plots\n\n";
   for (const Plot& p : plots) s += "![" + p.file + "](" + p.file + ")\n\n" + p.caption + "\n\n";
   s += "Data behind the plots: `plots/*.tsv`; redraw with `gnuplot plots/report.gp` (from "

@@ -4,7 +4,7 @@
 #include <cstdlib>
 
 #include "app/report/summary_stats.hpp"
-#include "app/task_commands.hpp"
+#include "app/report/report_task.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
@@ -49,8 +49,8 @@ void learning_curves(const ExperimentResults& e, Script& gp, std::vector<Plot>& 
                 " notitle, '' using 2:4 with lines lw 2" + style + " title '" + title + "'";
   }
   if (by_gen.empty()) return;
-  const TaskCommands* task = find_task_commands(e.task);
-  const std::string y = task ? task->report.fitness_label : ReportTask{}.fitness_label;
+  const ReportTask* task = find_report_task(e.task);
+  const std::string y = task ? task->fitness_label : ReportTask{}.fitness_label;
   gp.add(
       "set output '../learning-generations.png'\nset xlabel 'generation (all phases)'\nset ylabel "
       "\"" +
@@ -72,8 +72,8 @@ std::vector<Plot> write_plots(const ExperimentResults& e) {
   Script gp(plots_dir);
   std::vector<Plot> plots;
   learning_curves(e, gp, plots);
-  if (const TaskCommands* task = find_task_commands(e.task); task && task->report.plots)
-    task->report.plots(e, gp, plots);
+  if (const ReportTask* task = find_report_task(e.task); task && task->plots)
+    task->plots(e, gp, plots);
   gp.finish();
   const std::string cmd = "cd '" + plots_dir.string() + "' && gnuplot report.gp";
   const int rc = std::system(cmd.c_str());

@@ -1,12 +1,14 @@
 #pragma once
 // What `testbed report` writes for one task's experiments beside the common parts (the
 // runs table, learning curves, rank-sum comparisons): one ReportTask per task, in its own
-// file (*_report.cpp), reached through the task's TaskCommands (app/task_commands.hpp).
+// file (*_report.cpp) for its line in trajectory/task_list.hpp, found by find_report_task.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "app/report/report_kit.hpp"
 #include "core/config.hpp"
+#include "trajectory/task_list.hpp"
 
 namespace testbed::cli {
 
@@ -23,8 +25,12 @@ struct ReportTask {
   double (*trained_field)(ConfigReader& reader) = nullptr;
 };
 
-extern const ReportTask kKeepawayReport;
-extern const ReportTask kAcrobotReport;
-extern const ReportTask kDoublePoleReport;
+// The report part of the task called `name` (an experiment's task), or nullptr.
+const ReportTask* find_report_task(std::string_view name);
+
+// kKeepawayReport, ...: each task's, defined in src/app/report/<task>_report.cpp.
+#define TESTBED_DECLARE_REPORT(name, Name, id) extern const ReportTask k##Name##Report;
+TESTBED_TASKS(TESTBED_DECLARE_REPORT)
+#undef TESTBED_DECLARE_REPORT
 
 }  // namespace testbed::cli

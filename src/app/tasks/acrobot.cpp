@@ -151,7 +151,6 @@ const TaskCommands kAcrobotCommands{
     .bench_summary =
         "ns per decision, rk4 and ode, both cases, "
         "against raw dWorldStep on the same model",
-    .subcommands = kSubcommands,
-    .report = kAcrobotReport};
+    .subcommands = kSubcommands};
 
 }  // namespace testbed::cli

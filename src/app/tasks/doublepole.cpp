@@ -121,7 +121,6 @@ const TaskCommands kDoublePoleCommands{.name = "doublepole",
                                        .check_suite = doublepole::run_crossval,
                                        .crossval_summary =
                                            "ODE against the RK4 reference of Wieland's equations, "
-                                           "and both against conservation laws",
-                                       .report = kDoublePoleReport};
+                                           "and both against conservation laws"};
 
 }  // namespace testbed::cli

@@ -95,7 +95,6 @@ const TaskCommands kKeepawayCommands{.name = "keepaway",
                                          "simulated seconds per wall second per core, "
                                          "against raw Box2D stepping of the same bodies",
                                      .subcommands = kSubcommands,
-                                     .experiment_baselines = keepaway_experiment_baselines,
-                                     .report = kKeepawayReport};
+                                     .experiment_baselines = keepaway_experiment_baselines};
 
 }  // namespace testbed::cli
