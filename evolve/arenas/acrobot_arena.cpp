@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 
-#include "evolve/arenas/protocol.hpp"
+#include "evolve/arenas/acrobot_generalisation.hpp"
 #include "evolve/sbb/sharing.hpp"
 
 namespace testbed::run {
@@ -15,6 +16,32 @@ acrobot::PointPopulation initial_points(int size, std::uint64_t seed) {
   return acrobot::PointPopulation(size, rng);
 }
 constexpr std::uint64_t kHangingPoint = 0;
+// Seed 001's champion protocol (acrobot_arena.hpp).
+Champion acrobot_champion(const Contestants& who, const AcrobotArena& arena,
+                          const std::map<std::uint64_t, double>& score) {
+  std::size_t best = 0;
+  auto key = [&](std::size_t c) {
+    return std::make_tuple(arena.solved_share(who.id(c)), score.at(who.id(c)));
+  };
+  for (std::size_t c = 1; c < who.size(); ++c)
+    if (key(c) > key(best)) best = c;
+  const acrobot::Params& params = arena.params();
+  const GeneralisationResult g =
+      acrobot_generalisation(params, [&] { return who.policy(best, nullptr); });
+  Champion c;
+  c.index = best;
+  const Id id = who.id(best);
+  c.report = Json{{"host", id},
+                  {"fitness", score.at(id)},
+                  {"hanging_decisions", g.hanging.decisions},
+                  {"hanging_solved", g.hanging.success},
+                  {"generalisation_solved", g.solved_share()},
+                  {"generalisation_mean_time_s", g.mean_time_s},
+                  {"decision_interval_s", params.decision_interval_s}};
+  if (arena.played_points(id)) c.report["training_points_solved"] = arena.solved_share(id);
+  return c;
+}
+
 }  // namespace
 
 AcrobotArena::AcrobotArena(const acrobot::Params& params, const AcrobotFitness& fitness,

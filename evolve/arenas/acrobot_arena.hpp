@@ -5,6 +5,9 @@
 // probability. Fitness is seed 001 Eq. 2, f = (M - stable) + (1/P) sum (M - point), with
 // M = max_decisions and an unreached goal counting M; or, as an option, SBB competitive
 // sharing over the same points.
+// Champions: seed 001's protocol at the last generation of a level: the host that solved
+// the largest share of the training points (then higher fitness, then smaller id),
+// reporting decisions from hanging and the share of the 100 generalisation starts solved.
 #include <map>
 #include <vector>
 

@@ -84,8 +84,6 @@ const TrainingTask kAcrobotTraining{.name = "acrobot",
                                     .read_config = read_config,
                                     .read_sarsa_config = read_sarsa_config,
                                     .make_arena = make_arena,
-                                    .sarsa_coding = sarsa_coding,
-                                    .apply_tests = nullptr,
-                                    .scale_protocol = nullptr};
+                                    .sarsa_coding = sarsa_coding};
 
 }  // namespace testbed::run

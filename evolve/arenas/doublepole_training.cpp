@@ -18,14 +18,10 @@ std::unique_ptr<Arena> make_arena(const TrainConfig& t, int) {
 
 }  // namespace
 
+// No Sarsa coding (Sarsa does not train on it) and no protocol keys.
 const TrainingTask kDoublePoleTraining{.name = "doublepole",
                                        .id = kDoublePoleTaskId,
-                                       .angle_inputs = false,
                                        .read_config = read_config,
-                                       .read_sarsa_config = nullptr,
-                                       .make_arena = make_arena,
-                                       .sarsa_coding = nullptr,
-                                       .apply_tests = nullptr,
-                                       .scale_protocol = nullptr};
+                                       .make_arena = make_arena};
 
 }  // namespace testbed::run

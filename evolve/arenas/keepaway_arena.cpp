@@ -5,9 +5,69 @@
 #include <cstdio>
 
 #include "core/rng.hpp"
-#include "evolve/arenas/protocol.hpp"
+#include "evolve/play/episode_stats.hpp"
 
 namespace testbed::run {
+
+namespace {
+
+// Seed 000's champion protocol (keepaway_arena.hpp).
+
+// Contestant `index` plays game g on the stream (base, g).
+std::vector<Outcome> play(const Contestants& who, std::size_t index, int games, std::uint64_t base,
+                          GamePool& pool) {
+  std::vector<GameJob> jobs;
+  for (int g = 0; g < games; ++g)
+    jobs.push_back(GameJob{index, {}, stream_key(base, {static_cast<std::uint64_t>(g)})});
+  std::vector<Outcome> outcomes;
+  for (GameResult& r : pool.play(who, jobs)) outcomes.push_back(std::move(r.outcome));
+  return outcomes;
+}
+
+
+Champion keepaway_champion(const Contestants& who, int level, int generation, std::uint64_t seed,
+                           const Protocol& protocol, GamePool& pool) {
+  const std::uint64_t protocol_key = stream_key(
+      seed,
+      {kProtocolStream, static_cast<std::uint64_t>(level), static_cast<std::uint64_t>(generation)});
+  Champion best;
+  double best_mean = -1.0;
+  for (std::size_t c = 0; c < who.size(); ++c) {
+    const EpisodeStats s = summarise(play(who, c, protocol.host_games, protocol_key, pool));
+    if (s.mean > best_mean) {
+      best_mean = s.mean;
+      best.index = c;
+    }
+  }
+  const EpisodeStats test =
+      summarise(play(who, best.index, protocol.test_games, stream_key(seed, {kTestStream}), pool));
+  best.report = Json{{"phase", level + 1},
+                     {"generation", generation},
+                     {"host", who.id(best.index)},
+                     {"host_games", protocol.host_games},
+                     {"host_games_mean_s", best_mean},
+                     {"test", to_json(test)}};
+  return best;
+}
+
+Json keepaway_other_fields(const Contestants& who, std::size_t index, std::uint64_t seed,
+                           const keepaway::Params& trained_on, const Protocol& protocol,
+                           int threads, Cluster* cluster) {
+  Json out = Json::array();
+  for (double side : protocol.other_fields) {
+    keepaway::Params p = trained_on;
+    p.length = p.width = side;
+    const keepaway::KeepawayTask task(p);
+    GamePool pool(task, threads, cluster);
+    Json j = to_json(
+        summarise(play(who, index, protocol.test_games, stream_key(seed, {kTestStream}), pool)));
+    j["field_m"] = side;
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
+}  // namespace
 
 std::vector<double> normalised_end_state(std::span<const double> e, const keepaway::Params& p) {
   const double diagonal = std::sqrt(p.length * p.length + p.width * p.width);

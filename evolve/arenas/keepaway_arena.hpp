@@ -4,7 +4,11 @@
 // stops playing). The score is the mean duration over the history; in phase 1 selection
 // uses phenotypic fitness sharing on the games' end states, in phase 2 the score itself (or
 // sharing again, with fitness.sharing_phases = "both").
-// Champions: seed 000's protocol (protocol.hpp) at protocol.report_at and each phase's end.
+// Champions: seed 000's protocol at protocol.report_at and each phase's end: every
+// surviving host plays host_games games, the best of them (highest mean, then smaller id)
+// plays test_games test games; at the end the final champion also plays test_games on
+// other field sizes without retraining. All hosts play the same game streams, and every
+// test uses the same test streams, so comparisons share their noise.
 #include <map>
 #include <vector>
 

@@ -11,6 +11,7 @@
 #include "evolve/training/train_config.hpp"
 #include "evolve/training/training_learner.hpp"
 #include "evolve/training/training_task.hpp"
+#include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/state_vars.hpp"
 #include "trajectory/task_ids.hpp"
 
@@ -104,6 +105,7 @@ const TrainingTask kKeepawayTraining{.name = "keepaway",
                                      .make_arena = make_arena,
                                      .sarsa_coding = sarsa_coding,
                                      .apply_tests = apply_tests,
+                                     .test_baselines = keepaway::kBaselines.names(),
                                      .scale_protocol = scale_protocol};
 
 }  // namespace testbed::run

@@ -1,8 +1,8 @@
 #pragma once
 // Plays a batch of independent episodes of one task, in parallel, on the training's game
-// pool (evolve/distribution/game_pool.hpp), the one batch evaluator. Episode i resets from the stream
-// (seed, i) and gets its policy from make_policy(i), so the outcomes are the same for any
-// thread count.
+// pool (game_pool.hpp), the one batch evaluator. Episode i resets from the stream (seed, i)
+// and gets its policy from make_policy(i), so the outcomes are the same for any thread
+// count.
 #include <cstdint>
 #include <functional>
 #include <memory>

@@ -6,6 +6,7 @@
 
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/names.hpp"
 #include "evolve/training/toml_fields.hpp"
 #include "evolve/training/train_config.hpp"
 #include "evolve/training/training_learner.hpp"
@@ -76,11 +77,18 @@ ExperimentTests read_tests(const toml::table& t, const std::string& source) {
   if (t.contains("other_fields"))
     tests.other_fields = reals_value(t, "other_fields", source, where);
   tests.baselines = strings_value(t, "baselines", source, where);
+  std::vector<std::string_view> allowed;
+  std::string offered;  // "keepaway: random, always-hold, hand-coded"
+  for (const TrainingTask* task : training_tasks()) {
+    if (task->test_baselines.empty()) continue;
+    allowed.insert(allowed.end(), task->test_baselines.begin(), task->test_baselines.end());
+    offered += (offered.empty() ? "" : "; ") + std::string(task->name) + ": " +
+               joined(task->test_baselines, ", ");
+  }
   for (const std::string& b : tests.baselines)
-    if (b != "random" && b != "always-hold" && b != "hand-coded")
-      toml_fail(
-          source, where + "baselines",
-          "'" + b + "' is not a keepaway baseline (allowed: random, always-hold, hand-coded)");
+    if (!index_of(allowed, b))
+      toml_fail(source, where + "baselines",
+                "'" + b + "' is not a baseline an experiment runs (" + offered + ")");
   return tests;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// What a policy file stores, whatever learned it. Each learner of evolve/play/learner_list.hpp
+// What a policy file stores, whatever learned it. Each learner of learner_list.hpp
 // defines a StoredPolicyFormat (its "algorithm" name and a reader) in its
 // <name>_stored_policy.cpp and implements StoredPolicy: its JSON, a Policy to play it, a
 // traced Policy for `eval --trace`, and what `testbed inspect` shows. Policy files, eval

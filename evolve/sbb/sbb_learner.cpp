@@ -2,8 +2,8 @@
 
 #include <limits>
 
-#include "evolve/play/baseline_policies.hpp"
 #include "evolve/play/policy_file.hpp"
+#include "evolve/play/random_policy.hpp"
 #include "evolve/play/rollout.hpp"
 #include "evolve/sbb/policy_model.hpp"
 #include "evolve/sbb/population_json.hpp"

@@ -4,7 +4,7 @@
 // plays in a generation, keeps what fitness needs between
 // generations (keepaway game histories, the acrobot point population and its cached
 // outcomes), computes the fitness selection uses and the score reports use, names and
-// measures champions (the task's champion protocol, protocol.hpp), and saves and
+// measures champions (the task's champion protocol), and saves and
 // restores its state in checkpoints.
 #include <map>
 #include <memory>

@@ -6,6 +6,7 @@
 // reach a task only through this, so none of them compares task names. How to
 // add a task: docs/architecture.md.
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,6 +45,9 @@ struct TrainingTask {
   // An experiment's tests.* overrides of the champion protocol, set into a run's config.
   void (*apply_tests)(Config& config, const ExperimentTests& tests,
                       const std::string& from) = nullptr;
+  // The baselines an experiment's tests.baselines may name, which its runs' experiment
+  // baselines play (keepaway's keepers); empty: none.
+  std::span<const std::string_view> test_baselines = {};
   // `experiment --scale`: shrinks the protocol's generations and game counts by `scale`.
   void (*scale_protocol)(Config& config, const TrainConfig& t, double scale,
                          const std::string& why) = nullptr;

@@ -8,6 +8,7 @@ add_library(testbed_cli
   experiment_command.cpp
   crossval_command.cpp
   eval_command.cpp
+  eval_options.cpp
   inspect_command.cpp
   keepaway_eval.cpp
   render_bench.cpp

@@ -11,6 +11,7 @@
 #include "app/task_options.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/names.hpp"
 #include "evolve/play/policy_file.hpp"
 #include "sims/task_registry.hpp"
 
@@ -27,8 +28,8 @@ int eval_command(std::span<const std::string> args) {
   parser.option("--task", task_choices(),
                 "task to evaluate on (default: the one the policy was trained for)",
                 [&](const std::string& v) { task_name = v; });
-  KeepawayEvalOptions keepaway_options;
-  keepaway_options.add_to(parser);
+  EvalOptions options;
+  options.add_to(parser);
   add_task_flags(parser, task);
   bool trace = false;
   parser.flag("--trace", "print every decision of one episode: state, bids, winners", &trace);
@@ -41,10 +42,16 @@ int eval_command(std::span<const std::string> args) {
   const TaskCommands* t = find_task_commands(task_name);
   if (t == nullptr)
     throw UsageError("--task: unknown task '" + task_name + "' (allowed: " + task_names() + ")");
+  if (const std::vector<std::string> ignored = options.ignored(t->eval_flags); !ignored.empty())
+    std::fprintf(stderr,
+                 "testbed eval: %s %s not apply to the %s task's eval (it takes %s); ignored\n",
+                 joined(ignored, ", ").c_str(), ignored.size() == 1 ? "does" : "do",
+                 std::string(t->name).c_str(),
+                 t->eval_flags.empty() ? "none of them" : joined(t->eval_flags, ", ").c_str());
   // By default the task is set up as in training (the policy file's task_config).
   const Config config = task.build(training_task_keys(file, policy_path, task_name));
   ConfigReader reader(config);
-  return t->eval(EvalRequest{file, policy_path, reader, keepaway_options, trace});
+  return t->eval(EvalRequest{file, policy_path, reader, options, trace});
 }
 
 }  // namespace testbed::cli

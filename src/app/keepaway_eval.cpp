@@ -7,10 +7,9 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
-#include "evolve/arenas/recording.hpp"
 #include "evolve/distribution/evaluate.hpp"
-#include "evolve/play/baseline_policies.hpp"
 #include "evolve/play/episode_stats.hpp"
+#include "evolve/play/recording.hpp"
 #include "evolve/play/rollout.hpp"
 #include "sims/keepaway/episode.hpp"
 #include "trajectory/task_ids.hpp"
@@ -18,32 +17,6 @@
 namespace testbed::cli {
 
 using namespace testbed::keepaway;
-
-void KeepawayEvalOptions::add_to(ArgParser& parser) {
-  parser.option("--episodes", "N", "episodes to play (default 500)", [this](const std::string& v) {
-    episodes = parse_integer("--episodes", v, 1, 100000000);
-  });
-  parser.option("--seed", "S", "run seed (default 1)",
-                [this](const std::string& v) { seed = parse_seed("--seed", v); });
-  parser.option("--threads", "N", "worker threads (default 1)", [this](const std::string& v) {
-    threads = static_cast<int>(parse_integer("--threads", v, 1, 256));
-  });
-  parser.option("--episodes-out", "FILE",
-                "write one JSON line per episode (index, duration, end cause, end state)",
-                [this](const std::string& v) { episodes_out = v; });
-  parser.option("--record", "FILE", "write one episode's trajectory (JSON, versioned)",
-                [this](const std::string& v) { record = v; });
-  parser.option("--record-episode", "I", "the episode --record writes (default 0, the first)",
-                [this](const std::string& v) {
-                  record_episode =
-                      static_cast<std::size_t>(parse_integer("--record-episode", v, 0, 100000000));
-                });
-  parser.option("--rcg", "DIR",
-                "also write the episodes as rcssserver logs them: DIR/ka.rcg (game log v5) and "
-                "DIR/ka.kwy",
-                [this](const std::string& v) { rcg = v; });
-  parser.flag("--json", "print one JSON object instead of text", &json);
-}
 
 namespace {
 
@@ -67,7 +40,7 @@ namespace {
 // server-log recorder on; episodes cut at keepaway.max_cycles are left out (the server
 // has no such end). Returns how many were left out.
 long write_server_logs(const Params& params, const PolicyFactory& make_policy,
-                       const KeepawayEvalOptions& o) {
+                       const EvalOptions& o) {
   std::vector<ServerEpisode> episodes;
   long cut = 0;
   for (long i = 0; i < o.episodes; ++i) {
@@ -89,7 +62,7 @@ long write_server_logs(const Params& params, const PolicyFactory& make_policy,
 }  // namespace
 
 int run_keepaway_eval(const Params& params, const std::string& policy_name,
-                      const PolicyFactory& make_policy, const KeepawayEvalOptions& o) {
+                      const PolicyFactory& make_policy, const EvalOptions& o) {
   const KeepawayTask keepaway(params);
   // Every output checked before the episodes are played.
   if (!o.episodes_out.empty()) check_output_file(o.episodes_out, "--episodes-out");
@@ -127,8 +100,8 @@ int run_keepaway_eval(const Params& params, const std::string& policy_name,
   }
   const long rcg_cut = o.rcg.empty() ? 0 : write_server_logs(params, make_policy, o);
   if (!o.record.empty()) {
-    save_trajectory(o.record, record_keepaway_episode(params, make_policy, o.seed, o.record_episode,
-                                                      policy_name));
+    save_trajectory(o.record, record_batch_episode<KeepawayEpisode>(params, make_policy, o.seed,
+                                                                    o.record_episode, policy_name));
   }
   const double hours = s.simulated_s / 3600.0;
   if (o.json) {

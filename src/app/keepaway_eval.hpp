@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/args.hpp"
+#include "app/eval_options.hpp"
 #include "app/task_options.hpp"
 #include "evolve/distribution/evaluate.hpp"
 #include "sims/keepaway/baselines.hpp"
@@ -15,20 +16,8 @@
 
 namespace testbed::cli {
 
-struct KeepawayEvalOptions {
-  long episodes = 500;
-  std::uint64_t seed = 1;
-  int threads = 1;
-  std::string episodes_out, record, rcg;
-  std::size_t record_episode = 0;
-  bool json = false;
-  // Adds --episodes --seed --threads --episodes-out --record --record-episode --rcg --json
-  // (keepaway's own flags, --field and the rest, are its TaskCommands::add_flags).
-  void add_to(ArgParser& parser);
-};
-
 // Plays the episodes (episode i on stream (seed, i)) and prints the report; returns 0.
 int run_keepaway_eval(const keepaway::Params& params, const std::string& policy_name,
-                      const PolicyFactory& make_policy, const KeepawayEvalOptions& options);
+                      const PolicyFactory& make_policy, const EvalOptions& options);
 
 }  // namespace testbed::cli

@@ -10,11 +10,13 @@
 #include <vector>
 
 #include "core/json_file.hpp"
-#include "evolve/arenas/recording.hpp"
+#include "evolve/arenas/keepaway_baseline_policy.hpp"
+#include "evolve/play/recording.hpp"
 #include "render/image.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/scenes/keepaway.hpp"
 #include "render/video_writer.hpp"
+#include "sims/keepaway/episode.hpp"
 
 namespace testbed::cli {
 
@@ -30,7 +32,7 @@ double seconds_since(Clock::time_point t0) {
 // `keepaway eval --policy hand-coded --seed 1`'s episode 0.
 keepaway::KeepawayTrajectory hand_coded_episode() {
   const keepaway::Params params;
-  return record_keepaway_episode(
+  return record_batch_episode<keepaway::KeepawayEpisode>(
       params, keepaway_baseline_factory(keepaway::Baseline::hand_coded, params, 1), 1, 0,
       "hand-coded");
 }

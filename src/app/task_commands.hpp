@@ -33,7 +33,7 @@ struct EvalRequest {
   const PolicyFile& file;
   const std::string& path;
   ConfigReader& reader;                // the policy's training keys, then the command line
-  const KeepawayEvalOptions& options;  // --episodes, --seed, --threads, --json, ...
+  const EvalOptions& options;  // --episodes, --seed, --threads, --json, ...
   bool trace = false;
 };
 
@@ -62,6 +62,9 @@ struct TaskCommands {
   // Sets the task up from the request's reader, checks that the policy fits it, then
   // traces one episode or evaluates and reports; returns the exit code.
   int (*eval)(const EvalRequest& request);
+  // The flags of EvalOptions its eval honours (app/eval_options.hpp); eval refuses the
+  // others.
+  std::span<const std::string_view> eval_flags = {};
   // Named flags for the task's keys (--field, --engine, ...: shorthand for --set), which
   // eval, render and the task's own subcommand offer; nullptr: none.
   void (*add_flags)(ArgParser& parser, TaskOptions& task) = nullptr;

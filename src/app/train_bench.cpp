@@ -9,8 +9,8 @@
 
 #include "core/json_file.hpp"
 #include "core/stats.hpp"
+#include "evolve/arenas/keepaway_baseline_policy.hpp"
 #include "evolve/distribution/evaluate.hpp"
-#include "evolve/play/baseline_policies.hpp"
 #include "evolve/training/trainer.hpp"
 #include "sims/keepaway/episode.hpp"
 

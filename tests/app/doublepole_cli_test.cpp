@@ -36,6 +36,15 @@ TEST_F(Cli, NeatSolvesTheDoublePoleWithVelocitiesAndStopsThere) {
   const Json j = Json::parse(e.out);
   EXPECT_EQ(j["balanced_decisions"], 100000);
   EXPECT_EQ(j["generalisation_solved"], champion["generalisation_solved"]);
+  // Flags its eval does not honour are named as ignored; the report is the same.
+  const Result ignored = run("eval dpv/champion.json --episodes 3 --seed 2 --json");
+  ASSERT_EQ(ignored.code, 0) << ignored.err;
+  EXPECT_EQ(ignored.out, e.out);
+  EXPECT_NE(ignored.err.find("--episodes, --seed do not apply to the doublepole task's eval (it "
+                             "takes --record, --json); ignored"),
+            std::string::npos)
+      << ignored.err;
+  EXPECT_EQ(e.err.find("ignored"), std::string::npos) << e.err;
 
   // One thread trains the same run.
   ASSERT_EQ(run("train dpv.toml --out one --threads 1 --quiet").code, 0);

@@ -208,7 +208,8 @@ TEST(ExperimentSpec, BadSpecsNameTheKeyAndWhatIsAllowed) {
   expect_rejected(head, "give at least one [[config]]");
   expect_rejected(ok, "missing table [experiment]");
   expect_rejected(head + "[tests]\nbaselines = [\"pump\"]\n" + ok,
-                  "'pump' is not a keepaway baseline");
+                  "'pump' is not a baseline an experiment runs (keepaway: random, always-hold, "
+                  "hand-coded)");
   expect_rejected(head + "[[config]]\nname = \"a\"\nfile = \"quick.toml\"\nset = [\"x\"]\n",
                   "'x' must be key=value");
 }

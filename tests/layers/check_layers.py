@@ -31,7 +31,7 @@ HEADERS = {
     "neat": "evolve/neat/genome.hpp",
     "sarsa": "evolve/sarsa/linear_sarsa.hpp",
     "cmaes": "evolve/cmaes/cmaes.hpp",
-    "arenas": "evolve/arenas/protocol.hpp",
+    "arenas": "evolve/arenas/acrobot_arena.hpp",
     "app": "app/commands.hpp",
 }
 SIMS = {"core", "trajectory", "sims"}

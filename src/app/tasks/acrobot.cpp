@@ -10,9 +10,9 @@
 #include "app/tasks/acrobot.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
+#include "evolve/arenas/acrobot_baseline_policy.hpp"
 #include "evolve/arenas/acrobot_generalisation.hpp"
-#include "evolve/arenas/recording.hpp"
-#include "evolve/play/baseline_policies.hpp"
+#include "evolve/play/recording.hpp"
 #include "sims/acrobot/baselines.hpp"
 #include "sims/acrobot/crossval.hpp"
 #include "sims/acrobot/episode.hpp"
@@ -63,6 +63,9 @@ void add_flags(ArgParser& parser, TaskOptions& task) {
              "(default 1)");
 }
 
+// What its eval honours of EvalOptions: the report's form.
+constexpr std::string_view kEvalFlags[] = {"--json"};
+
 int eval(const EvalRequest& r) {
   const acrobot::Params params = acrobot::read_params(r.reader);
   r.reader.finish();
@@ -85,7 +88,8 @@ Scenes render(const RenderRequest& r) {
     check_policy_fits(*r.file, r.policy, "acrobot", 4, acrobot::kNumActions);
     make = [&](std::size_t) { return r.file->make_policy(); };
   } else {
-    const acrobot::Baseline b = acrobot::kBaselines.parse(r.policy, "POLICY for --task acrobot", "policy");
+    const acrobot::Baseline b =
+        acrobot::kBaselines.parse(r.policy, "POLICY for --task acrobot", "policy");
     make = [&, b](std::size_t i) -> std::unique_ptr<Policy> {
       return std::make_unique<AcrobotBaselinePolicy>(b, Rng::stream(r.seed, {2 * i}));
     };
@@ -101,8 +105,8 @@ Scenes render(const RenderRequest& r) {
     const acrobot::State start = i == 0 ? acrobot::hanging() : starts[index - 1];
     const std::unique_ptr<Policy> policy = make(index);
     scenes.push_back(std::make_unique<render::AcrobotScene>(
-        record_acrobot_episode(params, *policy, start, Rng::stream(r.seed, {2 * index + 1}),
-                               r.policy),
+        record_episode<acrobot::AcrobotEpisode>(params, *policy, start.as_array(),
+                                                Rng::stream(r.seed, {2 * index + 1}), r.policy),
         static_cast<int>(i) + 1, r.settings.width, r.settings.height));
   }
   return scenes;
@@ -140,6 +144,7 @@ const Subcommand kSubcommands[] = {
 const TaskCommands kAcrobotCommands{
     .name = "acrobot",
     .eval = eval,
+    .eval_flags = kEvalFlags,
     .add_flags = add_flags,
     .render = render,
     .render_trajectory = render_trajectory,

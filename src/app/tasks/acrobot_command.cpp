@@ -10,7 +10,7 @@
 #include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "core/names.hpp"
-#include "evolve/play/baseline_policies.hpp"
+#include "evolve/arenas/acrobot_baseline_policy.hpp"
 #include "evolve/play/rollout.hpp"
 #include "sims/acrobot/baselines.hpp"
 #include "sims/acrobot/dynamics.hpp"
@@ -37,7 +37,8 @@ struct BaselineFlags {
 
   void add_to(ArgParser& parser, const char* seed_help) {
     kAcrobotCommands.add_flags(parser, task);
-    parser.option("--policy", joined(acrobot::kBaselines.names(), "|"), "policy (default pump: tau = -sign(dtheta1))",
+    parser.option("--policy", joined(acrobot::kBaselines.names(), "|"),
+                  "policy (default pump: tau = -sign(dtheta1))",
                   [this](const std::string& v) { policy = v; });
     parser.option("--seed", "S", seed_help,
                   [this](const std::string& v) { seed = parse_seed("--seed", v); });

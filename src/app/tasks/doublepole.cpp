@@ -11,7 +11,7 @@
 #include "core/error.hpp"
 #include "core/json_file.hpp"
 #include "evolve/arenas/doublepole_generalisation.hpp"
-#include "evolve/arenas/recording.hpp"
+#include "evolve/play/recording.hpp"
 #include "sims/doublepole/crossval.hpp"
 #include "sims/doublepole/episode.hpp"
 
@@ -44,6 +44,9 @@ int report(const PolicyFile& file, const doublepole::Params& params, bool json) 
   return 0;
 }
 
+// What its eval honours of EvalOptions: the long test's trajectory, the report's form.
+constexpr std::string_view kEvalFlags[] = {"--record", "--json"};
+
 int eval(const EvalRequest& r) {
   const doublepole::Params params = doublepole::read_params(r.reader);
   r.reader.finish();
@@ -57,8 +60,8 @@ int eval(const EvalRequest& r) {
     // The long test's episode, from the standard start, as `render --trajectory` reads it.
     check_output_file(r.options.record, "--record");
     const std::unique_ptr<Policy> policy = r.file.make_policy();
-    doublepole::save_trajectory(r.options.record,
-                                record_doublepole_episode(params, *policy, {}, r.path));
+    doublepole::save_trajectory(r.options.record, record_episode<doublepole::DoublePoleEpisode>(
+                                                      params, *policy, {}, Rng(0), r.path));
   }
   return report(r.file, params, r.options.json);
 }
@@ -83,8 +86,9 @@ Scenes render(const RenderRequest& r) {
     const auto index = static_cast<std::size_t>(i);
     const std::unique_ptr<Policy> policy = r.file->make_policy();
     scenes.push_back(std::make_unique<render::DoublePoleScene>(
-        record_doublepole_episode(params, *policy,
-                                  i == 0 ? std::span<const double>{} : starts[index - 1], r.policy),
+        record_episode<doublepole::DoublePoleEpisode>(
+            params, *policy, i == 0 ? std::span<const double>{} : starts[index - 1], Rng(0),
+            r.policy),
         static_cast<int>(i) + 1, r.settings.width, r.settings.height));
   }
   return scenes;
@@ -113,6 +117,7 @@ std::unique_ptr<LiveRecording> record_live(Episode& episode) {
 // A balancing double pole would record 100 000 decisions: render draws 30 s by default.
 const TaskCommands kDoublePoleCommands{.name = "doublepole",
                                        .eval = eval,
+                                       .eval_flags = kEvalFlags,
                                        .render = render,
                                        .render_trajectory = render_trajectory,
                                        .record_live = record_live,

@@ -4,7 +4,8 @@
 #include "render/scenes/keepaway.hpp"
 
 #include "app/tasks/keepaway.hpp"
-#include "evolve/arenas/recording.hpp"
+#include "evolve/arenas/keepaway_baseline_policy.hpp"
+#include "evolve/play/recording.hpp"
 #include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/episode.hpp"
 
@@ -46,13 +47,15 @@ Scenes render(const RenderRequest& r) {
     check_policy_fits(*r.file, r.policy, "keepaway", params.num_state_vars(), params.keepers);
     make = [&](std::size_t) { return r.file->make_policy(); };
   } else {
-    const keepaway::Baseline b = keepaway::kBaselines.parse(r.policy, "POLICY for --task keepaway", "policy");
+    const keepaway::Baseline b =
+        keepaway::kBaselines.parse(r.policy, "POLICY for --task keepaway", "policy");
     make = keepaway_baseline_factory(b, params, r.seed);
   }
   Scenes scenes;
   for (long i = 0; i < r.episodes; ++i) {
     scenes.push_back(std::make_unique<render::KeepawayScene>(
-        record_keepaway_episode(params, make, r.seed, static_cast<std::size_t>(i), r.policy),
+        record_batch_episode<keepaway::KeepawayEpisode>(params, make, r.seed,
+                                                        static_cast<std::size_t>(i), r.policy),
         static_cast<int>(i) + 1, r.settings.width, r.settings.height));
   }
   return scenes;
@@ -80,6 +83,7 @@ std::unique_ptr<LiveRecording> record_live(Episode& episode) {
 
 const TaskCommands kKeepawayCommands{.name = "keepaway",
                                      .eval = eval,
+                                     .eval_flags = kAllEvalFlags,
                                      .add_flags = add_flags,
                                      .render = render,
                                      .render_trajectory = render_trajectory,

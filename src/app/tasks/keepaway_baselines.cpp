@@ -7,8 +7,8 @@
 #include "app/tasks/keepaway.hpp"
 #include "core/config.hpp"
 #include "core/json_file.hpp"
+#include "evolve/arenas/keepaway_baseline_policy.hpp"
 #include "evolve/arenas/keepaway_settings.hpp"
-#include "evolve/arenas/recording.hpp"
 #include "evolve/distribution/evaluate.hpp"
 #include "evolve/play/episode_stats.hpp"
 #include "evolve/training/train_config.hpp"
@@ -44,7 +44,8 @@ void keepaway_experiment_baselines(const BaselinesRequest& r) {
     const keepaway::KeepawayTask task(p);
     Json row{{"field_m", side}};
     for (const std::string& name : spec.tests.baselines) {
-      const keepaway::Baseline baseline = keepaway::kBaselines.parse(name, "tests.baselines", "policy");
+      const keepaway::Baseline baseline =
+          keepaway::kBaselines.parse(name, "tests.baselines", "policy");
       // Episode i on the world stream (seed, i), as `testbed keepaway eval --seed` plays it.
       const PolicyFactory make = keepaway_baseline_factory(baseline, p, spec.first_seed);
       const EpisodeStats s = summarise(

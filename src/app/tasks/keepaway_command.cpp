@@ -12,7 +12,7 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/names.hpp"
-#include "evolve/arenas/recording.hpp"
+#include "evolve/arenas/keepaway_baseline_policy.hpp"
 #include "evolve/play/policy_file.hpp"
 #include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/episode.hpp"
@@ -33,7 +33,7 @@ int keepaway_eval_command(std::span<const std::string> args) {
       "--policy", joined(keepaway::kBaselines.names(), "|") + "|FILE.json",
       "keeper policy: a baseline, or a policy file from testbed train (default hand-coded)",
       [&](const std::string& v) { policy_name = v; });
-  KeepawayEvalOptions options;
+  EvalOptions options;
   kKeepawayCommands.add_flags(parser, task);
   options.add_to(parser);
   task.add_to(parser);

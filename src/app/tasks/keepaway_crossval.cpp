@@ -11,9 +11,11 @@
 #include "app/tasks/keepaway.hpp"
 #include "core/config.hpp"
 #include "core/json_file.hpp"
-#include "evolve/arenas/recording.hpp"
+#include "evolve/arenas/keepaway_baseline_policy.hpp"
+#include "evolve/play/recording.hpp"
 #include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/crossval.hpp"
+#include "sims/keepaway/episode.hpp"
 
 #ifndef TESTBED_DEFAULT_REFERENCE
 #define TESTBED_DEFAULT_REFERENCE "../shared/reference/keepaway-rcss/data"
@@ -91,8 +93,9 @@ int keepaway_crossval(std::span<const std::string> args) {
     const PolicyFactory factory = keepaway_baseline_factory(b, params, 1);
     std::vector<keepaway::EpisodeFrames> out;
     for (long i = 0; i < n; ++i)
-      out.push_back(keepaway::episode_from_trajectory(
-          record_keepaway_episode(params, factory, 1, static_cast<std::size_t>(i), policy)));
+      out.push_back(
+          keepaway::episode_from_trajectory(record_batch_episode<keepaway::KeepawayEpisode>(
+              params, factory, 1, static_cast<std::size_t>(i), policy)));
     return out;
   };
   const keepaway::CrossvalReport report = keepaway::run_keepaway_crossval(options, ours);

@@ -17,8 +17,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "evolve/arenas/keepaway_baseline_policy.hpp"
 #include "evolve/distribution/evaluate.hpp"
-#include "evolve/play/baseline_policies.hpp"
 #include "evolve/play/episode_stats.hpp"
 #include "sims/keepaway/episode.hpp"
 

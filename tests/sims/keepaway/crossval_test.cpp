@@ -10,7 +10,7 @@
 #include <functional>
 
 #include "core/error.hpp"
-#include "evolve/play/baseline_policies.hpp"
+#include "evolve/arenas/keepaway_baseline_policy.hpp"
 #include "evolve/play/rollout.hpp"
 #include "sims/keepaway/episode.hpp"
 #include "sims/keepaway/episode_stats.hpp"

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "evolve/arenas/keepaway_baseline_policy.hpp"
 #include "evolve/distribution/evaluate.hpp"
-#include "evolve/play/baseline_policies.hpp"
 #include "sims/keepaway/baselines.hpp"
 
 namespace testbed::keepaway {
