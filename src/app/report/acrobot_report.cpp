@@ -77,9 +77,42 @@ bool same_case(const std::string& a, const std::string& b) {
   return tail(a) == tail(b);
 }
 
+// The claims' measures (claim_measures.hpp), of the champion at the last reporting point
+// (or `back` before it): time to goal from hanging (a failure counts at the episode
+// limit), generalisation starts solved, whether it reaches the goal.
+std::optional<double> hanging_time(const RunResult& r, const std::string&, int back) {
+  const AcrobotReport* a = from_end(r.acrobot_reports, back);
+  if (a == nullptr) return std::nullopt;
+  return a->hanging_s;
+}
+
+std::optional<double> generalisation(const RunResult& r, const std::string&, int back) {
+  const AcrobotReport* a = from_end(r.acrobot_reports, back);
+  return a ? std::optional<double>(100 * a->generalisation_solved) : std::nullopt;
+}
+
+std::optional<double> reaches_goal(const RunResult& r, const std::string&, int back) {
+  const AcrobotReport* a = from_end(r.acrobot_reports, back);
+  return a ? std::optional<double>(a->hanging_solved ? 1.0 : 0.0) : std::nullopt;
+}
+
+bool failed_to_reach_goal(const RunResult& r) {
+  return !r.acrobot_reports.empty() && !r.acrobot_reports.back().hanging_solved;
+}
+
+// Margins of equivalence fixed before the data (claim_measures.hpp).
+constexpr MeasureInfo kMeasures[] = {
+    {"hanging-time", MeasureArgument::none, "s", 2.0, false, hanging_time, failed_to_reach_goal},
+    {"generalisation", MeasureArgument::none, "starts", 10.0, false, generalisation},
+    {"reaches-goal", MeasureArgument::none, "runs", 0.15, true, reaches_goal},
+    {"size", MeasureArgument::name, "", 0, false, policy_size},
+};
+
 }  // namespace
 
-const ReportTask kAcrobotReport{
-    .tables = acrobot_tables, .plots = acrobot_boxes, .comparable = same_case};
+const ReportTask kAcrobotReport{.tables = acrobot_tables,
+                                .plots = acrobot_boxes,
+                                .comparable = same_case,
+                                .claim_measures = kMeasures};
 
 }  // namespace testbed::cli

@@ -3,22 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <utility>
+
+#include "app/report/report_task.hpp"
 
 namespace testbed::cli {
 
 namespace {
-
-constexpr MeasureInfo kMeasures[] = {
-    {"final", "keepaway", MeasureArgument::none, "s", 1.0},
-    {"phase-end", "keepaway", MeasureArgument::level, "s", 1.0},
-    {"field", "keepaway", MeasureArgument::side, "s", 1.0},
-    {"phase-hours", "keepaway", MeasureArgument::level, "h"},
-    {"hanging-time", "acrobot", MeasureArgument::none, "s", 2.0},
-    {"generalisation", "acrobot", MeasureArgument::none, "starts", 10.0},
-    {"reaches-goal", "acrobot", MeasureArgument::none, "runs", 0.15, true},
-    {"size", "acrobot", MeasureArgument::name, ""},
-    {"evaluations-to-solve", "doublepole", MeasureArgument::none, ""},
-};
 
 // The names of StoredPolicy::sizes() over the learners (evolve/*/..._stored_policy.cpp).
 constexpr const char* kSizeNames[] = {"symbionts", "instructions", "instructions-per-symbiont",
@@ -52,34 +43,38 @@ bool valid_argument(MeasureArgument kind, const std::string& arg) {
   return false;
 }
 
-// The simulated hours at the end of phase `phase`: the last generation of that phase.
-std::optional<double> hours_to_end_of(const RunResult& r, int phase) {
-  std::optional<double> hours;
-  for (const CurvePoint& p : r.curve)
-    if (p.step <= phase * r.generations_per_phase) hours = p.sim_hours;
-  if (r.curve.empty() || r.curve.back().step < phase * r.generations_per_phase)
-    return std::nullopt;  // the run never finished that phase
-  return hours;
+// Every task's measures with the task's name, each name once (the first task's entry).
+const std::vector<std::pair<std::string, const MeasureInfo*>>& all_measures() {
+  static const auto all = [] {
+    std::vector<std::pair<std::string, const MeasureInfo*>> out;
+    for (const auto& [task, report] : report_tasks())
+      for (const MeasureInfo& m : report->claim_measures)
+        if (std::none_of(out.begin(), out.end(),
+                         [&](const auto& e) { return std::string(e.second->name) == m.name; }))
+          out.emplace_back(std::string(task), &m);
+    return out;
+  }();
+  return all;
 }
 
 }  // namespace
 
 const MeasureInfo* find_measure(const std::string& measure) {
   const auto [name, arg] = split(measure);
-  for (const MeasureInfo& m : kMeasures)
-    if (name == m.name) return valid_argument(m.argument, arg) ? &m : nullptr;
+  for (const auto& [task, m] : all_measures())
+    if (name == m->name) return valid_argument(m->argument, arg) ? m : nullptr;
   return nullptr;
 }
 
 std::vector<std::string> measure_names(const std::string& task, bool with_margin) {
   std::vector<std::string> out;
-  for (const MeasureInfo& m : kMeasures) {
-    if ((!task.empty() && task != m.task) || (with_margin && m.margin <= 0)) continue;
-    const char* suffix = m.argument == MeasureArgument::level  ? ":N"
-                         : m.argument == MeasureArgument::side ? ":F"
-                         : m.argument == MeasureArgument::name ? ":NAME"
-                                                               : "";
-    out.push_back(std::string(m.name) + suffix);
+  for (const auto& [of, m] : all_measures()) {
+    if ((!task.empty() && task != of) || (with_margin && m->margin <= 0)) continue;
+    const char* suffix = m->argument == MeasureArgument::level  ? ":N"
+                         : m->argument == MeasureArgument::side ? ":F"
+                         : m->argument == MeasureArgument::name ? ":NAME"
+                                                                : "";
+    out.push_back(std::string(m->name) + suffix);
   }
   return out;
 }
@@ -89,47 +84,26 @@ double field_of(const RunResult& r, const std::string& measure) {
   return name == "field" ? std::strtod(arg.c_str(), nullptr) : r.trained_field;
 }
 
-bool failed_to_reach_goal(const RunResult& r) {
-  return !r.acrobot_reports.empty() && !r.acrobot_reports.back().hanging_solved;
+std::optional<std::size_t> failures_of(const std::vector<const RunResult*>& runs,
+                                       const std::string& measure) {
+  const MeasureInfo* m = find_measure(measure);
+  if (m == nullptr || m->failed == nullptr) return std::nullopt;
+  std::size_t failed = 0;
+  for (const RunResult* r : runs) failed += m->failed(*r);
+  return failed;
+}
+
+std::optional<double> policy_size(const RunResult& r, const std::string& name, int back) {
+  if (back > 0) return std::nullopt;  // one value per run
+  const auto it = r.sizes.find(name);
+  return it == r.sizes.end() ? std::nullopt : std::optional<double>(it->second);
 }
 
 std::optional<double> measure_of(const RunResult& r, const std::string& measure, int back) {
   const auto [name, arg] = split(measure);
-  const auto from_end = [back](const auto& v) -> const auto* {
-    return static_cast<int>(v.size()) > back ? &v[v.size() - 1 - static_cast<std::size_t>(back)]
-                                             : nullptr;
-  };
-  if (name == "final") {
-    const ChampionTest* t = from_end(r.champions);
-    return t ? std::optional<double>(t->mean) : std::nullopt;
-  }
-  if (name == "hanging-time" || name == "generalisation" || name == "reaches-goal") {
-    const AcrobotReport* a = from_end(r.acrobot_reports);
-    if (!a) return std::nullopt;
-    if (name == "hanging-time") return a->hanging_s;
-    if (name == "generalisation") return 100 * a->generalisation_solved;
-    return a->hanging_solved ? 1.0 : 0.0;
-  }
-  if (back > 0) return std::nullopt;  // the others have one value per run
-  if (name == "phase-end") {
-    const int phase = std::atoi(arg.c_str());
-    std::optional<double> last;
-    for (const ChampionTest& t : r.champions)
-      if (t.phase == phase) last = t.mean;
-    return last;
-  }
-  if (name == "field") {
-    const double side = std::strtod(arg.c_str(), nullptr);
-    if (r.other_fields.count(side)) return r.other_fields.at(side);
-    if (side == r.trained_field) return measure_of(r, "final");
-    return std::nullopt;
-  }
-  if (name == "phase-hours") return hours_to_end_of(r, std::atoi(arg.c_str()));
-  if (name == "size") {
-    const auto it = r.sizes.find(arg);
-    return it == r.sizes.end() ? std::nullopt : std::optional<double>(it->second);
-  }
-  return r.evaluations_to_solve;
+  const MeasureInfo* m = find_measure(measure);
+  if (m == nullptr) return std::nullopt;
+  return m->value(r, arg, back);
 }
 
 }  // namespace testbed::cli

@@ -29,16 +29,13 @@ std::string yes_count(const std::vector<double>& v) {
          " runs";
 }
 
-// ", 13 of 20 failed (counted at the episode limit)" for time to goal, else "".
+// "13 of 20 failed" for a measure that counts failures (time to goal), else "".
 std::string failures(const ExperimentResults& e, const std::string& config,
                      const std::string& measure) {
-  if (measure != "hanging-time") return "";
-  std::size_t failed = 0, n = 0;
-  for (const RunResult* r : e.finished_runs(config)) {
-    ++n;
-    failed += failed_to_reach_goal(*r);
-  }
-  return std::to_string(failed) + " of " + std::to_string(n) + " failed";
+  const std::vector<const RunResult*> runs = e.finished_runs(config);
+  const std::optional<std::size_t> failed = failures_of(runs, measure);
+  if (!failed) return "";
+  return std::to_string(*failed) + " of " + std::to_string(runs.size()) + " failed";
 }
 
 // Whether a configuration's runs still moved on the measure between their last two

@@ -26,8 +26,17 @@ std::string doublepole_tables(const ExperimentResults& e, Measures& measures) {
   return s;
 }
 
+std::optional<double> evaluations_to_solve(const RunResult& r, const std::string&, int back) {
+  return back > 0 ? std::nullopt : r.evaluations_to_solve;
+}
+
+// The claims' measures (claim_measures.hpp); no margin of equivalence is fixed for it.
+constexpr MeasureInfo kMeasures[] = {
+    {"evaluations-to-solve", MeasureArgument::none, "", 0, false, evaluations_to_solve},
+};
+
 }  // namespace
 
-const ReportTask kDoublePoleReport{.tables = doublepole_tables};
+const ReportTask kDoublePoleReport{.tables = doublepole_tables, .claim_measures = kMeasures};
 
 }  // namespace testbed::cli

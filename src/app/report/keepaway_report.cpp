@@ -1,5 +1,6 @@
 // testbed report on keepaway experiments: champion tests at each reporting point (seed 000
 // Fig. 1 layout), final champions on other fields, the baselines, and their plots.
+#include <cstdlib>
 #include <set>
 
 #include "app/report/report_task.hpp"
@@ -202,11 +203,56 @@ void plots(const ExperimentResults& e, Script& gp, std::vector<Plot>& plots) {
 // The side the run trained on, read as training read it (its default and bounds).
 double trained_field(ConfigReader& reader) { return keepaway::read_params(reader).length; }
 
+// The claims' measures (claim_measures.hpp): the final champion's test, each phase's last
+// champion, the final champion on a field, and the simulated hours to a phase's end.
+std::optional<double> final_test(const RunResult& r, const std::string&, int back) {
+  const ChampionTest* t = from_end(r.champions, back);
+  return t ? std::optional<double>(t->mean) : std::nullopt;
+}
+
+std::optional<double> phase_end(const RunResult& r, const std::string& arg, int back) {
+  if (back > 0) return std::nullopt;  // one value per run
+  const int phase = std::atoi(arg.c_str());
+  std::optional<double> last;
+  for (const ChampionTest& t : r.champions)
+    if (t.phase == phase) last = t.mean;
+  return last;
+}
+
+std::optional<double> on_field(const RunResult& r, const std::string& arg, int back) {
+  if (back > 0) return std::nullopt;
+  const double side = std::strtod(arg.c_str(), nullptr);
+  if (r.other_fields.count(side)) return r.other_fields.at(side);
+  if (side == r.trained_field) return final_test(r, "", 0);
+  return std::nullopt;
+}
+
+// The simulated hours at the end of phase `arg`: the last generation of that phase.
+std::optional<double> phase_hours(const RunResult& r, const std::string& arg, int back) {
+  if (back > 0) return std::nullopt;
+  const int phase = std::atoi(arg.c_str());
+  std::optional<double> hours;
+  for (const CurvePoint& p : r.curve)
+    if (p.step <= phase * r.generations_per_phase) hours = p.sim_hours;
+  if (r.curve.empty() || r.curve.back().step < phase * r.generations_per_phase)
+    return std::nullopt;  // the run never finished that phase
+  return hours;
+}
+
+// Margins of equivalence fixed before the data (claim_measures.hpp): 1.0 s.
+constexpr MeasureInfo kMeasures[] = {
+    {"final", MeasureArgument::none, "s", 1.0, false, final_test},
+    {"phase-end", MeasureArgument::level, "s", 1.0, false, phase_end},
+    {"field", MeasureArgument::side, "s", 1.0, false, on_field},
+    {"phase-hours", MeasureArgument::level, "h", 0, false, phase_hours},
+};
+
 }  // namespace
 
 const ReportTask kKeepawayReport{.fitness_label = "best host's mean episode duration (s)",
                                  .tables = keepaway_tables,
                                  .plots = plots,
-                                 .trained_field = trained_field};
+                                 .trained_field = trained_field,
+                                 .claim_measures = kMeasures};
 
 }  // namespace testbed::cli

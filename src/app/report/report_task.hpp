@@ -2,10 +2,13 @@
 // What `testbed report` writes for one task's experiments beside the common parts (the
 // runs table, learning curves, rank-sum comparisons): one ReportTask per task, in its own
 // file (*_report.cpp) for its line in trajectory/task_list.hpp, found by find_report_task.
+#include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
+#include "app/report/claim_measures.hpp"
 #include "app/report/report_kit.hpp"
 #include "core/config.hpp"
 #include "trajectory/task_list.hpp"
@@ -23,8 +26,12 @@ struct ReportTask {
   bool (*comparable)(const std::string& a, const std::string& b) = nullptr;
   // A run's trained field side (keepaway), read from its config; nullptr: none.
   double (*trained_field)(ConfigReader& reader) = nullptr;
+  // The measures `report --claims` may name on its experiments (claim_measures.hpp).
+  std::span<const MeasureInfo> claim_measures = {};
 };
 
+// Every task's report part with the task's name, in trajectory/task_list.hpp's order.
+std::span<const std::pair<std::string_view, const ReportTask*>> report_tasks();
 // The report part of the task called `name` (an experiment's task), or nullptr.
 const ReportTask* find_report_task(std::string_view name);
 
