@@ -1,5 +1,9 @@
 #include "sims/task_registry.hpp"
 
+#include <string_view>
+#include <vector>
+
+#include "core/names.hpp"
 #include "trajectory/task_list.hpp"
 
 namespace testbed {
@@ -25,10 +29,9 @@ std::map<std::string, ConfigReader::Value> task_defaults(const TaskInfo& task) {
 }
 
 std::string task_names() {
-  std::string out;
-  for (const TaskInfo* t : registered_tasks())
-    out += (out.empty() ? "" : ", ") + std::string(t->name);
-  return out;
+  std::vector<std::string_view> names;
+  for (const TaskInfo* t : registered_tasks()) names.push_back(t->name);
+  return joined(names);
 }
 
 }  // namespace testbed

@@ -194,11 +194,8 @@ void against_values(const ExperimentResults& e, const ClaimPart& p, PartResult& 
 void against_baselines(const ExperimentResults& e, const ClaimPart& p, PartResult& r) {
   const std::vector<double> a = values_of(e, p.a, p.measure);
   r.runs_a = a.size();
-  r.compared = p.a + " vs " + (p.baselines.size() > 1 ? "the best of " : "") + [&] {
-    std::string s;
-    for (const std::string& b : p.baselines) s += (s.empty() ? "" : ", ") + b;
-    return s;
-  }();
+  r.compared =
+      p.a + " vs " + (p.baselines.size() > 1 ? "the best of " : "") + joined(p.baselines);
   if (a.size() < 2) {
     r.not_tested = kTooFew;
     return;
