@@ -2,7 +2,6 @@
 // A recorded acrobot episode: one frame per decision instant (the start and after every
 // decision), enough to draw it again without a physics engine. The file is JSON with a
 // format name and version; loading validates every field.
-#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,8 +31,5 @@ struct AcrobotTrajectory {
 Json to_json(const AcrobotTrajectory& t);
 // Throws FileError naming `source` and the offending key or frame.
 AcrobotTrajectory acrobot_trajectory_from_json(const Json& doc, std::string_view source);
-
-void save_trajectory(const std::filesystem::path& path, const AcrobotTrajectory& t);
-AcrobotTrajectory load_acrobot_trajectory(const std::filesystem::path& path);
 
 }  // namespace testbed::acrobot

@@ -3,7 +3,6 @@
 // frame per decision instant (the start and after every decision). Plain data for the
 // renderer (render/scenes/doublepole.hpp); the episode fills it (DoublePoleEpisode::record_to).
 // The file is JSON with a format name and version; loading validates every field.
-#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,8 +31,5 @@ struct DoublePoleTrajectory {
 Json to_json(const DoublePoleTrajectory& t);
 // Throws FileError naming `source` and the offending key or frame.
 DoublePoleTrajectory doublepole_trajectory_from_json(const Json& doc, std::string_view source);
-
-void save_trajectory(const std::filesystem::path& path, const DoublePoleTrajectory& t);
-DoublePoleTrajectory load_doublepole_trajectory(const std::filesystem::path& path);
 
 }  // namespace testbed::doublepole

@@ -3,6 +3,7 @@
 // version, task, task id, provenance), checked fields and, for the acrobot and the double
 // pole, a frame table (a "columns" header and one array of numbers per decision instant).
 // Every reader throws FileError naming `source` and the offending key or frame.
+#include <filesystem>
 #include <span>
 #include <string>
 #include <string_view>
@@ -39,5 +40,17 @@ int decisions_field(const Json& obj, std::string_view source);
 // finite numbers whose first (the time, s) increases from frame to frame.
 std::vector<std::vector<double>> read_frames(const Json& doc, std::string_view source,
                                              std::span<const char* const> columns, int decisions);
+
+// Writes to_json(t), the task's writer (found by argument-dependent lookup), atomically.
+template <class T>
+void save(const std::filesystem::path& path, const T& t) {
+  write_json_file(path, to_json(t));
+}
+
+// The file at `path` read by a task's reader (such as acrobot_trajectory_from_json).
+template <class Read>
+auto load(const std::filesystem::path& path, Read read) {
+  return read(read_json_file(path), path.string());
+}
 
 }  // namespace testbed::trajectory

@@ -3,21 +3,31 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "trajectory/file.hpp"
+#include "trajectory/fields.hpp"
 
 namespace testbed::keepaway {
 
 namespace {
+using T = KeepawayTrajectory;
+
+// Regions of 5 to 100 m; body radii positive and small against the smallest region.
+const trajectory::Field<T> kFields[] = {
+    {"length", &T::length, 5, 100},
+    {"width", &T::width, 5, 100},
+    {"keepers", &T::keepers, 2, 11},
+    {"takers", &T::takers, 1, 11},
+    {"player_radius", &T::player_radius, 1e-3, 2.5},
+    {"ball_radius", &T::ball_radius, 1e-3, 2.5},
+    {"profile", &T::profile},
+    {"policy", &T::policy},
+    {"end_cause", &T::end_cause},
+    {"duration_s", &T::duration_s, 0.0, 1e9},
+};
+
 // A finite number of at most 1 km: the recorded pitch is at most 100 m, and the painter maps
 // metres to pixels in int (a coordinate of 1e300 would overflow it).
 double number(const Json& v, std::string_view source, const std::string& what) {
   return json_number(v, source, what, -1000.0, 1000.0);
-}
-
-// Body radii: positive, and small against the 5 m smallest region.
-double radius(const Json& doc, const char* key, std::string_view source) {
-  return json_number(json_field(doc, key, source), source, std::string("key '") + key + "'", 1e-3,
-                     2.5);
 }
 
 int integer(const Json& v, std::string_view source, const std::string& what, long lo, long hi) {
@@ -39,39 +49,15 @@ Json to_json(const KeepawayTrajectory& t) {
                       {"pass", {f.pass_from, f.pass_to}}});
   }
   Json doc = trajectory::file_header("keepaway");
-  doc.update(Json{{"length", t.length},
-                  {"width", t.width},
-                  {"keepers", t.keepers},
-                  {"takers", t.takers},
-                  {"player_radius", t.player_radius},
-                  {"ball_radius", t.ball_radius},
-                  {"profile", t.profile},
-                  {"policy", t.policy},
-                  {"end_cause", t.end_cause},
-                  {"duration_s", t.duration_s},
-                  {"frames", std::move(frames)}});
+  doc.update(trajectory::fields_json(t, kFields));
+  doc["frames"] = std::move(frames);
   return doc;
 }
 
 KeepawayTrajectory keepaway_trajectory_from_json(const Json& doc, std::string_view source) {
   trajectory::check_file_header(doc, "keepaway", source);
   KeepawayTrajectory t;
-  t.length = number(json_field(doc, "length", source), source, "key 'length'");
-  t.width = number(json_field(doc, "width", source), source, "key 'width'");
-  if (t.length < 5 || t.length > 100 || t.width < 5 || t.width > 100)
-    json_error(source, "region sizes must be 5 to 100 m");
-  t.keepers = integer(json_field(doc, "keepers", source), source, "key 'keepers'", 2, 11);
-  t.takers = integer(json_field(doc, "takers", source), source, "key 'takers'", 1, 11);
-  t.player_radius = radius(doc, "player_radius", source);
-  t.ball_radius = radius(doc, "ball_radius", source);
-  for (auto [key, dest] : {std::pair{"profile", &t.profile}, std::pair{"policy", &t.policy},
-                           std::pair{"end_cause", &t.end_cause}}) {
-    const Json& v = json_field(doc, key, source);
-    if (!v.is_string()) json_error(source, std::string("key '") + key + "' must be a string");
-    *dest = v.get<std::string>();
-  }
-  t.duration_s =
-      json_number(json_field(doc, "duration_s", source), source, "key 'duration_s'", 0.0, 1e9);
+  trajectory::read_fields(doc, source, kFields, t);
   const Json& frames = json_field(doc, "frames", source);
   if (!frames.is_array() || frames.empty())
     json_error(source, "key 'frames' must be a non-empty array");
@@ -117,14 +103,6 @@ KeepawayTrajectory keepaway_trajectory_from_json(const Json& doc, std::string_vi
     t.frames.push_back(std::move(fr));
   }
   return t;
-}
-
-void save_trajectory(const std::filesystem::path& path, const KeepawayTrajectory& t) {
-  write_json_file(path, to_json(t));
-}
-
-KeepawayTrajectory load_keepaway_trajectory(const std::filesystem::path& path) {
-  return keepaway_trajectory_from_json(read_json_file(path), path.string());
 }
 
 }  // namespace testbed::keepaway

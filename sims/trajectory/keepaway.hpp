@@ -3,7 +3,6 @@
 // movement), with what a renderer draws: positions, body directions, the ball, who holds
 // it, kicks, passes and the takers' possession counter. JSON with a format version;
 // loading validates every field. Positions in metres, angles in radians.
-#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,7 +36,5 @@ struct KeepawayTrajectory {
 
 Json to_json(const KeepawayTrajectory& t);
 KeepawayTrajectory keepaway_trajectory_from_json(const Json& doc, std::string_view source);
-void save_trajectory(const std::filesystem::path& path, const KeepawayTrajectory& t);
-KeepawayTrajectory load_keepaway_trajectory(const std::filesystem::path& path);
 
 }  // namespace testbed::keepaway

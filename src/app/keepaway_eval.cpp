@@ -12,6 +12,7 @@
 #include "evolve/play/recording.hpp"
 #include "evolve/play/rollout.hpp"
 #include "sims/keepaway/episode.hpp"
+#include "trajectory/file.hpp"
 #include "trajectory/task_ids.hpp"
 
 namespace testbed::cli {
@@ -100,8 +101,8 @@ int run_keepaway_eval(const Params& params, const std::string& policy_name,
   }
   const long rcg_cut = o.rcg.empty() ? 0 : write_server_logs(params, make_policy, o);
   if (!o.record.empty()) {
-    save_trajectory(o.record, record_batch_episode<KeepawayEpisode>(params, make_policy, o.seed,
-                                                                    o.record_episode, policy_name));
+    trajectory::save(o.record, record_batch_episode<KeepawayEpisode>(params, make_policy, o.seed,
+                                                                     o.record_episode, policy_name));
   }
   const double hours = s.simulated_s / 3600.0;
   if (o.json) {

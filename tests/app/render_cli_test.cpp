@@ -6,6 +6,7 @@
 #include "app/tiny_configs.hpp"
 #include "core/json_file.hpp"
 #include "render/image.hpp"
+#include "trajectory/file.hpp"
 #include "trajectory/keepaway.hpp"
 
 namespace testbed {
@@ -31,7 +32,7 @@ TEST_F(RenderCli, RendersARecordedTrajectoryFrameByFrame) {
   ASSERT_EQ(run("keepaway eval --policy always-hold --episodes 1 --record ep.json").code, 0);
   const Result r = run("render --trajectory ep.json --out frames --size 320x240");
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::size_t recorded = keepaway::load_keepaway_trajectory(dir_ / "ep.json").frames.size();
+  const std::size_t recorded = trajectory::load(dir_ / "ep.json", keepaway::keepaway_trajectory_from_json).frames.size();
   EXPECT_EQ(count_frames(dir_ / "frames"), recorded);
   const render::Image first = render::read_png(dir_ / "frames" / "frame_000001.png");
   EXPECT_EQ(first.width, 320);

@@ -16,6 +16,7 @@
 #include "sims/acrobot/dynamics.hpp"
 #include "sims/acrobot/episode.hpp"
 #include "sims/acrobot/start_states.hpp"
+#include "trajectory/file.hpp"
 #include "trajectory/task_ids.hpp"
 
 namespace testbed::cli {
@@ -115,7 +116,7 @@ int acrobot_run_command(std::span<const std::string> args) {
 
   if (!record.empty()) {
     trajectory.policy = policy.name();
-    save_trajectory(record, trajectory);
+    trajectory::save(record, trajectory);
   }
   if (json) {
     Json out{{"task_id", std::string(kAcrobotTaskId)},

@@ -14,6 +14,7 @@
 #include "evolve/play/recording.hpp"
 #include "sims/doublepole/crossval.hpp"
 #include "sims/doublepole/episode.hpp"
+#include "trajectory/file.hpp"
 
 namespace testbed::cli {
 
@@ -60,8 +61,8 @@ int eval(const EvalRequest& r) {
     // The long test's episode, from the standard start, as `render --trajectory` reads it.
     check_output_file(r.options.record, "--record");
     const std::unique_ptr<Policy> policy = r.file.make_policy();
-    doublepole::save_trajectory(r.options.record, record_episode<doublepole::DoublePoleEpisode>(
-                                                      params, *policy, {}, Rng(0), r.path));
+    trajectory::save(r.options.record, record_episode<doublepole::DoublePoleEpisode>(
+                                           params, *policy, {}, Rng(0), r.path));
   }
   return report(r.file, params, r.options.json);
 }

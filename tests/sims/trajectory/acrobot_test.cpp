@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "trajectory/file.hpp"
 
 namespace testbed::acrobot {
 namespace {
@@ -35,8 +36,8 @@ std::string load_error(Json doc) {
 TEST(AcrobotTrajectory, JsonRoundTripIsExact) {
   const AcrobotTrajectory t = sample();
   const auto path = std::filesystem::temp_directory_path() / "testbed_traj_test.json";
-  save_trajectory(path, t);
-  const AcrobotTrajectory back = load_acrobot_trajectory(path);
+  trajectory::save(path, t);
+  const AcrobotTrajectory back = trajectory::load(path, acrobot_trajectory_from_json);
   std::filesystem::remove(path);
   EXPECT_EQ(back.case_id, 2);
   EXPECT_EQ(back.engine, "ode");

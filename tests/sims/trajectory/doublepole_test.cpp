@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "trajectory/file.hpp"
 
 namespace testbed::doublepole {
 namespace {
@@ -34,8 +35,8 @@ std::string load_error(const Json& doc) {
 TEST(DoublePoleTrajectory, JsonRoundTripIsExact) {
   const DoublePoleTrajectory t = sample();
   const auto path = std::filesystem::temp_directory_path() / "testbed_dp_traj_test.json";
-  save_trajectory(path, t);
-  const DoublePoleTrajectory back = load_doublepole_trajectory(path);
+  trajectory::save(path, t);
+  const DoublePoleTrajectory back = trajectory::load(path, doublepole_trajectory_from_json);
   std::filesystem::remove(path);
   EXPECT_EQ(back.engine, "ode");
   EXPECT_EQ(back.policy, "champion.json");
