@@ -4,21 +4,28 @@
 #include <vector>
 
 #include "core/names.hpp"
+#include "core/registry.hpp"
+#include "trajectory/task_ids.hpp"
 #include "trajectory/task_list.hpp"
 
 namespace testbed {
 
-const std::vector<const TaskInfo*>& registered_tasks() {
+namespace {
+Registry<TaskInfo>& registry() {
 #define TESTBED_TASK_INFO(name, Name, id) &k##Name##Task,
-  static const std::vector<const TaskInfo*> tasks{TESTBED_TASKS(TESTBED_TASK_INFO)};
+  static Registry<TaskInfo> tasks{TESTBED_TASKS(TESTBED_TASK_INFO)};
 #undef TESTBED_TASK_INFO
   return tasks;
 }
+}  // namespace
 
-const TaskInfo* find_task(std::string_view name) {
-  for (const TaskInfo* t : registered_tasks())
-    if (t->name == name) return t;
-  return nullptr;
+const std::vector<const TaskInfo*>& registered_tasks() { return registry().all(); }
+
+const TaskInfo* find_task(std::string_view name) { return registry().find(name); }
+
+void add_task(const TaskInfo& task) {
+  registry().add(task);
+  add_task_id(task.name, task.id);
 }
 
 std::map<std::string, ConfigReader::Value> task_defaults(const TaskInfo& task) {
@@ -28,10 +35,6 @@ std::map<std::string, ConfigReader::Value> task_defaults(const TaskInfo& task) {
   return reader.resolved();
 }
 
-std::string task_names() {
-  std::vector<std::string_view> names;
-  for (const TaskInfo* t : registered_tasks()) names.push_back(t->name);
-  return joined(names);
-}
+std::string task_names() { return joined(registry().names()); }
 
 }  // namespace testbed

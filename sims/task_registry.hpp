@@ -40,7 +40,11 @@ struct TaskInfo {
   std::vector<double> (*draw_start)(Rng& rng) = nullptr;
 };
 
+// The tasks of trajectory/task_list.hpp's list, in its order, then any added.
 const std::vector<const TaskInfo*>& registered_tasks();
+// Adds a task outside the list (one that registers itself while the program starts, such
+// as a test fixture's), and its id; `task` must outlive the program.
+void add_task(const TaskInfo& task);
 // The task named `name`, or nullptr.
 const TaskInfo* find_task(std::string_view name);
 // "keepaway, acrobot": for messages that list what is allowed.

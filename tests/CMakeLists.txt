@@ -141,3 +141,6 @@ endif()
 add_test(NAME docs.front_page
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_front_page.py
                  ${PROJECT_SOURCE_DIR})
+
+# A toy fourth task, kept as a test fixture: the one line outside its folder that names it.
+add_subdirectory(fixtures/toy_task)

@@ -33,7 +33,6 @@ class AcrobotArena final : public Arena {
   std::string champion_line(const Json& report, Id id, int level, int generation) const override;
   std::vector<std::string> measure_final(Champion& champion, const Contestants& who,
                                          Cluster* cluster) const override;
-  std::string_view score_unit() const override { return ""; }
 
   const acrobot::Params& params() const { return task_.params(); }
   // Share of the training points (hanging included) this host solved; 0 when unknown.

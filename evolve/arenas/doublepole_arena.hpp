@@ -18,18 +18,11 @@ class DoublePoleArena final : public Arena {
   explicit DoublePoleArena(const doublepole::Params& params);
   const Task& task() const override { return task_; }
   Evaluation evaluate(const Contestants& who, int level, int generation, GamePool& pool) override;
-  void after_selection(const std::vector<Id>&, int, int) override {}
-  void start_level(int) override {}
   Json save() const override;
   void load(const Json& state, std::string_view source) override;
-  bool reports_at(int) const override { return false; }
   Champion champion(const Contestants& who, int level, int generation, const Evaluation& evaluation,
                     GamePool& pool) const override;
   std::string champion_line(const Json& report, Id id, int level, int generation) const override;
-  std::vector<std::string> measure_final(Champion&, const Contestants&, Cluster*) const override {
-    return {};
-  }
-  std::string_view score_unit() const override { return ""; }
   bool solved() const override { return solved_.has_value(); }
   Json summary_fields() const override;
 

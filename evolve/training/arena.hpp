@@ -55,6 +55,8 @@ struct Champion {
   Json report;            // what the protocol measured
 };
 
+// What a task must say is pure; the defaults are those of an arena that keeps nothing
+// between generations and reports only at a level's end.
 class Arena {
  public:
   virtual ~Arena() = default;
@@ -63,15 +65,17 @@ class Arena {
   virtual Evaluation evaluate(const Contestants& who, int level, int generation,
                               GamePool& pool) = 0;
   // After selection removed `removed`: forget them; the acrobot also replaces points.
-  virtual void after_selection(const std::vector<Id>& removed, int level, int generation) = 0;
+  virtual void after_selection(const std::vector<Id>& /*removed*/, int /*level*/,
+                               int /*generation*/) {}
   // A new level starts: nothing learned about the previous level's individuals carries over.
-  virtual void start_level(int level) = 0;
-  virtual Json save() const = 0;
-  virtual void load(const Json& state, std::string_view source) = 0;
+  virtual void start_level(int /*level*/) {}
+  // The arena's state in a checkpoint, and restoring it.
+  virtual Json save() const { return Json::object(); }
+  virtual void load(const Json& /*state*/, std::string_view /*source*/) {}
 
   // The champion protocol. Whether `generation` is a reporting point besides a level's
   // last generation (which always is).
-  virtual bool reports_at(int generation) const = 0;
+  virtual bool reports_at(int /*generation*/) const { return false; }
   // Names the champion among `who` at a reporting point and measures it; `evaluation` is
   // this generation's.
   virtual Champion champion(const Contestants& who, int level, int generation,
@@ -80,10 +84,13 @@ class Arena {
   virtual std::string champion_line(const Json& report, Id id, int level, int generation) const = 0;
   // What the final champion is measured on besides, added to its report; returns the
   // progress lines that tell of it.
-  virtual std::vector<std::string> measure_final(Champion& champion, const Contestants& who,
-                                                 Cluster* cluster) const = 0;
+  virtual std::vector<std::string> measure_final(Champion& /*champion*/,
+                                                 const Contestants& /*who*/,
+                                                 Cluster* /*cluster*/) const {
+    return {};
+  }
   // The unit of scores in progress lines: " s", or "" for a plain number.
-  virtual std::string_view score_unit() const = 0;
+  virtual std::string_view score_unit() const { return ""; }
   // Whether the task's goal is met: the run ends after this generation (double pole).
   virtual bool solved() const { return false; }
   // What the task adds to summary.json.

@@ -53,8 +53,12 @@ struct TrainingTask {
                          const std::string& why) = nullptr;
 };
 
-// Every task training knows, in registration order (the first is train.task's default).
+// Every task training knows, in registration order (the first is train.task's default):
+// the list's, then any added.
 const std::vector<const TrainingTask*>& training_tasks();
+// Adds a task outside the list (one that registers itself while the program starts);
+// `task` must outlive the program.
+void add_training_task(const TrainingTask& task);
 // Reads train.task (default: the first registered task) and returns its task.
 const TrainingTask& read_task(ConfigReader& c);
 

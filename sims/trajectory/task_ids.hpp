@@ -18,31 +18,17 @@ namespace testbed {
 TESTBED_TASKS(TESTBED_TASK_ID)
 #undef TESTBED_TASK_ID
 
-// The current id of a task by its name; empty for another name.
-constexpr std::string_view task_id(std::string_view task) {
-#define TESTBED_MATCH_TASK(name, Name, id) \
-  if (task == #name) return id;
-  TESTBED_TASKS(TESTBED_MATCH_TASK)
-#undef TESTBED_MATCH_TASK
-  return "";
-}
+// The current id of a task by its name (a task of the list or one added); empty for
+// another name.
+std::string_view task_id(std::string_view task);
+
+// Adds the id of a task outside the list (sims' add_task calls it), while the program
+// starts.
+void add_task_id(std::string_view task, std::string_view id);
 
 // Whether `id` names a version of `task`, this build's or an older one: the current id
 // with its version number replaced by one from 1 up to the current one.
-constexpr bool is_task_id_of(std::string_view id, std::string_view task) {
-  const std::string_view current = task_id(task);
-  const std::size_t v = current.rfind("-v");
-  if (current.empty() || id.size() <= v + 2 || id.substr(0, v + 2) != current.substr(0, v + 2))
-    return false;
-  int n = 0;
-  for (char c : id.substr(v + 2)) {
-    if (c < '0' || c > '9' || n > 1000) return false;
-    n = 10 * n + (c - '0');
-  }
-  int now = 0;
-  for (char c : current.substr(v + 2)) now = 10 * now + (c - '0');
-  return id[v + 2] != '0' && n >= 1 && n <= now;
-}
+bool is_task_id_of(std::string_view id, std::string_view task);
 
 // The file's "task_id" when it has one ("" for files written before task ids): a version
 // of `task`, or a FileError naming `source`.

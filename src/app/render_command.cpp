@@ -45,6 +45,8 @@ const TaskCommands& task_to_render(std::string& task_name, const PolicyFile* fil
   const TaskCommands* task = find_task_commands(task_name);
   if (task == nullptr)
     throw UsageError("--task: unknown task '" + task_name + "' (allowed: " + task_names() + ")");
+  if (task->render == nullptr)
+    throw UsageError("testbed render: the " + task_name + " task has no scene to draw its episodes");
   return *task;
 }
 

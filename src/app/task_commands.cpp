@@ -5,22 +5,25 @@
 #include <vector>
 
 #include "core/names.hpp"
+#include "core/registry.hpp"
 #include "evolve/play/rollout.hpp"
 
 namespace testbed::cli {
 
-std::span<const TaskCommands* const> task_commands() {
+namespace {
+Registry<TaskCommands>& registry() {
 #define TESTBED_COMMANDS(name, Name, id) &k##Name##Commands,
-  static const TaskCommands* const kAll[] = {TESTBED_TASKS(TESTBED_COMMANDS)};
+  static Registry<TaskCommands> tasks{TESTBED_TASKS(TESTBED_COMMANDS)};
 #undef TESTBED_COMMANDS
-  return kAll;
+  return tasks;
 }
+}  // namespace
 
-const TaskCommands* find_task_commands(std::string_view name) {
-  for (const TaskCommands* t : task_commands())
-    if (t->name == name) return t;
-  return nullptr;
-}
+std::span<const TaskCommands* const> task_commands() { return registry().all(); }
+
+const TaskCommands* find_task_commands(std::string_view name) { return registry().find(name); }
+
+void add_task_commands(const TaskCommands& task) { registry().add(task); }
 
 void add_task_flags(ArgParser& parser, TaskOptions& task) {
   for (const TaskCommands* t : task_commands())
@@ -33,11 +36,7 @@ const TaskCommands* task_of_baseline(std::string_view policy) {
   return nullptr;
 }
 
-std::string task_choices() {
-  std::vector<std::string_view> names;
-  for (const TaskCommands* t : task_commands()) names.push_back(t->name);
-  return joined(names, "|");
-}
+std::string task_choices() { return joined(registry().names(), "|"); }
 
 std::string baseline_choices() {
   std::vector<std::string_view> names;

@@ -68,8 +68,9 @@ struct TaskCommands {
   // Named flags for the task's keys (--field, --engine, ...: shorthand for --set), which
   // eval, render and the task's own subcommand offer; nullptr: none.
   void (*add_flags)(ArgParser& parser, TaskOptions& task) = nullptr;
-  // The request's episodes, played with recording, as scenes.
-  Scenes (*render)(const RenderRequest& request);
+  // The request's episodes, played with recording, as scenes; nullptr: the task has no
+  // scene (render refuses it).
+  Scenes (*render)(const RenderRequest& request) = nullptr;
   // A trajectory file (`--record`) as one scene; nullptr when the task writes none.
   Scenes (*render_trajectory)(const Json& doc, const std::string& path,
                               const render::RenderSettings& settings) = nullptr;
@@ -99,10 +100,14 @@ struct TaskCommands {
   void (*experiment_baselines)(const BaselinesRequest& request) = nullptr;
 };
 
-// Every task the command line knows, in the order `testbed tasks` lists them.
+// Every task the command line knows, in the order `testbed tasks` lists them: the list's,
+// then any added.
 std::span<const TaskCommands* const> task_commands();
 // The task called `name`, or nullptr.
 const TaskCommands* find_task_commands(std::string_view name);
+// Adds a task outside the list (one that registers itself while the program starts);
+// `task` must outlive the program.
+void add_task_commands(const TaskCommands& task);
 // Every task's named flags (TaskCommands::add_flags).
 void add_task_flags(ArgParser& parser, TaskOptions& task);
 // The first task (in task_commands() order) with a baseline called `policy`, or nullptr.

@@ -110,7 +110,8 @@ constexpr MeasureInfo kMeasures[] = {
 
 }  // namespace
 
-const ReportTask kAcrobotReport{.tables = acrobot_tables,
+const ReportTask kAcrobotReport{.name = "acrobot",
+                                .tables = acrobot_tables,
                                 .plots = acrobot_boxes,
                                 .comparable = same_case,
                                 .claim_measures = kMeasures};

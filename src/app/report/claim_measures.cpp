@@ -47,11 +47,11 @@ bool valid_argument(MeasureArgument kind, const std::string& arg) {
 const std::vector<std::pair<std::string, const MeasureInfo*>>& all_measures() {
   static const auto all = [] {
     std::vector<std::pair<std::string, const MeasureInfo*>> out;
-    for (const auto& [task, report] : report_tasks())
+    for (const ReportTask* report : report_tasks())
       for (const MeasureInfo& m : report->claim_measures)
         if (std::none_of(out.begin(), out.end(),
                          [&](const auto& e) { return std::string(e.second->name) == m.name; }))
-          out.emplace_back(std::string(task), &m);
+          out.emplace_back(std::string(report->name), &m);
     return out;
   }();
   return all;

@@ -37,6 +37,7 @@ constexpr MeasureInfo kMeasures[] = {
 
 }  // namespace
 
-const ReportTask kDoublePoleReport{.tables = doublepole_tables, .claim_measures = kMeasures};
+const ReportTask kDoublePoleReport{
+    .name = "doublepole", .tables = doublepole_tables, .claim_measures = kMeasures};
 
 }  // namespace testbed::cli

@@ -249,7 +249,8 @@ constexpr MeasureInfo kMeasures[] = {
 
 }  // namespace
 
-const ReportTask kKeepawayReport{.fitness_label = "best host's mean episode duration (s)",
+const ReportTask kKeepawayReport{.name = "keepaway",
+                                 .fitness_label = "best host's mean episode duration (s)",
                                  .tables = keepaway_tables,
                                  .plots = plots,
                                  .trained_field = trained_field,

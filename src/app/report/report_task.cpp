@@ -1,19 +1,22 @@
 #include "app/report/report_task.hpp"
 
+#include "core/registry.hpp"
+
 namespace testbed::cli {
 
-std::span<const std::pair<std::string_view, const ReportTask*>> report_tasks() {
-#define TESTBED_REPORT(task, Name, id) {#task, &k##Name##Report},
-  static const std::pair<std::string_view, const ReportTask*> kAll[] = {
-      TESTBED_TASKS(TESTBED_REPORT)};
+namespace {
+Registry<ReportTask>& registry() {
+#define TESTBED_REPORT(name, Name, id) &k##Name##Report,
+  static Registry<ReportTask> reports{TESTBED_TASKS(TESTBED_REPORT)};
 #undef TESTBED_REPORT
-  return kAll;
+  return reports;
 }
+}  // namespace
 
-const ReportTask* find_report_task(std::string_view name) {
-  for (const auto& [task, report] : report_tasks())
-    if (task == name) return report;
-  return nullptr;
-}
+std::span<const ReportTask* const> report_tasks() { return registry().all(); }
+
+const ReportTask* find_report_task(std::string_view name) { return registry().find(name); }
+
+void add_report_task(const ReportTask& report) { registry().add(report); }
 
 }  // namespace testbed::cli

@@ -16,6 +16,7 @@
 namespace testbed::cli {
 
 struct ReportTask {
+  std::string_view name;  // the task's, as in its line of trajectory/task_list.hpp
   // The learning curves' y axis.
   const char* fitness_label = "best host's fitness";
   // The task's tables for report.md; adds the measures they show to `measures`.
@@ -30,10 +31,14 @@ struct ReportTask {
   std::span<const MeasureInfo> claim_measures = {};
 };
 
-// Every task's report part with the task's name, in trajectory/task_list.hpp's order.
-std::span<const std::pair<std::string_view, const ReportTask*>> report_tasks();
-// The report part of the task called `name` (an experiment's task), or nullptr.
+// Every task's report part, in trajectory/task_list.hpp's order, then any added.
+std::span<const ReportTask* const> report_tasks();
+// The report part of the task called `name` (an experiment's task), or nullptr: a task
+// may have none, and its experiments get the common parts alone.
 const ReportTask* find_report_task(std::string_view name);
+// Adds a task's part outside the list (a task that registers itself while the program
+// starts); `report` must outlive the program.
+void add_report_task(const ReportTask& report);
 
 // kKeepawayReport, ...: each task's, defined in src/app/report/<task>_report.cpp.
 #define TESTBED_DECLARE_REPORT(name, Name, id) extern const ReportTask k##Name##Report;
