@@ -11,12 +11,9 @@
 namespace testbed {
 
 namespace {
-Registry<TaskInfo>& registry() {
 #define TESTBED_TASK_INFO(name, Name, id) &k##Name##Task,
-  static Registry<TaskInfo> tasks{TESTBED_TASKS(TESTBED_TASK_INFO)};
+TESTBED_LIST_REGISTRY(Registry<TaskInfo>, registry, TESTBED_TASKS, TESTBED_TASK_INFO)
 #undef TESTBED_TASK_INFO
-  return tasks;
-}
 }  // namespace
 
 const std::vector<const TaskInfo*>& registered_tasks() { return registry().all(); }

@@ -1,20 +1,22 @@
 #include "evolve/play/stored_policy.hpp"
 
+#include "core/registry.hpp"
+
 namespace testbed {
 
-// Every learner of evolve/play/learner_list.hpp, in its order.
-const std::vector<const StoredPolicyFormat*>& stored_policy_formats() {
+namespace {
+// Formats are found by their learner's name, the policy file's "algorithm".
+using Formats = Registry<StoredPolicyFormat, &StoredPolicyFormat::algorithm>;
 #define TESTBED_POLICY_FORMAT(name, Name, id) &k##Name##PolicyFormat,
-  static const std::vector<const StoredPolicyFormat*> formats{
-      TESTBED_LEARNERS(TESTBED_POLICY_FORMAT)};
+TESTBED_LIST_REGISTRY(Formats, formats, TESTBED_LEARNERS, TESTBED_POLICY_FORMAT)
 #undef TESTBED_POLICY_FORMAT
-  return formats;
-}
+}  // namespace
+
+// Every learner of evolve/play/learner_list.hpp, in its order.
+const std::vector<const StoredPolicyFormat*>& stored_policy_formats() { return formats().all(); }
 
 const StoredPolicyFormat* find_stored_policy_format(std::string_view algorithm) {
-  for (const StoredPolicyFormat* f : stored_policy_formats())
-    if (f->algorithm == algorithm) return f;
-  return nullptr;
+  return formats().find(algorithm);
 }
 
 }  // namespace testbed

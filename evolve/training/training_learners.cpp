@@ -1,25 +1,25 @@
 #include <stdexcept>
 
 #include "core/config.hpp"
+#include "core/registry.hpp"
 #include "evolve/training/train_config.hpp"
 #include "evolve/training/training_learner.hpp"
 
 namespace testbed::run {
 
-const std::vector<const TrainingLearner*>& training_learners() {
+namespace {
 #define TESTBED_LEARNER(name, Name, id) &k##Name##Learner,
-  static const std::vector<const TrainingLearner*> learners{TESTBED_LEARNERS(TESTBED_LEARNER)};
+TESTBED_LIST_REGISTRY(Registry<TrainingLearner>, registry, TESTBED_LEARNERS, TESTBED_LEARNER)
 #undef TESTBED_LEARNER
-  return learners;
-}
+}  // namespace
+
+const std::vector<const TrainingLearner*>& training_learners() { return registry().all(); }
 
 const TrainingLearner& read_learner(ConfigReader& c) {
-  std::vector<std::string_view> names;
-  for (const TrainingLearner* l : training_learners()) names.push_back(l->name);
+  const std::vector<std::string_view> names = registry().names();
   // choice() accepts only the registered names, so the search finds one.
   const std::string name = c.choice("train.algorithm", names.front(), names);
-  for (const TrainingLearner* l : training_learners())
-    if (l->name == name) return *l;
+  if (const TrainingLearner* l = registry().find(name)) return *l;
   throw std::logic_error("read_learner: no learner '" + name + "'");
 }
 

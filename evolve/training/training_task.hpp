@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/registry.hpp"
 #include "evolve/training/arena.hpp"
 #include "trajectory/task_list.hpp"
 
@@ -53,12 +54,12 @@ struct TrainingTask {
                          const std::string& why) = nullptr;
 };
 
-// Every task training knows, in registration order (the first is train.task's default):
-// the list's, then any added.
-const std::vector<const TrainingTask*>& training_tasks();
-// Adds a task outside the list (one that registers itself while the program starts);
-// `task` must outlive the program.
-void add_training_task(const TrainingTask& task);
+// Every task training knows: the list's, in its order (the first is train.task's
+// default), then any a task added while the program started (Registry::add).
+Registry<TrainingTask>& training_registry();
+inline const std::vector<const TrainingTask*>& training_tasks() {
+  return training_registry().all();
+}
 // Reads train.task (default: the first registered task) and returns its task.
 const TrainingTask& read_task(ConfigReader& c);
 

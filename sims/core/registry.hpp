@@ -44,3 +44,11 @@ class Registry {
 };
 
 }  // namespace testbed
+
+// Defines `Type& function()`, a Registry whose built-in entries are what `ADDRESS(name,
+// Name, id)` gives (`&kNameSuffix,`) for each line of the X-macro list `LIST`, in order.
+#define TESTBED_LIST_REGISTRY(Type, function, LIST, ADDRESS) \
+  Type& function() {                                        \
+    static Type registry{LIST(ADDRESS)};                    \
+    return registry;                                        \
+  }

@@ -5,25 +5,14 @@
 #include <vector>
 
 #include "core/names.hpp"
-#include "core/registry.hpp"
 #include "evolve/play/rollout.hpp"
 
 namespace testbed::cli {
 
-namespace {
-Registry<TaskCommands>& registry() {
 #define TESTBED_COMMANDS(name, Name, id) &k##Name##Commands,
-  static Registry<TaskCommands> tasks{TESTBED_TASKS(TESTBED_COMMANDS)};
+TESTBED_LIST_REGISTRY(Registry<TaskCommands>, task_commands_registry, TESTBED_TASKS,
+                      TESTBED_COMMANDS)
 #undef TESTBED_COMMANDS
-  return tasks;
-}
-}  // namespace
-
-std::span<const TaskCommands* const> task_commands() { return registry().all(); }
-
-const TaskCommands* find_task_commands(std::string_view name) { return registry().find(name); }
-
-void add_task_commands(const TaskCommands& task) { registry().add(task); }
 
 void add_task_flags(ArgParser& parser, TaskOptions& task) {
   for (const TaskCommands* t : task_commands())
@@ -36,7 +25,7 @@ const TaskCommands* task_of_baseline(std::string_view policy) {
   return nullptr;
 }
 
-std::string task_choices() { return joined(registry().names(), "|"); }
+std::string task_choices() { return joined(task_commands_registry().names(), "|"); }
 
 std::string baseline_choices() {
   std::vector<std::string_view> names;

@@ -19,6 +19,7 @@
 #include "app/task_options.hpp"
 #include "core/config.hpp"
 #include "core/json_file.hpp"
+#include "core/registry.hpp"
 #include "evolve/experiment/experiment.hpp"
 #include "evolve/play/policy_file.hpp"
 #include "render/render.hpp"
@@ -101,13 +102,15 @@ struct TaskCommands {
 };
 
 // Every task the command line knows, in the order `testbed tasks` lists them: the list's,
-// then any added.
-std::span<const TaskCommands* const> task_commands();
+// then any a task added while the program started (Registry::add).
+Registry<TaskCommands>& task_commands_registry();
+inline std::span<const TaskCommands* const> task_commands() {
+  return task_commands_registry().all();
+}
 // The task called `name`, or nullptr.
-const TaskCommands* find_task_commands(std::string_view name);
-// Adds a task outside the list (one that registers itself while the program starts);
-// `task` must outlive the program.
-void add_task_commands(const TaskCommands& task);
+inline const TaskCommands* find_task_commands(std::string_view name) {
+  return task_commands_registry().find(name);
+}
 // Every task's named flags (TaskCommands::add_flags).
 void add_task_flags(ArgParser& parser, TaskOptions& task);
 // The first task (in task_commands() order) with a baseline called `policy`, or nullptr.

@@ -11,6 +11,7 @@
 #include "app/report/claim_measures.hpp"
 #include "app/report/report_kit.hpp"
 #include "core/config.hpp"
+#include "core/registry.hpp"
 #include "trajectory/task_list.hpp"
 
 namespace testbed::cli {
@@ -31,14 +32,15 @@ struct ReportTask {
   std::span<const MeasureInfo> claim_measures = {};
 };
 
-// Every task's report part, in trajectory/task_list.hpp's order, then any added.
-std::span<const ReportTask* const> report_tasks();
+// Every task's report part, in trajectory/task_list.hpp's order, then any a task added
+// while the program started (Registry::add).
+Registry<ReportTask>& report_registry();
+inline std::span<const ReportTask* const> report_tasks() { return report_registry().all(); }
 // The report part of the task called `name` (an experiment's task), or nullptr: a task
 // may have none, and its experiments get the common parts alone.
-const ReportTask* find_report_task(std::string_view name);
-// Adds a task's part outside the list (a task that registers itself while the program
-// starts); `report` must outlive the program.
-void add_report_task(const ReportTask& report);
+inline const ReportTask* find_report_task(std::string_view name) {
+  return report_registry().find(name);
+}
 
 // kKeepawayReport, ...: each task's, defined in src/app/report/<task>_report.cpp.
 #define TESTBED_DECLARE_REPORT(name, Name, id) extern const ReportTask k##Name##Report;
