@@ -6,6 +6,7 @@
 
 #include <cstdio>
 
+#include "app/scene_glue.hpp"
 #include "app/task_commands.hpp"
 #include "app/tasks/acrobot.hpp"
 #include "core/error.hpp"
@@ -99,35 +100,18 @@ Scenes render(const RenderRequest& r) {
     throw UsageError("--episodes: the acrobot has " + std::to_string(starts.size() + 1) +
                      " start states to render (hanging, then the generalisation starts)");
   }
-  Scenes scenes;
-  for (long i = 0; i < r.episodes; ++i) {
-    const auto index = static_cast<std::size_t>(i);
-    const acrobot::State start = i == 0 ? acrobot::hanging() : starts[index - 1];
-    const std::unique_ptr<Policy> policy = make(index);
-    scenes.push_back(std::make_unique<render::AcrobotScene>(
-        record_episode<acrobot::AcrobotEpisode>(params, *policy, start.as_array(),
-                                                Rng::stream(r.seed, {2 * index + 1}), r.policy),
-        static_cast<int>(i) + 1, r.settings.width, r.settings.height));
-  }
-  return scenes;
+  return played_scenes<render::AcrobotScene>(r, [&](std::size_t i) {
+    const acrobot::State start = i == 0 ? acrobot::hanging() : starts[i - 1];
+    const std::unique_ptr<Policy> policy = make(i);
+    return record_episode<acrobot::AcrobotEpisode>(params, *policy, start.as_array(),
+                                                   Rng::stream(r.seed, {2 * i + 1}), r.policy);
+  });
 }
 
-Scenes render_trajectory(const Json& doc, const std::string& path,
-                         const render::RenderSettings& s) {
-  Scenes scenes;
-  scenes.push_back(std::make_unique<render::AcrobotScene>(
-      acrobot::acrobot_trajectory_from_json(doc, path), 1, s.width, s.height));
-  return scenes;
-}
-
-std::unique_ptr<LiveRecording> record_live(Episode& episode) {
-  using Live =
-      LiveRecordingOf<acrobot::AcrobotEpisode, acrobot::AcrobotTrajectory, render::AcrobotScene>;
-  return std::make_unique<Live>(
-      episode, [](const acrobot::AcrobotEpisode& e, acrobot::AcrobotTrajectory& t) {
-        const acrobot::State& s = e.state();
-        t.frames.push_back({e.time_s(), s.theta1, s.theta2, s.dtheta1, s.dtheta2, 0.0});
-      });
+// The live frame: the state now, with no torque decided from it yet.
+void append_now(const acrobot::AcrobotEpisode& e, acrobot::AcrobotTrajectory& t) {
+  const acrobot::State& s = e.state();
+  t.frames.push_back({e.time_s(), s.theta1, s.theta2, s.dtheta1, s.dtheta2, 0.0});
 }
 
 }  // namespace
@@ -147,8 +131,10 @@ const TaskCommands kAcrobotCommands{
     .eval_flags = kEvalFlags,
     .add_flags = add_flags,
     .render = render,
-    .render_trajectory = render_trajectory,
-    .record_live = record_live,
+    .render_trajectory =
+        trajectory_scene<render::AcrobotScene, acrobot::acrobot_trajectory_from_json>,
+    .record_live = live_recording<acrobot::AcrobotEpisode, acrobot::AcrobotTrajectory,
+                                  render::AcrobotScene, append_now>,
     .baselines = acrobot::kBaselines.names(),
     .check_suite = acrobot::run_crossval,
     .crossval_summary = "ODE against the RK4 reference and analytic facts",

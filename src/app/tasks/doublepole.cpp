@@ -6,6 +6,7 @@
 
 #include <cstdio>
 
+#include "app/scene_glue.hpp"
 #include "app/task_commands.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -82,35 +83,17 @@ Scenes render(const RenderRequest& r) {
   if (r.episodes > static_cast<long>(starts.size()) + 1)
     throw UsageError("--episodes: the double pole has " + std::to_string(starts.size() + 1) +
                      " start states to render (the benchmark's, then the generalisation starts)");
-  Scenes scenes;
-  for (long i = 0; i < r.episodes; ++i) {
-    const auto index = static_cast<std::size_t>(i);
+  return played_scenes<render::DoublePoleScene>(r, [&](std::size_t i) {
     const std::unique_ptr<Policy> policy = r.file->make_policy();
-    scenes.push_back(std::make_unique<render::DoublePoleScene>(
-        record_episode<doublepole::DoublePoleEpisode>(
-            params, *policy, i == 0 ? std::span<const double>{} : starts[index - 1], Rng(0),
-            r.policy),
-        static_cast<int>(i) + 1, r.settings.width, r.settings.height));
-  }
-  return scenes;
+    return record_episode<doublepole::DoublePoleEpisode>(
+        params, *policy, i == 0 ? std::span<const double>{} : starts[i - 1], Rng(0), r.policy);
+  });
 }
 
-Scenes render_trajectory(const Json& doc, const std::string& path,
-                         const render::RenderSettings& s) {
-  Scenes scenes;
-  scenes.push_back(std::make_unique<render::DoublePoleScene>(
-      doublepole::doublepole_trajectory_from_json(doc, path), 1, s.width, s.height));
-  return scenes;
-}
-
-std::unique_ptr<LiveRecording> record_live(Episode& episode) {
-  using Live = LiveRecordingOf<doublepole::DoublePoleEpisode, doublepole::DoublePoleTrajectory,
-                               render::DoublePoleScene>;
-  return std::make_unique<Live>(
-      episode, [](const doublepole::DoublePoleEpisode& e, doublepole::DoublePoleTrajectory& t) {
-        const doublepole::State& s = e.state();
-        t.frames.push_back({e.outcome().simulated_s, s.x, s.theta1, s.theta2, 0.0});
-      });
+// The live frame: the state now, with no force decided from it yet.
+void append_now(const doublepole::DoublePoleEpisode& e, doublepole::DoublePoleTrajectory& t) {
+  const doublepole::State& s = e.state();
+  t.frames.push_back({e.outcome().simulated_s, s.x, s.theta1, s.theta2, 0.0});
 }
 
 }  // namespace
@@ -120,8 +103,13 @@ const TaskCommands kDoublePoleCommands{.name = "doublepole",
                                        .eval = eval,
                                        .eval_flags = kEvalFlags,
                                        .render = render,
-                                       .render_trajectory = render_trajectory,
-                                       .record_live = record_live,
+                                       .render_trajectory = trajectory_scene<
+                                           render::DoublePoleScene,
+                                           doublepole::doublepole_trajectory_from_json>,
+                                       .record_live = live_recording<
+                                           doublepole::DoublePoleEpisode,
+                                           doublepole::DoublePoleTrajectory,
+                                           render::DoublePoleScene, append_now>,
                                        .render_limit = "doublepole.max_decisions=1500",
                                        .render_limit_why = "testbed render (30 s by default)",
                                        .check_suite = doublepole::run_crossval,

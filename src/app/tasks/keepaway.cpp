@@ -3,6 +3,7 @@
 // keepaway` is tasks/keepaway_crossval.cpp.
 #include "render/scenes/keepaway.hpp"
 
+#include "app/scene_glue.hpp"
 #include "app/tasks/keepaway.hpp"
 #include "evolve/arenas/keepaway_baseline_policy.hpp"
 #include "evolve/play/recording.hpp"
@@ -51,33 +52,14 @@ Scenes render(const RenderRequest& r) {
         keepaway::kBaselines.parse(r.policy, "POLICY for --task keepaway", "policy");
     make = keepaway_baseline_factory(b, params, r.seed);
   }
-  Scenes scenes;
-  for (long i = 0; i < r.episodes; ++i) {
-    scenes.push_back(std::make_unique<render::KeepawayScene>(
-        record_batch_episode<keepaway::KeepawayEpisode>(params, make, r.seed,
-                                                        static_cast<std::size_t>(i), r.policy),
-        static_cast<int>(i) + 1, r.settings.width, r.settings.height));
-  }
-  return scenes;
-}
-
-Scenes render_trajectory(const Json& doc, const std::string& path,
-                         const render::RenderSettings& s) {
-  Scenes scenes;
-  scenes.push_back(std::make_unique<render::KeepawayScene>(
-      keepaway::keepaway_trajectory_from_json(doc, path), 1, s.width, s.height));
-  return scenes;
+  return played_scenes<render::KeepawayScene>(r, [&](std::size_t i) {
+    return record_batch_episode<keepaway::KeepawayEpisode>(params, make, r.seed, i, r.policy);
+  });
 }
 
 const Subcommand kSubcommands[] = {
     {"eval", "play keepaway episodes with a baseline or saved policy", keepaway_eval_command}};
 
-std::unique_ptr<LiveRecording> record_live(Episode& episode) {
-  // Keepaway records every cycle's frame as it reaches it: the latest is the state now.
-  using Live = LiveRecordingOf<keepaway::KeepawayEpisode, keepaway::KeepawayTrajectory,
-                               render::KeepawayScene>;
-  return std::make_unique<Live>(episode);
-}
 
 }  // namespace
 
@@ -86,8 +68,14 @@ const TaskCommands kKeepawayCommands{.name = "keepaway",
                                      .eval_flags = kAllEvalFlags,
                                      .add_flags = add_flags,
                                      .render = render,
-                                     .render_trajectory = render_trajectory,
-                                     .record_live = record_live,
+                                     .render_trajectory = trajectory_scene<
+                                         render::KeepawayScene,
+                                         keepaway::keepaway_trajectory_from_json>,
+                                     // Every cycle's frame is recorded as it is reached: the
+                                     // latest is the state now.
+                                     .record_live = live_recording<keepaway::KeepawayEpisode,
+                                                                   keepaway::KeepawayTrajectory,
+                                                                   render::KeepawayScene>,
                                      .baselines = keepaway::kBaselines.names(),
                                      .crossval = keepaway_crossval,
                                      .crossval_summary =
