@@ -84,12 +84,6 @@ class StoredNetwork final : public StoredPolicy {
   std::shared_ptr<const Network> net_;
 };
 
-std::shared_ptr<const StoredPolicy> read(const Json& policy, int observation_size, int num_actions,
-                                         const std::string& source) {
-  return stored_policy(std::make_shared<const Network>(
-      network_from_json(policy, observation_size, num_actions, source)));
-}
-
 }  // namespace
 
 std::shared_ptr<const StoredPolicy> stored_policy(std::shared_ptr<const Network> net) {
@@ -99,5 +93,6 @@ std::shared_ptr<const StoredPolicy> stored_policy(std::shared_ptr<const Network>
 }  // namespace testbed::cmaes
 
 namespace testbed {
-const StoredPolicyFormat kCmaEsPolicyFormat{"cmaes", cmaes::read};
+const StoredPolicyFormat kCmaEsPolicyFormat{
+    "cmaes", read_stored<cmaes::StoredNetwork, cmaes::Network, cmaes::network_from_json>};
 }

@@ -43,6 +43,16 @@ struct StoredPolicyFormat {
                                               int num_actions, const std::string& source);
 };
 
+// StoredPolicyFormat::read for a learner whose policy JSON `from_json(policy,
+// observation_size, num_actions, source)` reads into a Model, which a Stored (a
+// StoredPolicy over a shared Model) holds.
+template <class Stored, class Model, auto from_json>
+std::shared_ptr<const StoredPolicy> read_stored(const Json& policy, int observation_size,
+                                                int num_actions, const std::string& source) {
+  return std::make_shared<Stored>(
+      std::make_shared<const Model>(from_json(policy, observation_size, num_actions, source)));
+}
+
 // Every learner's format, in the order messages list them.
 const std::vector<const StoredPolicyFormat*>& stored_policy_formats();
 // nullptr when no learner has that name.

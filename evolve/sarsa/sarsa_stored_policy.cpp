@@ -64,10 +64,9 @@ class StoredSarsa final : public StoredPolicy {
   std::shared_ptr<const Model> model_;
 };
 
-std::shared_ptr<const StoredPolicy> read(const Json& policy, int observation_size, int num_actions,
-                                         const std::string& source) {
-  return stored_policy(std::make_shared<const Model>(
-      model_from_json(policy, observation_size, num_actions, source, "policy: ")));
+// The file's model, its errors placed under "policy: ".
+Model policy_model(const Json& policy, int inputs, int num_actions, const std::string& source) {
+  return model_from_json(policy, inputs, num_actions, source, "policy: ");
 }
 
 }  // namespace
@@ -79,5 +78,6 @@ std::shared_ptr<const StoredPolicy> stored_policy(std::shared_ptr<const Model> m
 }  // namespace testbed::sarsa
 
 namespace testbed {
-const StoredPolicyFormat kSarsaPolicyFormat{"sarsa", sarsa::read};
+const StoredPolicyFormat kSarsaPolicyFormat{
+    "sarsa", read_stored<sarsa::StoredSarsa, sarsa::Model, sarsa::policy_model>};
 }  // namespace testbed

@@ -95,12 +95,6 @@ class StoredSbb final : public StoredPolicy {
   std::shared_ptr<const PolicyModel> model_;
 };
 
-std::shared_ptr<const StoredPolicy> read(const Json& policy, int observation_size, int num_actions,
-                                         const std::string& source) {
-  return stored_policy(std::make_shared<const PolicyModel>(
-      PolicyModel::from_json(policy, observation_size, num_actions, source)));
-}
-
 }  // namespace
 
 std::shared_ptr<const StoredPolicy> stored_policy(std::shared_ptr<const PolicyModel> model) {
@@ -110,5 +104,6 @@ std::shared_ptr<const StoredPolicy> stored_policy(std::shared_ptr<const PolicyMo
 }  // namespace testbed::sbb
 
 namespace testbed {
-const StoredPolicyFormat kSbbPolicyFormat{"sbb", sbb::read};
+const StoredPolicyFormat kSbbPolicyFormat{
+    "sbb", read_stored<sbb::StoredSbb, sbb::PolicyModel, sbb::PolicyModel::from_json>};
 }  // namespace testbed
