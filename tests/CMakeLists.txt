@@ -38,6 +38,7 @@ add_executable(testbed_tests
   sims/core/config_test.cpp
   sims/core/dir_lock_test.cpp
   sims/core/equivalence_test.cpp
+  sims/core/exclusive_use_test.cpp
   sims/core/json_file_test.cpp
   sims/core/rank_sum_test.cpp
   sims/core/rng_test.cpp
@@ -131,11 +132,19 @@ testbed_script_test(cooperate_faults 600)
 # shared Gymnasium 1.3.0 on PYTHONPATH (the checker tests skip, saying why, without it).
 if(TESTBED_PYTHON)
   set(shared_python ${PROJECT_SOURCE_DIR}/../shared/python)
+  set(python_environment
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${shared_python};TESTBED_BINARY=$<TARGET_FILE:testbed>;TESTBED_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   add_test(NAME python.envs
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   --ignore=${CMAKE_CURRENT_SOURCE_DIR}/python/test_threads.py
                    ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python.envs PROPERTIES TIMEOUT 300 ENVIRONMENT
-    "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${shared_python};TESTBED_BINARY=$<TARGET_FILE:testbed>;TESTBED_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  set_tests_properties(python.envs PROPERTIES TIMEOUT 300 ENVIRONMENT "${python_environment}")
+  # Two threads x 10 000 steps, 50 repeats, on one vector environment (about 25 s on 2
+  # idle cores): a test of its own, so it runs beside the others.
+  add_test(NAME python.threads
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python/test_threads.py)
+  set_tests_properties(python.threads PROPERTIES TIMEOUT 300 ENVIRONMENT "${python_environment}")
 endif()
 # The README is a front page (issue 34): the two commands, short parts lines, no histories.
 add_test(NAME docs.front_page

@@ -20,6 +20,7 @@
 #include "app/commands.hpp"
 #include "app/task_commands.hpp"
 #include "core/error.hpp"
+#include "core/exclusive_use.hpp"
 #include "core/rng.hpp"
 #include "evolve/distribution/evaluate.hpp"
 #include "evolve/play/policy_file.hpp"
@@ -55,6 +56,7 @@ class Environment {
 
   // The state the episode shows now, drawn by the task's scene: (height, width, 3) uint8.
   py::array_t<std::uint8_t> render(int width, int height) const {
+    const auto hold = enter();
     check_open();
     if (!live_) throw py::value_error("render(): the environment was made without render_mode");
     if (!started_) throw py::value_error("render() before reset()");
@@ -74,13 +76,17 @@ class Environment {
     return out;
   }
 
-  double frame_rate() const { return live_ ? live_->frame_rate() : 0.0; }
+  double frame_rate() const {
+    const auto hold = enter();
+    return live_ ? live_->frame_rate() : 0.0;
+  }
 
   // Episode `index` of `seed`: the random stream keepaway eval and training give it.
   // Returns (observation, done): a keepaway episode can end before its first decision.
   // `drawn`: from a start the task draws as training does, on the stream (seed, index, 1).
   py::tuple reset(std::uint64_t seed, std::uint64_t index, const std::vector<double>& start,
                   bool drawn) {
+    const auto hold = enter();
     check_open();
     if (drawn) {
       if (draw_start_ == nullptr)
@@ -103,6 +109,7 @@ class Environment {
   // decides next). The whole info() is built only when asked: keepaway's outcome computes
   // the end-state variables.
   py::tuple step(long long action) {
+    const auto hold = enter();
     check_open();
     if (!started_) throw py::value_error("step() before reset()");
     if (episode_->done()) throw py::value_error("step() after the episode ended; call reset()");
@@ -119,6 +126,7 @@ class Environment {
   }
 
   py::dict info() const {
+    const auto hold = enter();
     check_open();
     const Outcome o = episode_->outcome();
     py::dict d;
@@ -134,6 +142,7 @@ class Environment {
   }
 
   void close() {
+    const auto hold = enter();
     live_.reset();
     episode_.reset();
   }
@@ -147,7 +156,10 @@ class Environment {
   void check_open() const {
     if (!episode_) throw py::value_error("the environment is closed");
   }
+  // Every call that touches the episode: render releases the GIL while it draws.
+  ExclusiveUse::Hold enter() const { return use_.enter("this testbed environment"); }
 
+  mutable ExclusiveUse use_;
   py::dict resolved_;
   std::unique_ptr<Task> task_;
   std::unique_ptr<Episode> episode_;

@@ -45,6 +45,7 @@ void VectorEnvironment::start_episode(std::size_t i) {
 }
 
 py::array_t<double> VectorEnvironment::reset(std::uint64_t seed, bool restart) {
+  const auto hold = enter();
   check_open();
   seed_ = seed;
   if (restart)
@@ -66,6 +67,7 @@ py::array_t<double> VectorEnvironment::reset(std::uint64_t seed, bool restart) {
 
 py::tuple VectorEnvironment::step(
     const py::array_t<long long, py::array::c_style | py::array::forcecast>& actions) {
+  const auto hold = enter();
   check_open();
   if (!started_) throw py::value_error("step() before reset()");
   if (actions.ndim() != 1 || actions.shape(0) != num_envs_)
@@ -160,6 +162,7 @@ py::dict VectorEnvironment::indices_and_agents() const {
 }
 
 py::dict VectorEnvironment::info() const {
+  const auto hold = enter();
   check_open();
   py::dict d = indices_and_agents();
   py::list skipped;
@@ -169,6 +172,7 @@ py::dict VectorEnvironment::info() const {
 }
 
 void VectorEnvironment::close() {
+  const auto hold = enter();
   slots_.clear();
   pool_.reset();
 }

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/exclusive_use.hpp"
 #include "sims/task.hpp"
 #include "worker_pool.hpp"
 
@@ -62,7 +63,10 @@ class VectorEnvironment {
   void start_episode(std::size_t i);
   py::dict indices_and_agents() const;
   void check_open() const;
+  // Every call that touches the episodes: reset and step release the GIL while they run.
+  ExclusiveUse::Hold enter() const { return use_.enter("this testbed vector environment"); }
 
+  mutable ExclusiveUse use_;
   py::dict resolved_;
   std::unique_ptr<Task> task_;
   int num_envs_ = 0, threads_ = 1;

@@ -18,7 +18,9 @@ Keyword arguments are the task's config keys without their prefix (``length=25``
 ``keepaway.length = 25``; ``testbed tasks`` lists them with their defaults).
 """
 
+import functools
 import secrets
+import threading
 
 import numpy as np
 
@@ -36,6 +38,27 @@ except ImportError:  # Gymnasium is optional: numpy-only spaces, no registration
     _Base = object
 
 _TASKS = {t["name"]: t for t in _testbed.tasks()}
+
+
+def one_call_at_a_time(method):
+    """Refuses a second concurrent caller of the object with a RuntimeError: an environment
+    takes one call at a time (its C++ side releases the GIL while episodes run, and its
+    Python side keeps the episode's count), so a second thread is told, never let in."""
+
+    @functools.wraps(method)
+    def guarded(self, *args, **kwargs):
+        lock = self.__dict__.setdefault("_in_use", threading.Lock())
+        if not lock.acquire(blocking=False):
+            raise RuntimeError(
+                f"this {type(self).__name__} is in use by another thread "
+                "(it takes one call at a time)"
+            )
+        try:
+            return method(self, *args, **kwargs)
+        finally:
+            lock.release()
+
+    return guarded
 
 
 def _seed_draw(np_random):
@@ -137,6 +160,7 @@ class TestbedEnv(_Base):
         """Every config key of the task with the value this environment uses."""
         return dict(self._env.options)
 
+    @one_call_at_a_time
     def reset(self, *, seed=None, options=None):
         options = dict(options or {})
         unknown = set(options) - {"episode", "start"}
@@ -180,6 +204,7 @@ class TestbedEnv(_Base):
         info["decisions"] = 0
         return self._observation(obs), info
 
+    @one_call_at_a_time
     def step(self, action):
         if isinstance(action, (bool, np.bool_)) or not isinstance(action, (int, np.integer)):
             if isinstance(action, np.ndarray) and action.shape == () and np.issubdtype(
@@ -201,6 +226,7 @@ class TestbedEnv(_Base):
         reward = float(clock) * self.reward_scale
         return self._observation(obs), reward, terminated, truncated, info
 
+    @one_call_at_a_time
     def render(self):
         """With render_mode="rgb_array", the state the episode shows now as a (height,
         width, 3) uint8 frame, drawn by the task's scene as ``testbed render`` draws it (the
@@ -210,6 +236,7 @@ class TestbedEnv(_Base):
         width, height = self.render_size
         return self._env.render(int(width), int(height))
 
+    @one_call_at_a_time
     def close(self):
         self._env.close()
 

@@ -16,7 +16,7 @@ every keeper (0 for those not rewarded this step). The episodes are those of
 ``testbed.Keepaway`` and ``testbed keepaway eval`` for the same seed and index.
 """
 
-from .envs import Keepaway
+from .envs import Keepaway, one_call_at_a_time
 
 
 class KeepawayAgents:
@@ -45,6 +45,7 @@ class KeepawayAgents:
             allowed = ", ".join(self.possible_agents)
             raise ValueError(f"unknown agent {agent!r} (allowed: {allowed})")
 
+    @one_call_at_a_time
     def reset(self, seed=None, options=None):
         obs, info = self._env.reset(seed=seed, options=options)
         self.agents = list(self.possible_agents)
@@ -54,6 +55,7 @@ class KeepawayAgents:
         infos = {a: dict(info) if a == self._pending else {} for a in self.agents}
         return {self._pending: obs}, infos
 
+    @one_call_at_a_time
     def step(self, actions):
         if not self.agents:
             raise ValueError("step() after the episode ended; call reset()")
@@ -85,5 +87,6 @@ class KeepawayAgents:
         # Simulated seconds so far: the reward clock counts 100 ms server cycles.
         return self._env._env.info()["clock"] * Keepaway.reward_scale
 
+    @one_call_at_a_time
     def close(self):
         self._env.close()

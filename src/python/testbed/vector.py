@@ -14,7 +14,7 @@ environment i plays episodes i, i + N, i + 2N, ... of seed S, which are those of
 import numpy as np
 
 from . import _testbed
-from .envs import environment_class
+from .envs import environment_class, one_call_at_a_time
 
 try:
     import gymnasium
@@ -63,6 +63,7 @@ class VectorEnv(_Base):
     def config(self):
         return dict(self._env.options)
 
+    @one_call_at_a_time
     def reset(self, *, seed=None, options=None):
         if options:
             raise ValueError(f"reset(): options {sorted(options)} are not taken by a vector")
@@ -81,6 +82,7 @@ class VectorEnv(_Base):
         info["seed"] = self._seed
         return self.env_class._observation(obs), info
 
+    @one_call_at_a_time
     def step(self, actions):
         actions = np.asarray(actions)
         if actions.shape != (self.num_envs,) or not np.issubdtype(actions.dtype, np.integer):
@@ -93,6 +95,7 @@ class VectorEnv(_Base):
         obs = self.env_class._observation(obs)
         return obs, clock * self.env_class.reward_scale, terminated, truncated, info
 
+    @one_call_at_a_time
     def close(self, **kwargs):
         self._env.close()
         self.closed = True
