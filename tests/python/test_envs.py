@@ -158,6 +158,10 @@ def test_bad_input_is_a_python_exception_naming_what_is_allowed():
     env.reset(seed=1)
     with pytest.raises(ValueError, match="out of range.*0 to 2"):
         env.step(3)
+    with pytest.raises(ValueError, match=r"action 1180591620717411303424 is out of range"):
+        env.step(2**70)  # past 64 bits: still the message, not pybind11's
+    with pytest.raises(ValueError, match="out of range"):
+        env.step(-1)
     with pytest.raises(TypeError, match="must be an integer"):
         env.step(0.5)
     with pytest.raises(ValueError, match="unknown options"):
@@ -252,5 +256,8 @@ def test_named_start_sets_start_episodes_from_their_states():
     assert list(again) == list(obs) and other[0] != obs[0]
     with pytest.raises(ValueError, match="draws no random starts"):
         testbed.DoublePole().reset(options={"start": "drawn"})
+    for bogus in ("bogus", {"x": 1}, [0.0, "a", 0.0, 0.0], 3.0):
+        with pytest.raises(ValueError, match=r"is not a start \(allowed: 'drawn', a \(start set"):
+            env.reset(options={"start": bogus})
     with pytest.raises(ValueError, match="needs 4 values"):
         env.reset(options={"start": [0.0, 1.0]})

@@ -148,7 +148,15 @@ class TestbedEnv(_Base):
                     f"reset(): start {i!r} of {name!r} (allowed: 0 to {len(starts) - 1})"
                 )
             return [float(x) for x in starts[i]]
-        return [float(x) for x in start]
+        forms = "'drawn', a (start set, index) pair, or a list of the start state's numbers"
+        if isinstance(start, (str, bytes, dict)):
+            raise ValueError(f"reset(): start {start!r} is not a start (allowed: {forms})")
+        try:
+            return [float(x) for x in start]
+        except (TypeError, ValueError):
+            raise ValueError(
+                f"reset(): start {start!r} is not a start (allowed: {forms})"
+            ) from None
 
     @property
     def task_id(self):
@@ -215,6 +223,11 @@ class TestbedEnv(_Base):
                 raise TypeError(
                     f"step(): action {action!r} must be an integer in 0..{self.action_space.n - 1}"
                 )
+        if not 0 <= action < self.action_space.n:  # before pybind11's 64-bit conversion
+            raise ValueError(
+                f"step(): action {action} is out of range "
+                f"(allowed: 0 to {self.action_space.n - 1})"
+            )
         obs, clock, done, agent = self._env.step(int(action))
         self._decisions += 1
         info = {"agent": agent, "decisions": self._decisions}
