@@ -156,7 +156,7 @@ py::dict VectorEnvironment::indices_and_agents() const {
     agent.mutable_data()[i] = slots_[i].episode->agent();
   }
   py::dict d;
-  d["episode"] = index;
+  d["episode_index"] = index;
   d["agent"] = agent;
   return d;
 }

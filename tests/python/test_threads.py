@@ -54,7 +54,7 @@ def test_a_vector_environment_takes_one_call_at_a_time(env_id):
         # Still whole: it steps on, and its episodes are its own (environment i plays
         # episodes i, i + 3, ...).
         _, _, _, _, info = envs.step(actions)
-        assert all(int(k) % 3 == i for i, k in enumerate(info["episode"]))
+        assert all(int(k) % 3 == i for i, k in enumerate(info["episode_index"]))
         envs.close()
     # The guard was met, not dodged: the threads did overlap.
     assert refused > 0
@@ -72,5 +72,5 @@ def test_a_single_environment_takes_one_call_at_a_time():
     outcome = two_threads(step, steps=2000)
     assert sum(r + f for r, f in outcome) == 4000
     _, info = env.reset(seed=1)
-    assert info["episode"] == 0
+    assert info["episode_index"] == 0
     env.close()

@@ -29,13 +29,13 @@ def test_environment_i_plays_episodes_i_plus_multiples_of_n_as_keepaway_eval_doe
     cli = eval_episodes(40, seed)
     envs = testbed.vector.make("keepaway-v2", n, threads=2)
     _, info = envs.reset(seed=seed)
-    assert list(info["episode"]) == [0, 1, 2, 3]
+    assert list(info["episode_index"]) == [0, 1, 2, 3]
     ended, returns = {}, np.zeros(n)
     while len(ended) < 12:
         obs, rewards, terminated, truncated, info = envs.step(np.zeros(n, dtype=np.int64))
         returns += rewards
         for i in np.flatnonzero(terminated | truncated):
-            k = int(info["episode"][i])
+            k = int(info["episode_index"][i])
             assert k % n == i  # environment i plays episodes i, i + n, ...
             ended[k] = (info["end_cause"][i], int(info["decisions"][i]), info["simulated_s"][i],
                         returns[i])
@@ -55,7 +55,7 @@ def play(threads, steps=300):
     trace = [obs]
     for _ in range(steps):
         obs, rewards, terminated, truncated, info = envs.step(rng.integers(0, 4, size=7))
-        trace += [obs, rewards, terminated, truncated, info["episode"]]
+        trace += [obs, rewards, terminated, truncated, info["episode_index"]]
     envs.close()
     return trace
 
@@ -73,12 +73,12 @@ def test_the_step_after_an_episode_ends_resets_that_environment_only():
     assert list(truncated) == [True, True] and not terminated.any()
     obs, rewards, terminated, truncated, info = envs.step(np.array([5, 5]))  # ignored
     assert list(info["autoreset"]) == [True, True] and list(rewards) == [0.0, 0.0]
-    assert not (terminated | truncated).any() and list(info["episode"]) == [2, 3]
+    assert not (terminated | truncated).any() and list(info["episode_index"]) == [2, 3]
     # reset() without a seed goes on to each environment's next episode; with one, restarts.
     _, info = envs.reset()
-    assert list(info["episode"]) == [4, 5]
+    assert list(info["episode_index"]) == [4, 5]
     _, info = envs.reset(seed=0)
-    assert list(info["episode"]) == [0, 1]
+    assert list(info["episode_index"]) == [0, 1]
 
 
 def test_a_vector_is_a_gymnasium_vector_env_and_rejects_bad_input():

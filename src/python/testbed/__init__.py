@@ -46,7 +46,14 @@ def _register_with_gymnasium():
     ids.update(COMPATIBLE)
     for env_id, cls in ids.items():
         if env_id not in gymnasium.registry:
-            gymnasium.register(id=env_id, entry_point=f"testbed.envs:{cls.__name__}")
+            gymnasium.register(
+                id=env_id,
+                entry_point=f"testbed.envs:{cls.__name__}",
+                vector_entry_point=vector.entry_point(cls),
+                # Gymnasium's own spec where the class is a drop-in (Acrobot-v1: 500, -100).
+                max_episode_steps=cls.max_episode_steps,
+                reward_threshold=cls.reward_threshold,
+            )
 
 
 _register_with_gymnasium()

@@ -81,6 +81,11 @@ class TestbedEnv(_Base):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
     # The frame render() draws, (width, height) in pixels.
     render_size = (640, 480)
+    # The Gymnasium spec's, where there is one to match (AcrobotV1): an episode's length
+    # in steps, and the return that counts as solved. The tasks' own limits are their
+    # config keys.
+    max_episode_steps = None
+    reward_threshold = None
 
     def __init__(self, render_mode=None, **options):
         modes = type(self).metadata["render_modes"]
@@ -202,7 +207,7 @@ class TestbedEnv(_Base):
             # Over before its first decision (a keepaway taker can reach the ball first):
             # nothing to decide, so the learner never sees it, as in the keepaway framework.
             skipped.append(self._index - 1)
-        info = {"seed": self._seed, "episode": self._index - 1, "skipped": skipped}
+        info = {"seed": self._seed, "episode_index": self._index - 1, "skipped": skipped}
         self._decisions = 0
         if not self._fps_known:
             # The recorded frames' rate, which the configuration sets (the acrobot's case).
@@ -295,6 +300,8 @@ class AcrobotV1(TestbedEnv):
 
     task = "acrobot-v1"
     metadata = {"render_modes": []}
+    max_episode_steps = 500  # Gymnasium's Acrobot-v1, which it also truncates at
+    reward_threshold = -100.0
     _HIGH = np.array([1.0, 1.0, 1.0, 1.0, 4 * np.pi, 9 * np.pi], dtype=np.float32)
 
     @classmethod

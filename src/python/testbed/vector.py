@@ -101,6 +101,24 @@ class VectorEnv(_Base):
         self.closed = True
 
 
+def entry_point(env_class):
+    """Gymnasium's ``vector_entry_point`` for `env_class`'s id: ``gymnasium.make_vec(id,
+    num_envs, vectorization_mode="vector_entry_point", threads=..., **options)`` makes this
+    module's VectorEnv. The spec's ``max_episode_steps`` is the class's own limit, which it
+    passes; another is refused, as the vector cannot cut episodes elsewhere."""
+
+    def create(num_envs, threads=1, max_episode_steps=None, **options):
+        if max_episode_steps is not None and max_episode_steps != env_class.max_episode_steps:
+            raise ValueError(
+                f"max_episode_steps={max_episode_steps!r}: {env_class.__name__}'s episodes "
+                f"end at {env_class.max_episode_steps!r} steps (set the task's own limit "
+                "with its keyword arguments instead)"
+            )
+        return VectorEnv(env_class, num_envs, threads, **options)
+
+    return create
+
+
 def make(env_id, num_envs, threads=1, **options):
     """A vector of `num_envs` environments of `env_id` (a Gymnasium id such as
     testbed/Keepaway-v2, a task id or a task name), stepped on `threads` threads; the
