@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/math.hpp"
+#include "render/scenes/acrobot.hpp"
 #include "sims/acrobot/dynamics.hpp"
 
 namespace testbed::python {
@@ -51,10 +52,22 @@ void AcrobotV1Episode::reset(std::span<const double> start, Rng rng) {
   steps_ = 0;
   reached_ = false;
   observe();
+  if (recording_ != nullptr) {
+    recording_->case_id = 0;  // not one of seed 001's cases
+    recording_->engine = "Acrobot-v1 (RK4, book)";
+    recording_->l1 = kModel.l1;
+    recording_->l2 = kModel.l2;
+    recording_->lc = kModel.lc1;
+    recording_->decision_interval_s = kDt;
+    recording_->frames.clear();
+    recording_->reached = false;
+    recording_->decisions = 0;
+  }
 }
 
 void AcrobotV1Episode::step(int action) {
   const double torque = kTorques[action];
+  record_frame(torque);
   // One classical RK4 step over [0, dt], as Gymnasium's rk4() with t = [0, dt].
   const State k1 = derivative(state_, torque);
   const State k2 = derivative(add(state_, kDt / 2.0, k1), torque);
@@ -75,6 +88,7 @@ void AcrobotV1Episode::step(int action) {
   ++steps_;
   reached_ = -std::cos(state_.theta1) - std::cos(state_.theta2 + state_.theta1) > 1.0;
   observe();
+  if (done()) record_frame(0.0);
 }
 
 void AcrobotV1Episode::observe() {
@@ -91,6 +105,30 @@ Outcome AcrobotV1Episode::outcome() const {
   o.end_cause = reached_ ? "goal" : (steps_ >= kAcrobotV1MaxSteps ? "limit" : "running");
   o.terminal_state = {state_.theta1, state_.theta2, state_.dtheta1, state_.dtheta2};
   return o;
+}
+
+double AcrobotV1Episode::time_s() const { return steps_ * kDt; }
+
+void AcrobotV1Episode::record_frame(double torque) {
+  if (recording_ == nullptr) return;
+  recording_->frames.push_back(
+      {time_s(), state_.theta1, state_.theta2, state_.dtheta1, state_.dtheta2, torque});
+  recording_->reached = reached_;
+  recording_->decisions = steps_;
+}
+
+namespace {
+// The live frame: the state now, with no torque decided from it yet.
+void append_now(const AcrobotV1Episode& e, acrobot::AcrobotTrajectory& t) {
+  const State& s = e.state();
+  t.frames.push_back({e.time_s(), s.theta1, s.theta2, s.dtheta1, s.dtheta2, 0.0});
+}
+}  // namespace
+
+std::unique_ptr<cli::LiveRecording> record_acrobot_v1(Episode& episode) {
+  using Live = cli::LiveRecordingOf<AcrobotV1Episode, acrobot::AcrobotTrajectory,
+                                    render::AcrobotScene>;
+  return std::make_unique<Live>(episode, append_now);
 }
 
 }  // namespace testbed::python

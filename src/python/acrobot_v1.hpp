@@ -13,7 +13,9 @@
 #include <array>
 #include <memory>
 
+#include "app/live_recording.hpp"
 #include "sims/acrobot/state.hpp"
+#include "trajectory/acrobot.hpp"
 #include "sims/task.hpp"
 
 namespace testbed::python {
@@ -31,10 +33,16 @@ class AcrobotV1Episode final : public Episode {
   // Gymnasium's reward summed: -1 for every step but the one that reached the goal.
   double reward_clock() const override { return -static_cast<double>(steps_ - (reached_ ? 1 : 0)); }
   const acrobot::State& state() const { return state_; }
+  double time_s() const;
+  // Records every step's frame into `t` (nullptr: none), as the height task's episode does,
+  // so the acrobot's scene draws it (render_mode="rgb_array").
+  void record_to(acrobot::AcrobotTrajectory* t) { recording_ = t; }
 
  private:
   void observe();
+  void record_frame(double torque);
   acrobot::State state_;
+  acrobot::AcrobotTrajectory* recording_ = nullptr;
   std::array<double, 6> observation_{};
   int steps_ = 0;
   bool reached_ = false;
@@ -49,5 +57,11 @@ class AcrobotV1Task final : public Task {
     return std::make_unique<AcrobotV1Episode>();
   }
 };
+
+// render_mode="rgb_array": the episode drawn by the acrobot's scene as it is played
+// (Acrobot-v1's links are the acrobot's default 1 m, its goal the scene's line one link
+// above the pivot), 5 frames a second (a step is 0.2 s). `episode` must be an
+// AcrobotV1Episode.
+std::unique_ptr<cli::LiveRecording> record_acrobot_v1(Episode& episode);
 
 }  // namespace testbed::python

@@ -24,6 +24,7 @@
 #include "core/rng.hpp"
 #include "evolve/distribution/evaluate.hpp"
 #include "evolve/play/policy_file.hpp"
+#include "acrobot_v1.hpp"
 #include "options.hpp"
 #include "sims/task.hpp"
 #include "sims/task_registry.hpp"
@@ -48,6 +49,10 @@ class Environment {
         id_(task_id(task)) {
     if (const TaskInfo* info = find_task(task)) draw_start_ = info->draw_start;
     if (!record) return;
+    if (task == kAcrobotV1) {  // Gymnasium's rules, drawn by the acrobot's scene
+      live_ = record_acrobot_v1(*episode_);
+      return;
+    }
     const cli::TaskCommands* commands = cli::find_task_commands(task);
     if (commands == nullptr || commands->record_live == nullptr)
       throw py::value_error(where + ": render_mode 'rgb_array' is not available for this task");

@@ -59,3 +59,14 @@ def test_checker_spaces_and_the_vector():
     assert np.all(np.abs(obs[:, 4:]) <= 0.1)  # starts uniform in [-0.1, 0.1)
     with pytest.raises(TypeError, match="takes no keyword arguments"):
         testbed.AcrobotV1(engine="ode")
+
+
+def test_it_renders_rgb_array_frames_as_gymnasiums_does():
+    env = gymnasium.make("testbed/Acrobot-v1", render_mode="rgb_array")
+    env.reset(seed=1)
+    first = env.render()
+    assert first.dtype == np.uint8 and first.ndim == 3 and first.shape[2] == 3
+    for _ in range(5):
+        env.step(2)
+    assert (env.render() != first).any()  # the links moved
+    assert env.metadata["render_fps"] == 5  # a step is 0.2 s

@@ -299,7 +299,8 @@ class AcrobotV1(TestbedEnv):
     any (theta1, theta2, dtheta1, dtheta2)."""
 
     task = "acrobot-v1"
-    metadata = {"render_modes": []}
+    # rgb_array: the acrobot's scene; a step is 0.2 s (Gymnasium's own says 15 fps).
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 5}
     max_episode_steps = 500  # Gymnasium's Acrobot-v1, which it also truncates at
     reward_threshold = -100.0
     _HIGH = np.array([1.0, 1.0, 1.0, 1.0, 4 * np.pi, 9 * np.pi], dtype=np.float32)
