@@ -145,6 +145,13 @@ if(TESTBED_PYTHON)
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/python/test_threads.py)
   set_tests_properties(python.threads PROPERTIES TIMEOUT 300 ENVIRONMENT "${python_environment}")
+  # pip install and python3 -m build in a venv, reusing this build tree (seconds when it is
+  # built; tests/packaging/check_install.py).
+  add_test(NAME python.install
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_install.py
+                   --source ${PROJECT_SOURCE_DIR} --build ${CMAKE_BINARY_DIR}
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/packaging --shared-python ${shared_python})
+  set_tests_properties(python.install PROPERTIES TIMEOUT 480)
 endif()
 # The README is a front page (issue 34): the two commands, short parts lines, no histories.
 add_test(NAME docs.front_page

@@ -22,6 +22,7 @@
 #include "core/error.hpp"
 #include "core/exclusive_use.hpp"
 #include "core/rng.hpp"
+#include "core/version.hpp"
 #include "evolve/distribution/evaluate.hpp"
 #include "evolve/play/policy_file.hpp"
 #include "acrobot_v1.hpp"
@@ -328,6 +329,7 @@ py::list tasks() {
 PYBIND11_MODULE(_testbed, m) {
   using namespace testbed::python;
   m.doc() = "The testbed's C++ simulators: the task registry's tasks and policy files";
+  m.attr("__version__") = std::string(testbed::version());
   // Bad input from Python is a ValueError naming what is wrong, as the CLI's exit 2.
   py::register_exception<testbed::UserError>(m, "TestbedError", PyExc_ValueError);
 

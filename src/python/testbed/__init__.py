@@ -15,7 +15,24 @@ Gymnasium importable they are ``gymnasium.Env`` subclasses registered as
 ``testbed.train`` and ``testbed.evaluate`` do what the CLI does, in this process.
 """
 
-from . import _testbed, vector
+import sys as _sys
+
+try:
+    from . import _testbed
+except ImportError as _error:  # built for another interpreter? Say which, not "partially initialized"
+    from ._build_info import EXECUTABLE as _BUILT_WITH
+    from ._build_info import PYTHON as _BUILT_FOR
+
+    _running = "%d.%d.%d" % _sys.version_info[:3]
+    if _BUILT_FOR.split(".")[:2] == _running.split(".")[:2]:
+        raise
+    raise ImportError(
+        f"testbed's C++ module was built for Python {_BUILT_FOR} ({_BUILT_WITH}); this is "
+        f"Python {_running} ({_sys.executable}). Run it with {_BUILT_WITH}, or build it for "
+        "this interpreter (pip install --no-build-isolation . with it)"
+    ) from _error
+
+from . import vector
 from .envs import (
     COMPATIBLE,
     ENVIRONMENTS,
@@ -30,6 +47,7 @@ from .multiagent import KeepawayAgents
 from .runs import evaluate, load_policy, resume, train
 
 TestbedError = _testbed.TestbedError
+__version__ = _testbed.__version__  # CMakeLists.txt's project version
 
 
 def tasks():
@@ -59,6 +77,7 @@ def _register_with_gymnasium():
 _register_with_gymnasium()
 
 __all__ = [
+    "__version__",
     "COMPATIBLE",
     "ENVIRONMENTS",
     "AcrobotHeight",
