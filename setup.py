@@ -17,7 +17,9 @@ from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-os.makedirs(os.path.join(HERE, "build", "setuptools"), exist_ok=True)  # setup.cfg's egg_base
+# setuptools' own folders, kept out of the folders CMake builds in.
+SETUPTOOLS_DIR = os.path.join("build", "setuptools")
+os.makedirs(os.path.join(HERE, SETUPTOOLS_DIR), exist_ok=True)
 
 
 def project_version():
@@ -54,4 +56,5 @@ setup(
     version=project_version(),
     ext_modules=[Extension("testbed._testbed", sources=[])],
     cmdclass={"build_ext": CMakeBuild},
+    options={"build": {"build_base": SETUPTOOLS_DIR}, "egg_info": {"egg_base": SETUPTOOLS_DIR}},
 )
