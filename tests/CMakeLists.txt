@@ -152,6 +152,10 @@ if(TESTBED_PYTHON)
                    --source ${PROJECT_SOURCE_DIR} --build ${CMAKE_BINARY_DIR}
                    --work ${CMAKE_CURRENT_BINARY_DIR}/packaging --shared-python ${shared_python})
   set_tests_properties(python.install PROPERTIES TIMEOUT 480)
+  # The learning example of docs/python.md at a tiny size, on both of its environments.
+  add_test(NAME python.example
+           COMMAND sh -c "set -e; for e in testbed/Acrobot-v1 testbed/Keepaway-v2; do '${Python3_EXECUTABLE}' '${PROJECT_SOURCE_DIR}/docs/examples/cross_entropy.py' --env $e --generations 2 --population 6 --episodes 1 | grep '^result: '; done")
+  set_tests_properties(python.example PROPERTIES TIMEOUT 120 ENVIRONMENT "${python_environment}")
 endif()
 # The README is a front page (issue 34): the two commands, short parts lines, no histories.
 add_test(NAME docs.front_page
