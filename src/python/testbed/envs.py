@@ -43,12 +43,13 @@ _TASKS = {t["name"]: t for t in _testbed.tasks()}
 def one_call_at_a_time(method):
     """Refuses a second concurrent caller of the object with a RuntimeError: an environment
     takes one call at a time (its C++ side releases the GIL while episodes run, and its
-    Python side keeps the episode's count), so a second thread is told, never let in."""
+    Python side keeps the episode's count), so a second thread is told, never let in. The
+    object's __init__ makes its `_in_use` lock (about 0.2 us a call)."""
 
     @functools.wraps(method)
     def guarded(self, *args, **kwargs):
-        lock = self.__dict__.setdefault("_in_use", threading.Lock())
-        if not lock.acquire(blocking=False):
+        lock = self._in_use
+        if not lock.acquire(False):
             raise RuntimeError(
                 f"this {type(self).__name__} is in use by another thread "
                 "(it takes one call at a time)"
@@ -88,6 +89,7 @@ class TestbedEnv(_Base):
     reward_threshold = None
 
     def __init__(self, render_mode=None, **options):
+        self._in_use = threading.Lock()  # one_call_at_a_time
         modes = type(self).metadata["render_modes"]
         if render_mode is not None and render_mode not in modes:
             raise ValueError(
@@ -102,6 +104,7 @@ class TestbedEnv(_Base):
         self._fps_known = render_mode != "rgb_array"
         self.observation_space = self._observation_space(self._env.observation_size)
         self.action_space = spaces.Discrete(self._env.num_actions)
+        self._num_actions = self._env.num_actions
         self._seed = None
         self._index = 0
         self._decisions = 0
@@ -217,32 +220,38 @@ class TestbedEnv(_Base):
         info["decisions"] = 0
         return self._observation(obs), info
 
-    @one_call_at_a_time
-    def step(self, action):
+    def _action(self, action):
+        """`action` as an int in range, or the TypeError / ValueError that says why not."""
+        n = self._num_actions
         if isinstance(action, (bool, np.bool_)) or not isinstance(action, (int, np.integer)):
-            if isinstance(action, np.ndarray) and action.shape == () and np.issubdtype(
-                action.dtype, np.integer
-            ):
-                action = int(action)
-            else:
-                raise TypeError(
-                    f"step(): action {action!r} must be an integer in 0..{self.action_space.n - 1}"
-                )
-        if not 0 <= action < self.action_space.n:  # before pybind11's 64-bit conversion
-            raise ValueError(
-                f"step(): action {action} is out of range "
-                f"(allowed: 0 to {self.action_space.n - 1})"
-            )
-        obs, clock, done, agent = self._env.step(int(action))
-        self._decisions += 1
-        info = {"agent": agent, "decisions": self._decisions}
-        terminated = truncated = False
-        if done:
-            info.update(self._env.info())  # end cause, end state, the task's own score
-            truncated = info["end_cause"] in self.truncation_causes
-            terminated = not truncated
-        reward = float(clock) * self.reward_scale
-        return self._observation(obs), reward, terminated, truncated, info
+            if not (isinstance(action, np.ndarray) and action.shape == ()
+                    and np.issubdtype(action.dtype, np.integer)):
+                raise TypeError(f"step(): action {action!r} must be an integer in 0..{n - 1}")
+        action = int(action)
+        if not 0 <= action < n:  # before pybind11's 64-bit conversion
+            raise ValueError(f"step(): action {action} is out of range (allowed: 0 to {n - 1})")
+        return action
+
+    def step(self, action):
+        # The hot path: one_call_at_a_time's guard written in, and a plain int in range
+        # checked without the calls _action makes for the other kinds.
+        if not self._in_use.acquire(False):
+            raise RuntimeError(f"this {type(self).__name__} is in use by another thread "
+                               "(it takes one call at a time)")
+        try:
+            if type(action) is not int or not 0 <= action < self._num_actions:
+                action = self._action(action)
+            obs, clock, done, agent = self._env.step(action)
+            self._decisions += 1
+            info = {"agent": agent, "decisions": self._decisions}
+            terminated = truncated = False
+            if done:
+                info.update(self._env.info())  # end cause, end state, the task's own score
+                truncated = info["end_cause"] in self.truncation_causes
+                terminated = not truncated
+            return self._observation(obs), clock * self.reward_scale, terminated, truncated, info
+        finally:
+            self._in_use.release()
 
     @one_call_at_a_time
     def render(self):

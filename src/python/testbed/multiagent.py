@@ -18,6 +18,7 @@ the next decision of any keeper; summed over an episode the two agree.) The epis
 those of ``testbed.Keepaway`` and ``testbed keepaway eval`` for the same seed and index.
 """
 
+import threading
 import warnings
 
 import numpy as np
@@ -44,6 +45,7 @@ class KeepawayAgents(_Base):
                 "is_parallelizable": True}
 
     def __init__(self, render_mode=None, **options):
+        self._in_use = threading.Lock()  # one_call_at_a_time
         self._env = Keepaway(render_mode=render_mode, **options)
         self.render_mode = render_mode
         keepers = self._env.action_space.n  # K actions: hold, pass to the k-th nearest

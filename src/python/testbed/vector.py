@@ -11,6 +11,8 @@ environment i plays episodes i, i + N, i + 2N, ... of seed S, which are those of
 ``reset()`` without a seed goes on to each environment's next episode.
 """
 
+import threading
+
 import numpy as np
 
 from . import _testbed
@@ -32,6 +34,7 @@ class VectorEnv(_Base):
     """A vector of one registered task's environments (see the module's docstring)."""
 
     def __init__(self, env_class, num_envs, threads=1, **options):
+        self._in_use = threading.Lock()  # one_call_at_a_time
         if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)):
             raise TypeError(f"num_envs {num_envs!r} must be an integer")
         if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)):
