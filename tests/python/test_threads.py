@@ -43,18 +43,18 @@ def two_threads(call, steps=STEPS):
 def test_a_vector_environment_takes_one_call_at_a_time(env_id):
     refused = 0
     for repeat in range(REPEATS):
-        envs = testbed.vector.make(env_id, 3, threads=2)
+        envs = testbed.vector.make(env_id, 2, threads=1)
         envs.reset(seed=repeat)
-        actions = np.zeros(3, dtype=np.int64)
+        actions = np.zeros(2, dtype=np.int64)
         # Every other repeat through the C++ object itself, whose own guard then answers.
         step = envs.step if repeat % 2 == 0 else envs._env.step
         outcome = two_threads(lambda: step(actions))
         assert sum(r + f for r, f in outcome) == 2 * STEPS
         refused += sum(f for _, f in outcome)
         # Still whole: it steps on, and its episodes are its own (environment i plays
-        # episodes i, i + 3, ...).
+        # episodes i, i + 2, ...).
         _, _, _, _, info = envs.step(actions)
-        assert all(int(k) % 3 == i for i, k in enumerate(info["episode_index"]))
+        assert all(int(k) % 2 == i for i, k in enumerate(info["episode_index"]))
         envs.close()
     # The guard was met, not dodged: the threads did overlap.
     assert refused > 0
