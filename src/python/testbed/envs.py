@@ -178,6 +178,12 @@ class TestbedEnv(_Base):
 
     @one_call_at_a_time
     def reset(self, *, seed=None, options=None):
+        """Starts the next episode: with `seed` (an integer >= 0) episode 0 of that seed, else
+        the current seed's next (a seed drawn from ``np_random`` if never seeded).
+        ``options``: ``episode`` (an index >= 0 of the current seed) and ``start`` ('drawn',
+        a (start set, index) pair, or the task's start-state numbers). Returns (observation,
+        info): info holds ``seed``, ``episode_index``, ``skipped`` (episodes over before
+        their first decision), ``agent`` and ``decisions`` (0)."""
         options = dict(options or {})
         unknown = set(options) - {"episode", "start"}
         if unknown:
@@ -233,6 +239,12 @@ class TestbedEnv(_Base):
         return action
 
     def step(self, action):
+        """Applies `action` (an integer in 0 .. action_space.n - 1) until the next decision.
+        Returns (observation, reward, terminated, truncated, info): the reward is the task's
+        reward clock's difference (keepaway: seconds; the acrobot: -1 a decision; the double
+        pole: +1 a decision) times ``reward_scale``; info holds ``agent`` and ``decisions``,
+        and on the last step ``end_cause``, ``simulated_s`` (s), ``episode_reward`` and
+        ``terminal_state``."""
         # The hot path: one_call_at_a_time's guard written in, and a plain int in range
         # checked without the calls _action makes for the other kinds.
         if not self._in_use.acquire(False):
@@ -265,6 +277,7 @@ class TestbedEnv(_Base):
 
     @one_call_at_a_time
     def close(self):
+        """Frees the episode; any later call but close raises ValueError."""
         self._env.close()
 
 
@@ -324,12 +337,14 @@ class AcrobotV1(TestbedEnv):
 
     @classmethod
     def config_of(cls, options):
+        """Acrobot-v1 has Gymnasium's rules and no config keys: {} for no keyword arguments."""
         if options:
             raise TypeError(f"AcrobotV1() takes no keyword arguments (got {', '.join(options)})")
         return {}
 
     @classmethod
     def start_sets(cls):
+        """Acrobot-v1 has no named start sets: {}."""
         return {}
 
     @property

@@ -62,6 +62,7 @@ class KeepawayAgents(_Base):
 
     @property
     def unwrapped(self):
+        """This environment (it wraps nothing)."""
         return self
 
     @property
@@ -71,13 +72,16 @@ class KeepawayAgents(_Base):
 
     @property
     def max_num_agents(self):
+        """K, the keepers."""
         return len(self.possible_agents)
 
     def observation_space(self, agent):
+        """The agent's observation space: 4K + 2T - 3 state variables (m and degrees)."""
         self._check(agent)
         return self.observation_spaces[agent]
 
     def action_space(self, agent):
+        """The agent's actions: 0 holds, k passes to the k-th nearest teammate (K in all)."""
         self._check(agent)
         return self.action_spaces[agent]
 
@@ -88,6 +92,8 @@ class KeepawayAgents(_Base):
 
     @one_call_at_a_time
     def reset(self, seed=None, options=None):
+        """Starts an episode (seed and options as ``testbed.Keepaway.reset``; other option
+        keys are ignored with a warning). Returns every keeper's observation and info."""
         options = dict(options or {})
         ignored = sorted(set(options) - _RESET_OPTIONS)
         if ignored:
@@ -104,6 +110,9 @@ class KeepawayAgents(_Base):
 
     @one_call_at_a_time
     def step(self, actions):
+        """`actions` must hold the holder's (an integer in 0 .. K - 1); the others' are
+        ignored. Returns observations, rewards (s since the previous step, the same for
+        every keeper), terminations, truncations and infos, by agent."""
         if not self.agents:
             raise ValueError("step() after the episode ended; call reset()")
         if self._holder not in actions:
@@ -154,4 +163,5 @@ class KeepawayAgents(_Base):
 
     @one_call_at_a_time
     def close(self):
+        """Frees the episode."""
         self._env.close()

@@ -17,13 +17,16 @@ class Discrete:
         self.np_random = np.random.default_rng(seed)
 
     def seed(self, seed=None):
+        """Reseeds sample()'s generator."""
         self.np_random = np.random.default_rng(seed)
         return [seed]
 
     def sample(self):
+        """An action drawn uniformly from 0 .. n - 1."""
         return np.int64(self.np_random.integers(self.n))
 
     def contains(self, x):
+        """Whether `x` is an integer in 0 .. n - 1 (a bool is not)."""
         return isinstance(x, (int, np.integer)) and not isinstance(x, bool) and 0 <= x < self.n
 
     def __contains__(self, x):
@@ -44,14 +47,17 @@ class Box:
         self.np_random = np.random.default_rng(seed)
 
     def seed(self, seed=None):
+        """Reseeds sample()'s generator."""
         self.np_random = np.random.default_rng(seed)
         return [seed]
 
     def sample(self):
+        """A vector drawn from a standard normal (every side is unbounded)."""
         # Unbounded sides are sampled from a standard normal, as Gymnasium does.
         return self.np_random.standard_normal(self.shape).astype(self.dtype)
 
     def contains(self, x):
+        """Whether `x` has the shape and lies within low and high."""
         x = np.asarray(x)
         return x.shape == self.shape and bool(np.all(x >= self.low) and np.all(x <= self.high))
 

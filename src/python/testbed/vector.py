@@ -64,10 +64,15 @@ class VectorEnv(_Base):
 
     @property
     def config(self):
+        """Every config key of the task with the value these environments use."""
         return dict(self._env.options)
 
     @one_call_at_a_time
     def reset(self, *, seed=None, options=None):
+        """With `seed` (an integer >= 0), environment i starts episode i of that seed; without,
+        each goes on to its next episode (i + N, i + 2N, ...). No options. Returns the
+        (num_envs, d) observations and info (``episode_index``, ``agent``, ``skipped``,
+        ``seed``)."""
         if options:
             raise ValueError(f"reset(): options {sorted(options)} are not taken by a vector")
         restart = seed is not None or self._seed is None
@@ -87,6 +92,11 @@ class VectorEnv(_Base):
 
     @one_call_at_a_time
     def step(self, actions):
+        """One action per environment (num_envs integers in 0 .. n - 1); an environment whose
+        episode ended at the last step is reset instead (next-step autoreset: its action
+        ignored, reward 0, ``info["autoreset"]``). Returns (observations, rewards,
+        terminated, truncated, info), arrays over the environments; rewards as the single
+        environment's."""
         actions = np.asarray(actions)
         if actions.shape != (self.num_envs,) or not np.issubdtype(actions.dtype, np.integer):
             raise TypeError(
@@ -100,6 +110,7 @@ class VectorEnv(_Base):
 
     @one_call_at_a_time
     def close(self, **kwargs):
+        """Frees the environments and the thread pool."""
         self._env.close()
         self.closed = True
 
@@ -111,6 +122,7 @@ def entry_point(env_class):
     passes; another is refused, as the vector cannot cut episodes elsewhere."""
 
     def create(num_envs, threads=1, max_episode_steps=None, **options):
+        """`num_envs` (1 or more) environments on `threads` (1 to 1024) threads."""
         if max_episode_steps is not None and max_episode_steps != env_class.max_episode_steps:
             raise ValueError(
                 f"max_episode_steps={max_episode_steps!r}: {env_class.__name__}'s episodes "
