@@ -292,6 +292,12 @@ class Keepaway(TestbedEnv):
     reward_scale = 0.1  # the reward clock counts server cycles of 100 ms (rcssserver)
     aliases = {"field": ("keepaway.length", "keepaway.width")}
 
+    @staticmethod
+    def _observation_space(size):
+        # Distances (m) and the smallest angles at the holder (rad), never negative; no
+        # upper bound holds for every field size and noise, so that side stays open.
+        return spaces.Box(0.0, np.inf, shape=(size,), dtype=np.float64)
+
 
 class AcrobotHeight(TestbedEnv):
     """The acrobot height task (Case 1 or 2, ODE or RK4): torque -1, 0, +1; reward -1 a

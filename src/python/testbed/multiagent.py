@@ -76,7 +76,7 @@ class KeepawayAgents(_Base):
         return len(self.possible_agents)
 
     def observation_space(self, agent):
-        """The agent's observation space: 4K + 2T - 3 state variables (m and degrees)."""
+        """The agent's observation space: 4K + 2T - 3 state variables (m and rad, all >= 0)."""
         self._check(agent)
         return self.observation_spaces[agent]
 
