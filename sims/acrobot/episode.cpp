@@ -81,8 +81,7 @@ void AcrobotEpisode::observe() { observation_ = state_.as_array(); }
 
 void AcrobotEpisode::record_frame(double torque) {
   if (recording_ == nullptr) return;
-  recording_->frames.push_back(
-      {time_s(), state_.theta1, state_.theta2, state_.dtheta1, state_.dtheta2, torque});
+  recording_->frames.push_back(frame_of(time_s(), state_, torque));
   recording_->reached = reached_;
   recording_->decisions = decisions_;
 }

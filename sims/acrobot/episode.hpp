@@ -20,6 +20,12 @@
 
 namespace testbed::acrobot {
 
+// The recorded frame of state `s` at `time_s`, `torque` (N m) applied from it to the next
+// (every acrobot that records: the height task's episodes, Acrobot-v1's, live views).
+inline AcrobotFrame frame_of(double time_s, const State& s, double torque) {
+  return {time_s, s.theta1, s.theta2, s.dtheta1, s.dtheta2, torque};
+}
+
 inline constexpr int kNumActions = 3;
 // Action index -> elbow torque: 0 -> -1, 1 -> 0, 2 -> +1 N m (Gymnasium's order).
 inline double torque_of_action(int a) { return static_cast<double>(a - 1); }

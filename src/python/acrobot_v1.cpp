@@ -7,6 +7,7 @@
 #include "core/math.hpp"
 #include "render/scenes/acrobot.hpp"
 #include "sims/acrobot/dynamics.hpp"
+#include "sims/acrobot/episode.hpp"
 
 namespace testbed::python {
 
@@ -111,8 +112,7 @@ double AcrobotV1Episode::time_s() const { return steps_ * kDt; }
 
 void AcrobotV1Episode::record_frame(double torque) {
   if (recording_ == nullptr) return;
-  recording_->frames.push_back(
-      {time_s(), state_.theta1, state_.theta2, state_.dtheta1, state_.dtheta2, torque});
+  recording_->frames.push_back(acrobot::frame_of(time_s(), state_, torque));
   recording_->reached = reached_;
   recording_->decisions = steps_;
 }
@@ -120,8 +120,7 @@ void AcrobotV1Episode::record_frame(double torque) {
 namespace {
 // The live frame: the state now, with no torque decided from it yet.
 void append_now(const AcrobotV1Episode& e, acrobot::AcrobotTrajectory& t) {
-  const State& s = e.state();
-  t.frames.push_back({e.time_s(), s.theta1, s.theta2, s.dtheta1, s.dtheta2, 0.0});
+  t.frames.push_back(acrobot::frame_of(e.time_s(), e.state(), 0.0));
 }
 }  // namespace
 

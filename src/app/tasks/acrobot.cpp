@@ -110,8 +110,7 @@ Scenes render(const RenderRequest& r) {
 
 // The live frame: the state now, with no torque decided from it yet.
 void append_now(const acrobot::AcrobotEpisode& e, acrobot::AcrobotTrajectory& t) {
-  const acrobot::State& s = e.state();
-  t.frames.push_back({e.time_s(), s.theta1, s.theta2, s.dtheta1, s.dtheta2, 0.0});
+  t.frames.push_back(acrobot::frame_of(e.time_s(), e.state(), 0.0));
 }
 
 }  // namespace
