@@ -146,12 +146,14 @@ if(TESTBED_PYTHON)
                    ${CMAKE_CURRENT_SOURCE_DIR}/python/test_threads.py)
   set_tests_properties(python.threads PROPERTIES TIMEOUT 300 ENVIRONMENT "${python_environment}")
   # pip install and python3 -m build in a venv, reusing this build tree (seconds when it is
-  # built; tests/packaging/check_install.py).
+  # built; tests/packaging/check_install.py). Alone: building _testbed there relinks it when
+  # the tree changed since the build (a new commit stamp), which must not happen under the
+  # feet of the other Python tests.
   add_test(NAME python.install
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_install.py
                    --source ${PROJECT_SOURCE_DIR} --build ${CMAKE_BINARY_DIR}
                    --work ${CMAKE_CURRENT_BINARY_DIR}/packaging --shared-python ${shared_python})
-  set_tests_properties(python.install PROPERTIES TIMEOUT 480)
+  set_tests_properties(python.install PROPERTIES TIMEOUT 480 RUN_SERIAL TRUE)
   # The learning example of docs/python.md at a tiny size, on both of its environments.
   add_test(NAME python.example
            COMMAND sh -c "set -e; for e in testbed/Acrobot-v1 testbed/Keepaway-v2; do '${Python3_EXECUTABLE}' '${PROJECT_SOURCE_DIR}/docs/examples/cross_entropy.py' --env $e --generations 2 --population 6 --episodes 1 | grep '^result: '; done")
