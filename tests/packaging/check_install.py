@@ -40,18 +40,27 @@ def main():
     with open(os.path.join(a.source, "CMakeLists.txt")) as f:
         version = re.search(r"project\(testbed VERSION ([0-9.]+)", f.read()).group(1)
     probe = (
-        "import os, testbed, gymnasium\n"
+        "import os, testbed\n"
         f"assert testbed.__version__ == {version!r}, testbed.__version__\n"
         f"assert testbed.__file__.startswith({venv!r}), testbed.__file__\n"
         "here = os.path.dirname(testbed.__file__)\n"
         "assert os.path.exists(os.path.join(here, 'py.typed'))\n"
         "assert os.path.exists(os.path.join(here, '_testbed.pyi'))\n"
-        "env = gymnasium.make('testbed/Acrobot-v1')\n"
+        "env = testbed.AcrobotV1()\n"
         "env.reset(seed=1)\n"
         "assert env.step(1)[1] == -1.0\n"
-        "print('installed', testbed.__version__)\n"
+        "try:\n"
+        "    import gymnasium\n"
+        "except ImportError:  # optional: testbed runs on its own spaces without it\n"
+        "    gymnasium = None\n"
+        "if gymnasium is not None:\n"
+        "    env = gymnasium.make('testbed/Acrobot-v1')\n"
+        "    env.reset(seed=1)\n"
+        "    assert env.step(1)[1] == -1.0\n"
+        "print('installed', testbed.__version__, 'with' if gymnasium else 'without', 'Gymnasium')\n"
     )
-    run([python, "-c", probe], cwd=a.work, env=dict(env, PYTHONPATH=a.shared_python))
+    print(run([python, "-c", probe], cwd=a.work,
+              env=dict(env, PYTHONPATH=a.shared_python)).stdout.strip())
 
     wheels = os.path.join(a.work, "wheels")
     run([python, "-m", "build", "--no-isolation", "--wheel", "--outdir", wheels, a.source],
