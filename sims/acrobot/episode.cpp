@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "sims/acrobot/dynamics.hpp"
 
@@ -34,15 +35,8 @@ void AcrobotEpisode::reset(const State& start) {
   max_height_ = tip_height(params_.model, state_);
   observe();
   if (recording_ != nullptr) {
-    recording_->case_id = params_.case_id;
-    recording_->engine = std::string(engine_name(params_.engine));
-    recording_->l1 = params_.model.l1;
-    recording_->l2 = params_.model.l2;
-    recording_->lc = params_.model.lc1;
-    recording_->decision_interval_s = params_.decision_interval_s;
-    recording_->frames.clear();
-    recording_->reached = false;
-    recording_->decisions = 0;
+    begin_recording(*recording_, params_.case_id, std::string(engine_name(params_.engine)),
+                    params_.model, params_.decision_interval_s);
   }
 }
 
@@ -80,10 +74,28 @@ Outcome AcrobotEpisode::outcome() const {
 void AcrobotEpisode::observe() { observation_ = state_.as_array(); }
 
 void AcrobotEpisode::record_frame(double torque) {
-  if (recording_ == nullptr) return;
-  recording_->frames.push_back(frame_of(time_s(), state_, torque));
-  recording_->reached = reached_;
-  recording_->decisions = decisions_;
+  if (recording_ != nullptr)
+    record_decision(*recording_, time_s(), state_, torque, reached_, decisions_);
+}
+
+void begin_recording(AcrobotTrajectory& t, int case_id, std::string engine, const Model& m,
+                     double decision_interval_s) {
+  t.case_id = case_id;
+  t.engine = std::move(engine);
+  t.l1 = m.l1;
+  t.l2 = m.l2;
+  t.lc = m.lc1;
+  t.decision_interval_s = decision_interval_s;
+  t.frames.clear();
+  t.reached = false;
+  t.decisions = 0;
+}
+
+void record_decision(AcrobotTrajectory& t, double time_s, const State& s, double torque,
+                     bool reached, int decisions) {
+  t.frames.push_back(frame_of(time_s, s, torque));
+  t.reached = reached;
+  t.decisions = decisions;
 }
 
 }  // namespace testbed::acrobot

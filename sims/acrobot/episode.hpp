@@ -13,6 +13,7 @@
 //   Versions: v1, every build so far.
 #include <array>
 #include <memory>
+#include <string>
 
 #include "sims/acrobot/engine.hpp"
 #include "sims/task.hpp"
@@ -25,6 +26,14 @@ namespace testbed::acrobot {
 inline AcrobotFrame frame_of(double time_s, const State& s, double torque) {
   return {time_s, s.theta1, s.theta2, s.dtheta1, s.dtheta2, torque};
 }
+
+// A recording begun at an episode's reset: the geometry and timing it is drawn with, no
+// frames yet, nothing reached.
+void begin_recording(AcrobotTrajectory& t, int case_id, std::string engine, const Model& m,
+                     double decision_interval_s);
+// The frame of a decision instant appended, and the episode's result so far.
+void record_decision(AcrobotTrajectory& t, double time_s, const State& s, double torque,
+                     bool reached, int decisions);
 
 inline constexpr int kNumActions = 3;
 // Action index -> elbow torque: 0 -> -1, 1 -> 0, 2 -> +1 N m (Gymnasium's order).

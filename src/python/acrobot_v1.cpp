@@ -53,17 +53,8 @@ void AcrobotV1Episode::reset(std::span<const double> start, Rng rng) {
   steps_ = 0;
   reached_ = false;
   observe();
-  if (recording_ != nullptr) {
-    recording_->case_id = 0;  // not one of seed 001's cases
-    recording_->engine = "Acrobot-v1 (RK4, book)";
-    recording_->l1 = kModel.l1;
-    recording_->l2 = kModel.l2;
-    recording_->lc = kModel.lc1;
-    recording_->decision_interval_s = kDt;
-    recording_->frames.clear();
-    recording_->reached = false;
-    recording_->decisions = 0;
-  }
+  if (recording_ != nullptr)  // case 0: not one of seed 001's cases
+    acrobot::begin_recording(*recording_, 0, "Acrobot-v1 (RK4, book)", kModel, kDt);
 }
 
 void AcrobotV1Episode::step(int action) {
@@ -111,10 +102,8 @@ Outcome AcrobotV1Episode::outcome() const {
 double AcrobotV1Episode::time_s() const { return steps_ * kDt; }
 
 void AcrobotV1Episode::record_frame(double torque) {
-  if (recording_ == nullptr) return;
-  recording_->frames.push_back(acrobot::frame_of(time_s(), state_, torque));
-  recording_->reached = reached_;
-  recording_->decisions = steps_;
+  if (recording_ != nullptr)
+    acrobot::record_decision(*recording_, time_s(), state_, torque, reached_, steps_);
 }
 
 namespace {

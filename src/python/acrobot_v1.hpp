@@ -15,8 +15,8 @@
 
 #include "app/live_recording.hpp"
 #include "sims/acrobot/state.hpp"
-#include "trajectory/acrobot.hpp"
 #include "sims/task.hpp"
+#include "trajectory/acrobot.hpp"
 
 namespace testbed::python {
 
