@@ -57,7 +57,7 @@ class KeepawayAgents(_Base):
         # state(): 2K - 1 distances (m), as the end state of specs/sbb.md section 9.4.
         self.state_space = spaces.Box(0.0, np.inf, shape=(2 * keepers - 1,), dtype=np.float64)
         self._holder = None
-        self._clock_then = 0.0
+        self._lead = 0.0  # the seconds before the episode's first decision
         self._observation = None
 
     @property
@@ -104,7 +104,7 @@ class KeepawayAgents(_Base):
         obs, info = self._env.reset(seed=seed, options=options)
         self.agents = list(self.possible_agents)
         self._holder = self.possible_agents[info["agent"]]
-        self._clock_then = self._clock()
+        self._lead = self._clock()
         self._observation = obs
         return self._observations(), self._infos(info)
 
@@ -118,10 +118,11 @@ class KeepawayAgents(_Base):
         if self._holder not in actions:
             raise ValueError(f"step(): {self._holder} has the ball and must act "
                              f"(got actions for {', '.join(actions) or 'nobody'})")
-        obs, _, terminated, truncated, info = self._env.step(actions[self._holder])
-        now = info["simulated_s"] if (terminated or truncated) else self._clock()
-        rewards = {a: now - self._clock_then for a in self.agents}
-        self._clock_then = now
+        obs, reward, terminated, truncated, info = self._env.step(actions[self._holder])
+        # The single agent's reward is the time since its previous step, counted from the
+        # episode's start: the team's counts from the first decision.
+        reward, self._lead = reward - self._lead, 0.0
+        rewards = {a: reward for a in self.agents}
         self._observation = obs
         terminations = {a: terminated for a in self.agents}
         truncations = {a: truncated for a in self.agents}
