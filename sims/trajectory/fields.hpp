@@ -74,6 +74,14 @@ void read_fields(const Json& doc, std::string_view source,
   }
 }
 
+// The columns' names, as frame_table_file and read_frames take them.
+template <class T>
+std::vector<const char*> column_names(const FrameTable<T>& table) {
+  std::vector<const char*> names;
+  for (const auto& c : table.columns) names.push_back(c.name);
+  return names;
+}
+
 template <class T>
 Json frame_table_json(const T& t, const FrameTable<T>& table) {
   Json frames = Json::array();
@@ -82,10 +90,8 @@ Json frame_table_json(const T& t, const FrameTable<T>& table) {
     for (const auto& c : table.columns) row.push_back(frame.*c.member);
     frames.push_back(std::move(row));
   }
-  std::vector<const char*> names;
-  for (const auto& c : table.columns) names.push_back(c.name);
-  return frame_table_file(table.task, fields_json(t, table.fields), t.decisions, names,
-                          std::move(frames));
+  return frame_table_file(table.task, fields_json(t, table.fields), t.decisions,
+                          column_names(table), std::move(frames));
 }
 
 // The header, the task's fields, the decisions and the frames, each checked.
@@ -95,11 +101,10 @@ T read_frame_table(const Json& doc, std::string_view source, const FrameTable<T>
   T t;
   read_fields(doc, source, table.fields, t);
   t.decisions = decisions_field(doc, source);
-  std::vector<const char*> names;
-  for (const auto& c : table.columns) names.push_back(c.name);
-  for (const std::vector<double>& row : read_frames(doc, source, names, t.decisions)) {
+  for (const std::vector<double>& row :
+       read_frames(doc, source, column_names(table), t.decisions)) {
     FrameOf<T> frame;
-    for (std::size_t k = 0; k < names.size(); ++k) frame.*table.columns[k].member = row[k];
+    for (std::size_t k = 0; k < row.size(); ++k) frame.*table.columns[k].member = row[k];
     if (const char* fault = table.frame_fault ? table.frame_fault(t, frame) : nullptr)
       json_error(source, "frame " + std::to_string(t.frames.size()) + ": " + fault);
     t.frames.push_back(frame);
