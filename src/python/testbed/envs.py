@@ -40,6 +40,13 @@ except ImportError:  # Gymnasium is optional: numpy-only spaces, no registration
 _TASKS = {t["name"]: t for t in _testbed.tasks()}
 
 
+def in_use_error(obj):
+    """What a second concurrent caller of `obj` gets."""
+    return RuntimeError(
+        f"this {type(obj).__name__} is in use by another thread (it takes one call at a time)"
+    )
+
+
 def one_call_at_a_time(method):
     """Refuses a second concurrent caller of the object with a RuntimeError: an environment
     takes one call at a time (its C++ side releases the GIL while episodes run, and its
@@ -50,10 +57,7 @@ def one_call_at_a_time(method):
     def guarded(self, *args, **kwargs):
         lock = self._in_use
         if not lock.acquire(False):
-            raise RuntimeError(
-                f"this {type(self).__name__} is in use by another thread "
-                "(it takes one call at a time)"
-            )
+            raise in_use_error(self)
         try:
             return method(self, *args, **kwargs)
         finally:
@@ -248,8 +252,7 @@ class TestbedEnv(_Base):
         # The hot path: one_call_at_a_time's guard written in, and a plain int in range
         # checked without the calls _action makes for the other kinds.
         if not self._in_use.acquire(False):
-            raise RuntimeError(f"this {type(self).__name__} is in use by another thread "
-                               "(it takes one call at a time)")
+            raise in_use_error(self)
         try:
             if type(action) is not int or not 0 <= action < self._num_actions:
                 action = self._action(action)
