@@ -4,6 +4,7 @@
 // index and advances to the next decision point, and ends with an outcome. Nothing here
 // knows about evolution, and nothing in evolve/ knows which physics engine runs a task.
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -45,11 +46,27 @@ class Episode {
   virtual double reward_clock() const = 0;
 };
 
+// Per-variable limits that every observation of a task's episodes lies within, the
+// first and the terminal one included; an infinite limit where none holds. Python's
+// observation spaces are made from them.
+struct ObservationBounds {
+  std::vector<double> low, high;
+  static ObservationBounds open(int size) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    return {std::vector<double>(static_cast<std::size_t>(size), -inf),
+            std::vector<double>(static_cast<std::size_t>(size), inf)};
+  }
+};
+
 class Task {
  public:
   virtual ~Task() = default;
   virtual std::string name() const = 0;
   virtual int observation_size() const = 0;
+  // No limits unless the task knows some.
+  virtual ObservationBounds observation_bounds() const {
+    return ObservationBounds::open(observation_size());
+  }
   virtual int num_actions() const = 0;
   // Episodes own their world and are reused across resets: creating one may allocate,
   // resetting and stepping do not.

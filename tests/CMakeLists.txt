@@ -43,6 +43,7 @@ add_executable(testbed_tests
   sims/core/rank_sum_test.cpp
   sims/core/rng_test.cpp
   sims/doublepole/doublepole_test.cpp
+  sims/observation_bounds_test.cpp
   sims/task_registry_test.cpp
   sims/keepaway/calibration_test.cpp
   sims/keepaway/crossval_test.cpp

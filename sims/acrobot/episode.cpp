@@ -1,5 +1,6 @@
 #include "sims/acrobot/episode.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -22,7 +23,20 @@ void AcrobotEpisode::reset(std::span<const double> start, Rng /*rng: starts are 
     throw std::invalid_argument("acrobot start state needs 4 values, got " +
                                 std::to_string(start.size()));
   }
-  reset(State{start[0], start[1], start[2], start[3]});
+  const State s{start[0], start[1], start[2], start[3]};
+  for (double v : start)
+    if (!std::isfinite(v)) throw std::invalid_argument("acrobot start state values must be finite");
+  const Model& m = params_.model;
+  if (m.velocity_limits &&
+      (std::abs(s.dtheta1) > m.max_dtheta1 || std::abs(s.dtheta2) > m.max_dtheta2)) {
+    // Every later state is saturated to these limits, and the observation bounds say so.
+    throw std::invalid_argument(
+        "acrobot start rates must lie within |dtheta1| <= " + std::to_string(m.max_dtheta1) +
+        " and |dtheta2| <= " + std::to_string(m.max_dtheta2) +
+        " rad/s (acrobot.velocity_limits), got " + std::to_string(s.dtheta1) + ", " +
+        std::to_string(s.dtheta2));
+  }
+  reset(s);
 }
 
 void AcrobotEpisode::reset(const State& start) {
@@ -69,6 +83,17 @@ Outcome AcrobotEpisode::outcome() const {
   o.end_cause = reached_ ? "goal" : (decisions_ >= params_.max_decisions ? "limit" : "running");
   o.terminal_state.assign(observation_.begin(), observation_.end());
   return o;
+}
+
+ObservationBounds AcrobotTask::observation_bounds() const {
+  ObservationBounds b = ObservationBounds::open(4);
+  b.low[0] = b.low[1] = -kPi;
+  b.high[0] = b.high[1] = kPi;
+  if (params_.model.velocity_limits) {
+    b.low[2] = -(b.high[2] = params_.model.max_dtheta1);
+    b.low[3] = -(b.high[3] = params_.model.max_dtheta2);
+  }
+  return b;
 }
 
 void AcrobotEpisode::observe() { observation_ = state_.as_array(); }

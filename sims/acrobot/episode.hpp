@@ -84,6 +84,8 @@ class AcrobotTask final : public Task {
   explicit AcrobotTask(const Params& params) : params_(params) {}
   std::string name() const override { return "acrobot"; }
   int observation_size() const override { return 4; }
+  // Angles wrapped to [-pi, pi]; rates within the saturation limits where they apply.
+  ObservationBounds observation_bounds() const override;
   int num_actions() const override { return kNumActions; }
   std::unique_ptr<Episode> make_episode() const override {
     return std::make_unique<AcrobotEpisode>(params_);

@@ -15,7 +15,9 @@ OdeEngine::~OdeEngine() = default;
 
 void OdeEngine::set_state(const State& s) { ode_->place(s); }
 
-State OdeEngine::state() const { return ode_->read(); }
+// ODE derives the rates from the bodies' velocities, so rates just placed at a limit read
+// back up to a rounding past it: reported clamped, so the observation bounds hold.
+State OdeEngine::state() const { return clamp_rates(model_, ode_->read()); }
 
 void OdeEngine::step(double torque) {
   for (int i = 0; i < substeps_; ++i) ode_->step(torque, h_ode_);

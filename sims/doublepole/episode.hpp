@@ -80,6 +80,8 @@ class DoublePoleTask final : public Task {
   explicit DoublePoleTask(const Params& params) : params_(params) {}
   std::string name() const override { return "doublepole"; }
   int observation_size() const override { return params_.velocities ? 6 : 3; }
+  // observation_bounds: none. The terminal observation lies past the track's end or the
+  // failure angle by what one decision moved it, which no limit on the rates bounds.
   int num_actions() const override { return params_.force_levels; }
   std::unique_ptr<Episode> make_episode() const override {
     return std::make_unique<DoublePoleEpisode>(params_);

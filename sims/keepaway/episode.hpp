@@ -116,6 +116,7 @@ class KeepawayTask final : public Task {
   explicit KeepawayTask(const Params& params) : params_(params) {}
   std::string name() const override { return "keepaway"; }
   int observation_size() const override { return params_.num_state_vars(); }
+  ObservationBounds observation_bounds() const override { return state_bounds(params_); }
   int num_actions() const override { return params_.keepers; }
   std::unique_ptr<Episode> make_episode() const override {
     return std::make_unique<KeepawayEpisode>(params_);

@@ -98,6 +98,14 @@ void end_state(const View& v, const Params& p, std::span<double> out) {
   for (int k = 0; k < p.keepers - 1; ++k) out[i++] = pos(mates[k]).dist(kCenter);
 }
 
+ObservationBounds state_bounds(const Params& p) {
+  ObservationBounds b = ObservationBounds::open(p.num_state_vars());
+  std::fill(b.low.begin(), b.low.end(), 0.0);
+  const auto angles = b.high.begin() + StateLayout(p).teammate_min_taker_angle;
+  std::fill(angles, angles + (p.keepers - 1), kMaxStateAngle);
+  return b;
+}
+
 std::vector<double> tile_widths(const Params& p) {
   const int k = p.keepers, t = p.takers;
   // C++ integer division, truncating toward zero as the framework's does.

@@ -8,6 +8,7 @@
 
 #include "sims/keepaway/params.hpp"
 #include "sims/keepaway/perception.hpp"
+#include "sims/task.hpp"
 
 namespace testbed::keepaway {
 
@@ -24,6 +25,13 @@ int keeper_nearest_ball(const View& v, const Params& p);
 // Writes num_state_vars() values into `out`, seen from keeper_nearest_ball (the
 // framework's order: that keeper, then the others by their distance from it).
 void keeper_state(const View& v, const Params& p, std::span<double> out);
+
+// The largest angle keeper_state writes: 180 degrees in radians, rounded as it rounds them.
+inline constexpr double kMaxStateAngle = 180.0 * kDegToRad;
+
+// Distances from 0 up, unbounded (players may leave the region and beliefs are noisy);
+// the angles in [0, kMaxStateAngle].
+ObservationBounds state_bounds(const Params& p);
 
 // Index of each group in the state vector, for policies that read it.
 struct StateLayout {

@@ -41,6 +41,11 @@ double clip(double x, double limit) { return std::fmin(std::fmax(x, -limit), lim
 
 }  // namespace
 
+ObservationBounds AcrobotV1Task::observation_bounds() const {
+  return {{-1.0, -1.0, -1.0, -1.0, -kModel.max_dtheta1, -kModel.max_dtheta2},
+          {1.0, 1.0, 1.0, 1.0, kModel.max_dtheta1, kModel.max_dtheta2}};
+}
+
 void AcrobotV1Episode::reset(std::span<const double> start, Rng rng) {
   if (!start.empty() && start.size() != 4)
     throw std::invalid_argument("Acrobot-v1 start state needs 4 values, got " +
@@ -49,6 +54,12 @@ void AcrobotV1Episode::reset(std::span<const double> start, Rng rng) {
   for (int i = 0; i < 4; ++i)
     s[i] = start.empty() ? static_cast<double>(static_cast<float>(rng.uniform(-0.1, 0.1)))
                          : start[static_cast<std::size_t>(i)];
+  for (double v : s)
+    if (!std::isfinite(v)) throw std::invalid_argument("Acrobot-v1 start state values must be finite");
+  if (std::abs(s[2]) > kModel.max_dtheta1 || std::abs(s[3]) > kModel.max_dtheta2)
+    throw std::invalid_argument("Acrobot-v1 start rates must lie within |dtheta1| <= 4 pi and "
+                                "|dtheta2| <= 9 pi rad/s (its observation space), got " +
+                                std::to_string(s[2]) + ", " + std::to_string(s[3]));
   state_ = State{s[0], s[1], s[2], s[3]};
   steps_ = 0;
   reached_ = false;

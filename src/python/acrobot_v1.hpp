@@ -52,6 +52,8 @@ class AcrobotV1Task final : public Task {
  public:
   std::string name() const override { return "acrobot-v1"; }
   int observation_size() const override { return 6; }
+  // Gymnasium's: cosines and sines in [-1, 1], the rates within their clip limits.
+  ObservationBounds observation_bounds() const override;
   int num_actions() const override { return 3; }
   std::unique_ptr<Episode> make_episode() const override {
     return std::make_unique<AcrobotV1Episode>();

@@ -154,6 +154,7 @@ class Environment {
   }
   bool closed() const { return episode_ == nullptr; }
   int observation_size() const { return task_->observation_size(); }
+  py::tuple observation_bounds() const { return bounds_of(*task_); }
   int num_actions() const { return task_->num_actions(); }
   const std::string& id() const { return id_; }
   const py::dict& options() const { return resolved_; }
@@ -350,6 +351,7 @@ PYBIND11_MODULE(_testbed, m) {
       .def("close", &Environment::close)
       .def_property_readonly("closed", &Environment::closed)
       .def_property_readonly("observation_size", &Environment::observation_size)
+      .def_property_readonly("observation_bounds", &Environment::observation_bounds)
       .def_property_readonly("num_actions", &Environment::num_actions)
       .def_property_readonly("task_id", &Environment::id)
       .def_property_readonly("options", &Environment::options);
@@ -366,6 +368,7 @@ PYBIND11_MODULE(_testbed, m) {
       .def_property_readonly("closed", &VectorEnvironment::closed)
       .def_property_readonly("num_envs", &VectorEnvironment::num_envs)
       .def_property_readonly("observation_size", &VectorEnvironment::observation_size)
+      .def_property_readonly("observation_bounds", &VectorEnvironment::observation_bounds)
       .def_property_readonly("num_actions", &VectorEnvironment::num_actions)
       .def_property_readonly("options", &VectorEnvironment::options);
 

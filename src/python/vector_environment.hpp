@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/exclusive_use.hpp"
+#include "options.hpp"
 #include "sims/task.hpp"
 #include "worker_pool.hpp"
 
@@ -43,6 +44,7 @@ class VectorEnvironment {
   bool closed() const { return slots_.empty(); }
   int num_envs() const { return num_envs_; }
   int observation_size() const { return task_->observation_size(); }
+  py::tuple observation_bounds() const { return bounds_of(*task_); }
   int num_actions() const { return task_->num_actions(); }
   const py::dict& options() const { return resolved_; }
 

@@ -41,7 +41,7 @@ def test_gymnasium_checker_passes(task):
 
     env = gymnasium.make(testbed.gymnasium_id(task), render_mode="rgb_array")
     assert isinstance(env.unwrapped, gymnasium.Env)
-    # The unbounded Box warns; every other finding of the checker is an error.
+    # An open side of a Box warns (Keepaway, DoublePole); every other finding is an error.
     check_env(env.unwrapped)
     env.close()
 

@@ -46,6 +46,9 @@ class Environment:
     @property
     def observation_size(self) -> int: ...
     @property
+    def observation_bounds(self) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+        """(low, high) of every observation variable; infinite where none holds."""
+    @property
     def num_actions(self) -> int: ...
     @property
     def task_id(self) -> str: ...
@@ -71,6 +74,9 @@ class VectorEnvironment:
     def num_envs(self) -> int: ...
     @property
     def observation_size(self) -> int: ...
+    @property
+    def observation_bounds(self) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+        """(low, high) of every observation variable; infinite where none holds."""
     @property
     def num_actions(self) -> int: ...
     @property

@@ -91,6 +91,8 @@ class TestbedEnv(_Base):
     # config keys.
     max_episode_steps = None
     reward_threshold = None
+    # The observations' type; the bounds come from the task (C++ observation_bounds).
+    observation_dtype = np.float64
 
     def __init__(self, render_mode=None, **options):
         self._in_use = threading.Lock()  # one_call_at_a_time
@@ -106,16 +108,18 @@ class TestbedEnv(_Base):
             self.task, config, f"testbed.{name}", record=render_mode == "rgb_array"
         )
         self._fps_known = render_mode != "rgb_array"
-        self.observation_space = self._observation_space(self._env.observation_size)
+        self.observation_space = self._observation_space(self._env.observation_bounds)
         self.action_space = spaces.Discrete(self._env.num_actions)
         self._num_actions = self._env.num_actions
         self._seed = None
         self._index = 0
         self._decisions = 0
 
-    @staticmethod
-    def _observation_space(size):
-        return spaces.Box(-np.inf, np.inf, shape=(size,), dtype=np.float64)
+    @classmethod
+    def _observation_space(cls, bounds):
+        """A Box from the task's (low, high) bounds (infinite where none holds)."""
+        low, high = (np.asarray(b, dtype=cls.observation_dtype) for b in bounds)
+        return spaces.Box(low, high, shape=low.shape, dtype=cls.observation_dtype)
 
     @staticmethod
     def _observation(obs):
@@ -289,23 +293,21 @@ class Keepaway(TestbedEnv):
     nearest teammate) from the 4K+2T-3 state variables; the reward is the simulated
     seconds until the next decision of any keeper or the end, so an episode's rewards sum
     to its duration. ``info["agent"]`` is the keeper that decides next; the last step's
-    info holds the end cause and the end-state variables."""
+    info holds the end cause and the end-state variables. The observation space bounds
+    the distances (m) below by 0 and the angles (rad) to [0, pi]; no upper bound on a
+    distance holds for every field, noise and wandering player."""
 
     task = "keepaway"
     reward_scale = 0.1  # the reward clock counts server cycles of 100 ms (rcssserver)
     aliases = {"field": ("keepaway.length", "keepaway.width")}
 
-    @staticmethod
-    def _observation_space(size):
-        # Distances (m) and the smallest angles at the holder (rad), never negative; no
-        # upper bound holds for every field size and noise, so that side stays open.
-        return spaces.Box(0.0, np.inf, shape=(size,), dtype=np.float64)
-
 
 class AcrobotHeight(TestbedEnv):
     """The acrobot height task (Case 1 or 2, ODE or RK4): torque -1, 0, +1; reward -1 a
     decision until the tip is above the goal height (terminated) or the decision cap
-    (truncated)."""
+    (truncated). Observations are (theta1, theta2) in [-pi, pi] rad and (dtheta1, dtheta2)
+    within the saturation limits, 4 pi and 9 pi rad/s (unbounded with
+    ``velocity_limits=False``); a start outside those limits is refused."""
 
     task = "acrobot"
     metadata = {"render_modes": ["rgb_array"], "render_fps": 5}
@@ -314,7 +316,8 @@ class AcrobotHeight(TestbedEnv):
 class DoublePole(TestbedEnv):
     """Double-pole balancing (with or without velocities): push left or right; reward +1
     a decision balanced; the poles falling or the cart leaving the track terminates,
-    balancing max_decisions truncates."""
+    balancing max_decisions truncates. The observation space is unbounded: the terminal
+    observation lies past the track's end or the failure angle by one decision's motion."""
 
     task = "doublepole"
     metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
@@ -327,18 +330,15 @@ class AcrobotV1(TestbedEnv):
     step that reaches the goal), termination and truncation (500 steps), so that code
     written for it can swap this in. Its starts are drawn from our random streams, so
     ``reset(seed=S)`` starts elsewhere than Gymnasium's; ``options={"start": state}`` takes
-    any (theta1, theta2, dtheta1, dtheta2)."""
+    any (theta1, theta2, dtheta1, dtheta2) with |dtheta1| <= 4 pi and |dtheta2| <= 9 pi
+    rad/s, the observation space's bounds."""
 
     task = "acrobot-v1"
     # rgb_array: the acrobot's scene; a step is 0.2 s (Gymnasium's own says 15 fps).
     metadata = {"render_modes": ["rgb_array"], "render_fps": 5}
     max_episode_steps = 500  # Gymnasium's Acrobot-v1, which it also truncates at
     reward_threshold = -100.0
-    _HIGH = np.array([1.0, 1.0, 1.0, 1.0, 4 * np.pi, 9 * np.pi], dtype=np.float32)
-
-    @classmethod
-    def _observation_space(cls, size):
-        return spaces.Box(low=-cls._HIGH, high=cls._HIGH, shape=(size,), dtype=np.float32)
+    observation_dtype = np.float32
 
     @staticmethod
     def _observation(obs):

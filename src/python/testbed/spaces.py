@@ -37,7 +37,7 @@ class Discrete:
 
 
 class Box:
-    """Real vectors of a fixed shape between low and high (here always unbounded)."""
+    """Real vectors of a fixed shape between low and high (either may be infinite)."""
 
     def __init__(self, low, high, shape, dtype=np.float64, seed=None):
         self.shape = tuple(shape)
@@ -52,9 +52,18 @@ class Box:
         return [seed]
 
     def sample(self):
-        """A vector drawn from a standard normal (every side is unbounded)."""
-        # Unbounded sides are sampled from a standard normal, as Gymnasium does.
-        return self.np_random.standard_normal(self.shape).astype(self.dtype)
+        """A vector inside the box, drawn as Gymnasium's Box draws: uniform where both
+        sides are bounded, low + exponential or high - exponential where one is, standard
+        normal where neither is."""
+        low, high = self.low.astype(np.float64), self.high.astype(np.float64)
+        has_low, has_high = np.isfinite(low), np.isfinite(high)
+        x = self.np_random.standard_normal(self.shape)
+        both = has_low & has_high
+        x[both] = self.np_random.uniform(low[both], high[both])
+        only_low, only_high = has_low & ~has_high, has_high & ~has_low
+        x[only_low] = low[only_low] + self.np_random.exponential(size=int(only_low.sum()))
+        x[only_high] = high[only_high] - self.np_random.exponential(size=int(only_high.sum()))
+        return x.astype(self.dtype)
 
     def contains(self, x):
         """Whether `x` has the shape and lies within low and high."""

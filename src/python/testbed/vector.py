@@ -47,16 +47,17 @@ class VectorEnv(_Base):
         )
         self.num_envs = int(num_envs)
         d = self._env.observation_size
-        self.single_observation_space = env_class._observation_space(d)
+        self.single_observation_space = env_class._observation_space(self._env.observation_bounds)
         self.single_action_space = _spaces.Discrete(self._env.num_actions)
         if gymnasium is not None:
             self.observation_space = batch_space(self.single_observation_space, self.num_envs)
             self.action_space = batch_space(self.single_action_space, self.num_envs)
             self.metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP}
         else:
+            single = self.single_observation_space
             self.observation_space = _spaces.Box(
-                -np.inf, np.inf, shape=(self.num_envs, d),
-                dtype=self.single_observation_space.dtype,
+                np.tile(single.low, (self.num_envs, 1)), np.tile(single.high, (self.num_envs, 1)),
+                shape=(self.num_envs, d), dtype=single.dtype,
             )
             self.metadata = {"autoreset_mode": "NextStep"}
         self.render_mode = None
