@@ -1,5 +1,6 @@
 #include "app/bench_kit.hpp"
 
+#include <cstdio>
 #include <fstream>
 
 namespace testbed::cli {
@@ -23,6 +24,14 @@ void add_bench_flags(ArgParser& parser, int& repeats, bool& json) {
                   repeats = static_cast<int>(parse_integer("--repeats", v, 1, 1000));
                 });
   parser.flag("--json", "print JSON instead of a table", &json);
+}
+
+void print_bench_json(const std::string& benchmark, int repeats, Json figures) {
+  figures["benchmark"] = benchmark;
+  figures["cpu"] = cpu_model();
+  figures["repeats"] = repeats;
+  figures["provenance"] = provenance();
+  std::printf("%s\n", figures.dump(2).c_str());
 }
 
 }  // namespace testbed::cli

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "app/args.hpp"
+#include "core/json_file.hpp"
 
 namespace testbed::cli {
 
@@ -12,5 +13,9 @@ std::string cpu_model();
 
 // --repeats N (timed chunks, 1 to 1000) and --json.
 void add_bench_flags(ArgParser& parser, int& repeats, bool& json);
+
+// Prints a benchmark's --json: `figures` with "benchmark" (its name), "cpu", "repeats"
+// and "provenance" (the build and host) added.
+void print_bench_json(const std::string& benchmark, int repeats, Json figures);
 
 }  // namespace testbed::cli

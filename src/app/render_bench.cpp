@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/bench_kit.hpp"
 #include "core/json_file.hpp"
 #include "evolve/arenas/keepaway_baseline_policy.hpp"
 #include "evolve/play/recording.hpp"
@@ -143,14 +144,8 @@ int render_bench(int repeats, bool json) {
       }
       rows.push_back(row);
     }
-    std::printf("%s\n", Json{{"benchmark", "render"},
-                             {"renderer", renderer},
-                             {"frames_per_chunk", kFramesPerChunk},
-                             {"repeats", repeats},
-                             {"sizes", rows},
-                             {"provenance", provenance()}}
-                            .dump(2)
-                            .c_str());
+    print_bench_json("render", repeats,
+                     {{"renderer", renderer}, {"frames_per_chunk", kFramesPerChunk}, {"sizes", rows}});
     return 0;
   }
   std::printf("bench render: a hand-coded keepaway episode, %s, best of %d chunks of %d frames\n",

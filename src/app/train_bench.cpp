@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "app/bench_kit.hpp"
 #include "core/json_file.hpp"
 #include "core/stats.hpp"
 #include "evolve/arenas/keepaway_baseline_policy.hpp"
@@ -100,17 +101,13 @@ int train_bench(int repeats, bool json) {
   const double sim_best = *std::max_element(sim_ratio.begin(), sim_ratio.end()),
                sim_med = median(sim_ratio);
   if (json) {
-    std::printf("%s\n", Json{{"benchmark", "train"},
-                             {"repeats", repeats},
-                             {"train_decisions_per_s_median", median(train)},
-                             {"eval_decisions_per_s_median", median(eval)},
-                             {"ratio_best", best},
-                             {"ratio_median", med},
-                             {"simulated_s_ratio_best", sim_best},
-                             {"simulated_s_ratio_median", sim_med},
-                             {"provenance", provenance()}}
-                            .dump(2)
-                            .c_str());
+    print_bench_json("train", repeats,
+                     {{"train_decisions_per_s_median", median(train)},
+                      {"eval_decisions_per_s_median", median(eval)},
+                      {"ratio_best", best},
+                      {"ratio_median", med},
+                      {"simulated_s_ratio_best", sim_best},
+                      {"simulated_s_ratio_median", sim_med}});
     return 0;
   }
   std::printf(

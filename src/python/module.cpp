@@ -27,6 +27,7 @@
 #include "evolve/play/policy_file.hpp"
 #include "acrobot_v1.hpp"
 #include "options.hpp"
+#include "task_view.hpp"
 #include "sims/task.hpp"
 #include "sims/task_registry.hpp"
 #include "trajectory/task_ids.hpp"
@@ -40,13 +41,13 @@ namespace {
 
 // One task's episodes, stepped from Python: the seam's Episode with the checks a caller
 // from Python needs (an action in range, no step before reset or after the end or close).
-class Environment {
+class Environment : public TaskView {
  public:
   // `record`: keep a live recording for render() (the task's TaskCommands::record_live).
   Environment(const std::string& task, const py::dict& options, const std::string& where,
               bool record)
-      : task_(make_task(task, options, where, resolved_)),
-        episode_(task_->make_episode()),
+      : TaskView(task, options, where),
+        episode_(this->task().make_episode()),
         id_(task_id(task)) {
     if (const TaskInfo* info = find_task(task)) draw_start_ = info->draw_start;
     if (!record) return;
@@ -153,11 +154,7 @@ class Environment {
     episode_.reset();
   }
   bool closed() const { return episode_ == nullptr; }
-  int observation_size() const { return task_->observation_size(); }
-  py::tuple observation_bounds() const { return bounds_of(*task_); }
-  int num_actions() const { return task_->num_actions(); }
   const std::string& id() const { return id_; }
-  const py::dict& options() const { return resolved_; }
 
  private:
   void check_open() const {
@@ -167,8 +164,6 @@ class Environment {
   ExclusiveUse::Hold enter() const { return use_.enter("this testbed environment"); }
 
   mutable ExclusiveUse use_;
-  py::dict resolved_;
-  std::unique_ptr<Task> task_;
   std::unique_ptr<Episode> episode_;
   std::unique_ptr<cli::LiveRecording> live_;  // records episode_; released before it
   std::string id_;
@@ -339,7 +334,13 @@ PYBIND11_MODULE(_testbed, m) {
   m.def("train", &train, py::arg("args"), "testbed train ARGS in this process; the exit code");
   m.def("tasks", &tasks, "Every registered task: name, id, summary and config keys with defaults");
 
-  py::class_<Environment>(m, "Environment")
+  py::class_<TaskView>(m, "TaskView")
+      .def_property_readonly("observation_size", &TaskView::observation_size)
+      .def_property_readonly("observation_bounds", &TaskView::observation_bounds)
+      .def_property_readonly("num_actions", &TaskView::num_actions)
+      .def_property_readonly("options", &TaskView::options);
+
+  py::class_<Environment, TaskView>(m, "Environment")
       .def(py::init<const std::string&, const py::dict&, const std::string&, bool>(),
            py::arg("task"), py::arg("options"), py::arg("where"), py::arg("record") = false)
       .def("render", &Environment::render, py::arg("width"), py::arg("height"))
@@ -350,13 +351,9 @@ PYBIND11_MODULE(_testbed, m) {
       .def("info", &Environment::info)
       .def("close", &Environment::close)
       .def_property_readonly("closed", &Environment::closed)
-      .def_property_readonly("observation_size", &Environment::observation_size)
-      .def_property_readonly("observation_bounds", &Environment::observation_bounds)
-      .def_property_readonly("num_actions", &Environment::num_actions)
-      .def_property_readonly("task_id", &Environment::id)
-      .def_property_readonly("options", &Environment::options);
+      .def_property_readonly("task_id", &Environment::id);
 
-  py::class_<VectorEnvironment>(m, "VectorEnvironment")
+  py::class_<VectorEnvironment, TaskView>(m, "VectorEnvironment")
       .def(py::init<const std::string&, const py::dict&, const std::string&, int, int,
                     std::vector<std::string>>(),
            py::arg("task"), py::arg("options"), py::arg("where"), py::arg("num_envs"),
@@ -366,11 +363,7 @@ PYBIND11_MODULE(_testbed, m) {
       .def("info", &VectorEnvironment::info)
       .def("close", &VectorEnvironment::close)
       .def_property_readonly("closed", &VectorEnvironment::closed)
-      .def_property_readonly("num_envs", &VectorEnvironment::num_envs)
-      .def_property_readonly("observation_size", &VectorEnvironment::observation_size)
-      .def_property_readonly("observation_bounds", &VectorEnvironment::observation_bounds)
-      .def_property_readonly("num_actions", &VectorEnvironment::num_actions)
-      .def_property_readonly("options", &VectorEnvironment::options);
+      .def_property_readonly("num_envs", &VectorEnvironment::num_envs);
 
   py::class_<LoadedPolicy>(m, "Policy")
       .def(py::init<const std::string&>(), py::arg("path"))

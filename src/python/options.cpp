@@ -70,11 +70,6 @@ py::array_t<double> to_array(std::span<const double> values) {
   return out;
 }
 
-py::tuple bounds_of(const Task& task) {
-  const ObservationBounds b = task.observation_bounds();
-  return py::make_tuple(to_array(b.low), to_array(b.high));
-}
-
 std::unique_ptr<Task> make_task(const std::string& name, const py::dict& options,
                                 const std::string& where, py::dict& resolved) {
   if (name == kAcrobotV1) {  // Gymnasium's rules, not a task of the registry: no keys

@@ -34,8 +34,6 @@ std::unique_ptr<Task> make_task(const std::string& name, const py::dict& options
                                 const std::string& where, py::dict& resolved);
 
 py::array_t<double> to_array(std::span<const double> values);
-// The task's observation bounds as (low, high) arrays, for the Box spaces.
-py::tuple bounds_of(const Task& task);
 
 // Config keys and values ({"keepaway.length": 20.0, ...}) as a Python dict.
 py::dict to_dict(const std::map<std::string, ConfigReader::Value>& values);

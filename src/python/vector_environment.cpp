@@ -11,7 +11,7 @@ namespace testbed::python {
 VectorEnvironment::VectorEnvironment(const std::string& task, const py::dict& options,
                                      const std::string& where, int num_envs, int threads,
                                      std::vector<std::string> truncation_causes)
-    : task_(make_task(task, options, where, resolved_)),
+    : TaskView(task, options, where),
       num_envs_(num_envs),
       threads_(threads),
       truncation_causes_(std::move(truncation_causes)) {
@@ -23,7 +23,7 @@ VectorEnvironment::VectorEnvironment(const std::string& task, const py::dict& op
   // Environments are handed out one at a time (resets and long decisions make them
   // uneven); each touches only its own slot, so which thread steps it changes nothing.
   pool_ = std::make_unique<WorkerPool>(std::min(threads, num_envs));
-  for (Slot& s : slots_) s.episode = task_->make_episode();
+  for (Slot& s : slots_) s.episode = this->task().make_episode();
 }
 
 void VectorEnvironment::check_open() const {

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "core/exclusive_use.hpp"
-#include "options.hpp"
+#include "task_view.hpp"
 #include "sims/task.hpp"
 #include "worker_pool.hpp"
 
@@ -22,7 +22,7 @@ namespace testbed::python {
 
 namespace py = pybind11;
 
-class VectorEnvironment {
+class VectorEnvironment : public TaskView {
  public:
   // `truncation_causes`: the end causes that are a time limit (Gymnasium's truncation).
   VectorEnvironment(const std::string& task, const py::dict& options, const std::string& where,
@@ -43,10 +43,6 @@ class VectorEnvironment {
   void close();
   bool closed() const { return slots_.empty(); }
   int num_envs() const { return num_envs_; }
-  int observation_size() const { return task_->observation_size(); }
-  py::tuple observation_bounds() const { return bounds_of(*task_); }
-  int num_actions() const { return task_->num_actions(); }
-  const py::dict& options() const { return resolved_; }
 
  private:
   struct Slot {
@@ -69,8 +65,6 @@ class VectorEnvironment {
   ExclusiveUse::Hold enter() const { return use_.enter("this testbed vector environment"); }
 
   mutable ExclusiveUse use_;
-  py::dict resolved_;
-  std::unique_ptr<Task> task_;
   int num_envs_ = 0, threads_ = 1;
   std::uint64_t seed_ = 0;
   bool started_ = false;

@@ -43,16 +43,11 @@ int acrobot_bench(std::span<const std::string> args) {
                         {"target", r.target},
                         {"meets_target", r.meets_target}});
     }
-    std::printf("%s\n", Json{{"benchmark", "acrobot"},
-                             {"cpu", cpu},
-                             {"cores", cores},
-                             {"repeats", options.repeats},
-                             {"decisions_per_chunk", options.decisions_per_chunk},
-                             {"rows", rows},
-                             {"ratios", ratios},
-                             {"provenance", provenance()}}
-                            .dump(2)
-                            .c_str());
+    print_bench_json("acrobot", options.repeats,
+                     {{"cores", cores},
+                      {"decisions_per_chunk", options.decisions_per_chunk},
+                      {"rows", rows},
+                      {"ratios", ratios}});
     return 0;
   }
   std::printf("acrobot benchmark on %s (%u cores), %d chunks x %d decisions per configuration\n",

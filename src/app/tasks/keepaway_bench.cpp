@@ -24,20 +24,15 @@ int keepaway_bench(std::span<const std::string> args) {
   const double ratio_best = r.cycle_best_ns / r.raw_best_ns;
   const double ratio_median = r.cycle_median_ns / r.raw_median_ns;
   if (json) {
-    std::printf("%s\n", Json{{"benchmark", "keepaway"},
-                             {"cpu", cpu_model()},
-                             {"repeats", repeats},
-                             {"cycles_per_chunk", options.cycles_per_chunk},
-                             {"cycle_best_ns", r.cycle_best_ns},
-                             {"cycle_median_ns", r.cycle_median_ns},
-                             {"box2d_raw_best_ns", r.raw_best_ns},
-                             {"box2d_raw_median_ns", r.raw_median_ns},
-                             {"cycle_over_raw_best", ratio_best},
-                             {"cycle_over_raw_median", ratio_median},
-                             {"x_realtime_per_core", r.x_realtime_best},
-                             {"provenance", provenance()}}
-                            .dump(2)
-                            .c_str());
+    print_bench_json("keepaway", repeats,
+                     {{"cycles_per_chunk", options.cycles_per_chunk},
+                      {"cycle_best_ns", r.cycle_best_ns},
+                      {"cycle_median_ns", r.cycle_median_ns},
+                      {"box2d_raw_best_ns", r.raw_best_ns},
+                      {"box2d_raw_median_ns", r.raw_median_ns},
+                      {"cycle_over_raw_best", ratio_best},
+                      {"cycle_over_raw_median", ratio_median},
+                      {"x_realtime_per_core", r.x_realtime_best}});
     return 0;
   }
   std::printf("keepaway benchmark on %s: 3v2, 20 x 20 m, v19, all noise on, hand-coded keepers\n",

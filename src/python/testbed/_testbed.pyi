@@ -24,7 +24,21 @@ def tasks() -> list[dict[str, Any]]:
     """Every registered task: name, id, summary, options (config keys with defaults),
     start_sets ({name: (about, starts array)})."""
 
-class Environment:
+class TaskView:
+    """What both environments show of their task: its config keys with the values used,
+    and the shape of its observations and actions."""
+
+    @property
+    def observation_size(self) -> int: ...
+    @property
+    def observation_bounds(self) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+        """(low, high) of every observation variable; infinite where none holds."""
+    @property
+    def num_actions(self) -> int: ...
+    @property
+    def options(self) -> dict[str, Any]: ...
+
+class Environment(TaskView):
     """One task's episodes; one call at a time (RuntimeError for a concurrent caller)."""
 
     def __init__(self, task: str, options: dict[str, Any], where: str,
@@ -44,18 +58,9 @@ class Environment:
     @property
     def closed(self) -> bool: ...
     @property
-    def observation_size(self) -> int: ...
-    @property
-    def observation_bounds(self) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
-        """(low, high) of every observation variable; infinite where none holds."""
-    @property
-    def num_actions(self) -> int: ...
-    @property
     def task_id(self) -> str: ...
-    @property
-    def options(self) -> dict[str, Any]: ...
 
-class VectorEnvironment:
+class VectorEnvironment(TaskView):
     """N episodes of one task stepped together on threads, next-step autoreset; one call
     at a time (RuntimeError for a concurrent caller)."""
 
@@ -72,15 +77,6 @@ class VectorEnvironment:
     def closed(self) -> bool: ...
     @property
     def num_envs(self) -> int: ...
-    @property
-    def observation_size(self) -> int: ...
-    @property
-    def observation_bounds(self) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
-        """(low, high) of every observation variable; infinite where none holds."""
-    @property
-    def num_actions(self) -> int: ...
-    @property
-    def options(self) -> dict[str, Any]: ...
 
 class Policy:
     """A policy file that `testbed train` wrote."""
