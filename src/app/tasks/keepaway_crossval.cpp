@@ -30,8 +30,14 @@ void print_keepaway_details(const keepaway::CrossvalReport& r) {
   for (const keepaway::ReplayResult* rr : {&r.noise_free, &r.noisy}) {
     const std::size_t n = rr->violations.size();
     if (n == 0) continue;
-    std::printf("\n%s violations (%zu; the first %zu shown, --json lists all):\n",
-                rr == &r.noise_free ? "noise-free replay" : "noisy replay", n, std::min(n, kShown));
+    // The checks count objects (one a cycle, however many of its quantities are out);
+    // this list has a row a quantity.
+    long objects = 0;
+    for (const auto& [name, category] : rr->categories) objects += category.violations;
+    std::printf("\n%s: %zu quantities out of bounds, of %ld objects (the first %zu shown, "
+                "--json lists all):\n",
+                rr == &r.noise_free ? "noise-free replay" : "noisy replay", n, objects,
+                std::min(n, kShown));
     for (std::size_t i = 0; i < std::min(n, kShown); ++i) {
       const keepaway::TransitionViolation& v = rr->violations[i];
       std::printf("  cycle %6ld  %-9s %-17s %-8s residual %.3g > bound %.3g\n", v.cycle,
