@@ -222,15 +222,21 @@ void KeepawayEpisode::finish_cycle() {
     }
   }
   if (server_log_ != nullptr) {
-    // The server counts every dash and turn it executes, and only kicks that reached the ball.
+    // The server counts every dash and turn it executes, and only kicks that reached the
+    // ball; its state flags say STAND (0x1), KICK (0x2) for any kick, and KICK_FAULT (0x4)
+    // for one that did not reach the ball ([RS] Player::kick, types.h).
     for (int i = 0; i < params_.num_players(); ++i) {
       ServerFrame::Body& b = server_bodies_[static_cast<std::size_t>(i)];
       const Command::Kind kind = commands_[static_cast<std::size_t>(i)].kind;
       b.dashes += kind == Command::Kind::dash;
       b.turns += kind == Command::Kind::turn;
-      b.flags = kind == Command::Kind::kick ? 0x3u : 0x1u;
+      b.flags = kind == Command::Kind::kick ? 0x7u : 0x1u;
     }
-    for (int i : kickers_) ++server_bodies_[static_cast<std::size_t>(i)].kicks;
+    for (int i : kickers_) {
+      ServerFrame::Body& b = server_bodies_[static_cast<std::size_t>(i)];
+      ++b.kicks;
+      b.flags = 0x3u;
+    }
   }
   world_.step(rng_);
   ++cycle_;

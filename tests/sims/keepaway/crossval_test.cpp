@@ -229,6 +229,26 @@ TEST(KeepawayCrossval, OurServerLogsReadBackAsTheEpisodes) {
   write_rcssserver_logs(dir, p, logs);
   const rcss::ReferenceRun run = rcss::read_reference_run(dir, false);
   ASSERT_EQ(run.episodes.episodes.size(), 4u);
+  // Our agents send a body command every cycle, so every player's counters rise from one
+  // show to the next, or its kick missed the ball, which the server flags KICK_FAULT (0x4,
+  // with KICK 0x2) without counting it: compare.py counts neither as a cycle without an
+  // executed command. (The writer once flagged a missed kick as a good one.)
+  long missed = 0;
+  for (std::size_t t = 1; t < run.game.shows.size(); ++t) {
+    const rcss::Show& before = run.game.shows[t - 1];
+    const rcss::Show& now = run.game.shows[t];
+    if (now.time != before.time + 1) continue;  // a new episode
+    for (std::size_t i = 0; i < now.players.size(); ++i) {
+      const rcss::LoggedPlayer& a = before.players[i];
+      const rcss::LoggedPlayer& b = now.players[i];
+      const long rose = (b.kicks - a.kicks) + (b.dashes - a.dashes) + (b.turns - a.turns);
+      const bool fault = (b.state & 0x4u) != 0;
+      EXPECT_EQ(rose == 0, fault) << "show " << now.time << " player " << i;
+      if (fault) EXPECT_EQ(b.state & 0x7u, 0x7u) << "show " << now.time << " player " << i;
+      missed += fault ? 1 : 0;
+    }
+  }
+  EXPECT_GT(missed, 0) << "no missed kick in four hand-coded episodes: nothing was checked";
   const std::vector<EpisodeFrames> read = episodes_from_log(run);  // drops the first
   ASSERT_EQ(read.size(), 3u);
   for (std::size_t e = 0; e < 3; ++e) {
