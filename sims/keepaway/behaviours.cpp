@@ -45,10 +45,7 @@ Command Behaviours::keeper_with_ball(const View& v, int action) const {
 Command Behaviours::keeper_without_ball(const View& v, InterceptMemory& memory) const {
   const Skills::Interception fastest = skills_.fastest_to_ball(v, 0, params_.keepers);
   if (fastest.player == v.self) return skills_.intercept(v, memory);
-  // [FW] keeperSupport: get open for a pass from where the ball will be when the fastest
-  // teammate reaches it, by that teammate's own cycle estimate.
-  const int cycles = skills_.cycles_to_ball(v, fastest.player);
-  return get_open(v, skills_.ball_after(v, cycles));
+  return get_open(v, fastest.point);
 }
 
 Vec2 Behaviours::get_open_point(const View& v, Vec2 pass_from) const {

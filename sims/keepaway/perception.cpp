@@ -109,8 +109,7 @@ void true_view(const World& truth, int self, long cycle, View& view) {
   view.ball = Belief{truth.ball().pos, truth.ball().vel, 0.0, cycle};
   for (int i = 0; i < truth.num_players(); ++i) {
     const Player& p = truth.player(i);
-    view.players[static_cast<std::size_t>(i)] =
-        Belief{p.pos, p.vel, p.body_deg, cycle, p.pos, p.vel, cycle};
+    view.players[static_cast<std::size_t>(i)] = Belief{p.pos, p.vel, p.body_deg, cycle};
   }
 }
 
@@ -277,9 +276,6 @@ void WorldModel::see(const World& truth, const Params& params) {
     // [UvA] calculateStatePlayer: a speed beyond what noise allows is the maximum.
     if (b.vel.norm() >= (1.0 + player_rand) * s.player_speed_max)
       b.vel = b.vel.with_norm(s.player_speed_max);
-    b.seen_pos = b.pos;
-    b.seen_vel = full ? b.vel : slot.seen_vel;
-    b.motion_time = full ? now : slot.motion_time;
     slot = b;
   }
   const bool ball_velocity = !without_velocity(truth.ball().pos.dist(view_.pos));

@@ -244,7 +244,9 @@ TEST(KeepawayCrossval, OurServerLogsReadBackAsTheEpisodes) {
       const long rose = (b.kicks - a.kicks) + (b.dashes - a.dashes) + (b.turns - a.turns);
       const bool fault = (b.state & 0x4u) != 0;
       EXPECT_EQ(rose == 0, fault) << "show " << now.time << " player " << i;
-      if (fault) EXPECT_EQ(b.state & 0x7u, 0x7u) << "show " << now.time << " player " << i;
+      if (fault) {
+        EXPECT_EQ(b.state & 0x7u, 0x7u) << "show " << now.time << " player " << i;
+      }
       missed += fault ? 1 : 0;
     }
   }
