@@ -43,6 +43,13 @@ Command Behaviours::keeper_with_ball(const View& v, int action) const {
 }
 
 Command Behaviours::keeper_without_ball(const View& v, InterceptMemory& memory) const {
+  if (params_.intercept_model == InterceptModel::framework) {
+    // [FW] keeper: the fastest teammate intercepts; the others get open for a pass from
+    // where the ball will be when it gets there, by its own cycle estimate (keeperSupport).
+    const int fastest = skills_.fastest_teammate(v);
+    if (fastest == v.self) return skills_.intercept(v, memory);
+    return get_open(v, skills_.ball_after(v, skills_.cycles_to_ball(v, fastest)));
+  }
   const Skills::Interception fastest = skills_.fastest_to_ball(v, 0, params_.keepers);
   if (fastest.player == v.self) return skills_.intercept(v, memory);
   return get_open(v, fastest.point);

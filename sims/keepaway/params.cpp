@@ -46,6 +46,10 @@ Params read_params(ConfigReader& config) {
   }
   p.pass_end_speed = config.real("keepaway.pass_end_speed", p.pass_end_speed, 0.1, 3.0);
   p.max_cycles = config.integer("keepaway.max_cycles", p.max_cycles, 0, 1000000000);
+  p.intercept_model =
+      config.choice("keepaway.intercept_model", "runner", {"runner", "framework"}) == "framework"
+          ? InterceptModel::framework
+          : InterceptModel::runner;
   return p;
 }
 

@@ -14,6 +14,17 @@ enum class Perception {
   full,   // every player sees the true state every cycle
 };
 
+// Which keeper intercepts, and where the others get open for a pass from.
+enum class InterceptModel {
+  // Ours: a runner model (a turn when the ball is more than 7 degrees off the body, then
+  // dashes from rest); the others get open from the ball's place when the runner gets there.
+  runner,
+  // The framework's (docs/keepaway.md, "Differences traced"): createInterceptFeatures and
+  // predictNrCyclesToObject. Agrees with rcssserver per keeper cycle, but not yet at the
+  // episode level, so it is not the default.
+  framework,
+};
+
 struct NoiseParams {
   // Multipliers of the server's noise (1 = as the server, 0 = off).
   double movement = 1.0;  // player_rand, ball_rand
@@ -45,6 +56,7 @@ struct Params {
   // but ends the rare deadlock (e.g. takers dithering against a holder with full-state
   // perception) instead of running forever.
   long max_cycles = 36000;
+  InterceptModel intercept_model = InterceptModel::runner;
 
   int num_players() const { return keepers + takers; }
   // Players a and b play for different teams (keepers are 0 .. keepers - 1).
@@ -59,7 +71,7 @@ struct Params {
 // Reads keepaway.length, .width, .keepers, .takers, .profile ("v19" | "v15" | "classic"),
 // .min_dash_power (the profile's by default), .noise ("on" | "off"),
 // .movement_noise, .kick_noise, .turn_noise, .perception ("noisy" | "full"),
-// .pass_end_speed and .max_cycles.
+// .pass_end_speed, .max_cycles and .intercept_model ("runner" | "framework").
 Params read_params(ConfigReader& config);
 
 }  // namespace testbed::keepaway

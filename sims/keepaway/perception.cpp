@@ -106,10 +106,10 @@ void true_view(const World& truth, int self, long cycle, View& view) {
   view.pos = me.pos;
   view.vel = me.vel;
   view.body_deg = me.body_deg;
-  view.ball = Belief{truth.ball().pos, truth.ball().vel, 0.0, cycle};
+  view.ball = Belief::seen(truth.ball().pos, truth.ball().vel, 0.0, cycle);
   for (int i = 0; i < truth.num_players(); ++i) {
     const Player& p = truth.player(i);
-    view.players[static_cast<std::size_t>(i)] = Belief{p.pos, p.vel, p.body_deg, cycle};
+    view.players[static_cast<std::size_t>(i)] = Belief::seen(p.pos, p.vel, p.body_deg, cycle);
   }
 }
 
@@ -211,7 +211,7 @@ void WorldModel::late_see(const World& truth, const Params& params) {
 
 void WorldModel::store_own_belief() {
   view_.players[static_cast<std::size_t>(view_.self)] =
-      Belief{view_.pos, view_.vel, view_.body_deg, view_.now};
+      Belief::seen(view_.pos, view_.vel, view_.body_deg, view_.now);
 }
 
 bool WorldModel::collided_with_ball(const Params& params) const {
@@ -276,6 +276,9 @@ void WorldModel::see(const World& truth, const Params& params) {
     // [UvA] calculateStatePlayer: a speed beyond what noise allows is the maximum.
     if (b.vel.norm() >= (1.0 + player_rand) * s.player_speed_max)
       b.vel = b.vel.with_norm(s.player_speed_max);
+    b.seen_pos = b.pos;
+    b.seen_vel = full ? b.vel : slot.seen_vel;
+    b.motion_time = full ? now : slot.motion_time;
     slot = b;
   }
   const bool ball_velocity = !without_velocity(truth.ball().pos.dist(view_.pos));

@@ -50,6 +50,17 @@ struct Belief {
   Vec2 pos, vel;
   double body_deg = 0.0;
   long time = -1000000;  // cycle the information describes
+  // Another player as last seen, before predictions moved pos and vel on ([UvA]
+  // getGlobalPositionLastSee, getGlobalVelocityLastSee), and the cycle its velocity and
+  // body were last seen ([UvA] getTimeChangeInformation): the framework estimates a
+  // teammate's cycles to the ball from there.
+  Vec2 seen_pos, seen_vel;
+  long motion_time = -1000000;
+
+  // Seen at `time` whole: position, velocity and body.
+  static Belief seen(Vec2 pos, Vec2 vel, double body_deg, long time) {
+    return {pos, vel, body_deg, time, pos, vel, time};
+  }
 };
 
 struct View {

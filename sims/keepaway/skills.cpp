@@ -128,6 +128,123 @@ Skills::Interception Skills::fastest_to_ball(const View& v, int first, int last)
   return best;
 }
 
+int Skills::fastest_teammate(const View& v) const {
+  const double speed = params_.server.player_speed_max;
+  const auto usable = [&](int id) {
+    return id == v.self ||
+           v.confidence(v.players[static_cast<std::size_t>(id)]) >= kPlayerConfidenceThreshold;
+  };
+  const auto where = [&](int id) {
+    return id == v.self ? v.pos : v.players[static_cast<std::size_t>(id)].pos;
+  };
+  int fastest = -1;
+  for (int n = 0; n <= kPredictionCycles; ++n) {
+    const Vec2 point = ball_after(v, n);
+    int team = 100, opponents = 100;
+    fastest = -1;
+    for (int id = 0; id < params_.num_players(); ++id) {
+      if (!usable(id) || where(id).dist(point) / speed >= n + 1) continue;
+      const int c = cycles_to_point(v, id, point);
+      if (is_opponent(v, id)) {
+        opponents = std::min(opponents, c);
+      } else if (c < team) {
+        team = c;
+        fastest = id;
+      }
+    }
+    if (team <= n) return fastest;
+    if (opponents <= n) {
+      // An opponent is there first: the teammate fastest to where it intercepts.
+      int best = 100;
+      fastest = -1;
+      for (int id = 0; id < params_.num_players(); ++id) {
+        if (is_opponent(v, id) || !usable(id) || where(id).dist(point) / speed >= best) continue;
+        const int c = cycles_to_point(v, id, point);
+        if (c < best) {
+          best = c;
+          fastest = id;
+        }
+      }
+      return fastest;
+    }
+  }
+  return fastest;  // the last cycle's lowest count, if anyone's passed the reach test
+}
+
+int Skills::cycles_to_ball(const View& v, int id) const {
+  if (id < 0) return 101;
+  const Belief& b = v.players[static_cast<std::size_t>(id)];
+  if (b.pos.dist(v.ball.pos) > 40.0) return 101;
+  if (v.ball.vel.norm() < 0.01) return cycles_to_point(v, id, v.ball.pos);
+  constexpr double kUnknown = -1000.0;  // [UvA] UnknownDoubleValue: no previous point
+  int n = 0, to_ball = 100;
+  Vec2 point{0.0, 0.0}, previous{kUnknown, kUnknown};
+  while (n <= to_ball && n < kPredictionCycles && point.dist(previous) > 1e-4) {
+    ++n;
+    previous = point;
+    point = ball_after(v, n);
+    if (b.pos.dist(point) / params_.server.player_speed_max < n + 1)
+      to_ball = cycles_to_point(v, id, point);
+  }
+  return to_ball;
+}
+
+int Skills::cycles_to_point(const View& v, int id, Vec2 target) const {
+  const double reach = params_.server.kickable_distance();
+  if (id == v.self) {
+    // Our own state is known: simulate moveToPos's commands until within reach.
+    if (target.dist(v.pos) < reach) return 0;
+    BodyState s{v.pos, v.vel, v.body_deg};
+    int cycles = 0;
+    constexpr int kGiveUp = 200;  // not the framework's (it has no limit): a guard
+    while (s.pos.dist(target) > reach && cycles < kGiveUp) {
+      predict_move(s, move_to_in(s, target, 1, 2.5));
+      ++cycles;
+    }
+    return cycles;
+  }
+  const Belief& b = v.players[static_cast<std::size_t>(id)];
+  if (target.dist(b.seen_pos) < reach) return 0;
+  const double desired = (target - b.seen_pos).dir_deg();
+  // Counted from the see the position comes from (so negative at first). Motion seen more
+  // than 3 cycles ago is too old: the player is taken to face the point at 0.3 m/cycle.
+  int cycles = static_cast<int>(b.motion_time - v.now);
+  BodyState s{b.seen_pos, b.seen_vel, b.body_deg};
+  if (cycles < -3) {
+    s = BodyState{b.seen_pos, Vec2::polar(0.3, desired), desired};
+    cycles = is_opponent(v, id) ? -2 : 0;  // [UvA]: "otherwise too optimistic"
+  }
+  if (b.time > b.motion_time) cycles = std::max(cycles, static_cast<int>(b.time - v.now));
+  // Sometimes it dashes to stand still and turns then.
+  Command c = move_to_in(s, target, 1, 2.5);
+  const auto off = [&] { return std::abs(norm_deg(s.body_deg - desired)); };
+  while (c.kind == Command::Kind::turn ||
+         (off() > 20.0 && c.kind == Command::Kind::dash && c.power < 0.0)) {
+    ++cycles;
+    predict_move(s, c);
+    if (target.dist(s.pos) < reach) return cycles;
+    c = move_to_in(s, target, 1, 2.5);
+  }
+  return cycles + cycles_for_distance(s.pos.dist(target), s.vel.dot(s.body));
+}
+
+int Skills::cycles_for_distance(double dist, double speed) const {
+  const ServerParams& s = params_.server;
+  const double reach = s.kickable_distance();
+  double previous = -1.0;
+  int n = 0;
+  while (dist > reach && (std::abs(speed - previous) > 1e-4 || speed < 0.3) && n < 40) {
+    previous = speed;
+    speed = std::min(speed + s.max_power * s.dash_power_rate, s.player_speed_max);
+    dist = std::max(0.0, dist - speed);
+    speed *= s.player_decay;
+    ++n;
+  }
+  speed /= s.player_decay;
+  if (dist > reach) n += static_cast<int>(std::ceil((dist - reach) / speed));
+  return std::max(0, n);
+}
+
 Command Skills::turn_body(double body_deg, Vec2 vel, double abs_deg) const {
   // The server divides the moment by (1 + inertia_moment * speed); ask for that much more.
   const ServerParams& s = params_.server;

@@ -13,7 +13,8 @@ namespace testbed::keepaway {
 // Turn first when the target is more than this far off the body direction
 // ([FW] PlayerSettings "when to turn" angle; spec section 6 GetOpen).
 inline constexpr double kWhenToTurnDeg = 7.0;
-// Ball predictions look this far ahead (spec section 6: fastest teammate, <= 30 cycles).
+// Ball predictions look this far ahead ([UvA] PlayerSettings player_when_to_intercept;
+// spec section 6: fastest teammate, <= 30 cycles).
 inline constexpr int kPredictionCycles = 30;
 // [UvA] PlayerSettings player_when_to_kick: a kick worth making reaches this fraction of
 // the maximum ball acceleration (spec section 6).
@@ -57,6 +58,21 @@ class Skills {
   // counted as a turn when the ball is more than 7 degrees off its body, then dashing
   // from rest.
   Interception fastest_to_ball(const View& v, int first, int last) const;
+  // [UvA] createInterceptFeatures' fastest teammate to the ball (the viewer included):
+  // along the ball's path, the first cycle n by which some teammate believed with player
+  // confidence reaches its point (cycles_to_point <= n), the lowest count winning; when an
+  // opponent is there first, the teammate fastest to that point. -1 when none within 30
+  // cycles.
+  int fastest_teammate(const View& v) const;
+  // [UvA] predictNrCyclesToObject(player, ball) for another player `id`, as the
+  // framework's keepers estimate when the fastest teammate will have the ball (where they
+  // get open from): the first ball position it can reach, by cycles_to_point; 100 when
+  // none within 30 cycles, 101 beyond 40 m or for no player (id -1).
+  int cycles_to_ball(const View& v, int id) const;
+  // [UvA] predictNrCyclesToPoint: another player from where it was last seen, the turns
+  // moveToPos would make, then dashing at full power (cycles_for_distance); the viewer
+  // itself from its own state, simulating its moves.
+  int cycles_to_point(const View& v, int id, Vec2 target) const;
 
   Command turn_to_angle(const View& v, double abs_deg) const;
   Command turn_to_point(const View& v, Vec2 p) const;
@@ -124,6 +140,9 @@ class Skills {
     return pos + vel * player_roll(std::min(cycles, 4));
   }
   Command turn_body(double body_deg, Vec2 vel, double abs_deg) const;
+  // [UvA] predictNrCyclesForDistance: full-power dashes from `speed` along the body until
+  // within kicking distance of a point `dist` away, the rest at the top speed reached.
+  int cycles_for_distance(double dist, double speed) const;
   // Whether move_to_in turns (towards `to`, which it sets) rather than dashes.
   bool move_turns(const BodyState& b, Vec2 target, int cycles, double dist_back, Vec2& to) const;
   // Squared distance from its no-command path beyond which n commands cannot bring a

@@ -173,5 +173,23 @@ TEST(KeepawayEpisode, MaxCyclesCapsAnEpisode) {
   }
 }
 
+TEST(KeepawayEpisode, TheFrameworksInterceptModelPlaysItsOwnGamesDeterministically) {
+  // keepaway.intercept_model = "framework" changes who intercepts and where the others get
+  // open, so some of 30 hand-coded games end otherwise; replayed, each is the same game.
+  Params framework;
+  framework.intercept_model = InterceptModel::framework;
+  KeepawayEpisode ours(Params{}), theirs(framework), again(framework);
+  int differ = 0;
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    const Outcome a = play(ours, Baseline::hand_coded, seed);
+    const Outcome b = play(theirs, Baseline::hand_coded, seed);
+    const Outcome c = play(again, Baseline::hand_coded, seed);
+    EXPECT_EQ(b.simulated_s, c.simulated_s) << seed;
+    EXPECT_EQ(b.terminal_state, c.terminal_state) << seed;
+    differ += a.simulated_s != b.simulated_s ? 1 : 0;
+  }
+  EXPECT_GT(differ, 0) << "the option changed no game";
+}
+
 }  // namespace
 }  // namespace testbed::keepaway

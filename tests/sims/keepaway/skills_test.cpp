@@ -16,11 +16,11 @@ View view_with_ball(Vec2 ball, double body_deg = 0.0) {
   v.self = 0;
   v.now = 10;
   v.body_deg = body_deg;
-  v.ball = Belief{ball, {}, 0.0, v.now};
+  v.ball = Belief::seen(ball, {}, 0.0, v.now);
   for (int i = 0; i < 5; ++i) {
-    v.players[static_cast<std::size_t>(i)] = Belief{{-9.0 + 4.0 * i, 9.0}, {}, 0.0, v.now};
+    v.players[static_cast<std::size_t>(i)] = Belief::seen({-9.0 + 4.0 * i, 9.0}, {}, 0.0, v.now);
   }
-  v.players[0] = Belief{v.pos, v.vel, v.body_deg, v.now};
+  v.players[0] = Belief::seen(v.pos, v.vel, v.body_deg, v.now);
   return v;
 }
 
@@ -63,6 +63,62 @@ TEST(KeepawaySkills, InterceptCloseGivesNothingForAFarBall) {
   const Skills skills{Params{}};
   EXPECT_FALSE(skills.intercept_close(view_with_ball({10.5, 0.0})).has_value());
   EXPECT_TRUE(skills.intercept_close(view_with_ball({1.5, 0.0})).has_value());
+}
+
+// [UvA] predictNrCyclesToPoint for another player, by hand. Full-power dashes from rest
+// cover 0.6, 0.84, 0.936, 0.974 m (speed + 100 x 0.006, then x 0.4): 3.5 m, less the
+// kickable 1.085 m, takes 4 of them; from the 0.3 m/cycle assumed for stale motion, 3
+// (0.9, 0.96, 0.984).
+View view_with_runner(Vec2 seen, double body_deg, long motion_age, long position_age) {
+  View v = view_with_ball({0.0, 5.0});
+  Belief& b = v.players[1];
+  b.pos = b.seen_pos = seen;
+  b.vel = b.seen_vel = Vec2{};
+  b.body_deg = body_deg;
+  b.time = v.now - position_age;
+  b.motion_time = v.now - motion_age;
+  return v;
+}
+
+TEST(KeepawaySkills, CyclesToPointCountsTurnsThenFullPowerDashes) {
+  const Skills skills{Params{}};
+  const Vec2 target{0.0, 5.0};
+  // Seen now at rest, facing the point 3.5 m away: four dashes.
+  EXPECT_EQ(skills.cycles_to_point(view_with_runner({-3.5, 5.0}, 0.0, 0, 0), 1, target), 4);
+  // Facing away: one turn (180 degrees at rest is within the moment limit) first.
+  EXPECT_EQ(skills.cycles_to_point(view_with_runner({-3.5, 5.0}, 180.0, 0, 0), 1, target), 5);
+  // Motion seen 5 cycles ago: taken to face the point at 0.3 m/cycle, three dashes; the
+  // position's age does not count for a teammate (cycles start at 0).
+  EXPECT_EQ(skills.cycles_to_point(view_with_runner({-3.5, 5.0}, 180.0, 5, 2), 1, target), 3);
+  // Motion seen a cycle ago: the count starts a cycle back, from where it was seen.
+  EXPECT_EQ(skills.cycles_to_point(view_with_runner({-3.5, 5.0}, 0.0, 1, 1), 1, target), 3);
+  // Within kicking distance of the point: none.
+  EXPECT_EQ(skills.cycles_to_point(view_with_runner({-1.0, 5.0}, 90.0, 0, 0), 1, target), 0);
+}
+
+TEST(KeepawaySkills, CyclesToPointStartsAnOpponentWithStaleMotionTwoCyclesBack) {
+  const Skills skills{Params{}};
+  View v = view_with_runner({-3.5, 5.0}, 180.0, 5, 2);
+  v.players[3] = v.players[1];  // a taker, as the framework's keeper sees it
+  // "Otherwise too optimistic": -2, then the three dashes; a position seen 2 cycles ago
+  // keeps that (max(-2, -2)).
+  EXPECT_EQ(skills.cycles_to_point(v, 3, {0.0, 5.0}), 1);
+}
+
+TEST(KeepawaySkills, CyclesToBallFollowsTheRollingBall) {
+  const Skills skills{Params{}};
+  View v = view_with_runner({-3.5, 5.0}, 0.0, 0, 0);
+  // A ball at rest: the cycles to where it lies.
+  EXPECT_EQ(skills.cycles_to_ball(v, 1), skills.cycles_to_point(v, 1, v.ball.pos));
+  // Rolling towards the runner at 1 m/cycle: after 1 cycle the ball is 2.5 m from it,
+  // too far to test (2.5 / 1.05 >= 2); after 2 it is at -1.94 m, 1.56 m away, which one
+  // dash reaches. The framework answers that count, 1, and stops (2 > 1).
+  v.ball.vel = {-1.0, 0.0};
+  EXPECT_EQ(skills.cycles_to_ball(v, 1), 1);
+  EXPECT_EQ(skills.cycles_to_point(v, 1, skills.ball_after(v, 2)), 1);
+  // Beyond 40 m the framework gives 101 without predicting.
+  v.players[1].pos = {-45.0, 5.0};
+  EXPECT_EQ(skills.cycles_to_ball(v, 1), 101);
 }
 
 }  // namespace
