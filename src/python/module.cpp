@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -48,7 +49,8 @@ class Environment : public TaskView {
               bool record)
       : TaskView(task, options, where),
         episode_(this->task().make_episode()),
-        id_(task_id(task)) {
+        id_(task_id(task)),
+        float32_(task == kAcrobotV1) {
     if (const TaskInfo* info = find_task(task)) draw_start_ = info->draw_start;
     if (!record) return;
     if (task == kAcrobotV1) {  // Gymnasium's rules, drawn by the acrobot's scene
@@ -109,7 +111,7 @@ class Environment : public TaskView {
     // Every task's reward clock starts at 0 with the episode, so the first step's reward
     // counts from the start (keepaway: the cycles before the first decision too).
     clock_ = 0.0;
-    return py::make_tuple(to_array(episode_->observation()), episode_->done());
+    return py::make_tuple(observation(), episode_->done());
   }
 
   // Applies the action; returns (observation, clock difference, done, the agent that
@@ -128,8 +130,7 @@ class Environment : public TaskView {
     const double clock = episode_->reward_clock();
     const double delta = clock - clock_;
     clock_ = clock;
-    return py::make_tuple(to_array(episode_->observation()), delta, episode_->done(),
-                          episode_->agent());
+    return py::make_tuple(observation(), delta, episode_->done(), episode_->agent());
   }
 
   py::dict info() const {
@@ -160,6 +161,16 @@ class Environment : public TaskView {
   void check_open() const {
     if (!episode_) throw py::value_error("the environment is closed");
   }
+  // Acrobot-v1's observations are float32, as Gymnasium's: made so here, which spares the
+  // Python step a conversion and an array.
+  py::array observation() const {
+    const auto obs = episode_->observation();
+    if (!float32_) return to_array(obs);
+    py::array_t<float> out(static_cast<py::ssize_t>(obs.size()));
+    std::transform(obs.begin(), obs.end(), out.mutable_data(),
+                   [](double x) { return static_cast<float>(x); });
+    return out;
+  }
   // Every call that touches the episode: render releases the GIL while it draws.
   ExclusiveUse::Hold enter() const { return use_.enter("this testbed environment"); }
 
@@ -167,6 +178,7 @@ class Environment : public TaskView {
   std::unique_ptr<Episode> episode_;
   std::unique_ptr<cli::LiveRecording> live_;  // records episode_; released before it
   std::string id_;
+  bool float32_ = false;
   std::vector<double> (*draw_start_)(Rng& rng) = nullptr;  // the registry's, if any
   bool started_ = false;
   double clock_ = 0.0;

@@ -49,9 +49,9 @@ class Environment(TaskView):
     def frame_rate(self) -> float:
         """Recorded frames per simulated second (0 without a recording)."""
     def reset(self, seed: int, index: int, start: list[float],
-              drawn: bool = False) -> tuple[npt.NDArray[np.float64], bool]:
+              drawn: bool = False) -> tuple[npt.NDArray[np.float64 | np.float32], bool]:
         """Episode `index` of `seed`; (observation, done before the first decision)."""
-    def step(self, action: int) -> tuple[npt.NDArray[np.float64], float, bool, int]:
+    def step(self, action: int) -> tuple[npt.NDArray[np.float64 | np.float32], float, bool, int]:
         """(observation, reward clock difference, done, the agent deciding next)."""
     def info(self) -> dict[str, Any]: ...
     def close(self) -> None: ...

@@ -123,6 +123,8 @@ class TestbedEnv(_Base):
 
     @staticmethod
     def _observation(obs):
+        # The vector's observations as the single environment's (which C++ makes in the
+        # observation space's dtype).
         return obs
 
     @classmethod
@@ -232,7 +234,7 @@ class TestbedEnv(_Base):
             self._fps_known = True
         info["agent"] = self._env.info()["agent"]
         info["decisions"] = 0
-        return self._observation(obs), info
+        return obs, info
 
     def _action(self, action):
         """`action` as an int in range, or the TypeError / ValueError that says why not."""
@@ -268,7 +270,7 @@ class TestbedEnv(_Base):
                 info.update(self._env.info())  # end cause, end state, the task's own score
                 truncated = info["end_cause"] in self.truncation_causes
                 terminated = not truncated
-            return self._observation(obs), clock * self.reward_scale, terminated, truncated, info
+            return obs, clock * self.reward_scale, terminated, truncated, info
         finally:
             self._in_use.release()
 
