@@ -24,18 +24,7 @@ void AcrobotEpisode::reset(std::span<const double> start, Rng /*rng: starts are 
                                 std::to_string(start.size()));
   }
   const State s{start[0], start[1], start[2], start[3]};
-  for (double v : start)
-    if (!std::isfinite(v)) throw std::invalid_argument("acrobot start state values must be finite");
-  const Model& m = params_.model;
-  if (m.velocity_limits &&
-      (std::abs(s.dtheta1) > m.max_dtheta1 || std::abs(s.dtheta2) > m.max_dtheta2)) {
-    // Every later state is saturated to these limits, and the observation bounds say so.
-    throw std::invalid_argument(
-        "acrobot start rates must lie within |dtheta1| <= " + std::to_string(m.max_dtheta1) +
-        " and |dtheta2| <= " + std::to_string(m.max_dtheta2) +
-        " rad/s (acrobot.velocity_limits), got " + std::to_string(s.dtheta1) + ", " +
-        std::to_string(s.dtheta2));
-  }
+  check_start(s, params_.model, "acrobot");
   reset(s);
 }
 
@@ -101,6 +90,19 @@ void AcrobotEpisode::observe() { observation_ = state_.as_array(); }
 void AcrobotEpisode::record_frame(double torque) {
   if (recording_ != nullptr)
     record_decision(*recording_, time_s(), state_, torque, reached_, decisions_);
+}
+
+void check_start(const State& s, const Model& m, const std::string& who) {
+  for (double v : s.as_array())
+    if (!std::isfinite(v)) throw std::invalid_argument(who + " start state values must be finite");
+  if (m.velocity_limits &&
+      (std::abs(s.dtheta1) > m.max_dtheta1 || std::abs(s.dtheta2) > m.max_dtheta2)) {
+    throw std::invalid_argument(
+        who + " start rates must lie within |dtheta1| <= " + std::to_string(m.max_dtheta1) +
+        " and |dtheta2| <= " + std::to_string(m.max_dtheta2) +
+        " rad/s (the saturation limits, which the observation bounds are), got " +
+        std::to_string(s.dtheta1) + ", " + std::to_string(s.dtheta2));
+  }
 }
 
 void begin_recording(AcrobotTrajectory& t, int case_id, std::string engine, const Model& m,

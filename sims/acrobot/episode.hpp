@@ -27,6 +27,11 @@ inline AcrobotFrame frame_of(double time_s, const State& s, double torque) {
   return {time_s, s.theta1, s.theta2, s.dtheta1, s.dtheta2, torque};
 }
 
+// Refuses (std::invalid_argument, naming `who`) a start state with a value that is not
+// finite, or, where the model saturates the rates, a rate beyond its limit: every later
+// state is saturated, and the observation bounds say so.
+void check_start(const State& s, const Model& m, const std::string& who);
+
 // A recording begun at an episode's reset: the geometry and timing it is drawn with, no
 // frames yet, nothing reached.
 void begin_recording(AcrobotTrajectory& t, int case_id, std::string engine, const Model& m,

@@ -54,13 +54,9 @@ void AcrobotV1Episode::reset(std::span<const double> start, Rng rng) {
   for (int i = 0; i < 4; ++i)
     s[i] = start.empty() ? static_cast<double>(static_cast<float>(rng.uniform(-0.1, 0.1)))
                          : start[static_cast<std::size_t>(i)];
-  for (double v : s)
-    if (!std::isfinite(v)) throw std::invalid_argument("Acrobot-v1 start state values must be finite");
-  if (std::abs(s[2]) > kModel.max_dtheta1 || std::abs(s[3]) > kModel.max_dtheta2)
-    throw std::invalid_argument("Acrobot-v1 start rates must lie within |dtheta1| <= 4 pi and "
-                                "|dtheta2| <= 9 pi rad/s (its observation space), got " +
-                                std::to_string(s[2]) + ", " + std::to_string(s[3]));
-  state_ = State{s[0], s[1], s[2], s[3]};
+  const State start_state{s[0], s[1], s[2], s[3]};
+  acrobot::check_start(start_state, kModel, "Acrobot-v1");
+  state_ = start_state;
   steps_ = 0;
   reached_ = false;
   observe();

@@ -45,12 +45,13 @@ namespace {
 class Environment : public TaskView {
  public:
   // `record`: keep a live recording for render() (the task's TaskCommands::record_live).
+  // `float32`: observations as float32 arrays (the Python class's observation dtype).
   Environment(const std::string& task, const py::dict& options, const std::string& where,
-              bool record)
+              bool record, bool float32)
       : TaskView(task, options, where),
         episode_(this->task().make_episode()),
         id_(task_id(task)),
-        float32_(task == kAcrobotV1) {
+        float32_(float32) {
     if (const TaskInfo* info = find_task(task)) draw_start_ = info->draw_start;
     if (!record) return;
     if (task == kAcrobotV1) {  // Gymnasium's rules, drawn by the acrobot's scene
@@ -161,8 +162,8 @@ class Environment : public TaskView {
   void check_open() const {
     if (!episode_) throw py::value_error("the environment is closed");
   }
-  // Acrobot-v1's observations are float32, as Gymnasium's: made so here, which spares the
-  // Python step a conversion and an array.
+  // float32 observations (Acrobot-v1's, as Gymnasium's) made here, which spares the Python
+  // step a conversion and an array.
   py::array observation() const {
     const auto obs = episode_->observation();
     if (!float32_) return to_array(obs);
@@ -353,8 +354,9 @@ PYBIND11_MODULE(_testbed, m) {
       .def_property_readonly("options", &TaskView::options);
 
   py::class_<Environment, TaskView>(m, "Environment")
-      .def(py::init<const std::string&, const py::dict&, const std::string&, bool>(),
-           py::arg("task"), py::arg("options"), py::arg("where"), py::arg("record") = false)
+      .def(py::init<const std::string&, const py::dict&, const std::string&, bool, bool>(),
+           py::arg("task"), py::arg("options"), py::arg("where"), py::arg("record") = false,
+           py::arg("float32") = false)
       .def("render", &Environment::render, py::arg("width"), py::arg("height"))
       .def_property_readonly("frame_rate", &Environment::frame_rate)
       .def("reset", &Environment::reset, py::arg("seed"), py::arg("index"), py::arg("start"),

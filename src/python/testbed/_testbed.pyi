@@ -42,7 +42,7 @@ class Environment(TaskView):
     """One task's episodes; one call at a time (RuntimeError for a concurrent caller)."""
 
     def __init__(self, task: str, options: dict[str, Any], where: str,
-                 record: bool = False) -> None: ...
+                 record: bool = False, float32: bool = False) -> None: ...
     def render(self, width: int, height: int) -> npt.NDArray[np.uint8]:
         """The state now, (height, width, 3); sizes 16 to 8192 pixels a side."""
     @property

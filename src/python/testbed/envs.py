@@ -105,7 +105,8 @@ class TestbedEnv(_Base):
         name = type(self).__name__
         config = self.config_of(options)
         self._env = _testbed.Environment(
-            self.task, config, f"testbed.{name}", record=render_mode == "rgb_array"
+            self.task, config, f"testbed.{name}", record=render_mode == "rgb_array",
+            float32=self.observation_dtype == np.float32,
         )
         self._fps_known = render_mode != "rgb_array"
         self.observation_space = self._observation_space(self._env.observation_bounds)
