@@ -18,6 +18,8 @@ using Op = Check::Op;
 
 constexpr const char* kNoiseFreeRun = "sayfix-nonoise-hand-20";
 constexpr const char* kNoisyRun = "sayfix-hand-20";
+constexpr const char* kFullPrecisionNoiseFreeRun = "fullprec-nonoise-hand-20";
+constexpr const char* kFullPrecisionNoisyRun = "fullprec-hand-20";
 constexpr double kFamilyAlpha = 0.01;
 
 Check check(std::string name, double value, Op op, double bound, std::string source,
@@ -45,29 +47,47 @@ rcss::ReferenceRun within_commands(rcss::ReferenceRun run) {
   return run;
 }
 
-void add_replay_checks(std::vector<Check>& checks, const std::string& label, const ReplayResult& r,
-                       bool noisy) {
+void add_replay_checks(std::vector<Check>& checks, const ReplayedLog& log) {
+  const ReplayResult& r = log.result;
+  const std::string label = "replay " + log.name;
+  const std::string rounding =
+      log.full_precision ? "our single-precision positions (the log prints full doubles)"
+                         : "the log's rounding (1e-4 m, m/cycle; 1e-3 deg)";
   const std::string source =
-      noisy ? "rcssserver's noise model (player_rand 0.1, ball_rand 0.05, kick_rand 0.1) plus "
-              "the log's rounding carried through the transition"
-            : "the log's rounding (1e-4 m, m/cycle; 1e-3 deg) carried through the transition";
-  checks.push_back(check(label + ": transitions replayed", static_cast<double>(r.transitions),
-                         Op::at_least, 1, "a replay must replay something",
-                         fmt("%.0f skipped (a command counter rose with no such command logged)",
-                             static_cast<double>(r.skipped))));
+      (log.noisy ? "rcssserver's noise model (player_rand 0.1, ball_rand 0.05, kick_rand 0.1) "
+                   "plus "
+                 : "") +
+      rounding + " carried through the transition";
   const double ambiguous = r.transitions > 0 ? static_cast<double>(r.ambiguous) / r.transitions : 0;
-  checks.push_back(
-      check(label + ": ambiguous fraction", ambiguous, Op::at_most, 0.001,
-            "the cross-validation issue: at most 0.1 % of cycles within rounding of a "
-            "threshold (an overlap's onset, the kickable distance)",
-            fmt("%.0f of %.0f cycles; %.0f cycles with three or more bodies in contact "
-                "(compared)",
-                static_cast<double>(r.ambiguous), static_cast<double>(r.transitions),
-                static_cast<double>(r.crowded)) +
-                (noisy ? fmt("; %.0f cycles whose collision or kick onset the noise moved "
-                             "(not compared)",
-                             static_cast<double>(r.onset_moved_by_noise))
-                       : std::string())));
+  std::string detail = fmt("%.0f skipped (a command counter rose with no such command logged)",
+                           static_cast<double>(r.skipped));
+  const std::string contacts =
+      fmt("%.0f cycles with three or more bodies in contact (compared)",
+          static_cast<double>(r.crowded)) +
+      (log.noisy ? fmt("; %.0f cycles whose collision or kick onset the noise moved "
+                       "(not compared)",
+                       static_cast<double>(r.onset_moved_by_noise))
+                 : std::string());
+  if (!log.full_precision) {
+    // Which side of a threshold the server was on is what the 1e-4 rounding hides: the
+    // full-precision logs decide it, and the issue's 0.1 % is judged there.
+    detail += fmt("; %.0f of %.0f cycles ambiguous", static_cast<double>(r.ambiguous),
+                  static_cast<double>(r.transitions)) +
+              fmt(" (%.3g %%, within the rounding of a threshold: not compared, and judged on "
+                  "the full-precision logs); ",
+                  100 * ambiguous) +
+              contacts;
+  }
+  checks.push_back(check(label + ": transitions replayed", static_cast<double>(r.transitions),
+                         Op::at_least, 1, "a replay must replay something", detail));
+  if (log.full_precision)
+    checks.push_back(check(label + ": ambiguous fraction", ambiguous, Op::at_most, 0.001,
+                           "issue 36: at most 0.1 % of cycles within rounding of a threshold "
+                           "(an overlap's onset, the kickable distance), on full-precision "
+                           "positions",
+                           fmt("%.0f of %.0f cycles; ", static_cast<double>(r.ambiguous),
+                               static_cast<double>(r.transitions)) +
+                               contacts));
   for (const auto& [name, cat] : r.categories) {
     checks.push_back(check(label + ": " + name + " violations", static_cast<double>(cat.violations),
                            Op::at_most, 0, source,
@@ -128,17 +148,28 @@ CrossvalReport run_keepaway_crossval(const CrossvalOptions& o, const OurEpisodes
     throw FileError(o.reference.string() +
                     ": no reference folder (give --reference DIR, a folder of rcssserver runs "
                     "such as shared/reference/keepaway-rcss/data)");
+  if (!fs::is_directory(o.full_precision, ec))
+    throw FileError(o.full_precision.string() +
+                    ": no full-precision reference folder (give --full-precision DIR, a "
+                    "folder of diagnostic rcssserver runs such as results/rcss-full-precision)");
   CrossvalReport report;
-  {
-    const rcss::ReferenceRun run = rcss::read_reference_run(o.reference / kNoiseFreeRun, true);
-    report.noise_free = replay_transitions(run, o.params, false, o.max_transitions);
-    add_replay_checks(report.checks, std::string("replay ") + kNoiseFreeRun, report.noise_free,
-                      false);
-  }
+  const auto replay = [&](const fs::path& folder, const char* name, bool noisy,
+                          const rcss::ReferenceRun* loaded) {
+    rcss::ReferenceRun read;
+    if (loaded == nullptr) read = rcss::read_reference_run(folder / name, true);
+    const rcss::ReferenceRun& run = loaded != nullptr ? *loaded : read;
+    ReplayedLog log{name, noisy, run.game.full_precision, {}};
+    log.result = replay_transitions(noisy ? within_commands(run) : run, o.params, noisy,
+                                    o.max_transitions);
+    add_replay_checks(report.checks, log);
+    report.replays.push_back(std::move(log));
+  };
+  replay(o.full_precision, kFullPrecisionNoiseFreeRun, false, nullptr);
+  replay(o.full_precision, kFullPrecisionNoisyRun, true, nullptr);
+  replay(o.reference, kNoiseFreeRun, false, nullptr);
   // The noisy Hand-coded run serves the replay and the Hand-coded statistics: read once.
   const rcss::ReferenceRun noisy = rcss::read_reference_run(o.reference / kNoisyRun, true);
-  report.noisy = replay_transitions(within_commands(noisy), o.params, true, o.max_transitions);
-  add_replay_checks(report.checks, std::string("replay ") + kNoisyRun, report.noisy, true);
+  replay(o.reference, kNoisyRun, true, &noisy);
   if (!o.statistics) return report;
   const std::pair<const char*, const char*> policies[] = {
       {"always-hold", "sayfix-hold-20"}, {"random", "sayfix-rand-20"}, {"hand-coded", kNoisyRun}};
@@ -196,9 +227,18 @@ Json to_json(const CrossvalReport& r) {
   Json checks = Json::array();
   for (const Check& c : r.checks) checks.push_back(to_json(c));
   Json violations = Json::array();
-  for (const ReplayResult* rr : {&r.noise_free, &r.noisy}) {
-    for (const TransitionViolation& v : rr->violations) {
-      violations.push_back({{"log", rr == &r.noise_free ? kNoiseFreeRun : kNoisyRun},
+  Json replays = Json::array();
+  long cycles = 0;
+  for (const ReplayedLog& log : r.replays) {
+    cycles += log.result.transitions;
+    replays.push_back({{"log", log.name},
+                       {"noisy", log.noisy},
+                       {"full_precision", log.full_precision},
+                       {"transitions", log.result.transitions},
+                       {"ambiguous", log.result.ambiguous},
+                       {"violations", log.result.violations.size()}});
+    for (const TransitionViolation& v : log.result.violations) {
+      violations.push_back({{"log", log.name},
                             {"cycle", v.cycle},
                             {"object", v.object},
                             {"category", v.category},
@@ -222,8 +262,8 @@ Json to_json(const CrossvalReport& r) {
                      {"note", s.note}});
   return Json{{"suite", "keepaway"},
               {"checks", checks},
-              {"transition_cycles", r.noise_free.transitions},
-              {"noisy_transition_cycles", r.noisy.transitions},
+              {"transition_cycles", cycles},
+              {"replays", replays},
               {"violations", violations.size()},
               {"violation_list", violations},
               {"statistics", stats},

@@ -6,7 +6,12 @@
 //
 // The reference folder holds one folder per run, as shared/reference/keepaway-rcss/data
 // does: sayfix-nonoise-hand-20 (no movement, kick or turn noise; .rcl), sayfix-hand-20
-// (v19 noise; .rcl), and sayfix-{hold,rand,hand}-20 for the statistics.
+// (v19 noise; .rcl), and sayfix-{hold,rand,hand}-20 for the statistics. The full-precision
+// folder (results/rcss-full-precision) holds the same two kinds of run from a diagnostic
+// server build that prints every position, velocity and angle as a full double:
+// fullprec-nonoise-hand-20 and fullprec-hand-20. Which side of a threshold (an overlap's
+// onset, the kickable distance) the server was on is decided there, not by the 1e-4
+// rounding of the published logs.
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -20,7 +25,8 @@
 namespace testbed::keepaway {
 
 struct CrossvalOptions {
-  std::filesystem::path reference;  // the folder of run folders
+  std::filesystem::path reference;       // the folder of run folders
+  std::filesystem::path full_precision;  // the folder of the full-precision runs
   Params params;                    // our task: profile, min_dash_power, ... (3v2, 20 x 20)
   long max_transitions = 0;         // per replayed log; 0 = all
   long our_episodes = 1000;         // our episodes per baseline for the statistics
@@ -35,9 +41,15 @@ struct StatisticRow {
   std::string note;
 };
 
+struct ReplayedLog {
+  std::string name;  // the run's folder
+  bool noisy = false, full_precision = false;
+  ReplayResult result;
+};
+
 struct CrossvalReport {
   std::vector<Check> checks;
-  ReplayResult noise_free, noisy;
+  std::vector<ReplayedLog> replays;  // full precision (noise-free, noisy), then rounded
   std::vector<StatisticRow> statistics;
   bool pass() const;
 };

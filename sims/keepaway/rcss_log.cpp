@@ -113,6 +113,19 @@ class Cursor {
     p_ = stop;
     return v;
   }
+  // A logged position, velocity or angle: a number, and how finely it was printed (the
+  // digits after the point; an exponent counts as full precision).
+  double quantity() {
+    skip_spaces();
+    const char* start = p_;
+    const double v = number();
+    const char* dot = static_cast<const char*>(std::memchr(start, '.', static_cast<std::size_t>(p_ - start)));
+    int digits = dot == nullptr ? 0 : static_cast<int>(p_ - dot - 1);
+    if (std::memchr(start, 'e', static_cast<std::size_t>(p_ - start)) != nullptr) digits = 17;
+    max_digits_ = std::max(max_digits_, digits);
+    return v;
+  }
+  int max_quantity_digits() const { return max_digits_; }
   long integer(int base = 10) {
     skip_spaces();
     char* stop = nullptr;
@@ -142,6 +155,7 @@ class Cursor {
   const char* end_;
   const fs::path& path_;
   long line_;
+  int max_digits_ = 0;
 };
 
 // Calls f(line_number, begin, end) for every line of `text`.
@@ -186,11 +200,11 @@ LoggedPlayer parse_player(Cursor& c, char* side, long* unum, const fs::path& pat
   c.integer();      // player type
   c.skip_spaces();  // the state flags: "0x..." in hexadecimal, or "0"
   p.state = static_cast<unsigned>(c.at("0x") ? c.integer(16) : c.integer(10));
-  p.x = c.number();
-  p.y = c.number();
-  p.vx = c.number();
-  p.vy = c.number();
-  p.body_deg = c.number();
+  p.x = c.quantity();
+  p.y = c.quantity();
+  p.vx = c.quantity();
+  p.vy = c.quantity();
+  p.body_deg = c.quantity();
   c.number();  // neck
   c.skip_spaces();
   if (!c.at("(")) {  // pointing: distance and direction
@@ -228,7 +242,7 @@ Show parse_show(Cursor& c, int keepers, int takers, const fs::path& path, long l
   Show s;
   s.time = c.integer();
   c.expect("((b)");
-  s.ball = {c.number(), c.number(), c.number(), c.number()};
+  s.ball = {c.quantity(), c.quantity(), c.quantity(), c.quantity()};
   c.expect(")");
   s.players.assign(static_cast<std::size_t>(keepers + takers), LoggedPlayer{});
   std::vector<char> seen(s.players.size(), 0);
@@ -315,6 +329,9 @@ GameLog read_rcg(const fs::path& path, int keepers, int takers) {
       pending_error = err.what();
       return;
     }
+    // The server's own output (SerializerMonitorStdv3: 1e-4 m, 1e-3 degrees, at most 6
+    // significant digits) never has more than 4 digits after the point.
+    if (c.max_quantity_digits() > 6) log.full_precision = true;
     if (!log.shows.empty() && s.time < log.shows.back().time)
       fail(path, number,
            "show time " + std::to_string(s.time) + " after " +

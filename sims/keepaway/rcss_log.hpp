@@ -41,6 +41,10 @@ struct GameLog {
   int keepers = 0, takers = 0;
   std::vector<Show> shows;  // ascending time; the last show of each time (the server logs
                             // time 0 repeatedly before play starts)
+  // Positions, velocities and angles printed to a double's full precision (a diagnostic
+  // server build, scripts/rcss-patches/rcssserver-full-precision.patch), not rounded to the
+  // server's 1e-4 m and 1e-3 degrees.
+  bool full_precision = false;
   // The show of cycle t, or nullptr.
   const Show* at(long t) const;
 };

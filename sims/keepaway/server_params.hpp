@@ -66,6 +66,10 @@ struct ServerParams {
 // Where the ball sits relative to a kicker, as the kick formulas use it (rcssserver
 // player.cpp, spec section 3.3): its direction off the body (degrees, unsigned) and its
 // distance beyond touching; `rate` is the effective kick power rate (accel per power).
+// The distance is not clamped at 0: a ball overlapping its kicker (a collision's
+// separation and the next move leave it up to a few centimetres inside) gets a slightly
+// stronger kick, in Player::kick as in the framework's getActualKickPowerRate (found in a
+// full-precision server log, issue 36: 9e-5 m/cycle off with the clamp).
 struct KickGeometry {
   double dir_diff = 0.0;
   double dist_diff = 0.0;
@@ -75,7 +79,7 @@ struct KickGeometry {
 inline KickGeometry kick_geometry(const ServerParams& s, Vec2 ball_rel, double body_deg) {
   KickGeometry k;
   k.dir_diff = std::abs(norm_deg(ball_rel.dir_deg() - body_deg));
-  k.dist_diff = std::max(0.0, ball_rel.norm() - s.player_size - s.ball_size);
+  k.dist_diff = ball_rel.norm() - s.player_size - s.ball_size;
   k.rate = s.kick_power_rate *
            (1.0 - 0.25 * k.dir_diff / 180.0 - 0.25 * k.dist_diff / s.kickable_margin);
   return k;

@@ -11,9 +11,11 @@ namespace testbed::keepaway {
 
 namespace {
 
-constexpr double kPosHalf = 0.5e-4;       // m, m/cycle: half of the log's 1e-4
-constexpr double kAngleHalf = 0.5e-3;     // degrees: half of the log's 1e-3
 constexpr double kFloatSlack = 4e-6;      // m: Box2D's single-precision positions near 10 m
+constexpr int kChainSamples = 256;        // chains of collisions: draws of the rounding
+constexpr int kNoiseSamples = 64;         // noisy collision cycles: draws of the noise
+constexpr double kNoiseMargin = 2.0;      // their largest deviation, doubled, is the bound
+constexpr int kMinMatchingSamples = 16;   // draws with the server's collisions, for the PIT
 constexpr unsigned kBallCollide = 0x400;  // rcssserver types.h, a player's state flags
 constexpr unsigned kPlayerCollide = 0x800;
 
@@ -21,19 +23,39 @@ constexpr unsigned kPlayerCollide = 0x800;
 using State = std::array<double, 5>;
 constexpr const char* kQuantity[5] = {"x", "y", "vx", "vy", "body"};
 
+// How far a logged input may be from the server's value: half the log's printing step.
+// rcssserver prints 1e-4 m, m/cycle and 1e-3 degrees; a full-precision log prints the
+// doubles themselves, and then what limits the inputs is our World's own single-precision
+// positions (Box2D), with 1e-9 standing for the last digits of the server's doubles.
+struct Rounding {
+  double pos = 0.5e-4, vel = 0.5e-4, angle = 0.5e-3;
+  static Rounding of(const rcss::GameLog& log) {
+    return log.full_precision ? Rounding{kFloatSlack, 1e-9, 1e-9} : Rounding{};
+  }
+  double half(int quantity) const { return quantity < 2 ? pos : quantity < 4 ? vel : angle; }
+};
+
 struct Outcome {
   std::vector<State> objects;  // players, then the ball
   std::vector<Vec2> moved;     // after the move, before the overlap rule
   std::vector<char> collided;
   std::vector<char> kicked;  // per player: our World accepted the kick
+  int overlap_passes = 0;    // passes of the overlap rule that found an overlap
 };
 
+// Our World put into a logged state, stepped once with given commands: without noise, or
+// (`with_noise`) with the server's noise model drawn from the Rng passed to run().
 class Stepper {
  public:
-  explicit Stepper(const Params& params) : params_(quiet(params)), world_(params_) {}
+  explicit Stepper(const Params& params, bool with_noise = false)
+      : params_(with_noise ? server_noise(params) : quiet(params)), world_(params_) {}
 
-  // The inputs: per object 5 numbers (the ball's body unused).
   Outcome run(const std::vector<State>& in, const std::vector<rcss::BodyCommand>& commands) {
+    return run(in, commands, rng_);
+  }
+  // The inputs: per object 5 numbers (the ball's body unused).
+  Outcome run(const std::vector<State>& in, const std::vector<rcss::BodyCommand>& commands,
+              Rng& rng) {
     const int n = world_.num_players();
     for (int i = 0; i < n; ++i) {
       const State& s = in[static_cast<std::size_t>(i)];
@@ -50,22 +72,23 @@ class Stepper {
           world_.dash(i, c.a);
           break;
         case rcss::BodyCommand::Kind::turn:
-          world_.turn(i, c.a, rng_);
+          world_.turn(i, c.a, rng);
           break;
         case rcss::BodyCommand::Kind::kick:
-          out.kicked[static_cast<std::size_t>(i)] = world_.kick(i, c.a, c.b, rng_);
+          out.kicked[static_cast<std::size_t>(i)] = world_.kick(i, c.a, c.b, rng);
           break;
         case rcss::BodyCommand::Kind::none:
           break;
       }
     }
-    world_.step(rng_);
+    world_.step(rng);
     for (int i = 0; i < n; ++i) {
       const Player& p = world_.player(i);
       out.objects.push_back({p.pos.x, p.pos.y, p.vel.x, p.vel.y, p.body_deg});
     }
     const Mover& ball = world_.ball();
     out.objects.push_back({ball.pos.x, ball.pos.y, ball.vel.x, ball.vel.y, 0.0});
+    out.overlap_passes = world_.overlap_passes();
     for (int i = 0; i <= n; ++i) {
       out.collided.push_back(world_.collided(i) ? 1 : 0);
       out.moved.push_back(world_.moved_to(i));
@@ -78,6 +101,10 @@ class Stepper {
  private:
   static Params quiet(Params p) {
     p.noise.movement = p.noise.kick = p.noise.turn = 0.0;
+    return p;
+  }
+  static Params server_noise(Params p) {
+    p.noise.movement = p.noise.kick = p.noise.turn = 1.0;
     return p;
   }
   Params params_;
@@ -177,27 +204,38 @@ namespace {
 struct Sensitivity {
   std::vector<State> bound;         // per output: the summed larger change under +- each input
   std::vector<double> moved_bound;  // of each position after the move, before the overlap rule
-  // velocity_change[j][o]: how much object o's outputs move when object j's velocity moves
-  // by kPosHalf along x plus along y (to carry velocity noise through a collision).
-  std::vector<std::vector<State>> velocity_change;
-  bool outcome_flips = false;  // some perturbation changed a collision or a kick
+  bool outcome_flips = false;       // some perturbation changed a collision or a kick
+};
+
+// The server's noise carried through a collision cycle by sampling it (noisy logs): draws
+// of every object's movement noise and every turn's and kick's through our own
+// transition, where a first-order carry under-estimates deep overlaps resolved in several
+// passes. A draw whose collisions differ from the server's is another branch of the cycle:
+// left out when enough draws remain.
+struct NoiseEnvelope {
+  std::vector<State> deviation;               // per object: the largest |draw - base|
+  std::vector<std::vector<double>> distance;  // per object: each kept draw's position shift
+  bool conditioned = false;                   // only draws with the server's collisions
 };
 
 // One cycle of the replay: the logged state at T, the commands the server executed, our
 // prediction, and everything the comparison with the logged state at T + 1 needs.
 class CycleReplay {
  public:
-  CycleReplay(Stepper& stepper, const rcss::Show& now, const rcss::Show& next,
-              std::vector<rcss::BodyCommand> executed, bool noisy)
+  CycleReplay(Stepper& stepper, Stepper* noisy_stepper, Rounding rounding, const rcss::Show& now,
+              const rcss::Show& next, std::vector<rcss::BodyCommand> executed)
       : stepper_(stepper),
+        noisy_stepper_(noisy_stepper),
+        rounding_(rounding),
         p_(stepper.params()),
         players_(p_.num_players()),
         objects_(static_cast<std::size_t>(players_ + 1)),
         next_(next),
+        time_(now.time),
         in_(logged_state(now)),
         logged_(logged_state(next)),
         executed_(std::move(executed)),
-        noisy_(noisy),
+        noisy_(noisy_stepper != nullptr),
         base_(stepper.run(in_, executed_)),
         s_(carry_rounding()) {}
 
@@ -208,6 +246,7 @@ class CycleReplay {
       // Near a threshold, rounding may explain it; on a noisy log, the noise may.
       if (s_.outcome_flips || near_threshold()) {
         ++result.ambiguous;
+        result.ambiguous_cycles.emplace_back(t, differs);
       } else if (noisy_) {
         ++result.onset_moved_by_noise;
       } else {
@@ -216,6 +255,9 @@ class CycleReplay {
       }
       return;
     }
+    const bool collision = std::find(base_.collided.begin(), base_.collided.end(), 1) !=
+                           base_.collided.end();
+    if (noisy_ && collision) envelope_ = sample_noise(t);
     for (std::size_t o = 0; o < objects_; ++o) compare(o, t, result);
   }
 
@@ -239,11 +281,10 @@ class CycleReplay {
 
   Sensitivity carry_rounding() {
     Sensitivity s{std::vector<State>(objects_, State{}), std::vector<double>(objects_, 0.0),
-                  std::vector<std::vector<State>>(objects_, std::vector<State>(objects_, State{})),
                   false};
     for (std::size_t o = 0; o < objects_; ++o) {
       for (int q = 0; q < (is_ball(o) ? 4 : 5); ++q) {
-        const double half = q == 4 ? kAngleHalf : kPosHalf;
+        const double half = rounding_.half(q);
         std::array<Outcome, 2> moved;
         for (int sgn = 0; sgn < 2; ++sgn) {
           std::vector<State> shifted = in_;
@@ -263,12 +304,37 @@ class CycleReplay {
               change =
                   std::max(change, std::abs(component_diff(m.objects[j], base_.objects[j], k)));
             s.bound[j][static_cast<std::size_t>(k)] += change;
-            if (q == 2 || q == 3) s.velocity_change[o][j][static_cast<std::size_t>(k)] += change;
           }
         }
       }
     }
+    if (base_.overlap_passes >= 2) carry_rounding_through_chain(s);
     return s;
+  }
+
+  // A chain (resolving one overlap made another, so the rule took several passes) can end
+  // on either side of a discontinuity: whether a later pass finds an overlap of a few
+  // micrometres, which the rounding of all inputs together decides and no single input's
+  // perturbation shows (noise-free log, cycle 1061: 9 % of the rounding box ends the chain
+  // a pass earlier, 1.3 cm away). So the rounding box is sampled jointly as well, and the
+  // largest deviation of a draw is added to the first-order bound.
+  void carry_rounding_through_chain(Sensitivity& s) const {
+    Rng rng = Rng::stream(static_cast<std::uint64_t>(time_), {0x636861696e});
+    std::vector<State> worst(objects_, State{});
+    for (int k = 0; k < kChainSamples; ++k) {
+      std::vector<State> shifted = in_;
+      for (std::size_t o = 0; o < objects_; ++o)
+        for (int q = 0; q < (is_ball(o) ? 4 : 5); ++q)
+          shifted[o][static_cast<std::size_t>(q)] += rng.uniform(-1.0, 1.0) * rounding_.half(q);
+      const Outcome m = stepper_.run(shifted, executed_);
+      for (std::size_t o = 0; o < objects_; ++o)
+        for (int q = 0; q < 5; ++q)
+          worst[o][static_cast<std::size_t>(q)] =
+              std::max(worst[o][static_cast<std::size_t>(q)],
+                       std::abs(component_diff(m.objects[o], base_.objects[o], q)));
+    }
+    for (std::size_t o = 0; o < objects_; ++o)
+      for (std::size_t q = 0; q < 5; ++q) s.bound[o][q] += worst[o][q];
   }
 
   // An overlap's onset (the distance after the move against the touching distance) or a
@@ -284,7 +350,7 @@ class CycleReplay {
     for (std::size_t i = 0; i + 1 < objects_; ++i) {
       if (kind(i) != rcss::BodyCommand::Kind::kick) continue;
       const double d = Vec2{in_[i][0], in_[i][1]}.dist(ball);
-      if (std::abs(d - p_.server.kickable_distance()) <= 4 * kPosHalf) return true;
+      if (std::abs(d - p_.server.kickable_distance()) <= 4 * rounding_.pos) return true;
     }
     return false;
   }
@@ -340,18 +406,9 @@ class CycleReplay {
     const State& pred = base_.objects[o];
     const double turned = std::abs(angle_diff(pred[4], in_[o][4]));
     if (cat == "collision") {
-      // Movement noise is a velocity change before the move: carried through our own
-      // transition (its sensitivity to each velocity times each object's range), to first
-      // order.
-      for (std::size_t j = 0; j < objects_; ++j) {
-        const double bounce = base_.collided[j] ? 0.1 : 1.0;
-        const double range_j =
-            rand(j) * std::hypot(base_.objects[j][2], base_.objects[j][3]) / (bounce * decay(j));
-        for (int k = 0; k < 5; ++k)
-          range[static_cast<std::size_t>(k)] +=
-              range_j * s_.velocity_change[j][o][static_cast<std::size_t>(k)] / kPosHalf;
-      }
-      if (kind(o) == rcss::BodyCommand::Kind::turn) range[4] += p_.server.player_rand * turned;
+      for (int k = 0; k < 5; ++k)
+        range[static_cast<std::size_t>(k)] =
+            kNoiseMargin * envelope_.deviation[o][static_cast<std::size_t>(k)];
       return range;
     }
     double move = move_range(o);
@@ -378,8 +435,8 @@ class CycleReplay {
     bool bad = false;
     for (int q = 0; q < (is_ball(o) ? 4 : 5); ++q) {
       const auto k = static_cast<std::size_t>(q);
-      const double b = (q == 4 ? kAngleHalf : kPosHalf) + s_.bound[o][k] +
-                       (q < 2 ? kFloatSlack : 0.0) + noise[k];
+      const double b =
+          rounding_.half(q) + s_.bound[o][k] + (q < 2 ? kFloatSlack : 0.0) + noise[k];
       const double r = std::abs(component_diff(logged_[o], pred, q));
       c.worst = std::max(c.worst, r / b);
       if (r > b) {
@@ -388,29 +445,78 @@ class CycleReplay {
       }
     }
     if (bad) ++c.violations;
+    if (noisy_ && cat == "collision") add_collision_rank(o, t, result);
     if (!noisy_ || cat == "collision" || cat == "kick") return;
     // The normalised noise, where it is far above the rounding.
-    const double rounding = 2.0 * (kPosHalf + s_.bound[o][2] + s_.bound[o][3]) / decay(o);
+    const double rounding = 2.0 * (rounding_.vel + s_.bound[o][2] + s_.bound[o][3]) / decay(o);
     if (move_range(o) > 50.0 * rounding) {
       const double nx = (logged_[o][2] - pred[2]) / decay(o),
                    ny = (logged_[o][3] - pred[3]) / decay(o);
       add_noise_sample(result, is_ball(o) ? "ball movement" : "player movement",
                        std::hypot(nx, ny) / move_range(o));
     }
-    if (cat == "turn" && noise[4] > 50.0 * (kAngleHalf + s_.bound[o][4]))
+    if (cat == "turn" && noise[4] > 50.0 * (rounding_.angle + s_.bound[o][4]))
       add_noise_sample(result, "turn", std::abs(angle_diff(logged_[o][4], pred[4])) / noise[4]);
   }
 
+  NoiseEnvelope sample_noise(long t) const {
+    std::vector<Outcome> draws;
+    for (int k = 0; k < kNoiseSamples; ++k) {
+      Rng rng = Rng::stream(static_cast<std::uint64_t>(t), {0x6e6f697365, static_cast<std::uint64_t>(k)});
+      draws.push_back(noisy_stepper_->run(in_, executed_, rng));
+    }
+    NoiseEnvelope env{std::vector<State>(objects_, State{}),
+                      std::vector<std::vector<double>>(objects_), false};
+    const auto matches = [&](const Outcome& d) { return d.collided == base_.collided; };
+    env.conditioned = std::count_if(draws.begin(), draws.end(), matches) >= kMinMatchingSamples;
+    for (const Outcome& d : draws) {
+      if (env.conditioned && !matches(d)) continue;
+      for (std::size_t o = 0; o < objects_; ++o) {
+        for (int k = 0; k < 5; ++k) {
+          const auto q = static_cast<std::size_t>(k);
+          env.deviation[o][q] =
+              std::max(env.deviation[o][q], std::abs(component_diff(d.objects[o], base_.objects[o], k)));
+        }
+        env.distance[o].push_back(
+            std::hypot(d.objects[o][0] - base_.objects[o][0], d.objects[o][1] - base_.objects[o][1]));
+      }
+    }
+    return env;
+  }
+
+  // The randomised rank of the logged position shift among the draws': U(0, 1) when the
+  // draws and the server's noise are one distribution. Only where the draws share the
+  // server's collisions and the noise is far above the rounding.
+  void add_collision_rank(std::size_t o, long t, ReplayResult& result) const {
+    const std::vector<double>& d = envelope_.distance[o];
+    if (!envelope_.conditioned || d.empty()) return;
+    std::vector<double> sorted = d;
+    std::sort(sorted.begin(), sorted.end());
+    const double rounding = rounding_.pos + s_.bound[o][0] + s_.bound[o][1] + kFloatSlack;
+    if (sorted[sorted.size() / 2] < 50.0 * rounding) return;
+    const double shift = std::hypot(logged_[o][0] - base_.objects[o][0],
+                                    logged_[o][1] - base_.objects[o][1]);
+    const auto below = std::lower_bound(sorted.begin(), sorted.end(), shift) - sorted.begin();
+    Rng rng = Rng::stream(static_cast<std::uint64_t>(t), {0x72616e6b, o});
+    add_noise_sample(result, "collision position",
+                     (static_cast<double>(below) + rng.uniform01()) /
+                         static_cast<double>(sorted.size() + 1));
+  }
+
   Stepper& stepper_;
+  Stepper* const noisy_stepper_;  // null on a noise-free log
+  const Rounding rounding_;
   const Params& p_;
   const int players_;
   const std::size_t objects_;
   const rcss::Show& next_;
+  const long time_;
   const std::vector<State> in_, logged_;
   const std::vector<rcss::BodyCommand> executed_;
   const bool noisy_;
   const Outcome base_;
   const Sensitivity s_;
+  NoiseEnvelope envelope_;  // noisy collision cycles only
 };
 
 // The body commands the server executed in cycle t (its counters rose), with their
@@ -439,6 +545,8 @@ ReplayResult replay_transitions(const rcss::ReferenceRun& run, const Params& par
                                 long max_cycles) {
   ReplayResult result;
   Stepper stepper(params);
+  Stepper noisy_stepper(params, true);
+  const Rounding rounding = Rounding::of(run.game);
   const std::size_t players = static_cast<std::size_t>(stepper.params().num_players());
   for (const rcss::EpisodeRecord& e : run.episodes.episodes) {
     // The show of the cycle an episode ends in is the next reset (the server logs after
@@ -454,7 +562,9 @@ ReplayResult replay_transitions(const rcss::ReferenceRun& run, const Params& par
         continue;
       }
       ++result.transitions;
-      CycleReplay(stepper, *now, *next, std::move(executed), noisy).run(t, result);
+      CycleReplay(stepper, noisy ? &noisy_stepper : nullptr, rounding, *now, *next,
+                  std::move(executed))
+          .run(t, result);
     }
   }
   for (auto& [name, sample] : result.noise) ks_uniform(sample.u, sample.ks_d, sample.ks_p);

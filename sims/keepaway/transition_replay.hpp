@@ -12,22 +12,31 @@
 // that; the replay runs again with each input moved by + and - its half-width, and the
 // bound of an output is its own half-width plus the sum over inputs of the larger change
 // (first-order propagation, exact for the linear parts), plus 4e-6 m for Box2D's single
-// precision. A cycle whose result changes its collisions or kick outcome under those
-// perturbations, or whose distance after the move (an overlap's onset) or kicker's
-// distance to the ball (the kickable distance) lies within the propagated rounding of the
-// threshold, is ambiguous: counted, not compared. Cycles with three or more bodies in
-// contact are counted too but compared, since the server's overlap rule does not depend
-// on its random order of moving objects: Stadium::collisions computes each pass from the
-// positions at its start and averages every pair's result (as World does).
+// precision. Where the overlap rule took several passes (a chain of bodies), the rounding
+// box is also sampled jointly and the largest deviation of a draw is added: whether a late
+// pass finds a micrometre overlap is a discontinuity no single input shows. A log printed
+// to full precision (GameLog::full_precision, a diagnostic server build) has no rounding:
+// its inputs are off by our own single-precision positions only. A cycle whose result
+// changes its collisions or kick outcome under those perturbations, or whose distance after
+// the move (an overlap's onset) or kicker's distance to the ball (the kickable distance)
+// lies within the propagated rounding of the threshold, is ambiguous: counted, not compared.
+// Cycles with three or more bodies in contact are counted too but compared, since the
+// server's overlap rule does not depend on its random order of moving objects:
+// Stadium::collisions computes each pass from the positions at its start and averages every
+// pair's result (as World does).
 //
 // On a log with noise the residual of a free object or a turn is the server's noise. Its
 // bound is the noise model's range plus rounding, and its distribution is tested against
 // the model: a movement noise vector has a length uniform on [0, rand |v|] (rcssserver
 // MPObject::noise: player_rand 0.1, ball_rand 0.05), a turn a factor uniform on
 // [1 - player_rand, 1 + player_rand]; the normalised residuals are tested for uniformity
-// with a Kolmogorov-Smirnov test.
+// with a Kolmogorov-Smirnov test. Through a collision the noise is carried by sampling it
+// (64 draws of every noise source through our transition): the bound is twice the largest
+// deviation of a draw, and the logged position's rank among the draws' (those with the
+// server's collisions) is tested for uniformity the same way ("collision position").
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sims/keepaway/params.hpp"
@@ -64,6 +73,8 @@ struct ReplayResult {
   long skipped = 0;               // a counter rose with no such command in the .rcl (not replayed)
   std::map<std::string, ResidualCategory> categories;
   std::vector<TransitionViolation> violations;  // every one, in cycle order
+  // The ambiguous cycles, in cycle order: the cycle and how our outcome differs.
+  std::vector<std::pair<long, std::string>> ambiguous_cycles;
   std::map<std::string, NoiseSample> noise;     // noisy logs: ball move, player move, turn
 };
 

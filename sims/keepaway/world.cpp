@@ -103,12 +103,14 @@ Mover& World::mover(int index) {
 }
 
 void World::sync_body(int index) {
-  // Box2D holds positions in single precision and integrates them; our copy is always
-  // exactly what Box2D holds, so the two never drift apart.
-  Mover& m = mover(index);
-  b2Body* body = bodies_[static_cast<std::size_t>(index)];
-  body->SetTransform(to_b2(m.pos), 0.0f);
-  m.pos = from_b2(body->GetPosition());
+  // Box2D holds positions in single precision and integrates them; between cycles our copy
+  // is exactly what Box2D holds, so the two never drift apart.
+  push_body(index);
+  mover(index).pos = from_b2(bodies_[static_cast<std::size_t>(index)]->GetPosition());
+}
+
+void World::push_body(int index) {
+  bodies_[static_cast<std::size_t>(index)]->SetTransform(to_b2(mover(index).pos), 0.0f);
 }
 
 void World::place_player(int id, Vec2 pos, double body_deg) {
@@ -246,10 +248,16 @@ void World::resolve_overlaps(bool after_step) {
   const int n = num_players();
   const ServerParams& s = params_.server;
   std::fill(collided_.begin(), collided_.end(), 0);
+  overlap_passes_ = 0;
   auto radius = [&](int i) { return i < n ? s.player_size : s.ball_size; };
   // The server's rule ([RS] Stadium::collisions, calcCollisionPos): every overlapping
   // pair gets new positions symmetric about its midpoint, (r_a + r_b) / 2 from it; an
   // object in several pairs moves to the mean of its new positions; up to 10 passes.
+  // The passes run in double precision, as the server's do: a chain of bodies still in
+  // contact after the tenth pass (353 of 8 713 overlap resolutions in a noise-free server
+  // run) ends where its last passes' overlaps of a few micrometres put it, and positions
+  // rounded to Box2D's single precision between passes moved it by up to 9 mm (issue 36).
+  // Box2D gets each pass's positions for the broad phase, and the rounded ones at the end.
   for (int pass = 0; pass < 10; ++pass) {
     gather_candidates(after_step && pass == 0);
     std::fill(moved_sum_.begin(), moved_sum_.end(), Vec2{});
@@ -276,9 +284,13 @@ void World::resolve_overlaps(bool after_step) {
       const int c = moved_count_[static_cast<std::size_t>(i)];
       if (c == 0) continue;
       mover(i).pos = moved_sum_[static_cast<std::size_t>(i)] * (1.0 / c);
-      sync_body(i);
+      push_body(i);
     }
     if (!any) break;
+    ++overlap_passes_;
+  }
+  for (int i = 0; i <= n; ++i) {
+    if (collided_[static_cast<std::size_t>(i)] != 0) sync_body(i);
   }
   // Each object in a collision this cycle bounces back at a tenth of its speed (once per
   // cycle, however many passes it took part in).

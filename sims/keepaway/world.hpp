@@ -51,6 +51,9 @@ class World {
   // Whether player `index` (or the ball, at index num_players()) took part in a collision
   // in the last step.
   bool collided(int index) const { return collided_[static_cast<std::size_t>(index)] != 0; }
+  // How many passes of the last step's overlap rule found an overlap (0: none; 10: a
+  // chain still in contact when the server's pass limit stopped it).
+  int overlap_passes() const { return overlap_passes_; }
   // Where object `index` was after the last step's move, before the overlap rule.
   Vec2 moved_to(int index) const { return moved_to_[static_cast<std::size_t>(index)]; }
 
@@ -83,6 +86,7 @@ class World {
   void resolve_overlaps(bool after_step);
   Mover& mover(int index);    // players 0..n-1, the ball at n
   void sync_body(int index);  // pushes our position into Box2D and takes back its value
+  void push_body(int index);  // pushes our position into Box2D, keeping ours (double)
 
   Params params_;
   std::vector<Player> players_;
@@ -95,6 +99,7 @@ class World {
   std::vector<Vec2> moved_to_;
   std::vector<Vec2> moved_sum_;  // new positions of this pass, summed per object
   std::vector<int> moved_count_;
+  int overlap_passes_ = 0;
 };
 
 }  // namespace testbed::keepaway

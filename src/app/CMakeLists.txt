@@ -46,9 +46,11 @@ testbed_include_root(testbed_cli app ${CMAKE_CURRENT_SOURCE_DIR})
 # PRIVATE toml++: the claims reader uses evolve/training/toml_fields.hpp, built in the same mode.
 target_link_libraries(testbed_cli PUBLIC testbed_evolve testbed_render
   PRIVATE tomlplusplus::tomlplusplus)
-# Where `crossval keepaway` looks for the rcssserver reference when --reference is not given.
+# Where `crossval keepaway` looks for the rcssserver reference when --reference (and for
+# the full-precision runs when --full-precision) is not given.
 target_compile_definitions(testbed_cli PRIVATE
-  TESTBED_DEFAULT_REFERENCE="${PROJECT_SOURCE_DIR}/../shared/reference/keepaway-rcss/data")
+  TESTBED_DEFAULT_REFERENCE="${PROJECT_SOURCE_DIR}/../shared/reference/keepaway-rcss/data"
+  TESTBED_DEFAULT_FULL_PRECISION="${PROJECT_SOURCE_DIR}/results/rcss-full-precision")
 
 add_executable(testbed main.cpp)
 target_link_libraries(testbed PRIVATE testbed_cli)

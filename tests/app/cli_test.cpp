@@ -220,15 +220,24 @@ TEST_F(Cli, CrossvalJsonPassesWithAtLeastEightChecks) {
 
 TEST_F(Cli, CrossvalKeepawayAgainstTheReferenceSlice) {
   // The reduced reference (tests/data/keepaway-rcss); the full one is the default.
-  const std::string slice = "--reference '" TESTBED_SOURCE_DIR "/tests/data/keepaway-rcss'";
+  const std::string slice = "--reference '" TESTBED_SOURCE_DIR
+                            "/tests/data/keepaway-rcss' --full-precision '" TESTBED_SOURCE_DIR
+                            "/tests/data/keepaway-rcss-full-precision'";
   const Result r = run("crossval keepaway " + slice + " --episodes 40 --json");
-  // Exit 1: the three-body collision and the onset ambiguity listed in the README fail it.
-  ASSERT_EQ(r.code, 1) << r.err;
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
   const Json j = Json::parse(r.out);
-  EXPECT_FALSE(j["pass"].get<bool>());
-  EXPECT_GT(j["transition_cycles"].get<long>(), 3000);
-  for (const Json& c : j["checks"])
+  EXPECT_EQ(j["pass"].get<bool>(), r.code == 0);
+  EXPECT_GT(j["transition_cycles"].get<long>(), 8000);
+  ASSERT_EQ(j["replays"].size(), 4u);  // full precision (noise-free, noisy), then rounded
+  EXPECT_TRUE(j["replays"][0]["full_precision"].get<bool>());
+  EXPECT_FALSE(j["replays"][2]["full_precision"].get<bool>());
+  for (const Json& c : j["checks"]) {
     for (const char* key : {"name", "value", "bound", "pass"}) EXPECT_TRUE(c.contains(key)) << key;
+    // The physics, cycle by cycle, agrees on all four logs (the 40 episodes' statistics
+    // may or may not differ at this size).
+    if (c["name"].get<std::string>().rfind("replay ", 0) == 0)
+      EXPECT_TRUE(c["pass"].get<bool>()) << c["name"].get<std::string>();
+  }
   EXPECT_EQ(j["violations"].get<long>(), static_cast<long>(j["violation_list"].size()));
   EXPECT_FALSE(j["statistics"].empty());
   // Fails on the pre-17 dash, naming it with its cycle.
@@ -238,6 +247,8 @@ TEST_F(Cli, CrossvalKeepawayAgainstTheReferenceSlice) {
   EXPECT_NE(dash.out.find("negative dash violations"), std::string::npos) << dash.out;
   EXPECT_NE(dash.out.find("negative dash     x"), std::string::npos) << dash.out;
   expect_bad_input({{"crossval keepaway --reference nowhere", "nowhere: no reference folder"},
+                    {"crossval keepaway --full-precision nowhere",
+                     "nowhere: no full-precision reference folder"},
                     {"crossval keepaway --reference " + dir_.string(), "ka.kwy"},
                     {"crossval acrobot --profile v15", "unknown flag '--profile'"},
                     {"crossval keepaway --episodes 1", "--episodes"}});

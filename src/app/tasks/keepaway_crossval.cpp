@@ -20,6 +20,9 @@
 #ifndef TESTBED_DEFAULT_REFERENCE
 #define TESTBED_DEFAULT_REFERENCE "../shared/reference/keepaway-rcss/data"
 #endif
+#ifndef TESTBED_DEFAULT_FULL_PRECISION
+#define TESTBED_DEFAULT_FULL_PRECISION "results/rcss-full-precision"
+#endif
 
 namespace testbed::cli {
 
@@ -27,7 +30,15 @@ namespace {
 
 void print_keepaway_details(const keepaway::CrossvalReport& r) {
   constexpr std::size_t kShown = 40;
-  for (const keepaway::ReplayResult* rr : {&r.noise_free, &r.noisy}) {
+  for (const keepaway::ReplayedLog& log : r.replays) {
+    const keepaway::ReplayResult* rr = &log.result;
+    if (log.full_precision && !rr->ambiguous_cycles.empty()) {
+      std::printf("\nreplay %s: ambiguous cycles (within our single precision of a "
+                  "threshold):\n",
+                  log.name.c_str());
+      for (const auto& [cycle, what] : rr->ambiguous_cycles)
+        std::printf("  cycle %6ld  %s\n", cycle, what.c_str());
+    }
     const std::size_t n = rr->violations.size();
     if (n == 0) continue;
     // The checks count objects (one a cycle, however many of its quantities are out);
@@ -36,7 +47,7 @@ void print_keepaway_details(const keepaway::CrossvalReport& r) {
     for (const auto& [name, category] : rr->categories) objects += category.violations;
     std::printf("\n%s: %zu quantities out of bounds, of %ld objects (the first %zu shown, "
                 "--json lists all):\n",
-                rr == &r.noise_free ? "noise-free replay" : "noisy replay", n, objects,
+                ("replay " + log.name).c_str(), n, objects,
                 std::min(n, kShown));
     for (std::size_t i = 0; i < std::min(n, kShown); ++i) {
       const keepaway::TransitionViolation& v = rr->violations[i];
@@ -71,6 +82,11 @@ int keepaway_crossval(std::span<const std::string> args) {
                 "the folder of rcssserver runs (default the shared reference, " +
                     options.reference.string() + ")",
                 [&](const std::string& v) { options.reference = v; });
+  options.full_precision = TESTBED_DEFAULT_FULL_PRECISION;
+  parser.option("--full-precision", "DIR",
+                "the folder of full-precision rcssserver runs (default " +
+                    options.full_precision.string() + ")",
+                [&](const std::string& v) { options.full_precision = v; });
   options.our_episodes = 1000;
   parser.option("--episodes", "N", "our episodes per baseline for the statistics (default 1000)",
                 [&](const std::string& v) {
@@ -114,9 +130,11 @@ int keepaway_crossval(std::span<const std::string> args) {
   } else {
     print_checks(report.checks);
     print_keepaway_details(report);
-    std::printf("\nkeepaway cross-validation: %zu checks, %d failed; %ld + %ld cycles replayed\n",
-                report.checks.size(), failed, report.noise_free.transitions,
-                report.noisy.transitions);
+    long cycles = 0;
+    for (const keepaway::ReplayedLog& log : report.replays) cycles += log.result.transitions;
+    std::printf("\nkeepaway cross-validation: %zu checks, %d failed; %ld cycles of %zu logs "
+                "replayed\n",
+                report.checks.size(), failed, cycles, report.replays.size());
   }
   return failed == 0 ? 0 : 1;
 }

@@ -25,9 +25,18 @@ namespace fs = std::filesystem;
 
 const fs::path kSlice = fs::path(TESTBED_SOURCE_DIR) / "tests/data/keepaway-rcss";
 
+const fs::path kFullPrecisionSlice =
+    fs::path(TESTBED_SOURCE_DIR) / "tests/data/keepaway-rcss-full-precision";
+
 const rcss::ReferenceRun& noise_free_run() {
   static const rcss::ReferenceRun run =
       rcss::read_reference_run(kSlice / "sayfix-nonoise-hand-20", true);
+  return run;
+}
+
+const rcss::ReferenceRun& full_precision_run() {
+  static const rcss::ReferenceRun run =
+      rcss::read_reference_run(kFullPrecisionSlice / "fullprec-nonoise-hand-20", true);
   return run;
 }
 
@@ -57,6 +66,11 @@ TEST(KeepawayCrossval, TheReadersParseTheReferenceSlice) {
   EXPECT_DOUBLE_EQ(s->players[1].vx, 0.0702);
   EXPECT_EQ(s->players[1].dashes, 125);
   EXPECT_TRUE(run.has_commands);
+  // The server's own output has at most 4 digits after the point; the diagnostic build's
+  // has a double's 17 significant digits.
+  EXPECT_FALSE(run.game.full_precision);
+  EXPECT_TRUE(full_precision_run().game.full_precision);
+  EXPECT_DOUBLE_EQ(full_precision_run().game.at(1)->players[0].x, -7.1085925864835637);
 }
 
 TEST(KeepawayCrossval, NoiseFreeReplayAgreesWithinTheLogsRounding) {
@@ -69,12 +83,40 @@ TEST(KeepawayCrossval, NoiseFreeReplayAgreesWithinTheLogsRounding) {
     EXPECT_GT(compared(r, category), 0) << category;
     EXPECT_EQ(violations(r, category), 0) << category;
   }
-  // Known and listed in the README: one three-body collision (cycle 1061) the server
-  // resolves differently; cycles within rounding of an overlap's onset, 0.23 % here (the
-  // issue's target is 0.1 %).
-  EXPECT_LE(violations(r, "collision"), 2);
+  // Collisions too, the chain of cycle 1061 included (the rounding box, sampled, ends it a
+  // pass earlier in 9 % of draws, where the server did). Cycles within the rounding of an
+  // overlap's onset are counted, not compared: 0.23 % here, which the full-precision log
+  // decides (below).
+  EXPECT_GT(compared(r, "collision"), 1000);
+  EXPECT_EQ(violations(r, "collision"), 0);
   EXPECT_EQ(violations(r, "collision or kick onset"), 0);
   EXPECT_LE(static_cast<double>(r.ambiguous) / r.transitions, 0.003);
+}
+
+TEST(KeepawayCrossval, FullPrecisionReplayAgreesInEveryCategory) {
+  // The diagnostic server's doubles leave only our single-precision positions as input
+  // error: every category within it, and at most 0.1 % of cycles ambiguous (issue 36).
+  const ReplayResult r = replay_transitions(full_precision_run(), Params{}, false);
+  EXPECT_GT(r.transitions, 5000);
+  for (const char* category : {"dash", "turn", "kick", "free ball travel", "collision"}) {
+    EXPECT_GT(compared(r, category), 0) << category;
+    EXPECT_EQ(violations(r, category), 0) << category;
+  }
+  EXPECT_TRUE(r.violations.empty());
+  EXPECT_LE(static_cast<double>(r.ambiguous) / r.transitions, 0.001);
+}
+
+TEST(KeepawayCrossval, NoisyFullPrecisionReplayCarriesTheNoiseThroughCollisions) {
+  const rcss::ReferenceRun run =
+      rcss::read_reference_run(kFullPrecisionSlice / "fullprec-hand-20", true);
+  const ReplayResult r = replay_transitions(run, Params{}, true);
+  EXPECT_TRUE(r.violations.empty());
+  EXPECT_GT(compared(r, "collision"), 200);
+  // The logged position after a collision ranks among the sampled noise's as a draw of the
+  // same distribution would (KS at the 1 % level, as the full check asks).
+  ASSERT_TRUE(r.noise.count("collision position"));
+  EXPECT_GT(r.noise.at("collision position").u.size(), 100u);
+  EXPECT_GT(r.noise.at("collision position").ks_p, 0.01);
 }
 
 TEST(KeepawayCrossval, ThePreV17DashFailsTheReplay) {

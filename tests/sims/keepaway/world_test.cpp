@@ -162,6 +162,44 @@ TEST(KeepawayWorld, OverlapsArePushedApartAndBounceAtMinusATenth) {
   EXPECT_NEAR(a.vel.x, 0.6 * -0.1 * 0.4, 1e-12);
 }
 
+TEST(KeepawayWorld, AChainOfOverlapsEndsWhereTheServersTenPassesPutIt) {
+  // Cycle 10907 of results/rcss-full-precision/fullprec-nonoise-hand-20, as the diagnostic
+  // server build (scripts/rcss-patches/rcssserver-full-precision.patch) traced
+  // Stadium::collisions: keeper 1 ran into taker 1, who was pushed into taker 2, and the
+  // chain was still in contact when the tenth pass ended the rule. Positions after the
+  // move (pass 1's start) and after the tenth pass, as the server printed them.
+  const Vec2 keeper1{-2.9334890027115059, 5.6419386710454251};
+  const Vec2 taker1{-2.7962096607468441, 5.7249275762598542};
+  const Vec2 taker2{-2.1946226950702146, 5.7334678783479376};
+  const Vec2 keeper1_end{-3.1463929732666136, 5.5090245617365907};
+  const Vec2 taker1_end{-2.6763076916447446, 5.8818737684666482};
+  const Vec2 taker2_end{-2.1016206936172068, 5.7094357954499806};
+  World w(quiet());
+  park_all(w);
+  w.place_player(0, keeper1, 0.0);
+  w.place_player(3, taker1, 0.0);
+  w.place_player(4, taker2, 0.0);
+  w.resolve_collisions();
+  EXPECT_EQ(w.overlap_passes(), 10);
+  // Placing rounds the start to Box2D's single precision; that alone moves the end by
+  // 4e-7 m (the server's rule replayed in double from the rounded start). With the passes
+  // themselves in single precision it ended 8.6 mm away.
+  constexpr double kChainTol = 1e-6;
+  EXPECT_LT(w.player(0).pos.dist(keeper1_end), kChainTol);
+  EXPECT_LT(w.player(3).pos.dist(taker1_end), kChainTol);
+  EXPECT_LT(w.player(4).pos.dist(taker2_end), kChainTol);
+}
+
+TEST(KeepawayWorld, ABallOverlappingItsKickerGetsTheUnclampedRate) {
+  // rcssserver's Player::kick takes the distance beyond touching as it is, negative when
+  // the ball overlaps the kicker (a collision's separation and the next move leave it a
+  // little inside): the rate rises above kick_power_rate.
+  const ServerParams s = ServerParams::for_profile(Profile::v19);
+  const KickGeometry k = kick_geometry(s, {0.3 + 0.085 - 0.05, 0.0}, 0.0);
+  EXPECT_NEAR(k.dist_diff, -0.05, 1e-12);
+  EXPECT_NEAR(k.rate, 0.027 * (1.0 + 0.25 * 0.05 / 0.7), 1e-12);
+}
+
 TEST(KeepawayWorld, TurnIsDividedByInertiaTimesSpeed) {
   World w(quiet());
   park_all(w);
