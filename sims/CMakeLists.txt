@@ -35,6 +35,7 @@ add_library(testbed_sims
   keepaway/crossval.cpp
   keepaway/episode.cpp
   keepaway/episode_stats.cpp
+  keepaway/episode_table.cpp
   keepaway/params.cpp
   keepaway/perception.cpp
   keepaway/rcss_log.cpp

@@ -23,6 +23,7 @@ namespace testbed::keepaway {
 
 struct EpisodeFrames {
   int keepers = 0, takers = 0;
+  double length = 20.0, width = 20.0;      // the region, m
   bool out = false;                        // ended out of bounds (else taken)
   std::vector<Vec2> ball;                  // frames 0 .. D-1
   std::vector<std::vector<Vec2>> players;  // frames 0 .. D-1, keepers then takers
@@ -50,7 +51,9 @@ struct StatisticValue {
   Ratio ratio;
 };
 
-// Every statistic, in a fixed order, over a set of episodes (cycles of 0.1 s).
+// Every statistic of compare.py's table but the three about command execution (which need
+// the server's counters), in a fixed order, over a set of episodes (cycles of 0.1 s):
+// episode_table.cpp.
 std::vector<StatisticValue> episode_statistics(const std::vector<EpisodeFrames>& episodes);
 
 }  // namespace testbed::keepaway

@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <set>
 
 #include "core/error.hpp"
+#include "core/json_file.hpp"
 #include "evolve/arenas/keepaway_baseline_policy.hpp"
 #include "evolve/play/rollout.hpp"
 #include "sims/keepaway/episode.hpp"
@@ -246,8 +248,47 @@ TEST(KeepawayCrossval, EpisodeStatisticsFollowTheirDefinitions) {
   EXPECT_DOUBLE_EQ(value("pass flight time (completed)"), 2.0);  // frame 1 to frame 3
   EXPECT_DOUBLE_EQ(value("keeper spread (mean pairwise distance)"), 6.0);
   // Frame 0 keeper 0 holds (taker 5 m away), frames 3 and 4 keeper 1 (sqrt 61 m).
-  EXPECT_DOUBLE_EQ(value("nearest taker to the holder"), (5.0 + 2.0 * std::sqrt(61.0)) / 3.0);
-  EXPECT_DOUBLE_EQ(value("loss rate: a keeper holds"), 2.0);  // ends with keeper 1 on it
+  EXPECT_DOUBLE_EQ(value("nearest taker to holder while a keeper holds"),
+                   (5.0 + 2.0 * std::sqrt(61.0)) / 3.0);
+  // It ends with keeper 1 on the ball, which it never kicked.
+  EXPECT_DOUBLE_EQ(value("end: keeper has ball"), 1.0);
+  EXPECT_DOUBLE_EQ(value("loss rate: on reception (receiver never kicked)"), 2.0);
+  EXPECT_DOUBLE_EQ(value("keeper kicks / episode"), 1.0);
+  EXPECT_DOUBLE_EQ(value("pass length (completed)"), 5.0);  // frame 0's ball to frame 3's
+  EXPECT_DOUBLE_EQ(value("release aim error (to best-aligned teammate)"), 0.0);
+  EXPECT_DOUBLE_EQ(value("keeper possession spells / s"), 4.0);  // frame 0, frames 3-4
+}
+
+TEST(KeepawayCrossval, EpisodeStatisticsAreCompareDotPysOnTheSameLogs) {
+  // The reference's own statistics tool (compare.py episode_stats), run on these slices,
+  // wrote tests/data/keepaway-rcss/compare-py-statistics.json; ours must give the same
+  // means and standard errors on the same logs, to rounding (its doubles printed by json).
+  const Json expected = read_json_file(kSlice / "compare-py-statistics.json");
+  long compared_values = 0;
+  for (const char* folder : {"sayfix-hold-20", "sayfix-rand-20", "sayfix-hand-20"}) {
+    const std::vector<StatisticValue> ours =
+        episode_statistics(episodes_from_log(rcss::read_reference_run(kSlice / folder, false)));
+    const Json& theirs = expected["runs"][folder];
+    std::set<std::string> names;
+    for (const StatisticValue& s : ours) {
+      names.insert(s.name);
+      // The duration and its split come from the .kwy (compare.py's `durations`); a
+      // statistic with no event in the slice is NaN there (and left out of the file).
+      if (s.name == "duration mean" || s.name == "out fraction" || s.ratio.den == 0) continue;
+      ASSERT_TRUE(theirs.contains(s.name)) << folder << ": " << s.name;
+      const double mean = theirs[s.name]["mean"].get<double>();
+      const double se = theirs[s.name]["se"].get<double>();
+      EXPECT_NEAR(s.ratio.mean(), mean, 1e-9 * std::max(1.0, std::abs(mean))) << folder << ": " << s.name;
+      EXPECT_NEAR(s.ratio.se(), se, 1e-6 * std::max(1.0, se)) << folder << ": " << s.name;
+      ++compared_values;
+    }
+    // compare.py's three statistics of command execution need the server's counters;
+    // every other one is ours.
+    for (const auto& [name, value] : theirs.items())
+      if (name.find("without an executed body command") == std::string::npos)
+        EXPECT_TRUE(names.count(name)) << folder << ": compare.py's " << name;
+  }
+  EXPECT_GT(compared_values, 150);
 }
 
 TEST(KeepawayCrossval, OurServerLogsReadBackAsTheEpisodes) {
