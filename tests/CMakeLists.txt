@@ -50,6 +50,7 @@ add_executable(testbed_tests
   sims/keepaway/episode_test.cpp
   sims/keepaway/perception_test.cpp
   sims/keepaway/referee_test.cpp
+  sims/keepaway/decisions_test.cpp
   sims/keepaway/skills_test.cpp
   sims/keepaway/state_vars_test.cpp
   sims/keepaway/world_test.cpp

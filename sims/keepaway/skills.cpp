@@ -412,11 +412,24 @@ std::optional<Command> Skills::intercept_close(const View& v) const {
   return dash;
 }
 
+namespace {
+// [UvA] WorldModel::isInField: the interception search follows the ball over the whole
+// pitch, not the keepaway region; and its "safer point" only within 50 x 32 m of the
+// centre (predictCommandToInterceptBall).
+constexpr double kPitchHalfLength = 52.5, kPitchHalfWidth = 34.0;
+constexpr double kSaferHalfLength = 50.0, kSaferHalfWidth = 32.0;
+// Where nothing is reachable, [UvA] heads for the ball's place after iFirstBall = 100
+// cycles (its initial value), i.e. where the ball comes to rest.
+constexpr int kNoInterception = 100;
+}  // namespace
+
 Command Skills::intercept(const View& v, InterceptMemory& memory) const {
   // [FW] BasicPlayer::intercept: the close intercept when it applies within two cycles,
   // else WorldModel::predictCommandToInterceptBall: for each point of the ball's path
   // (up to 30 cycles, and 20 past the first reachable one) simulate moving there; take the
-  // first reachable point, or a safer or the remembered one close to it.
+  // first reachable point, or a safer or the remembered one close to it. Checked decision
+  // by decision against the framework's takers (issue 36, KeepawayDecisions: their logged
+  // beliefs replayed through this function give their command in 99.8 % of 36 290).
   const ServerParams& s = params_.server;
   const double max_kick = s.kickable_distance();
   if (v.now - memory.time > 2) memory.point = Vec2{1e9, 1e9};
@@ -433,9 +446,7 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
       ball += ball_vel;
       ball_vel *= s.ball_decay;
     }
-    if (std::abs(ball.x) > params_.length / 2.0 + 5.0 ||
-        std::abs(ball.y) > params_.width / 2.0 + 5.0)
-      break;
+    if (std::abs(ball.x) > kPitchHalfLength || std::abs(ball.y) > kPitchHalfWidth) break;
     const Vec2 speed = n == 0 ? v.ball.vel : ball - prev;
     const Vec2 rolled = rolled_out(v.pos, v.vel, n);
     if (rolled.dist(ball) / s.player_speed_max > n + max_kick) continue;
@@ -459,14 +470,15 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
       safest = gap;
       old_gap = ball.dist(memory.point);
     } else if (gap < safest && safest > 0.5 * max_kick &&
-               (n <= best + 3 || (old >= 0 && n <= old + 3))) {
+               (n <= best + 3 || (old >= 0 && n <= old + 3)) &&
+               std::abs(ball.x) < kSaferHalfLength && std::abs(ball.y) < kSaferHalfWidth) {
       best = n;
       safest = gap;
       if (old == best - 1) old = best;
     }
   }
   const int chosen =
-      (old >= 0 && !(best > old + 2)) ? old : (first >= 0 ? first : kPredictionCycles);
+      (old >= 0 && !(best > old + 2)) ? old : (first >= 0 ? first : kNoInterception);
   const Vec2 point = ball_after(v, chosen);
   memory.point = point;
   // The close intercept only matters for a point under 3 cycles away (the framework
