@@ -50,9 +50,9 @@ rcss::ReferenceRun within_commands(rcss::ReferenceRun run) {
 void add_replay_checks(std::vector<Check>& checks, const ReplayedLog& log) {
   const ReplayResult& r = log.result;
   const std::string label = "replay " + log.name;
-  const std::string rounding =
-      log.full_precision ? "our single-precision positions (the log prints full doubles)"
-                         : "the log's rounding (1e-4 m, m/cycle; 1e-3 deg)";
+  const std::string rounding = log.full_precision
+                                   ? "our single-precision positions (the log prints full doubles)"
+                                   : "the log's rounding (1e-4 m, m/cycle; 1e-3 deg)";
   const std::string source =
       (log.noisy ? "rcssserver's noise model (player_rand 0.1, ball_rand 0.05, kick_rand 0.1) "
                    "plus "
@@ -159,8 +159,8 @@ CrossvalReport run_keepaway_crossval(const CrossvalOptions& o, const OurEpisodes
     if (loaded == nullptr) read = rcss::read_reference_run(folder / name, true);
     const rcss::ReferenceRun& run = loaded != nullptr ? *loaded : read;
     ReplayedLog log{name, noisy, run.game.full_precision, {}};
-    log.result = replay_transitions(noisy ? within_commands(run) : run, o.params, noisy,
-                                    o.max_transitions);
+    log.result =
+        replay_transitions(noisy ? within_commands(run) : run, o.params, noisy, o.max_transitions);
     add_replay_checks(report.checks, log);
     report.replays.push_back(std::move(log));
   };

@@ -27,9 +27,9 @@ namespace testbed::keepaway {
 struct CrossvalOptions {
   std::filesystem::path reference;       // the folder of run folders
   std::filesystem::path full_precision;  // the folder of the full-precision runs
-  Params params;                    // our task: profile, min_dash_power, ... (3v2, 20 x 20)
-  long max_transitions = 0;         // per replayed log; 0 = all
-  long our_episodes = 1000;         // our episodes per baseline for the statistics
+  Params params;                         // our task: profile, min_dash_power, ... (3v2, 20 x 20)
+  long max_transitions = 0;              // per replayed log; 0 = all
+  long our_episodes = 1000;              // our episodes per baseline for the statistics
   bool statistics = true;
   int threads = 1;
 };

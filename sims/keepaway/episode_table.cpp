@@ -103,11 +103,11 @@ class Table {
 };
 
 struct Release {
-  long step;    // the kick's step f; the ball is out of the kicker's reach in frame f
-  int kicker;   // i
-  int next;     // the next player within reach (the outcome), -1: the episode's end
-  long touch;   // frame g of that touch, -1 for none
-  double speed; // m/cycle in the kick's step
+  long step;     // the kick's step f; the ball is out of the kicker's reach in frame f
+  int kicker;    // i
+  int next;      // the next player within reach (the outcome), -1: the episode's end
+  long touch;    // frame g of that touch, -1 for none
+  double speed;  // m/cycle in the kick's step
 };
 
 struct Spell {
@@ -328,7 +328,8 @@ void add_frames(const EpisodeView& v, double secs, double half_length, double ha
       ++holding;
       hold_d += v.pos(k, o).dist(v.ball(k));
       double nearest = std::numeric_limits<double>::infinity();
-      for (int j = e.keepers; j < players; ++j) nearest = std::min(nearest, v.pos(k, o).dist(v.pos(k, j)));
+      for (int j = e.keepers; j < players; ++j)
+        nearest = std::min(nearest, v.pos(k, o).dist(v.pos(k, j)));
       if (e.takers > 0) hold_t += nearest;
     }
     const std::set<int>& near = v.near(k);
@@ -346,7 +347,8 @@ void add_frames(const EpisodeView& v, double secs, double half_length, double ha
     border += edge / e.keepers;
     if (k + 1 < v.frames()) {
       double ks = 0, ts = 0;
-      for (int j = 0; j < players; ++j) (v.keeper(j) ? ks : ts) += v.pos(k, j).dist(v.pos(k + 1, j));
+      for (int j = 0; j < players; ++j)
+        (v.keeper(j) ? ks : ts) += v.pos(k, j).dist(v.pos(k + 1, j));
       keeper_speed += ks / e.keepers;
       taker_speed += ts / std::max(e.takers, 1);
       ++steps;
@@ -453,9 +455,9 @@ void add_ending(const EpisodeView& v, double secs, Table& t) {
     how = "loose after taker touch";
   } else {
     const int o = v.owner(touched);
-    const bool released = std::any_of(v.releases().begin(), v.releases().end(), [&](const Release& r) {
-      return r.kicker == o && r.step >= touched;
-    });
+    const bool released =
+        std::any_of(v.releases().begin(), v.releases().end(),
+                    [&](const Release& r) { return r.kicker == o && r.step >= touched; });
     how = released ? "loose after keeper release" : "loose after keeper touch, no release kick";
   }
   for (const char* name : {"keeper has ball", "taker has ball", "loose after keeper release",
@@ -466,11 +468,13 @@ void add_ending(const EpisodeView& v, double secs, Table& t) {
   std::string phase = "never held by a keeper";
   if (!v.spells().empty()) {
     const Spell& s = v.spells().back();
-    const bool released = std::any_of(v.releases().begin(), v.releases().end(), [&](const Release& r) {
-      return r.kicker == s.keeper && s.first + 1 <= r.step && r.step <= s.last + 1;
-    });
+    const bool released =
+        std::any_of(v.releases().begin(), v.releases().end(), [&](const Release& r) {
+          return r.kicker == s.keeper && s.first + 1 <= r.step && r.step <= s.last + 1;
+        });
     bool kicked = false;
-    for (long st = s.first + 1; st <= std::min(s.last + 1, static_cast<long>(e.kickers.size())); ++st)
+    for (long st = s.first + 1; st <= std::min(s.last + 1, static_cast<long>(e.kickers.size()));
+         ++st)
       kicked = kicked || v.kicked(s.keeper, st);
     bool after_taker = false;
     for (long k = s.last + 1; k <= last; ++k)

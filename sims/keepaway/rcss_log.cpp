@@ -119,7 +119,8 @@ class Cursor {
     skip_spaces();
     const char* start = p_;
     const double v = number();
-    const char* dot = static_cast<const char*>(std::memchr(start, '.', static_cast<std::size_t>(p_ - start)));
+    const char* dot =
+        static_cast<const char*>(std::memchr(start, '.', static_cast<std::size_t>(p_ - start)));
     int digits = dot == nullptr ? 0 : static_cast<int>(p_ - dot - 1);
     if (std::memchr(start, 'e', static_cast<std::size_t>(p_ - start)) != nullptr) digits = 17;
     max_digits_ = std::max(max_digits_, digits);

@@ -477,8 +477,7 @@ Command Skills::intercept(const View& v, InterceptMemory& memory) const {
       if (old == best - 1) old = best;
     }
   }
-  const int chosen =
-      (old >= 0 && !(best > old + 2)) ? old : (first >= 0 ? first : kNoInterception);
+  const int chosen = (old >= 0 && !(best > old + 2)) ? old : (first >= 0 ? first : kNoInterception);
   const Vec2 point = ball_after(v, chosen);
   memory.point = point;
   // The close intercept only matters for a point under 3 cycles away (the framework

@@ -255,8 +255,8 @@ class CycleReplay {
       }
       return;
     }
-    const bool collision = std::find(base_.collided.begin(), base_.collided.end(), 1) !=
-                           base_.collided.end();
+    const bool collision =
+        std::find(base_.collided.begin(), base_.collided.end(), 1) != base_.collided.end();
     if (noisy_ && collision) envelope_ = sample_noise(t);
     for (std::size_t o = 0; o < objects_; ++o) compare(o, t, result);
   }
@@ -280,8 +280,7 @@ class CycleReplay {
   }
 
   Sensitivity carry_rounding() {
-    Sensitivity s{std::vector<State>(objects_, State{}), std::vector<double>(objects_, 0.0),
-                  false};
+    Sensitivity s{std::vector<State>(objects_, State{}), std::vector<double>(objects_, 0.0), false};
     for (std::size_t o = 0; o < objects_; ++o) {
       for (int q = 0; q < (is_ball(o) ? 4 : 5); ++q) {
         const double half = rounding_.half(q);
@@ -435,8 +434,7 @@ class CycleReplay {
     bool bad = false;
     for (int q = 0; q < (is_ball(o) ? 4 : 5); ++q) {
       const auto k = static_cast<std::size_t>(q);
-      const double b =
-          rounding_.half(q) + s_.bound[o][k] + (q < 2 ? kFloatSlack : 0.0) + noise[k];
+      const double b = rounding_.half(q) + s_.bound[o][k] + (q < 2 ? kFloatSlack : 0.0) + noise[k];
       const double r = std::abs(component_diff(logged_[o], pred, q));
       c.worst = std::max(c.worst, r / b);
       if (r > b) {
@@ -462,7 +460,8 @@ class CycleReplay {
   NoiseEnvelope sample_noise(long t) const {
     std::vector<Outcome> draws;
     for (int k = 0; k < kNoiseSamples; ++k) {
-      Rng rng = Rng::stream(static_cast<std::uint64_t>(t), {0x6e6f697365, static_cast<std::uint64_t>(k)});
+      Rng rng =
+          Rng::stream(static_cast<std::uint64_t>(t), {0x6e6f697365, static_cast<std::uint64_t>(k)});
       draws.push_back(noisy_stepper_->run(in_, executed_, rng));
     }
     NoiseEnvelope env{std::vector<State>(objects_, State{}),
@@ -474,11 +473,11 @@ class CycleReplay {
       for (std::size_t o = 0; o < objects_; ++o) {
         for (int k = 0; k < 5; ++k) {
           const auto q = static_cast<std::size_t>(k);
-          env.deviation[o][q] =
-              std::max(env.deviation[o][q], std::abs(component_diff(d.objects[o], base_.objects[o], k)));
+          env.deviation[o][q] = std::max(
+              env.deviation[o][q], std::abs(component_diff(d.objects[o], base_.objects[o], k)));
         }
-        env.distance[o].push_back(
-            std::hypot(d.objects[o][0] - base_.objects[o][0], d.objects[o][1] - base_.objects[o][1]));
+        env.distance[o].push_back(std::hypot(d.objects[o][0] - base_.objects[o][0],
+                                             d.objects[o][1] - base_.objects[o][1]));
       }
     }
     return env;
@@ -494,13 +493,13 @@ class CycleReplay {
     std::sort(sorted.begin(), sorted.end());
     const double rounding = rounding_.pos + s_.bound[o][0] + s_.bound[o][1] + kFloatSlack;
     if (sorted[sorted.size() / 2] < 50.0 * rounding) return;
-    const double shift = std::hypot(logged_[o][0] - base_.objects[o][0],
-                                    logged_[o][1] - base_.objects[o][1]);
+    const double shift =
+        std::hypot(logged_[o][0] - base_.objects[o][0], logged_[o][1] - base_.objects[o][1]);
     const auto below = std::lower_bound(sorted.begin(), sorted.end(), shift) - sorted.begin();
     Rng rng = Rng::stream(static_cast<std::uint64_t>(t), {0x72616e6b, o});
-    add_noise_sample(result, "collision position",
-                     (static_cast<double>(below) + rng.uniform01()) /
-                         static_cast<double>(sorted.size() + 1));
+    add_noise_sample(
+        result, "collision position",
+        (static_cast<double>(below) + rng.uniform01()) / static_cast<double>(sorted.size() + 1));
   }
 
   Stepper& stepper_;

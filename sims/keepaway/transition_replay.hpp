@@ -75,7 +75,7 @@ struct ReplayResult {
   std::vector<TransitionViolation> violations;  // every one, in cycle order
   // The ambiguous cycles, in cycle order: the cycle and how our outcome differs.
   std::vector<std::pair<long, std::string>> ambiguous_cycles;
-  std::map<std::string, NoiseSample> noise;     // noisy logs: ball move, player move, turn
+  std::map<std::string, NoiseSample> noise;  // noisy logs: ball move, player move, turn
 };
 
 // `params` gives the server parameters (profile, min_dash_power) and team sizes; its noise

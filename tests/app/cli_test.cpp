@@ -161,7 +161,8 @@ TEST_F(Cli, AcrobotEvalTestsABaselineAsTheCrossValidationCountsIt) {
 TEST_F(Cli, RecordWritesALoadableTrajectoryRelativeToTheWorkingDirectory) {
   const Result r = run("acrobot run --case 2 --record traj.json");
   ASSERT_EQ(r.code, 0) << r.err;
-  const acrobot::AcrobotTrajectory t = trajectory::load(dir_ / "traj.json", acrobot::acrobot_trajectory_from_json);
+  const acrobot::AcrobotTrajectory t =
+      trajectory::load(dir_ / "traj.json", acrobot::acrobot_trajectory_from_json);
   EXPECT_EQ(t.decisions, 335);
   EXPECT_EQ(t.frames.size(), 336u);
   EXPECT_EQ(t.policy, "pump");
@@ -314,7 +315,8 @@ TEST_F(Cli, KeepawayEvalWritesEpisodesAndTrajectory) {
     ++lines;
   }
   EXPECT_EQ(lines, 7);
-  const keepaway::KeepawayTrajectory t = trajectory::load(dir_ / "t.json", keepaway::keepaway_trajectory_from_json);
+  const keepaway::KeepawayTrajectory t =
+      trajectory::load(dir_ / "t.json", keepaway::keepaway_trajectory_from_json);
   EXPECT_EQ(t.policy, "hand-coded");
   EXPECT_FALSE(t.frames.empty());
 }

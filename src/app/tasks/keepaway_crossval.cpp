@@ -33,9 +33,10 @@ void print_keepaway_details(const keepaway::CrossvalReport& r) {
   for (const keepaway::ReplayedLog& log : r.replays) {
     const keepaway::ReplayResult* rr = &log.result;
     if (log.full_precision && !rr->ambiguous_cycles.empty()) {
-      std::printf("\nreplay %s: ambiguous cycles (within our single precision of a "
-                  "threshold):\n",
-                  log.name.c_str());
+      std::printf(
+          "\nreplay %s: ambiguous cycles (within our single precision of a "
+          "threshold):\n",
+          log.name.c_str());
       for (const auto& [cycle, what] : rr->ambiguous_cycles)
         std::printf("  cycle %6ld  %s\n", cycle, what.c_str());
     }
@@ -45,10 +46,10 @@ void print_keepaway_details(const keepaway::CrossvalReport& r) {
     // this list has a row a quantity.
     long objects = 0;
     for (const auto& [name, category] : rr->categories) objects += category.violations;
-    std::printf("\n%s: %zu quantities out of bounds, of %ld objects (the first %zu shown, "
-                "--json lists all):\n",
-                ("replay " + log.name).c_str(), n, objects,
-                std::min(n, kShown));
+    std::printf(
+        "\n%s: %zu quantities out of bounds, of %ld objects (the first %zu shown, "
+        "--json lists all):\n",
+        ("replay " + log.name).c_str(), n, objects, std::min(n, kShown));
     for (std::size_t i = 0; i < std::min(n, kShown); ++i) {
       const keepaway::TransitionViolation& v = rr->violations[i];
       std::printf("  cycle %6ld  %-9s %-17s %-8s residual %.3g > bound %.3g\n", v.cycle,
@@ -132,9 +133,10 @@ int keepaway_crossval(std::span<const std::string> args) {
     print_keepaway_details(report);
     long cycles = 0;
     for (const keepaway::ReplayedLog& log : report.replays) cycles += log.result.transitions;
-    std::printf("\nkeepaway cross-validation: %zu checks, %d failed; %ld cycles of %zu logs "
-                "replayed\n",
-                report.checks.size(), failed, cycles, report.replays.size());
+    std::printf(
+        "\nkeepaway cross-validation: %zu checks, %d failed; %ld cycles of %zu logs "
+        "replayed\n",
+        report.checks.size(), failed, cycles, report.replays.size());
   }
   return failed == 0 ? 0 : 1;
 }

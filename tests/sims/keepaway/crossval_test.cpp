@@ -278,7 +278,8 @@ TEST(KeepawayCrossval, EpisodeStatisticsAreCompareDotPysOnTheSameLogs) {
       ASSERT_TRUE(theirs.contains(s.name)) << folder << ": " << s.name;
       const double mean = theirs[s.name]["mean"].get<double>();
       const double se = theirs[s.name]["se"].get<double>();
-      EXPECT_NEAR(s.ratio.mean(), mean, 1e-9 * std::max(1.0, std::abs(mean))) << folder << ": " << s.name;
+      EXPECT_NEAR(s.ratio.mean(), mean, 1e-9 * std::max(1.0, std::abs(mean)))
+          << folder << ": " << s.name;
       EXPECT_NEAR(s.ratio.se(), se, 1e-6 * std::max(1.0, se)) << folder << ": " << s.name;
       ++compared_values;
     }
