@@ -138,6 +138,12 @@ double sd(const std::vector<double>& v) {
 
 }  // namespace
 
+long CrossvalReport::transition_cycles() const {
+  long cycles = 0;
+  for (const ReplayedLog& log : replays) cycles += log.result.transitions;
+  return cycles;
+}
+
 bool CrossvalReport::pass() const {
   return std::all_of(checks.begin(), checks.end(), [](const Check& c) { return c.pass(); });
 }
@@ -153,23 +159,22 @@ CrossvalReport run_keepaway_crossval(const CrossvalOptions& o, const OurEpisodes
                     ": no full-precision reference folder (give --full-precision DIR, a "
                     "folder of diagnostic rcssserver runs such as results/rcss-full-precision)");
   CrossvalReport report;
-  const auto replay = [&](const fs::path& folder, const char* name, bool noisy,
-                          const rcss::ReferenceRun* loaded) {
-    rcss::ReferenceRun read;
-    if (loaded == nullptr) read = rcss::read_reference_run(folder / name, true);
-    const rcss::ReferenceRun& run = loaded != nullptr ? *loaded : read;
+  const auto replay = [&](const rcss::ReferenceRun& run, const char* name, bool noisy) {
     ReplayedLog log{name, noisy, run.game.full_precision, {}};
     log.result =
         replay_transitions(noisy ? within_commands(run) : run, o.params, noisy, o.max_transitions);
     add_replay_checks(report.checks, log);
     report.replays.push_back(std::move(log));
   };
-  replay(o.full_precision, kFullPrecisionNoiseFreeRun, false, nullptr);
-  replay(o.full_precision, kFullPrecisionNoisyRun, true, nullptr);
-  replay(o.reference, kNoiseFreeRun, false, nullptr);
+  const auto read = [](const fs::path& folder, const char* name) {
+    return rcss::read_reference_run(folder / name, true);
+  };
+  replay(read(o.full_precision, kFullPrecisionNoiseFreeRun), kFullPrecisionNoiseFreeRun, false);
+  replay(read(o.full_precision, kFullPrecisionNoisyRun), kFullPrecisionNoisyRun, true);
+  replay(read(o.reference, kNoiseFreeRun), kNoiseFreeRun, false);
   // The noisy Hand-coded run serves the replay and the Hand-coded statistics: read once.
-  const rcss::ReferenceRun noisy = rcss::read_reference_run(o.reference / kNoisyRun, true);
-  replay(o.reference, kNoisyRun, true, &noisy);
+  const rcss::ReferenceRun noisy = read(o.reference, kNoisyRun);
+  replay(noisy, kNoisyRun, true);
   if (!o.statistics) return report;
   const std::pair<const char*, const char*> policies[] = {
       {"always-hold", "sayfix-hold-20"}, {"random", "sayfix-rand-20"}, {"hand-coded", kNoisyRun}};
@@ -228,9 +233,7 @@ Json to_json(const CrossvalReport& r) {
   for (const Check& c : r.checks) checks.push_back(to_json(c));
   Json violations = Json::array();
   Json replays = Json::array();
-  long cycles = 0;
   for (const ReplayedLog& log : r.replays) {
-    cycles += log.result.transitions;
     replays.push_back({{"log", log.name},
                        {"noisy", log.noisy},
                        {"full_precision", log.full_precision},
@@ -262,7 +265,7 @@ Json to_json(const CrossvalReport& r) {
                      {"note", s.note}});
   return Json{{"suite", "keepaway"},
               {"checks", checks},
-              {"transition_cycles", cycles},
+              {"transition_cycles", r.transition_cycles()},
               {"replays", replays},
               {"violations", violations.size()},
               {"violation_list", violations},

@@ -51,6 +51,7 @@ struct CrossvalReport {
   std::vector<Check> checks;
   std::vector<ReplayedLog> replays;  // full precision (noise-free, noisy), then rounded
   std::vector<StatisticRow> statistics;
+  long transition_cycles() const;  // over every replayed log
   bool pass() const;
 };
 

@@ -311,6 +311,15 @@ class CycleReplay {
     return s;
   }
 
+  // Each object's largest |outcome - base| per quantity, widened by one more outcome.
+  void widen(std::vector<State>& worst, const Outcome& m) const {
+    for (std::size_t o = 0; o < objects_; ++o)
+      for (int q = 0; q < 5; ++q)
+        worst[o][static_cast<std::size_t>(q)] =
+            std::max(worst[o][static_cast<std::size_t>(q)],
+                     std::abs(component_diff(m.objects[o], base_.objects[o], q)));
+  }
+
   // A chain (resolving one overlap made another, so the rule took several passes) can end
   // on either side of a discontinuity: whether a later pass finds an overlap of a few
   // micrometres, which the rounding of all inputs together decides and no single input's
@@ -325,12 +334,7 @@ class CycleReplay {
       for (std::size_t o = 0; o < objects_; ++o)
         for (int q = 0; q < (is_ball(o) ? 4 : 5); ++q)
           shifted[o][static_cast<std::size_t>(q)] += rng.uniform(-1.0, 1.0) * rounding_.half(q);
-      const Outcome m = stepper_.run(shifted, executed_);
-      for (std::size_t o = 0; o < objects_; ++o)
-        for (int q = 0; q < 5; ++q)
-          worst[o][static_cast<std::size_t>(q)] =
-              std::max(worst[o][static_cast<std::size_t>(q)],
-                       std::abs(component_diff(m.objects[o], base_.objects[o], q)));
+      widen(worst, stepper_.run(shifted, executed_));
     }
     for (std::size_t o = 0; o < objects_; ++o)
       for (std::size_t q = 0; q < 5; ++q) s.bound[o][q] += worst[o][q];
@@ -470,12 +474,8 @@ class CycleReplay {
     env.conditioned = std::count_if(draws.begin(), draws.end(), matches) >= kMinMatchingSamples;
     for (const Outcome& d : draws) {
       if (env.conditioned && !matches(d)) continue;
+      widen(env.deviation, d);
       for (std::size_t o = 0; o < objects_; ++o) {
-        for (int k = 0; k < 5; ++k) {
-          const auto q = static_cast<std::size_t>(k);
-          env.deviation[o][q] = std::max(
-              env.deviation[o][q], std::abs(component_diff(d.objects[o], base_.objects[o], k)));
-        }
         env.distance[o].push_back(std::hypot(d.objects[o][0] - base_.objects[o][0],
                                              d.objects[o][1] - base_.objects[o][1]));
       }

@@ -131,12 +131,10 @@ int keepaway_crossval(std::span<const std::string> args) {
   } else {
     print_checks(report.checks);
     print_keepaway_details(report);
-    long cycles = 0;
-    for (const keepaway::ReplayedLog& log : report.replays) cycles += log.result.transitions;
     std::printf(
         "\nkeepaway cross-validation: %zu checks, %d failed; %ld cycles of %zu logs "
         "replayed\n",
-        report.checks.size(), failed, cycles, report.replays.size());
+        report.checks.size(), failed, report.transition_cycles(), report.replays.size());
   }
   return failed == 0 ? 0 : 1;
 }
