@@ -61,12 +61,14 @@ void KeepawayEpisode::reset(std::span<const double> start, Rng rng) {
   place_start();
   referee_.reset();
   drop_ball_.reset(world_);
+  // Where in the server's 300 ms window the episode starts, relative to when each team's
+  // view timers started: a team's players connect at the same think (13 of the
+  // reference's 14 logged team-runs), so they share one see phase (docs/keepaway.md).
+  const auto keeper_phase = static_cast<int>(rng_.below(3));
+  const auto taker_phase = static_cast<int>(rng_.below(3));
   for (int i = 0; i < params_.num_players(); ++i) {
-    // Each player's tick phase (one in four is the late one) and where in the server's
-    // 300 ms window the episode starts, in one draw.
-    const auto draw = static_cast<int>(rng_.below(12));
-    models_[static_cast<std::size_t>(i)].reset(i, SeeSchedule{draw % 3, draw / 3 == 0},
-                                               Rng(rng_.next()));
+    models_[static_cast<std::size_t>(i)].reset(
+        i, SeeSchedule::synch(i < params_.keepers ? keeper_phase : taker_phase), Rng(rng_.next()));
   }
   for (Message& m : said_) m = Message{};
   for (InterceptMemory& m : intercepts_) m = InterceptMemory{};
@@ -199,10 +201,6 @@ void KeepawayEpisode::finish_cycle() {
       WorldModel& m = models_[static_cast<std::size_t>(i)];
       m.act(commands_[static_cast<std::size_t>(i)], params_);
       if (i < params_.keepers) said_[static_cast<std::size_t>(i)] = m.say(params_);
-    }
-    // Sees that come after the decisions show the world before the commands act.
-    for (WorldModel& m : models_) {
-      if (m.late_see_due()) m.late_see(world_, params_);
     }
   }
   for (int i = 0; i < params_.num_players(); ++i) {

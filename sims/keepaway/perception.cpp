@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "sims/keepaway/world.hpp"
 
@@ -113,6 +114,35 @@ void true_view(const World& truth, int self, long cycle, View& view) {
   }
 }
 
+SeeSchedule SeeSchedule::synch(int start_think, int interval, int rotation) {
+  // The window's visual ticks (ms) and, for each, the cycle whose state it shows: the
+  // step at 300 ms comes before that tick's visuals, so it shows the next window's first.
+  constexpr std::array<int, 8> kTickMs{40, 80, 120, 150, 190, 230, 270, 300};
+  constexpr std::array<int, 8> kTickCycle{0, 0, 1, 1, 1, 2, 2, 0};
+  constexpr std::array<int, 3> kThinkMs{80, 180, 280};
+  if (start_think < 0 || start_think > 2 || interval < 1 || 8 % interval != 0) {
+    throw std::invalid_argument(
+        "SeeSchedule::synch: start_think must be in {0, 1, 2} and interval in {1, 2, 4, 8}");
+  }
+  // The count starts after the last tick at or before the think (the loop sends visuals
+  // before the think).
+  int last = 0;
+  while (last + 1 < 8 && kTickMs[static_cast<std::size_t>(last + 1)] <=
+                             kThinkMs[static_cast<std::size_t>(start_think)])
+    ++last;
+  SeeSchedule s;
+  s.rotation = rotation;
+  s.by_cycle.fill(false);
+  for (int k = 1; k <= 8 / interval; ++k) {
+    const auto tick = static_cast<std::size_t>((last + k * interval) % 8);
+    const auto cycle = static_cast<std::size_t>(kTickCycle[tick]);
+    // The see at 190 ms comes after its cycle's decision; from a start at a think it
+    // only comes with one at 120 or 150 ms, which shows the same state before the decision.
+    if (kTickMs[tick] % 300 <= kThinkMs[cycle]) s.by_cycle[cycle] = true;
+  }
+  return s;
+}
+
 void WorldModel::reset(int self, SeeSchedule schedule, Rng rng) {
   view_ = View{};
   view_.self = self;
@@ -165,7 +195,7 @@ void WorldModel::sense(const World& truth, long cycle, const Params& params) {
   // Our body direction: on a cycle with a see, what the lines and flags give ([UvA]
   // calculateStateAgent: within a fraction of a degree, taken as exact); in between, the
   // last one turned as we commanded, so a noisy turn misleads us until the next see.
-  const bool sees = schedule_.at(cycle) == SeeSchedule::At::fresh;
+  const bool sees = schedule_.sees(cycle);
   const bool first = !body_known_;
   view_.body_deg = sees || first ? me.body_deg : norm_deg(view_.body_deg + turned_deg_);
   body_known_ = true;
@@ -195,18 +225,6 @@ void WorldModel::sense(const World& truth, long cycle, const Params& params) {
   if (sees) view_.pos = me.pos;
   store_own_belief();
   if (sees) see(truth, params);
-}
-
-void WorldModel::late_see(const World& truth, const Params& params) {
-  // The see shows us as we were when we decided: our place, and our body direction before
-  // this cycle's turn, which the next cycle's prediction adds; the body sense's velocity
-  // turns with it.
-  const Player& me = truth.player(view_.self);
-  view_.body_deg = me.body_deg;
-  view_.pos = me.pos;
-  view_.vel = sensed_velocity(me, view_.body_deg);
-  store_own_belief();
-  see(truth, params);
 }
 
 void WorldModel::store_own_belief() {

@@ -8,10 +8,9 @@
 //    own body read from the body sense; teammates roll out, opponents move as UvA moves
 //    them;
 //  - visual information arrives every 150 ms as the server's synchronous timer sends it
-//    (SeeSchedule: on 2 cycles out of 3; for one player in four, one of the two after
-//    the decision), 360 degrees wide, quantised as the server quantises it: distances
-//    as round_0.1(exp(round_0.1(ln d))), directions to 1 degree, the relative distance
-//    change to 0.02 (times the reported distance) and the angular one to 0.1
+//    (SeeSchedule: on 2 cycles out of 3, before the decision), 360 degrees wide, quantised as the
+//    server quantises it: distances as round_0.1(exp(round_0.1(ln d))), directions to 1 degree, the
+//    relative distance change to 0.02 (times the reported distance) and the angular one to 0.1
 //    degree/cycle, body directions to 1 degree; beyond unum_far_length (20 m) velocities
 //    (and players' body directions) are left out as often as the server leaves them
 //    out; the ball's velocity is then read as [UvA] calculateStateBall reads it;
@@ -24,9 +23,10 @@
 //  - our own velocity is the body sense's (quantised speed and direction), and between
 //    sees our position moves on by the distance it says we travelled.
 // Simplifications, documented in docs/keepaway.md: at a see a player knows its own
-// position exactly (the framework's particle filter on some 50 flags gets within
-// centimetres), and a player the server sends without its number is taken to be the
-// one it is (the framework matches it to the nearest belief).
+// position and body direction exactly (the framework's particle filter on some 50 flags
+// gets within centimetres; its body direction is 1 degree off in a quarter of its sees), and a
+// player the server sends without its number is taken to be the one it is (the framework matches it
+// to the nearest belief).
 #include <array>
 
 #include "core/rng.hpp"
@@ -88,20 +88,19 @@ struct Message {
 // When a player's visual information arrives. [RS] SyncTimer::run (synch mode, the
 // framework's synch_offset of 80 ms): within each 300 ms window the server steps at 0,
 // 100 and 200 ms, sends visuals on the 10 ms tick at or after each 37.5 ms mark (40, 80,
-// 120, 150, 190, 230, 270, 300), each player on every fourth of them (150 ms, normal
-// width and high quality), and asks for commands at 80, 180 and 280 ms. Of the four
-// tick phases, three give sees in two cycles of three, before the decision; the fourth
-// (40 and 190 ms) brings its second see at 90 ms, after the decision: the player acts
-// without it and knows it only in the next cycle.
+// 120, 150, 190, 230, 270, 300) and asks for commands at 80, 180 and 280 ms. Each player
+// gets a see on every `interval`-th of those ticks (4, 150 ms, at normal width and high
+// quality), counted from when it connected; in synch mode the server reads its clients
+// only while it waits at a think (Stadium::doSendThink), so that count starts at a think.
+// At normal width every player then sees on two cycles of three, before its decision, as
+// all 36 players of the reference's logged runs do (docs/keepaway.md).
 struct SeeSchedule {
-  enum class At { none, fresh, late };
-  int rotation = 0;   // the window's cycle the episode starts in, {0, 1, 2}
-  bool late = false;  // the 40/190 ms phase
-  At at(long cycle) const {
-    const long p = (cycle + rotation) % 3;
-    if (!late) return p == 2 ? At::none : At::fresh;
-    return p == 0 ? At::fresh : p == 1 ? At::late : At::none;
-  }
+  // `start_think` in {0, 1, 2}: the think (80, 180 or 280 ms) it connected at;
+  // `interval` in {1, 2, 4, 8} ticks; `rotation`: the window's cycle the episode starts in.
+  static SeeSchedule synch(int start_think, int interval = 4, int rotation = 0);
+  std::array<bool, 3> by_cycle{true, true, false};  // a see before the decision
+  int rotation = 0;
+  bool sees(long cycle) const { return by_cycle[static_cast<std::size_t>((cycle + rotation) % 3)]; }
 };
 
 class WorldModel {
@@ -114,10 +113,6 @@ class WorldModel {
   // ball next cycle, as the framework's world model predicts the effect of its own
   // commands ([UvA] predictBallInfoAfterCommand).
   void act(const Command& c, const Params& params);
-  // A see that arrives after this cycle's decision (truth still as the cycle saw it):
-  // called after act, before the world moves, on the cycles late_see_due says.
-  bool late_see_due() const { return schedule_.at(view_.now) == SeeSchedule::At::late; }
-  void late_see(const World& truth, const Params& params);
   // A teammate's message said at m.time, heard now.
   void hear(const Message& m, const Params& params);
   // What this player says this cycle: its ball belief and its nearest taker's.

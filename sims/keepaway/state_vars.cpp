@@ -13,13 +13,34 @@ double angle_at(Vec2 at, Vec2 a, Vec2 b) {
   return std::abs(norm_deg((a - at).dir_deg() - (b - at).dir_deg())) * kDegToRad;
 }
 
+// [FW] sortClosestTo: an exchange sort, which is not stable: players at the same distance
+// (the symmetric start places them so) can come out in either order, and the framework's
+// order is the one its state and its pass targets take.
 template <std::size_t N>
 void sort_by_distance(std::array<int, N>& ids, int count, const View& v, Vec2 from) {
-  std::sort(ids.begin(), ids.begin() + count, [&](int a, int b) {
-    const double da = v.players[static_cast<std::size_t>(a)].pos.dist(from);
-    const double db = v.players[static_cast<std::size_t>(b)].pos.dist(from);
-    return da != db ? da < db : a < b;
-  });
+  std::array<double, N> dist{};
+  for (int i = 0; i < count; ++i)
+    dist[static_cast<std::size_t>(i)] =
+        v.players[static_cast<std::size_t>(ids[static_cast<std::size_t>(i)])].pos.dist(from);
+  for (int i = 0; i + 1 < count; ++i) {
+    for (int j = i + 1; j < count; ++j) {
+      const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
+      if (dist[b] < dist[a]) {
+        std::swap(ids[a], ids[b]);
+        std::swap(dist[a], dist[b]);
+      }
+    }
+  }
+}
+
+// All keepers sorted by distance from keeper `from` as [FW] sorts them (itself first, at
+// distance 0), then without it: the others in that order.
+std::array<int, kMaxKeepers> others_by_distance(const View& v, const Params& p, int from) {
+  std::array<int, kMaxKeepers> ids{};
+  for (int k = 0; k < p.keepers; ++k) ids[static_cast<std::size_t>(k)] = k;
+  sort_by_distance(ids, p.keepers, v, v.players[static_cast<std::size_t>(from)].pos);
+  std::rotate(ids.begin(), ids.begin() + 1, ids.begin() + p.keepers);
+  return ids;
 }
 }  // namespace
 
@@ -44,13 +65,7 @@ StateLayout::StateLayout(const Params& p)
       teammate_min_taker_angle(3 * p.keepers - 2 + 2 * p.takers) {}
 
 std::array<int, kMaxKeepers> teammates_by_distance(const View& v, const Params& p) {
-  std::array<int, kMaxKeepers> ids{};
-  int n = 0;
-  for (int k = 0; k < p.keepers; ++k) {
-    if (k != v.self) ids[static_cast<std::size_t>(n++)] = k;
-  }
-  sort_by_distance(ids, n, v, v.pos);
-  return ids;
+  return others_by_distance(v, p, v.self);
 }
 
 void keeper_state(const View& v, const Params& p, std::span<double> out) {
@@ -60,12 +75,7 @@ void keeper_state(const View& v, const Params& p, std::span<double> out) {
     return id == v.self ? v.pos : v.players[static_cast<std::size_t>(id)].pos;
   };
   const Vec2 from = pos(holder);
-  std::array<int, kMaxKeepers> mates{};
-  int n = 0;
-  for (int k = 0; k < p.keepers; ++k) {
-    if (k != holder) mates[static_cast<std::size_t>(n++)] = k;
-  }
-  sort_by_distance(mates, n, v, from);
+  const std::array<int, kMaxKeepers> mates = others_by_distance(v, p, holder);
   std::array<int, kMaxTakers> takers{};
   for (int t = 0; t < p.takers; ++t) takers[static_cast<std::size_t>(t)] = p.keepers + t;
   sort_by_distance(takers, p.takers, v, from);

@@ -1,8 +1,9 @@
 // Our skills against the keepaway framework's own decisions, one decision at a time: the
-// framework's takers, run on rcssserver with scripts/rcss-patches/keepaway-taker-log.patch,
-// logged their beliefs and their command every cycle (tests/data/keepaway-rcss-decisions,
-// its README says how); each intercept decision is replayed through Skills::intercept on
-// those beliefs.
+// framework's players, run on rcssserver with scripts/rcss-patches/keepaway-taker-log.patch
+// and keepaway-keeper-log.patch, logged their beliefs and their command every cycle
+// (tests/data/keepaway-rcss-decisions, its README says how). Each taker intercept is
+// replayed through Skills::intercept on those beliefs; each keeper decision through the
+// keeper's rules: which branch, then the state, the hand-coded action and the command.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,11 +11,16 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include "core/rng.hpp"
+#include "sims/keepaway/baselines.hpp"
+#include "sims/keepaway/behaviours.hpp"
 #include "sims/keepaway/params.hpp"
 #include "sims/keepaway/perception.hpp"
 #include "sims/keepaway/rcss_log.hpp"
 #include "sims/keepaway/skills.hpp"
+#include "sims/keepaway/state_vars.hpp"
 
 namespace testbed::keepaway {
 namespace {
@@ -82,6 +88,184 @@ TEST(KeepawayDecisions, TakersInterceptAsTheFrameworksDo) {
   EXPECT_GT(static_cast<double>(a.same_kind) / a.decisions, 0.99);
   EXPECT_GT(static_cast<double>(a.dashes_close) / a.dashes, 0.995);
   EXPECT_GT(static_cast<double>(a.turns_close) / a.turns, 0.99);
+}
+
+// One KD line (scripts/rcss-patches/keepaway-keeper-log.patch) and the KS and KP lines
+// that follow it for the same keeper and cycle.
+struct KeeperDecision {
+  long cycle = 0;
+  int unum = 0;
+  char branch = 0;
+  int type = 0, action = -1;
+  double power = 0, angle = 0;
+  View view;
+  int state_count = -1;  // KS: keeperStateVars' count (0: not computable)
+  std::vector<double> state;
+  bool has_point = false;  // KP: the get-open point chosen
+  Vec2 point;
+};
+
+// The framework's confidence is 1 - (cycles since seen) / 100; 0 when never seen.
+long seen_at(double confidence, long now) {
+  return confidence <= 0.0 ? -1000000 : now - std::lround(100.0 * (1.0 - confidence));
+}
+
+std::vector<KeeperDecision> read_keeper_decisions(const fs::path& log, const Params& p) {
+  std::vector<KeeperDecision> out;
+  std::map<std::pair<long, int>, Vec2> points;
+  std::istringstream lines(rcss::read_log_text(log));
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::istringstream s(line.substr(std::min<std::size_t>(3, line.size())));
+    if (line.rfind("KD ", 0) == 0) {
+      KeeperDecision d;
+      View& v = d.view;
+      s >> d.cycle >> d.unum >> d.branch >> d.type >> d.power >> d.angle >> d.action >> v.pos.x >>
+          v.pos.y >> v.vel.x >> v.vel.y >> v.body_deg;
+      v.self = d.unum - 1;
+      v.now = d.cycle;
+      for (int o = 0; o <= p.num_players(); ++o) {
+        Belief b;
+        double confidence = 0;
+        long position_time = 0;
+        s >> b.pos.x >> b.pos.y >> b.vel.x >> b.vel.y >> b.body_deg >> confidence >> b.seen_pos.x >>
+            b.seen_pos.y >> b.seen_vel.x >> b.seen_vel.y >> b.motion_time >> position_time;
+        b.time = seen_at(confidence, d.cycle);
+        (o == 0 ? v.ball : v.players[static_cast<std::size_t>(o - 1)]) = b;
+      }
+      if (s && d.cycle > 0) out.push_back(d);
+    } else if (line.rfind("KS ", 0) == 0 && !out.empty()) {
+      long cycle = 0;
+      int unum = 0, n = 0;
+      s >> cycle >> unum >> n;
+      KeeperDecision& d = out.back();
+      if (cycle != d.cycle || unum != d.unum) continue;
+      d.state.assign(static_cast<std::size_t>(std::max(n, 0)), 0.0);
+      for (double& x : d.state) s >> x;
+      d.state_count = n;
+    } else if (line.rfind("KP ", 0) == 0) {
+      long cycle = 0;
+      int unum = 0;
+      Vec2 point;
+      s >> cycle >> unum >> point.x >> point.y;
+      points[{cycle, unum}] = point;  // printed before its cycle's KD line
+    }
+  }
+  for (KeeperDecision& d : out) {
+    const auto it = points.find({d.cycle, d.unum});
+    if (it != points.end()) d.has_point = true, d.point = it->second;
+  }
+  return out;
+}
+
+// Whether our command is the framework's: the same kind, and its values within 0.01
+// (power, kick direction or turn moment; the log prints them to 17 digits).
+bool same_command(const KeeperDecision& d, const Command& c) {
+  constexpr double kTolerance = 0.01;
+  switch (c.kind) {
+    case Command::Kind::dash:
+      return d.type == 1 && std::abs(c.power - d.power) < kTolerance;
+    case Command::Kind::turn:
+      return d.type == 2 && std::abs(c.moment - d.angle) < kTolerance;
+    case Command::Kind::kick:
+      return d.type == 6 && std::abs(c.power - d.power) < kTolerance &&
+             std::abs(std::remainder(c.dir_deg - d.angle, 360.0)) < kTolerance;
+    case Command::Kind::none:
+      return d.type == 0;
+  }
+  return false;
+}
+
+struct KeeperAgreement {
+  long decisions = 0, same_branch = 0;
+  long with_ball = 0, same_state = 0, same_action = 0, same_with_ball_command = 0;
+  long intercepts = 0, same_intercept = 0;
+  long get_opens = 0, same_get_open = 0, points = 0, same_point = 0;
+};
+
+KeeperAgreement replay_keepers(const fs::path& log) {
+  const Params p;
+  const Behaviours rules(p);
+  const Skills& skills = rules.skills();
+  std::map<int, InterceptMemory> memory;            // per keeper (unum)
+  std::map<int, std::pair<long, int>> last_action;  // per keeper: cycle and action of its last
+  KeeperAgreement a;
+  for (const KeeperDecision& d : read_keeper_decisions(log, p)) {
+    const View& v = d.view;
+    const char ours = rules.ball_lost(v)                     ? 'L'
+                      : skills.kickable(v)                   ? 'W'
+                      : skills.fastest_teammate(v) == v.self ? 'F'
+                                                             : 'S';
+    ++a.decisions;
+    // [FW] keeperWithBall: a pass begun last cycle goes on; the action is remembered only
+    // when the state could be computed.
+    const auto last = last_action.find(d.unum);
+    const bool passing =
+        last != last_action.end() && last->second.first == d.cycle - 1 && last->second.second > 0;
+    const int passing_action = passing ? last->second.second : 0;
+    if (d.branch == 'W' && d.state_count > 0) last_action[d.unum] = {d.cycle, d.action};
+    if (ours != d.branch) continue;
+    ++a.same_branch;
+    if (d.branch == 'W') {
+      ++a.with_ball;
+      const int theirs = d.state_count > 0 ? d.action : 0;
+      int action = 0;
+      if (rules.state_computable(v)) {
+        std::vector<double> state(static_cast<std::size_t>(p.num_state_vars()));
+        keeper_state(v, p, state);
+        bool same = d.state_count == p.num_state_vars();
+        const std::size_t angles = state.size() - static_cast<std::size_t>(p.keepers - 1);
+        for (std::size_t i = 0; same && i < state.size(); ++i) {
+          const double theirs_i = i >= angles ? d.state[i] * kDegToRad : d.state[i];  // degrees
+          same = std::abs(state[i] - theirs_i) < 1e-6;
+        }
+        a.same_state += same;
+        Rng unused(1);
+        action = passing ? passing_action : baseline_action(Baseline::hand_coded, state, p, unused);
+      }
+      a.same_action += action == theirs;
+      a.same_with_ball_command += same_command(d, rules.keeper_with_ball(v, theirs));
+    } else if (d.branch == 'F') {
+      ++a.intercepts;
+      a.same_intercept += same_command(d, skills.intercept(v, memory[d.unum]));
+    } else if (d.branch == 'S') {
+      ++a.get_opens;
+      const Vec2 from = skills.ball_after(v, skills.cycles_to_ball(v, skills.fastest_teammate(v)));
+      a.same_get_open += same_command(d, rules.get_open(v, from));
+      if (d.has_point) {
+        ++a.points;
+        a.same_point += rules.get_open_point(v, from).dist(d.point) < 1e-3;  // KP: 4 decimals
+      }
+    }
+  }
+  return a;
+}
+
+double share(long part, long whole) {
+  return static_cast<double>(part) / static_cast<double>(whole);
+}
+
+TEST(KeepawayDecisions, KeepersDecideAsTheFrameworksDo) {
+  const KeeperAgreement a = replay_keepers(fs::path(TESTBED_SOURCE_DIR) /
+                                           "tests/data/keepaway-rcss-decisions/keepers.kd.xz");
+  ASSERT_GT(a.decisions, 4000);
+  ASSERT_GT(a.with_ball, 500);
+  // On the whole 300-episode run (98 429 keeper decisions; this slice's figures in
+  // brackets): the same branch in 99.82 % (99.83 %); with the ball, the framework's state
+  // within 1e-6 and its action in all 17 715 (779), its command in 99.61 % (99.49 %; the
+  // rest are hold kicks within a few per cent of its power on cycles without a see);
+  // intercepts 99.79 % (99.52 %); get-open commands 99.96 % (99.93 %) and points 99.95 %
+  // (99.93 %). Before issue 36 ordered players at equal distances as the framework's
+  // exchange sort does, the state differed in 1.0 % of with-ball decisions (the
+  // symmetric start) and passes went to the other of two equidistant teammates. The bounds
+  // leave the slice's sampling room.
+  EXPECT_GT(share(a.same_branch, a.decisions), 0.995);
+  EXPECT_GT(share(a.same_state, a.with_ball), 0.999);
+  EXPECT_GT(share(a.same_action, a.with_ball), 0.999);
+  EXPECT_GT(share(a.same_with_ball_command, a.with_ball), 0.99);
+  EXPECT_GT(share(a.same_intercept, a.intercepts), 0.99);
+  EXPECT_GT(share(a.same_get_open, a.get_opens), 0.995);
+  EXPECT_GT(share(a.same_point, a.points), 0.995);
 }
 
 }  // namespace

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "sims/keepaway/world.hpp"
 
@@ -119,49 +121,34 @@ TEST_F(PerceptionWorld, OwnKickIsPredictedOnCyclesWithoutASee) {
 }
 
 TEST(KeepawayPerceptionRules, SeesFollowTheSynchTimer) {
-  // [RS] SyncTimer with synch_offset 80: two sees in three cycles; the 40/190 ms phase has
-  // one before its decision, one after it, and a cycle without.
-  for (int rotation = 0; rotation < 3; ++rotation) {
-    for (const bool late : {false, true}) {
-      const SeeSchedule s{rotation, late};
-      for (long window = 0; window < 10; ++window) {
-        int fresh = 0, after = 0;
-        for (long c = 3 * window; c < 3 * window + 3; ++c) {
-          fresh += s.at(c) == SeeSchedule::At::fresh;
-          after += s.at(c) == SeeSchedule::At::late;
-        }
-        EXPECT_EQ(fresh + after, 2) << rotation << late << window;
-        EXPECT_EQ(after, late ? 1 : 0) << rotation << late << window;
-      }
+  // [RS] SyncTimer with synch_offset 80, a player's view timer started at a think. At
+  // normal width (4 ticks, 150 ms) the think at 80 ms gives sees at 230 and 80 ms (none
+  // in the window's cycle 1), 180 ms at 300 and 150 (none in cycle 2), 280 ms at 120 and
+  // 270 (none in cycle 0): two sees in three cycles, each before its decision, and the
+  // three starts give the three phases the reference's players show.
+  const std::array<std::array<bool, 3>, 3> normal{
+      {{true, false, true}, {true, true, false}, {false, true, true}}};
+  for (int start = 0; start < 3; ++start) {
+    EXPECT_EQ(SeeSchedule::synch(start).by_cycle, normal[static_cast<std::size_t>(start)]) << start;
+    for (int rotation = 0; rotation < 3; ++rotation) {
+      const SeeSchedule s = SeeSchedule::synch(start, 4, rotation);
+      for (long c = 0; c < 30; ++c)
+        EXPECT_EQ(
+            s.sees(c),
+            normal[static_cast<std::size_t>(start)][static_cast<std::size_t>((c + rotation) % 3)]);
     }
   }
-  // The late see follows the fresh one.
-  const SeeSchedule s{0, true};
-  EXPECT_EQ(s.at(0), SeeSchedule::At::fresh);
-  EXPECT_EQ(s.at(1), SeeSchedule::At::late);
-  EXPECT_EQ(s.at(2), SeeSchedule::At::none);
-}
-
-TEST_F(PerceptionWorld, ASeeAfterTheDecisionIsKnownNextCycle) {
-  WorldModel m;
-  m.reset(0, SeeSchedule{0, true}, Rng(1));
-  m.sense(world_, 0, params_);
-  ASSERT_EQ(m.view().ball.time, 0);
-  m.act(Command{}, params_);
-  // Something the prediction cannot know: the ball moved elsewhere.
-  world_.place_ball({-3.0, 4.0});
-  m.sense(world_, 1, params_);
-  EXPECT_EQ(m.view().ball.time, 0);  // decided on the prediction
-  ASSERT_TRUE(m.late_see_due());
-  m.late_see(world_, params_);
-  m.act(Command{}, params_);
-  Rng rng(0);
-  world_.step(rng);
-  m.sense(world_, 2, params_);  // no see: the late one, a cycle on
-  EXPECT_EQ(m.view().ball.time, 1);
-  const double d = world_.ball().pos.dist(world_.player(0).pos);
-  EXPECT_LE(m.view().ball.pos.dist(world_.ball().pos),
-            d * (std::exp(0.05) - 1.0) + 0.05 + d * std::sin(0.5 * kDegToRad) + 1e-9);
+  // Wide (8 ticks, 300 ms): one see a window, the tick after the start's think plus 8:
+  // 80, 150 or 270 ms. Narrow (2 ticks) and narrow low quality (1 tick): every cycle.
+  EXPECT_EQ(SeeSchedule::synch(0, 8).by_cycle, (std::array<bool, 3>{true, false, false}));
+  EXPECT_EQ(SeeSchedule::synch(1, 8).by_cycle, (std::array<bool, 3>{false, true, false}));
+  EXPECT_EQ(SeeSchedule::synch(2, 8).by_cycle, (std::array<bool, 3>{false, false, true}));
+  for (int start = 0; start < 3; ++start) {
+    EXPECT_EQ(SeeSchedule::synch(start, 2).by_cycle, (std::array<bool, 3>{true, true, true}));
+    EXPECT_EQ(SeeSchedule::synch(start, 1).by_cycle, (std::array<bool, 3>{true, true, true}));
+  }
+  EXPECT_THROW(SeeSchedule::synch(3), std::invalid_argument);
+  EXPECT_THROW(SeeSchedule::synch(0, 3), std::invalid_argument);
 }
 
 TEST_F(PerceptionWorld, OurBodyDirectionIsTheCommandedTurnUntilTheNextSee) {
@@ -252,7 +239,7 @@ TEST(KeepawayPerceptionRules, RunningIntoTheBallShowsInTheBodySense) {
   World w(params);
   setup(w);
   WorldModel m;
-  m.reset(0, SeeSchedule{static_cast<int>(((2 - bounce) % 3 + 3) % 3), false},
+  m.reset(0, SeeSchedule::synch(1, 4, static_cast<int>(((2 - bounce) % 3 + 3) % 3)),
           Rng(1));  // no see at cycle `bounce`
   for (long c = 0; c < bounce; ++c) {
     m.sense(w, c, params);
