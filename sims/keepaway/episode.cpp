@@ -204,7 +204,7 @@ void KeepawayEpisode::finish_cycle() {
     }
   }
   for (int i = 0; i < params_.num_players(); ++i) {
-    const Command& c = commands_[static_cast<std::size_t>(i)];
+    const Command c = as_sent(commands_[static_cast<std::size_t>(i)]);
     switch (c.kind) {
       case Command::Kind::dash:
         world_.dash(i, c.power);

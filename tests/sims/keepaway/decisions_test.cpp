@@ -21,6 +21,7 @@
 #include "sims/keepaway/rcss_log.hpp"
 #include "sims/keepaway/skills.hpp"
 #include "sims/keepaway/state_vars.hpp"
+#include "sims/keepaway/world.hpp"
 
 namespace testbed::keepaway {
 namespace {
@@ -266,6 +267,73 @@ TEST(KeepawayDecisions, KeepersDecideAsTheFrameworksDo) {
   EXPECT_GT(share(a.same_intercept, a.intercepts), 0.99);
   EXPECT_GT(share(a.same_get_open, a.get_opens), 0.995);
   EXPECT_GT(share(a.same_point, a.points), 0.995);
+}
+
+// Where the server put the ball after a hold kick the framework's keeper chose on a cycle
+// with a see, against our World from the server's state before it (the same slice's game
+// log): the mean residual along the kick, and its standard error, with the command as
+// the framework sent it (as_sent) or as it chose it.
+struct KickResidual {
+  double mean = 0, standard_error = 0;
+  long kicks = 0;
+};
+
+KickResidual hold_kick_residual(const std::vector<KeeperDecision>& decisions,
+                                const rcss::GameLog& log, bool truncated) {
+  Params p;
+  p.noise = NoiseParams::off();  // the server's noise is the residual's spread
+  std::vector<double> along;
+  for (const KeeperDecision& d : decisions) {
+    if (d.branch != 'W' || d.type != 6 || d.action != 0 || d.view.ball.time != d.cycle) continue;
+    const rcss::Show* now = log.at(d.cycle);
+    const rcss::Show* next = log.at(d.cycle + 1);
+    if (now == nullptr || next == nullptr) continue;
+    World w(p);
+    for (int i = 0; i < p.num_players(); ++i) {
+      const rcss::LoggedPlayer& o = now->players[static_cast<std::size_t>(i)];
+      w.set_player(i, {o.x, o.y}, {o.vx, o.vy}, o.body_deg);
+    }
+    w.place_ball({now->ball.x, now->ball.y}, {now->ball.vx, now->ball.vy});
+    const Command chosen = Command::kick(d.power, d.angle);
+    const Command c = truncated ? as_sent(chosen) : chosen;
+    Rng unused(1);
+    if (!w.kick(d.unum - 1, c.power, c.dir_deg, unused)) continue;
+    w.step(unused);
+    const Vec2 server{next->ball.x, next->ball.y};
+    if (server.dist(w.ball().pos) > 1.0) continue;  // the next show is another episode's
+    const Vec2 kick =
+        Vec2::polar(1.0, now->players[static_cast<std::size_t>(d.unum - 1)].body_deg + c.dir_deg);
+    const Vec2 r = server - w.ball().pos;
+    along.push_back(r.x * kick.x + r.y * kick.y);
+  }
+  KickResidual k;
+  k.kicks = static_cast<long>(along.size());
+  for (double a : along) k.mean += a / static_cast<double>(k.kicks);
+  double ss = 0;
+  for (double a : along) ss += (a - k.mean) * (a - k.mean);
+  k.standard_error =
+      std::sqrt(ss / static_cast<double>(k.kicks - 1) / static_cast<double>(k.kicks));
+  return k;
+}
+
+TEST(KeepawayDecisions, HoldKicksLandWhereTheServersDoWithTheCommandAsSent) {
+  const fs::path data = fs::path(TESTBED_SOURCE_DIR) / "tests/data/keepaway-rcss-decisions";
+  const Params p;
+  const auto decisions = read_keeper_decisions(data / "keepers.kd.xz", p);
+  const rcss::GameLog log = rcss::read_rcg(data / "keepers.rcg.xz", p.keepers, p.takers);
+  const KickResidual sent = hold_kick_residual(decisions, log, true);
+  const KickResidual chosen = hold_kick_residual(decisions, log, false);
+  ASSERT_GT(sent.kicks, 200);
+  // The server's ball minus ours along the kick, with the server's noise as the spread
+  // (kick_rand, ball_rand): on the whole 300-episode run (6 923 such kicks) -0.10 cm with
+  // the command as sent, -1.19 cm with the chosen one (the framework's (int) loses half
+  // a unit of power on average, about 1.2 cm of ball travel); this slice's 299: -0.02 and
+  // -1.09 cm, each +- 0.18 cm. Three standard errors
+  // either way (a two-sided 0.3 % test) keeps sampling out of the verdict.
+  EXPECT_LT(std::abs(sent.mean), 3.0 * sent.standard_error)
+      << sent.mean << " +- " << sent.standard_error << " over " << sent.kicks;
+  EXPECT_LT(chosen.mean, -3.0 * chosen.standard_error)
+      << chosen.mean << " +- " << chosen.standard_error << " over " << chosen.kicks;
 }
 
 }  // namespace

@@ -121,5 +121,19 @@ TEST(KeepawaySkills, CyclesToBallFollowsTheRollingBall) {
   EXPECT_EQ(skills.cycles_to_ball(v, 1), 101);
 }
 
+TEST(KeepawayCommands, TheServerGetsTheFrameworksArgumentsTruncatedToIntegers) {
+  // [UvA] SoccerCommand::makeDashCommand, makeKickCommand and makeTurnCommand print each
+  // argument as (int): in the reference's full-precision run the server received 44 094
+  // dashes, 7 505 kicks and 30 608 turns, not one with a fraction.
+  EXPECT_EQ(as_sent(Command::dash(99.97)).power, 99.0);
+  EXPECT_EQ(as_sent(Command::dash(-0.6)).power, 0.0);  // towards zero
+  const Command kick = as_sent(Command::kick(41.9, -3.87));
+  EXPECT_EQ(kick.kind, Command::Kind::kick);
+  EXPECT_EQ(kick.power, 41.0);
+  EXPECT_EQ(kick.dir_deg, -3.0);
+  EXPECT_EQ(as_sent(Command::turn(-7.99)).moment, -7.0);
+  EXPECT_EQ(as_sent(Command{}).kind, Command::Kind::none);
+}
+
 }  // namespace
 }  // namespace testbed::keepaway
