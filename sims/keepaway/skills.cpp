@@ -595,8 +595,11 @@ Command Skills::hold_ball(const View& v, double margin_fraction) const {
   // global direction, and then turns towards the opponents' goal if the ball stays well
   // inside reach. We keep that test as it is: it decides how often the holder kicks the
   // ball (almost every cycle while a taker is near) rather than turning on the spot.
+  // That direction is read in the player's own frame, which for a taker is the global
+  // one turned half a circle (forward()).
   const double relative = norm_deg(angle - v.body_deg);
-  if (v.ball.pos.dist(v.pos + Vec2::polar(margin_fraction, relative)) < 0.3) {
+  if (v.ball.pos.dist(v.pos + Vec2::polar(margin_fraction, relative + forward(v).dir_deg())) <
+      0.3) {
     const Command turn = turn_to_point(v, opponent_goal(v));
     BodyState me{v.pos, v.vel, v.body_deg};
     predict_move(me, turn);

@@ -91,9 +91,10 @@ TEST(KeepawayDecisions, TakersInterceptAsTheFrameworksDo) {
   EXPECT_GT(static_cast<double>(a.turns_close) / a.turns, 0.99);
 }
 
-// One KD line (scripts/rcss-patches/keepaway-keeper-log.patch) and the KS and KP lines
-// that follow it for the same keeper and cycle.
-struct KeeperDecision {
+// One KD or TD line (scripts/rcss-patches/keepaway-keeper-log.patch: a keeper's or a
+// taker's decision and its beliefs), and for a keeper the KS and KP lines that follow it
+// for the same cycle.
+struct Decision {
   long cycle = 0;
   int unum = 0;
   char branch = 0;
@@ -111,35 +112,50 @@ long seen_at(double confidence, long now) {
   return confidence <= 0.0 ? -1000000 : now - std::lround(100.0 * (1.0 - confidence));
 }
 
-std::vector<KeeperDecision> read_keeper_decisions(const fs::path& log, const Params& p) {
-  std::vector<KeeperDecision> out;
+std::vector<Decision> read_decisions(const fs::path& log, const Params& p) {
+  std::vector<Decision> out;
   std::map<std::pair<long, int>, Vec2> points;
   std::istringstream lines(rcss::read_log_text(log));
   std::string line;
   while (std::getline(lines, line)) {
     std::istringstream s(line.substr(std::min<std::size_t>(3, line.size())));
-    if (line.rfind("KD ", 0) == 0) {
-      KeeperDecision d;
+    const bool keeper = line.rfind("KD ", 0) == 0;
+    if (keeper || line.rfind("TD ", 0) == 0) {
+      // A taker's beliefs are in its own frame, which UvA turns half a circle for the team
+      // on the right; its teammates are the takers, its opponents the keepers.
+      const double sign = keeper ? 1.0 : -1.0;
+      const double turn = keeper ? 0.0 : 180.0;
+      Decision d;
       View& v = d.view;
       s >> d.cycle >> d.unum >> d.branch >> d.type >> d.power >> d.angle >> d.action >> v.pos.x >>
           v.pos.y >> v.vel.x >> v.vel.y >> v.body_deg;
-      v.self = d.unum - 1;
+      v.self = keeper ? d.unum - 1 : p.keepers + d.unum - 1;
       v.now = d.cycle;
+      v.pos = v.pos * sign;
+      v.vel = v.vel * sign;
+      v.body_deg = norm_deg(v.body_deg + turn);
       for (int o = 0; o <= p.num_players(); ++o) {
         Belief b;
         double confidence = 0;
         long position_time = 0;
         s >> b.pos.x >> b.pos.y >> b.vel.x >> b.vel.y >> b.body_deg >> confidence >> b.seen_pos.x >>
             b.seen_pos.y >> b.seen_vel.x >> b.seen_vel.y >> b.motion_time >> position_time;
+        b.pos = b.pos * sign;
+        b.vel = b.vel * sign;
+        b.seen_pos = b.seen_pos * sign;
+        b.seen_vel = b.seen_vel * sign;
+        b.body_deg = norm_deg(b.body_deg + turn);
         b.time = seen_at(confidence, d.cycle);
-        (o == 0 ? v.ball : v.players[static_cast<std::size_t>(o - 1)]) = b;
+        const int mates = keeper ? p.keepers : p.takers;
+        const int id = keeper ? o - 1 : o <= mates ? p.keepers + o - 1 : o - 1 - mates;
+        (o == 0 ? v.ball : v.players[static_cast<std::size_t>(id)]) = b;
       }
       if (s && d.cycle > 0) out.push_back(d);
     } else if (line.rfind("KS ", 0) == 0 && !out.empty()) {
       long cycle = 0;
       int unum = 0, n = 0;
       s >> cycle >> unum >> n;
-      KeeperDecision& d = out.back();
+      Decision& d = out.back();
       if (cycle != d.cycle || unum != d.unum) continue;
       d.state.assign(static_cast<std::size_t>(std::max(n, 0)), 0.0);
       for (double& x : d.state) s >> x;
@@ -152,7 +168,7 @@ std::vector<KeeperDecision> read_keeper_decisions(const fs::path& log, const Par
       points[{cycle, unum}] = point;  // printed before its cycle's KD line
     }
   }
-  for (KeeperDecision& d : out) {
+  for (Decision& d : out) {
     const auto it = points.find({d.cycle, d.unum});
     if (it != points.end()) d.has_point = true, d.point = it->second;
   }
@@ -161,7 +177,7 @@ std::vector<KeeperDecision> read_keeper_decisions(const fs::path& log, const Par
 
 // Whether our command is the framework's: the same kind, and its values within 0.01
 // (power, kick direction or turn moment; the log prints them to 17 digits).
-bool same_command(const KeeperDecision& d, const Command& c) {
+bool same_command(const Decision& d, const Command& c) {
   constexpr double kTolerance = 0.01;
   switch (c.kind) {
     case Command::Kind::dash:
@@ -191,7 +207,7 @@ KeeperAgreement replay_keepers(const fs::path& log) {
   std::map<int, InterceptMemory> memory;            // per keeper (unum)
   std::map<int, std::pair<long, int>> last_action;  // per keeper: cycle and action of its last
   KeeperAgreement a;
-  for (const KeeperDecision& d : read_keeper_decisions(log, p)) {
+  for (const Decision& d : read_decisions(log, p)) {
     const View& v = d.view;
     const char ours = rules.ball_lost(v)                     ? 'L'
                       : skills.kickable(v)                   ? 'W'
@@ -269,6 +285,35 @@ TEST(KeepawayDecisions, KeepersDecideAsTheFrameworksDo) {
   EXPECT_GT(share(a.same_point, a.points), 0.995);
 }
 
+TEST(KeepawayDecisions, TakersDecideAsTheFrameworksDo) {
+  // Every branch of [FW] KeepawayPlayer::taker() (H hold, T face a teammate's ball, I
+  // intercept) on the first 40 episodes of a 300-episode Always Hold run, where takers
+  // hold most often (README). On the whole run (18 048 taker decisions, 1 325 of them
+  // holds) our Behaviours::taker gives the framework's command in 99.6 %, the holds in
+  // 98.0 %; this slice 99.6 % and 98.4 % (184 of 187). Before issue 36 read holdBall's
+  // "ball already in place" direction in the taker's own frame, 85.8 % of the run's holds
+  // (86.6 % of the slice's) agreed.
+  const Params p;
+  const Behaviours rules(p);
+  std::map<int, InterceptMemory> memory;  // per taker
+  long decisions = 0, same = 0, holds = 0, same_holds = 0;
+  for (const Decision& d : read_decisions(
+           fs::path(TESTBED_SOURCE_DIR) / "tests/data/keepaway-rcss-decisions/takers.td.xz", p)) {
+    if (d.branch == 'S') continue;  // searching: the framework's first cycle only
+    const bool agrees = same_command(d, rules.taker(d.view, memory[d.unum]));
+    ++decisions;
+    same += agrees;
+    if (d.branch == 'H') {
+      ++holds;
+      same_holds += agrees;
+    }
+  }
+  ASSERT_GT(decisions, 2000);
+  ASSERT_GT(holds, 150);
+  EXPECT_GT(share(same, decisions), 0.99);
+  EXPECT_GT(share(same_holds, holds), 0.95);
+}
+
 // Where the server put the ball after a hold kick the framework's keeper chose on a cycle
 // with a see, against our World from the server's state before it (the same slice's game
 // log): the mean residual along the kick, and its standard error, with the command as
@@ -278,12 +323,12 @@ struct KickResidual {
   long kicks = 0;
 };
 
-KickResidual hold_kick_residual(const std::vector<KeeperDecision>& decisions,
-                                const rcss::GameLog& log, bool truncated) {
+KickResidual hold_kick_residual(const std::vector<Decision>& decisions, const rcss::GameLog& log,
+                                bool truncated) {
   Params p;
   p.noise = NoiseParams::off();  // the server's noise is the residual's spread
   std::vector<double> along;
-  for (const KeeperDecision& d : decisions) {
+  for (const Decision& d : decisions) {
     if (d.branch != 'W' || d.type != 6 || d.action != 0 || d.view.ball.time != d.cycle) continue;
     const rcss::Show* now = log.at(d.cycle);
     const rcss::Show* next = log.at(d.cycle + 1);
@@ -319,7 +364,7 @@ KickResidual hold_kick_residual(const std::vector<KeeperDecision>& decisions,
 TEST(KeepawayDecisions, HoldKicksLandWhereTheServersDoWithTheCommandAsSent) {
   const fs::path data = fs::path(TESTBED_SOURCE_DIR) / "tests/data/keepaway-rcss-decisions";
   const Params p;
-  const auto decisions = read_keeper_decisions(data / "keepers.kd.xz", p);
+  const auto decisions = read_decisions(data / "keepers.kd.xz", p);
   const rcss::GameLog log = rcss::read_rcg(data / "keepers.rcg.xz", p.keepers, p.takers);
   const KickResidual sent = hold_kick_residual(decisions, log, true);
   const KickResidual chosen = hold_kick_residual(decisions, log, false);
