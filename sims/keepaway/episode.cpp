@@ -61,11 +61,14 @@ void KeepawayEpisode::reset(std::span<const double> start, Rng rng) {
   place_start();
   referee_.reset();
   drop_ball_.reset(world_);
-  // Where in the server's 300 ms window the episode starts, relative to when each team's
-  // view timers started: a team's players connect at the same think (13 of the
-  // reference's 14 logged team-runs), so they share one see phase (docs/keepaway.md).
+  // Where in the server's 300 ms window the episode starts, relative to when the players'
+  // view timers started. A team's players connect at the same think (13 of the
+  // reference's 14 logged team-runs); the takers connect 2 s after the keepers (the
+  // framework's keepaway.sh, the reference's run.sh), and in all 7 logged runs with both
+  // teams that put the takers' cycle without a see just before keeper 1's
+  // (docs/keepaway.md).
   const auto keeper_phase = static_cast<int>(rng_.below(3));
-  const auto taker_phase = static_cast<int>(rng_.below(3));
+  const int taker_phase = (keeper_phase + 2) % 3;
   for (int i = 0; i < params_.num_players(); ++i) {
     models_[static_cast<std::size_t>(i)].reset(
         i, SeeSchedule::synch(i < params_.keepers ? keeper_phase : taker_phase), Rng(rng_.next()));
