@@ -59,7 +59,7 @@ testbed_evolve_part(arenas
   SOURCES arenas/acrobot_arena.cpp arenas/acrobot_generalisation.cpp
           arenas/acrobot_training.cpp arenas/doublepole_arena.cpp
           arenas/doublepole_generalisation.cpp arenas/doublepole_training.cpp
-          arenas/keepaway_arena.cpp arenas/keepaway_training.cpp)
+          arenas/keepaway_arena.cpp arenas/keepaway_session.cpp arenas/keepaway_training.cpp)
 
 # toml++ parses experiment specs only (configs go through core/config.hpp).
 target_link_libraries(testbed_evolve_experiment PRIVATE tomlplusplus::tomlplusplus)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "core/error.hpp"
 #include "core/rank_sum.hpp"
@@ -20,6 +21,8 @@ constexpr const char* kNoiseFreeRun = "sayfix-nonoise-hand-20";
 constexpr const char* kNoisyRun = "sayfix-hand-20";
 constexpr const char* kFullPrecisionNoiseFreeRun = "fullprec-nonoise-hand-20";
 constexpr const char* kFullPrecisionNoisyRun = "fullprec-hand-20";
+// Always Hold: contested balls, and the drop balls its ball stuck in the corner brings.
+constexpr const char* kFullPrecisionHoldRun = "fullprec-hold-20";
 constexpr double kFamilyAlpha = 0.01;
 
 Check check(std::string name, double value, Op op, double bound, std::string source,
@@ -61,6 +64,9 @@ void add_replay_checks(std::vector<Check>& checks, const ReplayedLog& log) {
   const double ambiguous = r.transitions > 0 ? static_cast<double>(r.ambiguous) / r.transitions : 0;
   std::string detail = fmt("%.0f skipped (a command counter rose with no such command logged)",
                            static_cast<double>(r.skipped));
+  if (r.drop_balls > 0)
+    detail += fmt("; %.0f ended by the referee's drop ball (modelled)",
+                  static_cast<double>(r.drop_balls));
   const std::string contacts =
       fmt("%.0f cycles with three or more bodies in contact (compared)",
           static_cast<double>(r.crowded)) +
@@ -166,24 +172,34 @@ CrossvalReport run_keepaway_crossval(const CrossvalOptions& o, const OurEpisodes
     add_replay_checks(report.checks, log);
     report.replays.push_back(std::move(log));
   };
-  const auto read = [](const fs::path& folder, const char* name) {
-    return rcss::read_reference_run(folder / name, true);
+  // Every log read before anything is replayed: a missing or malformed one is an error
+  // at once, not after minutes of replay.
+  const auto read = [](const fs::path& folder, const char* name, bool need_commands = true) {
+    return rcss::read_reference_run(folder / name, need_commands);
   };
-  replay(read(o.full_precision, kFullPrecisionNoiseFreeRun), kFullPrecisionNoiseFreeRun, false);
-  replay(read(o.full_precision, kFullPrecisionNoisyRun), kFullPrecisionNoisyRun, true);
-  replay(read(o.reference, kNoiseFreeRun), kNoiseFreeRun, false);
-  // The noisy Hand-coded run serves the replay and the Hand-coded statistics: read once.
+  const rcss::ReferenceRun full_quiet = read(o.full_precision, kFullPrecisionNoiseFreeRun);
+  const rcss::ReferenceRun full_noisy = read(o.full_precision, kFullPrecisionNoisyRun);
+  const rcss::ReferenceRun full_hold = read(o.full_precision, kFullPrecisionHoldRun);
+  const rcss::ReferenceRun quiet = read(o.reference, kNoiseFreeRun);
+  // The noisy Hand-coded run serves the replay and the Hand-coded statistics.
   const rcss::ReferenceRun noisy = read(o.reference, kNoisyRun);
-  replay(noisy, kNoisyRun, true);
-  if (!o.statistics) return report;
   const std::pair<const char*, const char*> policies[] = {
       {"always-hold", "sayfix-hold-20"}, {"random", "sayfix-rand-20"}, {"hand-coded", kNoisyRun}};
+  std::map<std::string, rcss::ReferenceRun> others;
+  if (o.statistics) {
+    for (const auto& [policy, folder] : policies) {
+      if (folder != std::string(kNoisyRun)) others.emplace(folder, read(o.reference, folder, false));
+    }
+  }
+  replay(full_quiet, kFullPrecisionNoiseFreeRun, false);
+  replay(full_noisy, kFullPrecisionNoisyRun, true);
+  replay(full_hold, kFullPrecisionHoldRun, true);
+  replay(quiet, kNoiseFreeRun, false);
+  replay(noisy, kNoisyRun, true);
+  if (!o.statistics) return report;
   for (const auto& [policy, folder] : policies) {
-    rcss::ReferenceRun other;
-    if (folder != std::string(kNoisyRun))
-      other = rcss::read_reference_run(o.reference / folder, false);
     const std::vector<EpisodeFrames> ref =
-        episodes_from_log(folder == std::string(kNoisyRun) ? noisy : other);
+        episodes_from_log(folder == std::string(kNoisyRun) ? noisy : others.at(folder));
     if (ref.size() < 2)
       throw FileError((o.reference / folder).string() + ": fewer than 2 complete episodes");
     const std::vector<EpisodeFrames> mine = ours(policy, o.our_episodes);

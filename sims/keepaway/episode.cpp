@@ -60,7 +60,8 @@ void KeepawayEpisode::reset(std::span<const double> start, Rng rng) {
   rng_ = rng;
   place_start();
   referee_.reset();
-  drop_ball_.reset(world_);
+  if (!server_session_ || !played_) drop_ball_.reset(world_);
+  played_ = true;
   // Where in the server's 300 ms window the episode starts, relative to when the players'
   // view timers started. A team's players connect at the same think (13 of the
   // reference's 14 logged team-runs); the takers connect 2 s after the keepers (the
@@ -83,6 +84,7 @@ void KeepawayEpisode::reset(std::span<const double> start, Rng rng) {
   state_.fill(0.0);
   cycle_ = 0;
   decisions_ = 0;
+  drop_ball_cycles_.clear();
   end_ = EndCause::none;
   perceived_ = false;
   scan_ = 0;
@@ -241,7 +243,8 @@ void KeepawayEpisode::finish_cycle() {
   }
   world_.step(rng_);
   ++cycle_;
-  drop_ball_.analyse(world_);  // [RS] BallStuckRef runs before KeepawayRef
+  // [RS] BallStuckRef runs before KeepawayRef.
+  if (drop_ball_.analyse(world_)) drop_ball_cycles_.push_back(cycle_);
   end_ = referee_.analyse(world_);
   if (end_ == EndCause::none && params_.max_cycles > 0 && cycle_ >= params_.max_cycles)
     end_ = EndCause::limit;

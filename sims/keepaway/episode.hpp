@@ -18,7 +18,8 @@
 //   End: "taken" when a taker has been within kickable distance of the ball for
 //     turnover_cycles cycles (4; classic 5; a keeper alone clears the count), "out" when
 //     the ball leaves the region, "limit" at keepaway.max_cycles (one simulated hour).
-//     The drop-ball rule unsticks a ball that stays put for 100 cycles.
+//     The drop-ball rule unsticks a ball that stays put for 100 cycles (its count starts
+//     afresh each episode, or runs on as in one server run: set_server_session).
 //   Versions: v1, builds before a05dd15: a dash of negative power moved a player
 //     backwards (rcssserver 16 and earlier) and no drop-ball rule; v2, a05dd15 and
 //     bff000a: rcssserver 17+'s dash power clamp to [0, 100] (profile v19) and its
@@ -63,6 +64,8 @@ class KeepawayEpisode final : public Episode {
   long cycles() const { return cycle_; }
   double duration_s() const { return static_cast<double>(cycle_) * kCycleSeconds; }
   EndCause end_cause() const { return end_; }
+  // The cycles of this episode that ended in the referee's drop ball.
+  const std::vector<long>& drop_ball_cycles() const { return drop_ball_cycles_; }
   int keeper_in_slot(int slot) const { return slot_keeper_[static_cast<std::size_t>(slot)]; }
 
   // Records every cycle into `t` from the next reset on (nullptr: off, and free).
@@ -70,6 +73,14 @@ class KeepawayEpisode final : public Episode {
   // Records every cycle as rcssserver logs it (state, velocities, command counters) into
   // `e` from the next reset on (nullptr: off).
   void server_log_to(ServerEpisode* e) { server_log_ = e; }
+
+  // One rcssserver run plays its episodes back to back, and its drop-ball rule keeps
+  // counting across keepaway's resets: an Always Hold episode, whose ball seldom leaves
+  // the start corner, inherits up to 99 cycles from the ones before (docs/keepaway.md).
+  // By default every reset starts the count afresh, as a new server would, so that an
+  // episode depends only on its stream, never on what this object played before; with
+  // `on`, every later reset keeps the count, as in one server run.
+  void set_server_session(bool on) { server_session_ = on; }
 
  private:
   void place_start();
@@ -96,8 +107,11 @@ class KeepawayEpisode final : public Episode {
   std::array<int, kMaxKeepers> slot_keeper_{};
   std::array<double, kMaxStateVars> state_{};
 
+  bool server_session_ = false;
+  bool played_ = false;  // a reset has happened (a session's first starts afresh)
   long cycle_ = 0;
   long decisions_ = 0;
+  std::vector<long> drop_ball_cycles_;
   EndCause end_ = EndCause::none;
   bool perceived_ = false;
   int scan_ = 0;  // next player to choose a command this cycle

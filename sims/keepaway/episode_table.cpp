@@ -1,8 +1,8 @@
 // The statistics of keepaway episodes, one for each row of the reference's compare.py
 // table (shared/reference/keepaway-rcss/compare.py, episode_stats) but the three about
 // command execution, which need the server's counters: the same definitions, so a
-// statistic of ours and the server's mean the same thing. Every one is a ratio of
-// per-episode sums, episodes as clusters.
+// statistic of ours and the server's mean the same thing; and one of ours, the drop balls
+// per episode. Every one is a ratio of per-episode sums, episodes as clusters.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -84,6 +84,7 @@ constexpr std::pair<const char*, const char*> kStatistics[] = {
     {"loss rate: never held by a keeper", "1/s"},
     {"loss rate: out", "1/s"},
     {"loss rate: taken", "1/s"},
+    {"drop balls / episode", ""},
 };
 
 class Table {
@@ -367,6 +368,25 @@ void add_frames(const EpisodeView& v, double secs, double half_length, double ha
   t.add("taker speed", taker_speed, steps);
 }
 
+// The server's drop balls (BallStuckRef): a frame in which the ball lies where it will lie
+// the next frame too, with some player on the cleared circle around it (9.15 m + player
+// size, to the logs' 1e-4 m rounding), and no player there the frame before. Reset frames
+// are not drops: there the ball is placed and the players at their corners.
+void add_drops(const EpisodeView& v, Table& t) {
+  const EpisodeFrames& e = v.e();
+  const int players = e.keepers + e.takers;
+  constexpr double kCleared = 9.15 + 0.3, kTolerance = 1e-3;
+  auto on_circle = [&](long k) {
+    for (int j = 0; j < players; ++j)
+      if (std::abs(v.pos(k, j).dist(v.ball(k)) - kCleared) < kTolerance) return true;
+    return false;
+  };
+  double drops = 0;
+  for (long k = 1; k + 1 < v.frames(); ++k)
+    if (v.ball(k).dist(v.ball(k + 1)) < 1e-9 && on_circle(k) && !on_circle(k - 1)) ++drops;
+  t.add("drop balls / episode", drops, 1);
+}
+
 void add_aim(const EpisodeView& v, Table& t) {
   const EpisodeFrames& e = v.e();
   double aim = 0, aim10 = 0, aimed = 0, pass_angle = 0, pass_angles = 0;
@@ -494,6 +514,8 @@ void add_ending(const EpisodeView& v, double secs, Table& t) {
 
 }  // namespace
 
+bool is_ours_only(const std::string& name) { return name == "drop balls / episode"; }
+
 std::vector<StatisticValue> episode_statistics(const std::vector<EpisodeFrames>& episodes) {
   Table t;
   for (const EpisodeFrames& e : episodes) {
@@ -509,6 +531,7 @@ std::vector<StatisticValue> episode_statistics(const std::vector<EpisodeFrames>&
     add_aim(v, t);
     add_receptions(v, t);
     add_ending(v, secs, t);
+    add_drops(v, t);
   }
   return t.take();
 }

@@ -367,7 +367,10 @@ CommandLog read_rcl(const fs::path& path, int keepers, int takers) {
     c.expect(",");
     const long sub = c.integer();
     c.skip_spaces();
-    if (c.at("(")) return;  // the server's own lines (referee messages)
+    if (c.at("(")) {  // the server's own lines (referee messages)
+      if (c.at("(referee drop_ball)") && sub == 0) log.drop_balls.insert(time);
+      return;
+    }
     if (!c.at("Recv ")) fail(path, number, "expected 'Recv TEAM_UNUM: (...)' or '(referee ...)'");
     c.expect("Recv");
     c.skip_spaces();

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,9 @@ struct BodyCommand {
 struct CommandLog {
   int keepers = 0, takers = 0;
   std::map<long, std::vector<BodyCommand>> by_time;
+  // The cycles whose show follows a drop ball ("(referee drop_ball)", [RS] BallStuckRef):
+  // the referee stopped the ball and cleared the players after that cycle's move.
+  std::set<long> drop_balls;
   const std::vector<BodyCommand>* at(long t) const;
 };
 

@@ -34,6 +34,12 @@ bool DropBallReferee::analyse(World& world) {
   if (++counter_ < s.drop_ball_time) return false;
   last_ball_ = ball;
   counter_ = 0;
+  drop_ball(world, s);
+  return true;
+}
+
+void DropBallReferee::drop_ball(World& world, const ServerParams& s) {
+  const Vec2 ball = world.ball().pos;
   world.place_ball(ball);
   const double clear = s.kick_off_clear_distance + s.player_size;
   // [RS] clearPlayersFromBall: up to 10 rounds of moving whoever is inside the circle to
@@ -51,7 +57,6 @@ bool DropBallReferee::analyse(World& world) {
     if (!moved) break;
     world.resolve_collisions();
   }
-  return true;
 }
 
 EndCause Referee::analyse(const World& world) {

@@ -15,16 +15,18 @@ std::string_view end_cause_name(EndCause c);
 // ball has stayed within ball_stuck_area of where it was for drop_ball_time cycles, it is
 // stopped where it lies and every player within kick_off_clear_distance + player_size
 // of it is put on that circle (velocity zero, body direction kept, on the line from the
-// ball), and overlaps are resolved. The server keeps its counter across keepaway's
-// resets; ours starts each episode afresh (the reset moves the ball more than 3 m from
-// where the last episode ended, which clears the server's counter, but for a ball that
-// ended near the start corner).
+// ball), and overlaps are resolved. The server keeps its count across keepaway's resets
+// (resetField changes no play mode); whether ours does is the episode's choice
+// (KeepawayEpisode::set_server_session).
 class DropBallReferee {
  public:
   explicit DropBallReferee(const Params& params) : params_(params) {}
+  // Nothing counted: the rule starts from where the ball is now.
   void reset(const World& world);
   // Returns true when it dropped the ball this cycle.
   bool analyse(World& world);
+  // The drop itself: the ball at rest where it lies, every player cleared from it.
+  static void drop_ball(World& world, const ServerParams& s);
 
  private:
   Params params_;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/rng.hpp"
+#include "sims/keepaway/referee.hpp"
 #include "sims/keepaway/world.hpp"
 
 namespace testbed::keepaway {
@@ -41,6 +42,10 @@ struct Outcome {
   std::vector<char> collided;
   std::vector<char> kicked;  // per player: our World accepted the kick
   int overlap_passes = 0;    // passes of the overlap rule that found an overlap
+  // A drop-ball cycle: per player, how far from the ball the move left it when the drop
+  // cleared it onto the circle (0: not cleared).
+  std::vector<double> cleared_from;
+  std::vector<State> stepped;  // the states after the step, before a drop (else = objects)
 };
 
 // Our World put into a logged state, stepped once with given commands: without noise, or
@@ -50,12 +55,14 @@ class Stepper {
   explicit Stepper(const Params& params, bool with_noise = false)
       : params_(with_noise ? server_noise(params) : quiet(params)), world_(params_) {}
 
-  Outcome run(const std::vector<State>& in, const std::vector<rcss::BodyCommand>& commands) {
-    return run(in, commands, rng_);
-  }
-  // The inputs: per object 5 numbers (the ball's body unused).
   Outcome run(const std::vector<State>& in, const std::vector<rcss::BodyCommand>& commands,
-              Rng& rng) {
+             bool drop_ball) {
+    return run(in, commands, drop_ball, rng_);
+  }
+  // The inputs: per object 5 numbers (the ball's body unused). `drop_ball`: the referee
+  // dropped the ball after the move ([RS] BallStuckRef, DropBallReferee::drop_ball).
+  Outcome run(const std::vector<State>& in, const std::vector<rcss::BodyCommand>& commands,
+              bool drop_ball, Rng& rng) {
     const int n = world_.num_players();
     for (int i = 0; i < n; ++i) {
       const State& s = in[static_cast<std::size_t>(i)];
@@ -82,23 +89,44 @@ class Stepper {
       }
     }
     world_.step(rng);
-    for (int i = 0; i < n; ++i) {
-      const Player& p = world_.player(i);
-      out.objects.push_back({p.pos.x, p.pos.y, p.vel.x, p.vel.y, p.body_deg});
-    }
-    const Mover& ball = world_.ball();
-    out.objects.push_back({ball.pos.x, ball.pos.y, ball.vel.x, ball.vel.y, 0.0});
-    out.overlap_passes = world_.overlap_passes();
     for (int i = 0; i <= n; ++i) {
       out.collided.push_back(world_.collided(i) ? 1 : 0);
       out.moved.push_back(world_.moved_to(i));
     }
+    out.overlap_passes = world_.overlap_passes();
+    out.cleared_from.assign(static_cast<std::size_t>(n), 0.0);
+    if (drop_ball) {
+      out.stepped = states();
+      std::vector<Vec2> before;
+      for (int i = 0; i < n; ++i) before.push_back(world_.player(i).pos);
+      DropBallReferee::drop_ball(world_, params_.server);
+      for (int i = 0; i < n; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        if (world_.player(i).pos.dist(before[k]) > 0.0)
+          out.cleared_from[k] = before[k].dist(world_.ball().pos);
+        // The server's flags keep the move's collisions; the clearing may add some.
+        out.collided[k] = out.collided[k] || world_.collided(i);
+      }
+    }
+    out.objects = states();
+    if (out.stepped.empty()) out.stepped = out.objects;
     return out;
   }
 
   const Params& params() const { return params_; }
 
  private:
+  std::vector<State> states() const {
+    std::vector<State> out;
+    for (int i = 0; i < world_.num_players(); ++i) {
+      const Player& p = world_.player(i);
+      out.push_back({p.pos.x, p.pos.y, p.vel.x, p.vel.y, p.body_deg});
+    }
+    const Mover& ball = world_.ball();
+    out.push_back({ball.pos.x, ball.pos.y, ball.vel.x, ball.vel.y, 0.0});
+    return out;
+  }
+
   static Params quiet(Params p) {
     p.noise.movement = p.noise.kick = p.noise.turn = 0.0;
     return p;
@@ -223,7 +251,7 @@ struct NoiseEnvelope {
 class CycleReplay {
  public:
   CycleReplay(Stepper& stepper, Stepper* noisy_stepper, Rounding rounding, const rcss::Show& now,
-              const rcss::Show& next, std::vector<rcss::BodyCommand> executed)
+              const rcss::Show& next, std::vector<rcss::BodyCommand> executed, bool drop_ball)
       : stepper_(stepper),
         noisy_stepper_(noisy_stepper),
         rounding_(rounding),
@@ -235,8 +263,9 @@ class CycleReplay {
         in_(logged_state(now)),
         logged_(logged_state(next)),
         executed_(std::move(executed)),
+        drop_ball_(drop_ball),
         noisy_(noisy_stepper != nullptr),
-        base_(stepper.run(in_, executed_)),
+        base_(stepper.run(in_, executed_, drop_ball_)),
         s_(carry_rounding()) {}
 
   void run(long t, ReplayResult& result) {
@@ -288,7 +317,7 @@ class CycleReplay {
         for (int sgn = 0; sgn < 2; ++sgn) {
           std::vector<State> shifted = in_;
           shifted[o][static_cast<std::size_t>(q)] += sgn == 0 ? half : -half;
-          moved[static_cast<std::size_t>(sgn)] = stepper_.run(shifted, executed_);
+          moved[static_cast<std::size_t>(sgn)] = stepper_.run(shifted, executed_, drop_ball_);
           const Outcome& m = moved[static_cast<std::size_t>(sgn)];
           s.outcome_flips |= m.collided != base_.collided || m.kicked != base_.kicked;
         }
@@ -334,7 +363,7 @@ class CycleReplay {
       for (std::size_t o = 0; o < objects_; ++o)
         for (int q = 0; q < (is_ball(o) ? 4 : 5); ++q)
           shifted[o][static_cast<std::size_t>(q)] += rng.uniform(-1.0, 1.0) * rounding_.half(q);
-      widen(worst, stepper_.run(shifted, executed_));
+      widen(worst, stepper_.run(shifted, executed_, drop_ball_));
     }
     for (std::size_t o = 0; o < objects_; ++o)
       for (std::size_t q = 0; q < 5; ++q) s.bound[o][q] += worst[o][q];
@@ -383,7 +412,10 @@ class CycleReplay {
     return differs;
   }
 
+  bool cleared(std::size_t o) const { return !is_ball(o) && base_.cleared_from[o] > 0.0; }
+
   std::string category(std::size_t o) const {
+    if (cleared(o)) return "drop-ball clearing";
     if (base_.collided[o]) return "collision";
     if (is_ball(o)) {
       const bool kicked =
@@ -414,6 +446,7 @@ class CycleReplay {
             kNoiseMargin * envelope_.deviation[o][static_cast<std::size_t>(k)];
       return range;
     }
+    if (cat == "drop-ball clearing") return clearing_range(o);
     double move = move_range(o);
     // v12+ kick noise: at most kick_rand (pos_rate + speed_rate) <= 2 kick_rand per unit
     // of power fraction; bounded by its largest value.
@@ -423,9 +456,25 @@ class CycleReplay {
     return range;
   }
 
+  // A player the drop cleared lies on the circle around the ball, on the line from the
+  // ball through where its move left it (d from the ball): the noise of its own move and
+  // of the ball's turns that line, and R / d magnifies the turn on the circle of radius R.
+  // Its velocity is zero; its body direction is as the move left it.
+  State clearing_range(std::size_t o) const {
+    const std::size_t b = objects_ - 1;
+    const bool kicked =
+        std::find(base_.kicked.begin(), base_.kicked.end(), 1) != base_.kicked.end();
+    const double ball = move_range(b) + (kicked ? 2.0 * p_.server.kick_rand * p_.server.ball_accel_max : 0.0);
+    const double radius = p_.server.kick_off_clear_distance + p_.server.player_size;
+    const double d = base_.cleared_from[o];
+    const double pos = ball + radius * (move_range(o) + ball) / d;
+    const double turned = std::abs(angle_diff(base_.objects[o][4], in_[o][4]));
+    return {pos, pos, 0.0, 0.0, kind(o) == rcss::BodyCommand::Kind::turn ? p_.server.player_rand * turned : 0.0};
+  }
+
   // rand |v| of the velocity before the noise (our prediction undone of its decay).
   double move_range(std::size_t o) const {
-    const State& pred = base_.objects[o];
+    const State& pred = base_.stepped[o];
     return rand(o) * std::hypot(pred[2], pred[3]) / decay(o);
   }
 
@@ -447,6 +496,8 @@ class CycleReplay {
       }
     }
     if (bad) ++c.violations;
+    // A drop ball stops every velocity: no noise is left to sample.
+    if (drop_ball_) return;
     if (noisy_ && cat == "collision") add_collision_rank(o, t, result);
     if (!noisy_ || cat == "collision" || cat == "kick") return;
     // The normalised noise, where it is far above the rounding.
@@ -466,7 +517,7 @@ class CycleReplay {
     for (int k = 0; k < kNoiseSamples; ++k) {
       Rng rng =
           Rng::stream(static_cast<std::uint64_t>(t), {0x6e6f697365, static_cast<std::uint64_t>(k)});
-      draws.push_back(noisy_stepper_->run(in_, executed_, rng));
+      draws.push_back(noisy_stepper_->run(in_, executed_, drop_ball_, rng));
     }
     NoiseEnvelope env{std::vector<State>(objects_, State{}),
                       std::vector<std::vector<double>>(objects_), false};
@@ -512,6 +563,7 @@ class CycleReplay {
   const long time_;
   const std::vector<State> in_, logged_;
   const std::vector<rcss::BodyCommand> executed_;
+  const bool drop_ball_;
   const bool noisy_;
   const Outcome base_;
   const Sensitivity s_;
@@ -561,8 +613,9 @@ ReplayResult replay_transitions(const rcss::ReferenceRun& run, const Params& par
         continue;
       }
       ++result.transitions;
+      if (run.commands.drop_balls.count(t + 1)) ++result.drop_balls;
       CycleReplay(stepper, noisy ? &noisy_stepper : nullptr, rounding, *now, *next,
-                  std::move(executed))
+                  std::move(executed), run.commands.drop_balls.count(t + 1) > 0)
           .run(t, result);
     }
   }

@@ -42,6 +42,10 @@ void EvalOptions::add_to(ArgParser& parser) {
                   given.push_back("--rcg");
                 });
   parser.flag("--json", "print one JSON object instead of text", &json);
+  parser.flag("--session",
+              "keepaway: play the episodes back to back as one rcssserver run does, its "
+              "drop-ball rule counting across resets (one thread; default: independent episodes)",
+              &session);
 }
 
 std::vector<std::string> EvalOptions::ignored(std::span<const std::string_view> honoured) const {
@@ -49,6 +53,7 @@ std::vector<std::string> EvalOptions::ignored(std::span<const std::string_view> 
   for (const std::string& flag : given)
     if (!index_of(honoured, flag)) out.push_back(flag);
   if (json && !index_of(honoured, "--json")) out.push_back("--json");
+  if (session && !index_of(honoured, "--session")) out.push_back("--session");
   return out;
 }
 

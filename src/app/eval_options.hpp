@@ -22,8 +22,10 @@ struct EvalOptions {
   std::string episodes_out, record, rcg;
   std::size_t record_episode = 0;
   bool json = false;
+  bool session = false;  // keepaway: the episodes back to back, as one server run plays them
   std::vector<std::string> given;  // the flags given, in order, for ignored()
   // Adds --episodes --seed --threads --episodes-out --record --record-episode --rcg --json
+  // --session
   // (a task's own flags, keepaway's --field and the rest, are its TaskCommands::add_flags).
   void add_to(ArgParser& parser);
   // The flags given that are not `honoured`, in the order given.
@@ -33,6 +35,6 @@ struct EvalOptions {
 // Every flag EvalOptions adds (keepaway's eval honours them all).
 inline constexpr std::string_view kAllEvalFlags[] = {
     "--episodes", "--seed",           "--threads", "--episodes-out",
-    "--record",   "--record-episode", "--rcg",     "--json"};
+    "--record",   "--record-episode", "--rcg",     "--json", "--session"};
 
 }  // namespace testbed::cli

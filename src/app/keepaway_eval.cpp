@@ -7,6 +7,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/json_file.hpp"
+#include "evolve/arenas/keepaway_session.hpp"
 #include "evolve/distribution/evaluate.hpp"
 #include "evolve/play/episode_stats.hpp"
 #include "evolve/play/recording.hpp"
@@ -37,27 +38,55 @@ std::string describe(const Params& p) {
 
 namespace {
 
-// The episodes played again (episode i on the stream (seed, i), as evaluated) with the
-// server-log recorder on; episodes cut at keepaway.max_cycles are left out (the server
-// has no such end). Returns how many were left out.
+// The episodes played again (episode i on the stream (seed, i), as evaluated; with
+// --session, the whole session again) with the server-log recorder on; episodes cut at
+// keepaway.max_cycles are left out (the server has no such end). Returns how many were
+// left out.
 long write_server_logs(const Params& params, const PolicyFactory& make_policy,
                        const EvalOptions& o) {
+  const auto n = static_cast<std::size_t>(o.episodes);
+  std::vector<ServerEpisode> logs(n);
+  std::vector<Outcome> outcomes;
+  if (o.session) {
+    outcomes = play_keepaway_session(params, make_policy, o.seed, n,
+                                     [&](std::size_t i, KeepawayEpisode& e) {
+                                       e.server_log_to(&logs[i]);
+                                     });
+  } else {
+    for (std::size_t i = 0; i < n; ++i) {
+      KeepawayEpisode e(params);
+      e.server_log_to(&logs[i]);
+      const std::unique_ptr<Policy> policy = make_policy(i);
+      outcomes.push_back(rollout(e, *policy, {}, Rng::stream(o.seed, {i})));
+    }
+  }
   std::vector<ServerEpisode> episodes;
   long cut = 0;
-  for (long i = 0; i < o.episodes; ++i) {
-    KeepawayEpisode e(params);
-    ServerEpisode log;
-    e.server_log_to(&log);
-    const std::unique_ptr<Policy> policy = make_policy(static_cast<std::size_t>(i));
-    rollout(e, *policy, {}, Rng::stream(o.seed, {static_cast<std::uint64_t>(i)}));
-    if (e.end_cause() == EndCause::limit) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (outcomes[i].end_cause == end_cause_name(EndCause::limit)) {
       ++cut;
       continue;
     }
-    episodes.push_back(std::move(log));
+    episodes.push_back(std::move(logs[i]));
   }
   write_rcssserver_logs(o.rcg, params, episodes);
   return cut;
+}
+
+// Episode `o.record_episode` recorded as it was evaluated (with --session, after the
+// episodes before it in the session).
+KeepawayTrajectory record_evaluated_episode(const Params& params, const PolicyFactory& make_policy,
+                                            const EvalOptions& o, const std::string& label) {
+  if (!o.session)
+    return record_batch_episode<KeepawayEpisode>(params, make_policy, o.seed, o.record_episode,
+                                                 label);
+  KeepawayTrajectory t;
+  play_keepaway_session(params, make_policy, o.seed, o.record_episode + 1,
+                        [&](std::size_t i, KeepawayEpisode& e) {
+                          e.record_to(i == o.record_episode ? &t : nullptr);
+                        });
+  t.policy = label;
+  return t;
 }
 
 }  // namespace
@@ -65,6 +94,9 @@ long write_server_logs(const Params& params, const PolicyFactory& make_policy,
 int run_keepaway_eval(const Params& params, const std::string& policy_name,
                       const PolicyFactory& make_policy, const EvalOptions& o) {
   const KeepawayTask keepaway(params);
+  if (o.session && o.threads > 1)
+    throw UsageError("--session plays the episodes in order, one after another, on one thread; "
+                     "drop --threads " + std::to_string(o.threads) + " or --session");
   // Every output checked before the episodes are played.
   if (!o.episodes_out.empty()) check_output_file(o.episodes_out, "--episodes-out");
   if (!o.record.empty()) check_output_file(o.record, "--record");
@@ -74,14 +106,18 @@ int run_keepaway_eval(const Params& params, const std::string& policy_name,
       throw FileError("--rcg " + o.rcg + ": exists and is not a folder");
   }
   if (!o.json) {
-    std::printf("keepaway eval: %s, policy %s, %ld episodes, seed %llu, %d thread%s\n",
+    std::printf("keepaway eval: %s, policy %s, %ld %s, seed %llu, %d thread%s\n",
                 describe(params).c_str(), policy_name.c_str(), o.episodes,
+                o.session ? "episodes back to back (one server session)" : "episodes",
                 static_cast<unsigned long long>(o.seed), o.threads, o.threads == 1 ? "" : "s");
     std::fflush(stdout);
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<Outcome> outcomes = evaluate_episodes(
-      keepaway, make_policy, static_cast<std::size_t>(o.episodes), o.seed, o.threads);
+  const std::vector<Outcome> outcomes =
+      o.session ? play_keepaway_session(params, make_policy, o.seed,
+                                        static_cast<std::size_t>(o.episodes))
+                : evaluate_episodes(keepaway, make_policy, static_cast<std::size_t>(o.episodes),
+                                    o.seed, o.threads);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const EpisodeStats s = summarise(outcomes);
 
@@ -101,8 +137,7 @@ int run_keepaway_eval(const Params& params, const std::string& policy_name,
   }
   const long rcg_cut = o.rcg.empty() ? 0 : write_server_logs(params, make_policy, o);
   if (!o.record.empty()) {
-    trajectory::save(o.record, record_batch_episode<KeepawayEpisode>(params, make_policy, o.seed,
-                                                                     o.record_episode, policy_name));
+    trajectory::save(o.record, record_evaluated_episode(params, make_policy, o, policy_name));
   }
   const double hours = s.simulated_s / 3600.0;
   if (o.json) {
@@ -119,6 +154,7 @@ int run_keepaway_eval(const Params& params, const std::string& policy_name,
                              {"x_realtime", s.simulated_s / wall},
                              {"policy", policy_name},
                              {"seed", o.seed},
+                             {"session", o.session},
                              {"keepers", params.keepers},
                              {"takers", params.takers},
                              {"length", params.length},

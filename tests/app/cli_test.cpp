@@ -229,15 +229,17 @@ TEST_F(Cli, CrossvalKeepawayAgainstTheReferenceSlice) {
   const Json j = Json::parse(r.out);
   EXPECT_EQ(j["pass"].get<bool>(), r.code == 0);
   EXPECT_GT(j["transition_cycles"].get<long>(), 8000);
-  ASSERT_EQ(j["replays"].size(), 4u);  // full precision (noise-free, noisy), then rounded
-  EXPECT_TRUE(j["replays"][0]["full_precision"].get<bool>());
-  EXPECT_FALSE(j["replays"][2]["full_precision"].get<bool>());
+  // Full precision (noise-free, noisy, Always Hold), then rounded (noise-free, noisy).
+  ASSERT_EQ(j["replays"].size(), 5u);
+  EXPECT_TRUE(j["replays"][2]["full_precision"].get<bool>());
+  EXPECT_FALSE(j["replays"][3]["full_precision"].get<bool>());
   for (const Json& c : j["checks"]) {
     for (const char* key : {"name", "value", "bound", "pass"}) EXPECT_TRUE(c.contains(key)) << key;
-    // The physics, cycle by cycle, agrees on all four logs (the 40 episodes' statistics
+    // The physics, cycle by cycle, agrees on all five logs (the 40 episodes' statistics
     // may or may not differ at this size).
-    if (c["name"].get<std::string>().rfind("replay ", 0) == 0)
+    if (c["name"].get<std::string>().rfind("replay ", 0) == 0) {
       EXPECT_TRUE(c["pass"].get<bool>()) << c["name"].get<std::string>();
+    }
   }
   EXPECT_EQ(j["violations"].get<long>(), static_cast<long>(j["violation_list"].size()));
   EXPECT_FALSE(j["statistics"].empty());
@@ -299,6 +301,44 @@ TEST_F(Cli, KeepawayEvalJsonHasTheDocumentedKeysAndIgnoresThreads) {
   EXPECT_EQ(a["mean_s"], b["mean_s"]);  // bit-identical whatever the thread count
   EXPECT_EQ(a["std_s"], b["std_s"]);
   EXPECT_DOUBLE_EQ(a["out_fraction"].get<double>() + a["taken_fraction"].get<double>(), 1.0);
+}
+
+TEST_F(Cli, KeepawayEvalSessionPlaysTheEpisodesAsOneServerRun) {
+  // --session: the drop-ball count runs across resets, as in one rcssserver run, and what
+  // it writes (episodes, the recorded episode, the server logs) is that session's.
+  const std::string hold = "keepaway eval --policy always-hold --episodes 300 --seed 4 --json";
+  const Result session =
+      run(hold + " --session --episodes-out s.jsonl --record t.json --record-episode 250 --rcg s");
+  const Result alone = run(hold + " --episodes-out a.jsonl");
+  ASSERT_EQ(session.code, 0) << session.err;
+  ASSERT_EQ(alone.code, 0) << alone.err;
+  EXPECT_TRUE(Json::parse(session.out)["session"].get<bool>());
+  EXPECT_FALSE(Json::parse(alone.out)["session"].get<bool>());
+  std::vector<double> durations, alone_durations;
+  for (const auto& [name, out] : {std::pair{"s.jsonl", &durations}, {"a.jsonl", &alone_durations}}) {
+    std::istringstream lines(file(name));
+    for (std::string line; std::getline(lines, line);)
+      out->push_back(Json::parse(line)["duration_s"].get<double>());
+  }
+  ASSERT_EQ(durations.size(), 300u);
+  EXPECT_EQ(durations.front(), alone_durations.front());  // the session's first starts afresh
+  EXPECT_NE(durations, alone_durations);  // some inherited a count and dropped sooner
+  const keepaway::KeepawayTrajectory t =
+      trajectory::load(dir_ / "t.json", keepaway::keepaway_trajectory_from_json);
+  EXPECT_EQ(t.duration_s, durations[250]);
+  int logged = 0;
+  std::istringstream kwy(file("s/ka.kwy"));
+  for (std::string line; std::getline(kwy, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream f(line);
+    long index = 0, start = 0, end = 0, length = 0;
+    f >> index >> start >> end >> length;
+    EXPECT_NEAR(0.1 * static_cast<double>(length), durations[static_cast<std::size_t>(logged)], 1e-9)
+        << line;
+    ++logged;
+  }
+  EXPECT_EQ(logged, 300);
+  expect_bad_input({{hold + " --session --threads 2", "--session plays the episodes in order"}});
 }
 
 TEST_F(Cli, KeepawayEvalWritesEpisodesAndTrajectory) {

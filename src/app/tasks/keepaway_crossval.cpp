@@ -12,7 +12,7 @@
 #include "core/config.hpp"
 #include "core/json_file.hpp"
 #include "evolve/arenas/keepaway_baseline_policy.hpp"
-#include "evolve/play/recording.hpp"
+#include "evolve/arenas/keepaway_session.hpp"
 #include "sims/keepaway/baselines.hpp"
 #include "sims/keepaway/crossval.hpp"
 #include "sims/keepaway/episode.hpp"
@@ -114,11 +114,15 @@ int keepaway_crossval(std::span<const std::string> args) {
   const keepaway::OurEpisodes ours = [&](const std::string& policy, long n) {
     const keepaway::Baseline b = *keepaway::kBaselines.find(policy);
     const PolicyFactory factory = keepaway_baseline_factory(b, params, 1);
+    // One server run's episodes, as the reference's are (keepaway_session.hpp).
+    std::vector<keepaway::KeepawayTrajectory> recorded(static_cast<std::size_t>(n));
+    play_keepaway_session(params, factory, 1, static_cast<std::size_t>(n),
+                          [&](std::size_t i, keepaway::KeepawayEpisode& e) {
+                            e.record_to(&recorded[i]);
+                          });
     std::vector<keepaway::EpisodeFrames> out;
-    for (long i = 0; i < n; ++i)
-      out.push_back(
-          keepaway::episode_from_trajectory(record_batch_episode<keepaway::KeepawayEpisode>(
-              params, factory, 1, static_cast<std::size_t>(i), policy)));
+    out.reserve(recorded.size());
+    for (const keepaway::KeepawayTrajectory& t : recorded) out.push_back(keepaway::episode_from_trajectory(t));
     return out;
   };
   const keepaway::CrossvalReport report = keepaway::run_keepaway_crossval(options, ours);

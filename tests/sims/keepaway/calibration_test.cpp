@@ -1,8 +1,9 @@
 // A reduced calibration against rcssserver 19 (3v2 on 20 x 20, all noise on): 1000
 // episodes per baseline and profile here, 4000 for the README's table (`testbed keepaway
-// eval --episodes 4000 [--profile v15]`). The reference is the framework's sayfix build
-// (shared/reference/keepaway-rcss, README "What was found"): on the server's v19 defaults
-// for the v19 profile, and with server::min_dash_power=-100 (the pre-17 dash) for v15.
+// eval --episodes 4000 --session [--profile v15]`). The reference is the framework's
+// sayfix build (shared/reference/keepaway-rcss, README "What was found"): on the server's
+// v19 defaults for the v19 profile, and with server::min_dash_power=-100 (the pre-17 dash)
+// for v15.
 //
 // Targets (the cross-validation issue): each mean within 10 % of the server's, each
 // out/taken split within 10 points, both widened by 3 standard errors of the difference
@@ -19,6 +20,7 @@
 #include <cmath>
 
 #include "evolve/arenas/keepaway_baseline_policy.hpp"
+#include "evolve/arenas/keepaway_session.hpp"
 #include "evolve/distribution/evaluate.hpp"
 #include "evolve/play/episode_stats.hpp"
 #include "sims/keepaway/episode.hpp"
@@ -35,11 +37,11 @@ Stats measure(Profile profile, Baseline b, std::size_t n) {
   Params p;
   p.profile = profile;
   p.server = ServerParams::for_profile(profile);
-  const KeepawayTask task(p);
   auto factory = [&](std::size_t i) -> std::unique_ptr<Policy> {
     return std::make_unique<KeepawayBaselinePolicy>(b, p, Rng::stream(2026, {i, 1}));
   };
-  const std::vector<Outcome> outcomes = evaluate_episodes(task, factory, n, 2026, 2);
+  // Back to back, as the server's runs are (its drop-ball count runs across resets).
+  const std::vector<Outcome> outcomes = play_keepaway_session(p, factory, 2026, n);
   const EpisodeStats summary = summarise(outcomes);
   Stats s{summary.mean, summary.se, summary.out};
   for (const Outcome& o : outcomes) s.longest = std::max(s.longest, o.simulated_s);

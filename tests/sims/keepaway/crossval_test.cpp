@@ -121,6 +121,25 @@ TEST(KeepawayCrossval, NoisyFullPrecisionReplayCarriesTheNoiseThroughCollisions)
   EXPECT_GT(r.noise.at("collision position").ks_p, 0.01);
 }
 
+TEST(KeepawayCrossval, TheServersDropBallsReplayCycleByCycle) {
+  // An Always Hold run's first 40 episodes hold its first drop ball (cycle 1155, the
+  // .rcl's "(referee drop_ball)"): our referee's clearing, given the cycle's state and
+  // commands, puts every cleared player where the server did, within the noise.
+  rcss::ReferenceRun run = rcss::read_reference_run(kFullPrecisionSlice / "fullprec-hold-20", true);
+  EXPECT_EQ(run.commands.drop_balls, (std::set<long>{1155}));
+  const ReplayResult r = replay_transitions(run, Params{}, true);
+  EXPECT_EQ(r.drop_balls, 1);
+  EXPECT_TRUE(r.violations.empty());
+  EXPECT_GE(compared(r, "drop-ball clearing"), 1);
+  // Without the drop, the cleared players are metres from where our move leaves them.
+  run.commands.drop_balls.clear();
+  const ReplayResult missed = replay_transitions(run, Params{}, true);
+  EXPECT_EQ(missed.drop_balls, 0);
+  long at_the_drop = 0;
+  for (const TransitionViolation& v : missed.violations) at_the_drop += v.cycle == 1154;
+  EXPECT_GT(at_the_drop, 0);
+}
+
 TEST(KeepawayCrossval, ThePreV17DashFailsTheReplay) {
   // The check can fail: on v19 a (dash -100) does nothing; with min_dash_power -100 our
   // players step back where the server's stood still.
@@ -275,6 +294,7 @@ TEST(KeepawayCrossval, EpisodeStatisticsAreCompareDotPysOnTheSameLogs) {
       // The duration and its split come from the .kwy (compare.py's `durations`); a
       // statistic with no event in the slice is NaN there (and left out of the file).
       if (s.name == "duration mean" || s.name == "out fraction" || s.ratio.den == 0) continue;
+      if (is_ours_only(s.name)) continue;
       ASSERT_TRUE(theirs.contains(s.name)) << folder << ": " << s.name;
       const double mean = theirs[s.name]["mean"].get<double>();
       const double se = theirs[s.name]["se"].get<double>();
@@ -285,11 +305,37 @@ TEST(KeepawayCrossval, EpisodeStatisticsAreCompareDotPysOnTheSameLogs) {
     }
     // compare.py's three statistics of command execution need the server's counters;
     // every other one is ours.
-    for (const auto& [name, value] : theirs.items())
-      if (name.find("without an executed body command") == std::string::npos)
+    for (const auto& [name, value] : theirs.items()) {
+      if (name.find("without an executed body command") == std::string::npos) {
         EXPECT_TRUE(names.count(name)) << folder << ": compare.py's " << name;
+      }
+    }
   }
   EXPECT_GT(compared_values, 150);
+}
+
+// The drop-ball statistic finds, from positions alone, every drop ball our referee made
+// where the frames show it (from the second frame to the one before the last, which the
+// test needs the next frame of), in a session of Always Hold episodes.
+TEST(KeepawayCrossval, TheDropBallStatisticFindsTheReferees) {
+  const Params p;
+  KeepawayEpisode e(p);
+  e.set_server_session(true);
+  std::vector<EpisodeFrames> frames;
+  long made = 0;
+  for (std::size_t i = 0; i < 300; ++i) {
+    KeepawayTrajectory t;
+    e.record_to(&t);
+    KeepawayBaselinePolicy policy(Baseline::always_hold, p, Rng::stream(8, {i, 1}));
+    rollout(e, policy, {}, Rng::stream(8, {i}));
+    frames.push_back(episode_from_trajectory(t));
+    for (long c : e.drop_ball_cycles()) made += c >= 1 && c + 1 < frames.back().cycles();
+  }
+  ASSERT_GT(made, 0) << "no drop ball in 300 Always Hold episodes: nothing was checked";
+  double found = -1;
+  for (const StatisticValue& s : episode_statistics(frames))
+    if (s.name == "drop balls / episode") found = s.ratio.num;
+  EXPECT_EQ(found, static_cast<double>(made));
 }
 
 TEST(KeepawayCrossval, OurServerLogsReadBackAsTheEpisodes) {

@@ -40,6 +40,30 @@ TEST(KeepawayEpisode, AnEpisodeEndingBeforeAnyDecisionShowsNothingOfThePreviousO
   EXPECT_EQ(alone, std::vector<double>(alone.size(), 0.0));
 }
 
+// rcssserver's drop-ball count runs across keepaway's resets (resetField changes no play
+// mode), and Always Hold's ball seldom leaves the start corner, so in one server run an
+// episode far shorter than the rule's 100 cycles may end in a drop ball (the reference's
+// Always Hold runs: 40 drop balls in 1 251 episodes, docs/keepaway.md). Ours does so in a
+// session and never with every episode afresh.
+TEST(KeepawayEpisode, InOneServerSessionTheDropBallCountRunsAcrossResets) {
+  const Params p;
+  KeepawayEpisode session(p), fresh(p);
+  session.set_server_session(true);
+  long short_with_drop = 0, fresh_short_with_drop = 0;
+  for (std::uint64_t seed = 0; seed < 300; ++seed) {
+    play(session, Baseline::always_hold, seed);
+    play(fresh, Baseline::always_hold, seed);
+    const long rule = p.server.drop_ball_time;
+    short_with_drop += session.cycles() < rule && !session.drop_ball_cycles().empty();
+    fresh_short_with_drop += fresh.cycles() < rule && !fresh.drop_ball_cycles().empty();
+    if (seed == 0) {
+      EXPECT_EQ(session.cycles(), fresh.cycles());  // a session's first starts afresh
+    }
+  }
+  EXPECT_GT(short_with_drop, 0);
+  EXPECT_EQ(fresh_short_with_drop, 0);
+}
+
 TEST(KeepawayEpisode, ResetFollowsTheServersDistribution) {
   const Params p;
   KeepawayEpisode e(p);
