@@ -201,10 +201,12 @@ void WorldModel::sense(const World& truth, long cycle, const Params& params) {
   body_known_ = true;
   // [UvA] updateAgentAndBallAfterSense: our velocity is the body sense's; our position is
   // first predicted from our commands (what the collision test compares with), then, unless
-  // we collided, moved on by what the sensed velocity says we travelled last cycle (speed
-  // over player_decay), so the server's movement noise reaches our belief only through the
-  // quantised body sense. A see then places us by the flags ([UvA] particle filter: within
-  // centimetres, taken as exact; so is our place at the start of an episode).
+  // the body sense shows a collision (with the ball or with a player: our position then
+  // stays what the commands predicted), moved on by what the sensed velocity says we
+  // travelled last cycle (speed over player_decay), so the server's movement noise reaches
+  // our belief only through the quantised body sense. A see then places us by the flags
+  // ([UvA] particle filter: within centimetres, taken as exact; so is our place at the
+  // start of an episode).
   const Vec2 last_pos = view_.pos;
   const Vec2 sensed = sensed_velocity(me, view_.body_deg);
   view_.vel = first ? me.vel : sensed;
@@ -213,13 +215,13 @@ void WorldModel::sense(const World& truth, long cycle, const Params& params) {
   // we ran into it; then, on 2 cycles of 3 (a see every 150 ms), the see.
   predict(params);
   if (!first) {
-    if (collided_with_ball(params)) {
+    if (!collision_sensed(params)) {
+      view_.pos = last_pos + sensed * (1.0 / params.server.player_decay);
+    } else if (ball_nearer_than_players(params)) {
       Belief& ball = view_.ball;
       // [UvA] updateBallForCollision: the ball 0.2 m from us on its side, velocity * -0.1.
       ball.pos = view_.pos + (ball.pos - view_.pos).with_norm(0.2);
       ball.vel *= -0.1;
-    } else {
-      view_.pos = last_pos + sensed * (1.0 / params.server.player_decay);
     }
   }
   if (sees) view_.pos = me.pos;
@@ -232,12 +234,11 @@ void WorldModel::store_own_belief() {
       Belief::seen(view_.pos, view_.vel, view_.body_deg, view_.now);
 }
 
-bool WorldModel::collided_with_ball(const Params& params) const {
+bool WorldModel::collision_sensed(const Params& params) const {
   // [UvA] updateAgentAndBallAfterSense's test: the sensed velocity (view_.vel, as the
   // body sense reports it) is nil where we should be moving, or nil with the ball inside
   // our body, or, the ball near, it has turned back on both axes (or is small) and shrunk
-  // below a quarter of what we expected; and the ball is nearer than any player (else we
-  // hit a player).
+  // below a quarter of what we expected.
   const ServerParams& s = params.server;
   constexpr double kEpsilon = 1e-4;  // [UvA] EPSILON
   const double sensed = view_.vel.norm();
@@ -245,12 +246,17 @@ bool WorldModel::collided_with_ball(const Params& params) const {
   const auto turned = [](double expected, double got) {
     return (expected < 0.0) != (got < 0.0) || std::abs(expected) < 0.08;
   };
-  const bool hit = (sensed < kEpsilon && own_vel_.norm() > 0.01 && ball_dist < 0.8) ||
-                   (ball_dist < s.player_size + s.ball_size && sensed < kEpsilon) ||
-                   (ball_dist < s.kickable_distance() + 0.5 && sensed > kEpsilon &&
-                    turned(own_vel_.x, view_.vel.x) && turned(own_vel_.y, view_.vel.y) &&
-                    sensed < 0.25 * own_vel_.norm());
-  if (!hit) return false;
+  return (sensed < kEpsilon && own_vel_.norm() > 0.01 && ball_dist < 0.8) ||
+         (ball_dist < s.player_size + s.ball_size && sensed < kEpsilon) ||
+         (ball_dist < s.kickable_distance() + 0.5 && sensed > kEpsilon &&
+          turned(own_vel_.x, view_.vel.x) && turned(own_vel_.y, view_.vel.y) &&
+          sensed < 0.25 * own_vel_.norm());
+}
+
+bool WorldModel::ball_nearer_than_players(const Params& params) const {
+  // [UvA] the collision was with the ball when it is nearer than any player we believe
+  // in (else we hit a player, and the ball's belief stays as predicted).
+  const double ball_dist = view_.pos.dist(view_.ball.pos);
   for (int id = 0; id < params.num_players(); ++id) {
     const Belief& b = view_.players[static_cast<std::size_t>(id)];
     if (id != view_.self && view_.confidence(b) >= kPlayerConfidenceThreshold &&

@@ -128,8 +128,10 @@ class WorldModel {
                   const Params& params) const;
   void predict(const Params& params);
   void predict_players(const Params& params);
-  // Whether the body sense shows that we ran into the ball last cycle.
-  bool collided_with_ball(const Params& params) const;
+  // Whether the body sense shows that we ran into something last cycle, and whether it
+  // was the ball (nearer than every player we believe in).
+  bool collision_sensed(const Params& params) const;
+  bool ball_nearer_than_players(const Params& params) const;
 
   View view_;
   SeeSchedule schedule_;

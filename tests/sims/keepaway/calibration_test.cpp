@@ -7,13 +7,9 @@
 //
 // Targets (the cross-validation issue): each mean within 10 % of the server's, each
 // out/taken split within 10 points, both widened by 3 standard errors of the difference
-// (ours over 1000 episodes and the server's). Two targets are not met and are pinned
-// instead, so that a change that takes them further away fails:
-//  - v15 Always Hold ends out of bounds 48 % of the time, against the server's 63 %;
-//  - v15 Hand-coded lasts 20.07 s, against the server's 17.44 s (+15 %).
-// No episode may last longer than 300 s (the reference's longest of about 8 000 is
-// 58.5 s): without rcssserver's drop-ball rule a few Always Hold episodes on v19 never
-// ended (README "Keepaway calibration").
+// (ours over 1000 episodes and the server's); all met. No episode may last longer than
+// 300 s (the reference's longest of about 8 000 is 58.5 s): without rcssserver's drop-ball
+// rule a few Always Hold episodes on v19 never ended (README "Keepaway calibration").
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -78,11 +74,10 @@ Measured measure_all(Profile profile) {
           measure(profile, Baseline::hand_coded, kEpisodes)};
 }
 
-// `hand_target`: the Hand-coded mean's target, 10 % where it is met.
-void expect_means_within(const Measured& m, const Reference& r, double hand_target = 0.10) {
+void expect_means_within(const Measured& m, const Reference& r) {
   EXPECT_NEAR(m.hold.mean, r.hold.mean, mean_tolerance(m.hold, r.hold, 0.10));
   EXPECT_NEAR(m.random.mean, r.random.mean, mean_tolerance(m.random, r.random, 0.10));
-  EXPECT_NEAR(m.hand.mean, r.hand.mean, mean_tolerance(m.hand, r.hand, hand_target)) << m.hand.mean;
+  EXPECT_NEAR(m.hand.mean, r.hand.mean, mean_tolerance(m.hand, r.hand, 0.10)) << m.hand.mean;
   // Ordering, each gap at least 3 combined standard errors.
   EXPECT_GT(m.random.mean - m.hold.mean, 3 * std::hypot(m.random.se, m.hold.se));
   EXPECT_GT(m.hand.mean - m.random.mean, 3 * std::hypot(m.hand.se, m.random.se));
@@ -105,13 +100,10 @@ TEST(KeepawayCalibration, V15AgainstRcssserverWithThePre17Dash) {
   // 5.63 +- 0.10 (8 %, 350), 17.44 +- 0.53 (60 %, 600).
   const Reference r{{3.02, 0.06, 0.63, 354}, {5.63, 0.10, 0.08, 350}, {17.44, 0.53, 0.60, 600}};
   const Measured m = measure_all(Profile::v15);
-  // Hand-coded's mean is not met since the teams' see phases are related: pinned at
-  // today's distance (+15 % over 4000 episodes).
-  expect_means_within(m, r, 0.16);
+  expect_means_within(m, r);
+  EXPECT_NEAR(m.hold.out, r.hold.out, split_tolerance(m.hold, r.hold, 0.10)) << m.hold.out;
   EXPECT_NEAR(m.random.out, r.random.out, split_tolerance(m.random, r.random, 0.10));
   EXPECT_NEAR(m.hand.out, r.hand.out, split_tolerance(m.hand, r.hand, 0.10));
-  // Not met, pinned at today's distance (15 points short over 4000 episodes, f07f24d).
-  EXPECT_NEAR(m.hold.out, r.hold.out, split_tolerance(m.hold, r.hold, 0.15)) << m.hold.out;
   for (const Stats* b : {&m.hold, &m.random, &m.hand}) EXPECT_LE(b->longest, 300.0);
 }
 

@@ -111,8 +111,12 @@ TEST(KeepawayEpisode, DecisionsComeFromKeepersWithTheBall) {
     ASSERT_LT(e.decider(), 3);
     // Its own view said kickable; the truth agrees within what the view cannot know
     // between two sees: the overlap rule may have pushed the ball out of the holder's body
-    // (up to the 0.385 m of ball + player radius) without the holder predicting it.
-    EXPECT_LT(e.world().player(e.decider()).pos.dist(e.world().ball().pos), 1.085 + 0.385);
+    // (up to the 0.385 m of ball + player radius) without the holder predicting it, and a
+    // holder the body sense shows in a collision believes where its commands would have
+    // taken it ([UvA] updateAgentAndBallAfterSense), up to a cycle's top speed (1.05 m)
+    // from where the collision left it.
+    EXPECT_LT(e.world().player(e.decider()).pos.dist(e.world().ball().pos),
+              1.085 + 0.385 + e.params().server.player_speed_max);
     EXPECT_EQ(e.observation().size(), 13u);
     e.step(0);
     ++decisions;

@@ -255,5 +255,57 @@ TEST(KeepawayPerceptionRules, RunningIntoTheBallShowsInTheBodySense) {
   EXPECT_NEAR(m.view().ball.pos.dist(m.view().pos), 0.2, 1e-9);
 }
 
+TEST(KeepawayPerceptionRules, RunningIntoAPlayerLeavesUsWhereOurCommandsWouldHave) {
+  // Keeper 0 dashes along +x into taker 3, who stands in its way beside the ball; the
+  // overlap rule stops it short and its velocity bounces to -0.1. On that cycle, without a
+  // see, [UvA] updateAgentAndBallAfterSense finds the collision in the body sense (its test
+  // looks only with the ball near) and keeps the position its commands predicted (as if
+  // nobody had been there), not the sensed velocity's, and leaves the ball alone (a player
+  // was nearer than it). Ours once moved
+  // on by the sensed velocity: against the framework's logged beliefs, takers in contact
+  // with a player between sees were 0.63 m off at the median, the framework's 0.27 m.
+  const Params params = Params{}.noiseless();
+  const auto setup = [](World& w, bool blocker) {
+    for (int i = 0; i < w.num_players(); ++i) w.place_player(i, {-8.0 + 3.0 * i, 8.0}, 0.0);
+    w.place_player(0, {-5.0, 0.0}, 0.0);
+    if (blocker) w.place_player(3, {-2.5, 0.0}, 180.0);
+    w.place_ball({-2.5, 1.2});
+  };
+  World w(params), free_run(params);
+  setup(w, true);
+  setup(free_run, false);
+  Rng rng(0);
+  long bump = -1;
+  {
+    World probe(params);
+    setup(probe, true);
+    for (long c = 1; c < 10 && bump < 0; ++c) {
+      probe.dash(0, 100.0);
+      probe.step(rng);
+      if (probe.collided(0)) bump = c;
+    }
+  }
+  ASSERT_GT(bump, 1);
+  WorldModel m;
+  m.reset(0, SeeSchedule::synch(1, 4, static_cast<int>(((2 - bump) % 3 + 3) % 3)),
+          Rng(1));  // no see at cycle `bump`
+  for (long c = 0; c < bump; ++c) {
+    m.sense(w, c, params);
+    m.act(Command::dash(100.0), params);
+    for (World* x : {&w, &free_run}) x->dash(0, 100.0);
+    w.step(rng);
+    free_run.step(rng);
+  }
+  m.sense(w, bump, params);
+  const View& v = m.view();
+  ASSERT_LT(v.ball.time, bump);  // a prediction, not a see
+  const Vec2 truth = w.player(0).pos, predicted = free_run.player(0).pos;
+  ASSERT_GT(truth.dist(predicted), 0.1);  // the collision held it back
+  // The commands' prediction, to the body sense's quantisation of the velocity it started
+  // from (0.01 m/cycle, over player_decay).
+  EXPECT_LT(v.pos.dist(predicted), 0.01 / params.server.player_decay + 1e-9);
+  EXPECT_GT(v.ball.pos.dist(v.pos), 1.0);  // not put 0.2 m from us: no ball collision
+}
+
 }  // namespace
 }  // namespace testbed::keepaway
