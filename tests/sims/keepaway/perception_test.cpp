@@ -216,6 +216,13 @@ TEST(KeepawayPerceptionRules, ABallAtAnOpponentsFeetIsSeenStanding) {
   }
 }
 
+// Keeper 0's world model, its sees timed so that cycle `cycle` has none.
+WorldModel keeper_blind_at(long cycle) {
+  WorldModel m;
+  m.reset(0, SeeSchedule::synch(1, 4, static_cast<int>(((2 - cycle) % 3 + 3) % 3)), Rng(1));
+  return m;
+}
+
 TEST(KeepawayPerceptionRules, RunningIntoTheBallShowsInTheBodySense) {
   // Keeper 0 dashes along +x into a ball rolling towards it; the server bounces both at
   // -0.1 (noiseless world, so the bounce cycle repeats). On the next cycle without a see
@@ -238,9 +245,7 @@ TEST(KeepawayPerceptionRules, RunningIntoTheBallShowsInTheBodySense) {
   ASSERT_GT(bounce, 0);
   World w(params);
   setup(w);
-  WorldModel m;
-  m.reset(0, SeeSchedule::synch(1, 4, static_cast<int>(((2 - bounce) % 3 + 3) % 3)),
-          Rng(1));  // no see at cycle `bounce`
+  WorldModel m = keeper_blind_at(bounce);
   for (long c = 0; c < bounce; ++c) {
     m.sense(w, c, params);
     m.act(Command::dash(100.0), params);
@@ -286,9 +291,7 @@ TEST(KeepawayPerceptionRules, RunningIntoAPlayerLeavesUsWhereOurCommandsWouldHav
     }
   }
   ASSERT_GT(bump, 1);
-  WorldModel m;
-  m.reset(0, SeeSchedule::synch(1, 4, static_cast<int>(((2 - bump) % 3 + 3) % 3)),
-          Rng(1));  // no see at cycle `bump`
+  WorldModel m = keeper_blind_at(bump);
   for (long c = 0; c < bump; ++c) {
     m.sense(w, c, params);
     m.act(Command::dash(100.0), params);
