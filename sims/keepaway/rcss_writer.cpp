@@ -56,8 +56,20 @@ void write_rcssserver_logs(const std::filesystem::path& dir, const Params& p,
     if (frames.size() < 2)
       throw std::logic_error("an rcssserver log needs episodes of at least one cycle");
     const long d = static_cast<long>(frames.size()) - 1;
-    for (long c = 0; c < d; ++c)
+    for (long c = 0; c < d; ++c) {
+      if (c == 0 && e > 0) {
+        // The show of the cycle the last episode ended in is this one's reset, with that
+        // cycle's state flags: the server resets the field after the move, and the flags
+        // (a kick that missed, a collision) only after its show ([RS] Stadium::step).
+        ServerFrame reset = frames.front();
+        const ServerFrame& ended = episodes[e - 1].frames.back();
+        for (std::size_t i = 0; i < reset.players.size(); ++i)
+          reset.players[i].flags = ended.players[i].flags;
+        append_show(rcg, time, p, reset, offsets);
+        continue;
+      }
       append_show(rcg, time + c, p, frames[static_cast<std::size_t>(c)], offsets);
+    }
     std::snprintf(buf, sizeof buf, "%zu\t%ld\t%ld\t%ld\t%c\n", e + 1, time, time + d, d,
                   episodes[e].out ? 'o' : 't');
     kwy += buf;

@@ -12,7 +12,7 @@ namespace testbed::keepaway {
 
 namespace {
 
-constexpr double kFloatSlack = 4e-6;      // m: Box2D's single-precision positions near 10 m
+constexpr double kPositionSlack = 1e-9;  // m: the last digits of our doubles and the server's
 constexpr int kChainSamples = 256;        // chains of collisions: draws of the rounding
 constexpr int kNoiseSamples = 64;         // noisy collision cycles: draws of the noise
 constexpr double kNoiseMargin = 2.0;      // their largest deviation, doubled, is the bound
@@ -26,12 +26,12 @@ constexpr const char* kQuantity[5] = {"x", "y", "vx", "vy", "body"};
 
 // How far a logged input may be from the server's value: half the log's printing step.
 // rcssserver prints 1e-4 m, m/cycle and 1e-3 degrees; a full-precision log prints the
-// doubles themselves, and then what limits the inputs is our World's own single-precision
-// positions (Box2D), with 1e-9 standing for the last digits of the server's doubles.
+// doubles themselves, and 1e-9 stands for their last digits (our World's positions are
+// doubles too).
 struct Rounding {
   double pos = 0.5e-4, vel = 0.5e-4, angle = 0.5e-3;
   static Rounding of(const rcss::GameLog& log) {
-    return log.full_precision ? Rounding{kFloatSlack, 1e-9, 1e-9} : Rounding{};
+    return log.full_precision ? Rounding{kPositionSlack, 1e-9, 1e-9} : Rounding{};
   }
   double half(int quantity) const { return quantity < 2 ? pos : quantity < 4 ? vel : angle; }
 };
@@ -375,7 +375,8 @@ class CycleReplay {
     for (std::size_t i = 0; i < objects_; ++i) {
       for (std::size_t j = i + 1; j < objects_; ++j) {
         const double gap = base_.moved[i].dist(base_.moved[j]) - radius(i) - radius(j);
-        if (std::abs(gap) <= s_.moved_bound[i] + s_.moved_bound[j] + 2 * kFloatSlack) return true;
+        const double slack = s_.moved_bound[i] + s_.moved_bound[j] + 2 * kPositionSlack;
+        if (std::abs(gap) <= slack) return true;
       }
     }
     const Vec2 ball{in_[objects_ - 1][0], in_[objects_ - 1][1]};
@@ -487,7 +488,8 @@ class CycleReplay {
     bool bad = false;
     for (int q = 0; q < (is_ball(o) ? 4 : 5); ++q) {
       const auto k = static_cast<std::size_t>(q);
-      const double b = rounding_.half(q) + s_.bound[o][k] + (q < 2 ? kFloatSlack : 0.0) + noise[k];
+      const double b =
+          rounding_.half(q) + s_.bound[o][k] + (q < 2 ? kPositionSlack : 0.0) + noise[k];
       const double r = std::abs(component_diff(logged_[o], pred, q));
       c.worst = std::max(c.worst, r / b);
       if (r > b) {
@@ -542,7 +544,7 @@ class CycleReplay {
     if (!envelope_.conditioned || d.empty()) return;
     std::vector<double> sorted = d;
     std::sort(sorted.begin(), sorted.end());
-    const double rounding = rounding_.pos + s_.bound[o][0] + s_.bound[o][1] + kFloatSlack;
+    const double rounding = rounding_.pos + s_.bound[o][0] + s_.bound[o][1] + kPositionSlack;
     if (sorted[sorted.size() / 2] < 50.0 * rounding) return;
     const double shift =
         std::hypot(logged_[o][0] - base_.objects[o][0], logged_[o][1] - base_.objects[o][1]);

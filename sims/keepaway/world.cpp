@@ -102,13 +102,6 @@ Mover& World::mover(int index) {
                                : ball_;
 }
 
-void World::sync_body(int index) {
-  // Box2D holds positions in single precision and integrates them; between cycles our copy
-  // is exactly what Box2D holds, so the two never drift apart.
-  push_body(index);
-  mover(index).pos = from_b2(bodies_[static_cast<std::size_t>(index)]->GetPosition());
-}
-
 void World::push_body(int index) {
   bodies_[static_cast<std::size_t>(index)]->SetTransform(to_b2(mover(index).pos), 0.0f);
 }
@@ -119,7 +112,7 @@ void World::place_player(int id, Vec2 pos, double body_deg) {
   p.vel = p.accel = Vec2{};
   p.body_deg = norm_deg(body_deg);
   p.acted = false;
-  sync_body(id);
+  push_body(id);
 }
 
 void World::set_player(int id, Vec2 pos, Vec2 vel, double body_deg) {
@@ -131,7 +124,7 @@ void World::place_ball(Vec2 pos, Vec2 vel) {
   ball_.pos = pos;
   ball_.vel = vel;
   ball_.accel = Vec2{};
-  sync_body(num_players());
+  push_body(num_players());
 }
 
 bool World::kickable(int id) const {
@@ -202,41 +195,42 @@ void World::move(Mover& m, double accel_max, double speed_max, double rand, Rng&
 }
 
 void World::integrate() {
+  // [RS] MPObject::_inc: pos += vel, in double as the server's; Box2D's broad phase then
+  // gets the new place of every body.
+  for (int i = 0; i <= num_players(); ++i) {
+    mover(i).pos += mover(i).vel;
+    push_body(i);
+  }
+}
+
+void World::step_box2d_only() {
   const int n = num_players();
   for (int i = 0; i <= n; ++i) {
     bodies_[static_cast<std::size_t>(i)]->SetLinearVelocity(to_b2(mover(i).vel * (1.0 / kCycleS)));
   }
-  // Zero damping, no gravity, sensors only: each substep is exactly x += h v.
+  // Zero damping, no gravity, sensors only: each substep is x += h v in single precision.
   for (int k = 0; k < kSubsteps; ++k) world_->Step(static_cast<float>(kCycleS / kSubsteps), 1, 1);
   for (int i = 0; i <= n; ++i)
     mover(i).pos = from_b2(bodies_[static_cast<std::size_t>(i)]->GetPosition());
 }
 
-void World::gather_candidates(bool from_contacts) {
+void World::gather_candidates() {
   candidates_.clear();
-  if (from_contacts) {
-    // After a step, Box2D's contact list holds every pair whose fat AABBs overlap.
-    for (b2Contact* c = world_->GetContactList(); c != nullptr; c = c->GetNext()) {
-      int a = static_cast<int>(c->GetFixtureA()->GetBody()->GetUserData().pointer);
-      int b = static_cast<int>(c->GetFixtureB()->GetBody()->GetUserData().pointer);
-      if (a > b) std::swap(a, b);
-      candidates_.emplace_back(a, b);
-    }
-  } else {
-    // After bodies were pushed, the tree is current but the contact list is not yet.
-    const int n = num_players();
-    for (int i = 0; i <= n; ++i) {
-      const double r = i < n ? params_.server.player_size : params_.server.ball_size;
-      const Vec2 p = mover(i).pos;
-      b2AABB box;
-      box.lowerBound = to_b2(p - Vec2{r, r});
-      box.upperBound = to_b2(p + Vec2{r, r});
-      hits_.clear();
-      IdCollector collect(hits_);
-      world_->QueryAABB(&collect, box);
-      for (int j : hits_) {
-        if (j > i) candidates_.emplace_back(i, j);
-      }
+  // Box2D's tree holds every body's fat AABB (0.1 m beyond its circle), so a query with
+  // each body's own box, rounded to float, finds every pair that may overlap; the test of
+  // the overlap itself is ours, in double.
+  const int n = num_players();
+  for (int i = 0; i <= n; ++i) {
+    const double r = i < n ? params_.server.player_size : params_.server.ball_size;
+    const Vec2 p = mover(i).pos;
+    b2AABB box;
+    box.lowerBound = to_b2(p - Vec2{r, r});
+    box.upperBound = to_b2(p + Vec2{r, r});
+    hits_.clear();
+    IdCollector collect(hits_);
+    world_->QueryAABB(&collect, box);
+    for (int j : hits_) {
+      if (j > i) candidates_.emplace_back(i, j);
     }
   }
   // Sorted, so the order of resolution never depends on Box2D's internal lists.
@@ -244,7 +238,7 @@ void World::gather_candidates(bool from_contacts) {
   candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
 }
 
-void World::resolve_overlaps(bool after_step) {
+void World::resolve_overlaps() {
   const int n = num_players();
   const ServerParams& s = params_.server;
   std::fill(collided_.begin(), collided_.end(), 0);
@@ -257,9 +251,9 @@ void World::resolve_overlaps(bool after_step) {
   // contact after the tenth pass (353 of 8 713 overlap resolutions in a noise-free server
   // run) ends where its last passes' overlaps of a few micrometres put it, and positions
   // rounded to Box2D's single precision between passes moved it by up to 9 mm (issue 36).
-  // Box2D gets each pass's positions for the broad phase, and the rounded ones at the end.
+  // Box2D's broad phase gets each pass's positions; ours stay in double between cycles too.
   for (int pass = 0; pass < 10; ++pass) {
-    gather_candidates(after_step && pass == 0);
+    gather_candidates();
     std::fill(moved_sum_.begin(), moved_sum_.end(), Vec2{});
     std::fill(moved_count_.begin(), moved_count_.end(), 0);
     bool any = false;
@@ -289,9 +283,6 @@ void World::resolve_overlaps(bool after_step) {
     if (!any) break;
     ++overlap_passes_;
   }
-  for (int i = 0; i <= n; ++i) {
-    if (collided_[static_cast<std::size_t>(i)] != 0) sync_body(i);
-  }
   // Each object in a collision this cycle bounces back at a tenth of its speed (once per
   // cycle, however many passes it took part in).
   for (int i = 0; i <= n; ++i) {
@@ -307,7 +298,7 @@ void World::step(Rng& rng) {
   move(ball_, s.ball_accel_max, s.ball_speed_max, s.ball_rand * move_scale, rng);
   integrate();
   for (int i = 0; i <= num_players(); ++i) moved_to_[static_cast<std::size_t>(i)] = mover(i).pos;
-  resolve_overlaps(true);
+  resolve_overlaps();
   for (Player& p : players_) {
     p.vel *= s.player_decay;
     p.acted = false;
@@ -318,7 +309,7 @@ void World::step(Rng& rng) {
 void World::copy_state(const World& other) {
   players_ = other.players_;
   ball_ = other.ball_;
-  for (int i = 0; i <= num_players(); ++i) sync_body(i);
+  for (int i = 0; i <= num_players(); ++i) push_body(i);
 }
 
 }  // namespace testbed::keepaway

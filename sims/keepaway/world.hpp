@@ -1,10 +1,13 @@
 #pragma once
 // The keepaway world: K keepers, T takers and the ball as Box2D circle bodies, moved by
 // the soccer server's per-cycle kinematics (spec section 3.4): our code applies the
-// server's acceleration, speed caps and movement noise; Box2D integrates positions in two
-// 50 ms substeps (under its 2 m-per-step clamp) and serves as the broad phase; the
-// server's overlap rule (section 3.3) then replaces Box2D's contact response, and the
-// velocity decays. Positions are in metres, velocities in m/cycle, angles in degrees.
+// server's acceleration, speed caps and movement noise and moves each body by its
+// velocity in double precision, as the server does; Box2D's broad phase finds the pairs
+// that may overlap, and the server's overlap rule (section 3.3) replaces Box2D's contact
+// response; then the velocity decays. (Box2D once integrated the positions, in single
+// precision: 4e-6 m near the corners, enough to leave 0.14 % of a crowded server log's
+// collision onsets undecided; docs/keepaway.md.) Positions are in metres, velocities in
+// m/cycle, angles in degrees.
 #include <array>
 #include <memory>
 #include <vector>
@@ -60,7 +63,7 @@ class World {
   bool kickable(int id) const;
   // The overlap rule on the bodies as they are (after players were placed), as rcssserver's
   // Stadium::collisions runs it after a referee moves players.
-  void resolve_collisions() { resolve_overlaps(false); }
+  void resolve_collisions() { resolve_overlaps(); }
 
   // Body commands; at most one per player per cycle (a second one is ignored, as the
   // server ignores it). Power and moment are clamped to the server's ranges.
@@ -72,21 +75,19 @@ class World {
   // Advances one 100 ms cycle (spec section 3.1 steps 2 and 3).
   void step(Rng& rng);
 
-  // For the benchmark's baseline: Box2D's part of a cycle alone (velocities in, two
-  // substeps, positions out), and a copy of another world's bodies to run it on.
-  void step_box2d_only() { integrate(); }
+  // For the benchmark's baseline: raw Box2D stepping of the same bodies (velocities in,
+  // two 50 ms substeps of b2World::Step, positions out), and a copy of another world's
+  // bodies to run it on. A cycle itself does not step Box2D.
+  void step_box2d_only();
   void copy_state(const World& other);
 
  private:
   void move(Mover& m, double accel_max, double speed_max, double rand, Rng& rng);
   void integrate();
-  void gather_candidates(bool from_contacts);
-  // `after_step`: Box2D's contact list is current (right after a step); else the bodies
-  // were moved and the candidates come from a fresh query.
-  void resolve_overlaps(bool after_step);
+  void gather_candidates();
+  void resolve_overlaps();
   Mover& mover(int index);    // players 0..n-1, the ball at n
-  void sync_body(int index);  // pushes our position into Box2D and takes back its value
-  void push_body(int index);  // pushes our position into Box2D, keeping ours (double)
+  void push_body(int index);  // our position (double) into Box2D's broad phase
 
   Params params_;
   std::vector<Player> players_;
