@@ -34,7 +34,7 @@ void print_keepaway_details(const keepaway::CrossvalReport& r) {
     const keepaway::ReplayResult* rr = &log.result;
     if (log.full_precision && !rr->ambiguous_cycles.empty()) {
       std::printf(
-          "\nreplay %s: ambiguous cycles (within our single precision of a "
+          "\nreplay %s: ambiguous cycles (within the inputs' precision of a "
           "threshold):\n",
           log.name.c_str());
       for (const auto& [cycle, what] : rr->ambiguous_cycles)
