@@ -188,7 +188,8 @@ CrossvalReport run_keepaway_crossval(const CrossvalOptions& o, const OurEpisodes
   std::map<std::string, rcss::ReferenceRun> others;
   if (o.statistics) {
     for (const auto& [policy, folder] : policies) {
-      if (folder != std::string(kNoisyRun)) others.emplace(folder, read(o.reference, folder, false));
+      if (folder != std::string(kNoisyRun))
+        others.emplace(folder, read(o.reference, folder, false));
     }
   }
   replay(full_quiet, kFullPrecisionNoiseFreeRun, false);

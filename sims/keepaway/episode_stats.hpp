@@ -52,8 +52,8 @@ struct StatisticValue {
 };
 
 // Every statistic of compare.py's table but the three about command execution (which need
-// the server's counters), and the drop balls per episode, in a fixed order, over a set of episodes (cycles of 0.1 s):
-// episode_table.cpp.
+// the server's counters), and the drop balls per episode, in a fixed order, over a set of
+// episodes (cycles of 0.1 s): episode_table.cpp.
 std::vector<StatisticValue> episode_statistics(const std::vector<EpisodeFrames>& episodes);
 
 // Whether a statistic is ours alone, not one of compare.py's ("drop balls / episode").

@@ -23,6 +23,7 @@ constexpr double kSlowRelease = 1.0;  // m/cycle
 constexpr double kFastRelease = 1.5;  // m/cycle
 constexpr double kAimMinSpeed = 0.3;  // m/cycle: releases slower than this have no aim
 constexpr double kCycleS = 0.1;
+constexpr const char* kDropBalls = "drop balls / episode";  // ours alone (is_ours_only)
 
 // Every statistic, in the table's order: name and unit.
 constexpr std::pair<const char*, const char*> kStatistics[] = {
@@ -84,7 +85,7 @@ constexpr std::pair<const char*, const char*> kStatistics[] = {
     {"loss rate: never held by a keeper", "1/s"},
     {"loss rate: out", "1/s"},
     {"loss rate: taken", "1/s"},
-    {"drop balls / episode", ""},
+    {kDropBalls, ""},
 };
 
 class Table {
@@ -384,7 +385,7 @@ void add_drops(const EpisodeView& v, Table& t) {
   double drops = 0;
   for (long k = 1; k + 1 < v.frames(); ++k)
     if (v.ball(k).dist(v.ball(k + 1)) < 1e-9 && on_circle(k) && !on_circle(k - 1)) ++drops;
-  t.add("drop balls / episode", drops, 1);
+  t.add(kDropBalls, drops, 1);
 }
 
 void add_aim(const EpisodeView& v, Table& t) {
@@ -514,7 +515,7 @@ void add_ending(const EpisodeView& v, double secs, Table& t) {
 
 }  // namespace
 
-bool is_ours_only(const std::string& name) { return name == "drop balls / episode"; }
+bool is_ours_only(const std::string& name) { return name == kDropBalls; }
 
 std::vector<StatisticValue> episode_statistics(const std::vector<EpisodeFrames>& episodes) {
   Table t;

@@ -97,13 +97,12 @@ class Stepper {
     out.cleared_from.assign(static_cast<std::size_t>(n), 0.0);
     if (drop_ball) {
       out.stepped = states();
-      std::vector<Vec2> before;
-      for (int i = 0; i < n; ++i) before.push_back(world_.player(i).pos);
       DropBallReferee::drop_ball(world_, params_.server);
       for (int i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
-        if (world_.player(i).pos.dist(before[k]) > 0.0)
-          out.cleared_from[k] = before[k].dist(world_.ball().pos);
+        const Vec2 before{out.stepped[k][0], out.stepped[k][1]};
+        if (world_.player(i).pos.dist(before) > 0.0)
+          out.cleared_from[k] = before.dist(world_.ball().pos);
         // The server's flags keep the move's collisions; the clearing may add some.
         out.collided[k] = out.collided[k] || world_.collided(i);
       }
@@ -418,11 +417,7 @@ class CycleReplay {
   std::string category(std::size_t o) const {
     if (cleared(o)) return "drop-ball clearing";
     if (base_.collided[o]) return "collision";
-    if (is_ball(o)) {
-      const bool kicked =
-          std::find(base_.kicked.begin(), base_.kicked.end(), 1) != base_.kicked.end();
-      return kicked ? "kick" : "free ball travel";
-    }
+    if (is_ball(o)) return any_kick() ? "kick" : "free ball travel";
     switch (kind(o)) {
       case rcss::BodyCommand::Kind::dash:
         return executed_[o].a < 0.0 ? "negative dash" : "dash";
@@ -448,10 +443,7 @@ class CycleReplay {
       return range;
     }
     if (cat == "drop-ball clearing") return clearing_range(o);
-    double move = move_range(o);
-    // v12+ kick noise: at most kick_rand (pos_rate + speed_rate) <= 2 kick_rand per unit
-    // of power fraction; bounded by its largest value.
-    if (cat == "kick" && is_ball(o)) move += 2.0 * p_.server.kick_rand * p_.server.ball_accel_max;
+    const double move = cat == "kick" && is_ball(o) ? ball_move_range() : move_range(o);
     range = {move, move, move * decay(o), move * decay(o), 0.0};
     if (cat == "turn") range[4] = p_.server.player_rand * turned;
     return range;
@@ -462,15 +454,26 @@ class CycleReplay {
   // of the ball's turns that line, and R / d magnifies the turn on the circle of radius R.
   // Its velocity is zero; its body direction is as the move left it.
   State clearing_range(std::size_t o) const {
-    const std::size_t b = objects_ - 1;
-    const bool kicked =
-        std::find(base_.kicked.begin(), base_.kicked.end(), 1) != base_.kicked.end();
-    const double ball = move_range(b) + (kicked ? 2.0 * p_.server.kick_rand * p_.server.ball_accel_max : 0.0);
+    const double ball = ball_move_range();
     const double radius = p_.server.kick_off_clear_distance + p_.server.player_size;
     const double d = base_.cleared_from[o];
     const double pos = ball + radius * (move_range(o) + ball) / d;
     const double turned = std::abs(angle_diff(base_.objects[o][4], in_[o][4]));
-    return {pos, pos, 0.0, 0.0, kind(o) == rcss::BodyCommand::Kind::turn ? p_.server.player_rand * turned : 0.0};
+    const bool turning = kind(o) == rcss::BodyCommand::Kind::turn;
+    const double turn = turning ? p_.server.player_rand * turned : 0.0;
+    return {pos, pos, 0.0, 0.0, turn};
+  }
+
+  bool any_kick() const {
+    return std::find(base_.kicked.begin(), base_.kicked.end(), 1) != base_.kicked.end();
+  }
+
+  // The ball's movement noise, with the v12+ kick noise where some kick reached it: at most
+  // kick_rand (pos_rate + speed_rate) <= 2 kick_rand per unit of power fraction; bounded
+  // by its largest value.
+  double ball_move_range() const {
+    const double kick = any_kick() ? 2.0 * p_.server.kick_rand * p_.server.ball_accel_max : 0.0;
+    return move_range(objects_ - 1) + kick;
   }
 
   // rand |v| of the velocity before the noise (our prediction undone of its decay).
@@ -615,9 +618,10 @@ ReplayResult replay_transitions(const rcss::ReferenceRun& run, const Params& par
         continue;
       }
       ++result.transitions;
-      if (run.commands.drop_balls.count(t + 1)) ++result.drop_balls;
+      const bool drop_ball = run.commands.drop_balls.count(t + 1) > 0;
+      result.drop_balls += drop_ball;
       CycleReplay(stepper, noisy ? &noisy_stepper : nullptr, rounding, *now, *next,
-                  std::move(executed), run.commands.drop_balls.count(t + 1) > 0)
+                  std::move(executed), drop_ball)
           .run(t, result);
     }
   }

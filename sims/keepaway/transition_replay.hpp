@@ -71,7 +71,7 @@ struct ReplayResult {
   long crowded = 0;               // of them, with three or more bodies in contact (compared)
   long onset_moved_by_noise = 0;  // noisy logs: the noise moved a collision or kick onset
   long skipped = 0;               // a counter rose with no such command in the .rcl (not replayed)
-  long drop_balls = 0;            // of the replayed, cycles whose move the referee's drop ball ended
+  long drop_balls = 0;            // of the replayed, cycles a drop ball ended
   std::map<std::string, ResidualCategory> categories;
   std::vector<TransitionViolation> violations;  // every one, in cycle order
   // The ambiguous cycles, in cycle order: the cycle and how our outcome differs.

@@ -315,7 +315,8 @@ TEST_F(Cli, KeepawayEvalSessionPlaysTheEpisodesAsOneServerRun) {
   EXPECT_TRUE(Json::parse(session.out)["session"].get<bool>());
   EXPECT_FALSE(Json::parse(alone.out)["session"].get<bool>());
   std::vector<double> durations, alone_durations;
-  for (const auto& [name, out] : {std::pair{"s.jsonl", &durations}, {"a.jsonl", &alone_durations}}) {
+  for (const auto& [name, out] :
+       {std::pair{"s.jsonl", &durations}, {"a.jsonl", &alone_durations}}) {
     std::istringstream lines(file(name));
     for (std::string line; std::getline(lines, line);)
       out->push_back(Json::parse(line)["duration_s"].get<double>());
@@ -333,7 +334,8 @@ TEST_F(Cli, KeepawayEvalSessionPlaysTheEpisodesAsOneServerRun) {
     std::istringstream f(line);
     long index = 0, start = 0, end = 0, length = 0;
     f >> index >> start >> end >> length;
-    EXPECT_NEAR(0.1 * static_cast<double>(length), durations[static_cast<std::size_t>(logged)], 1e-9)
+    EXPECT_NEAR(0.1 * static_cast<double>(length), durations[static_cast<std::size_t>(logged)],
+                1e-9)
         << line;
     ++logged;
   }

@@ -116,13 +116,13 @@ int keepaway_crossval(std::span<const std::string> args) {
     const PolicyFactory factory = keepaway_baseline_factory(b, params, 1);
     // One server run's episodes, as the reference's are (keepaway_session.hpp).
     std::vector<keepaway::KeepawayTrajectory> recorded(static_cast<std::size_t>(n));
-    play_keepaway_session(params, factory, 1, static_cast<std::size_t>(n),
-                          [&](std::size_t i, keepaway::KeepawayEpisode& e) {
-                            e.record_to(&recorded[i]);
-                          });
+    play_keepaway_session(
+        params, factory, 1, static_cast<std::size_t>(n),
+        [&](std::size_t i, keepaway::KeepawayEpisode& e) { e.record_to(&recorded[i]); });
     std::vector<keepaway::EpisodeFrames> out;
     out.reserve(recorded.size());
-    for (const keepaway::KeepawayTrajectory& t : recorded) out.push_back(keepaway::episode_from_trajectory(t));
+    for (const keepaway::KeepawayTrajectory& t : recorded)
+      out.push_back(keepaway::episode_from_trajectory(t));
     return out;
   };
   const keepaway::CrossvalReport report = keepaway::run_keepaway_crossval(options, ours);
