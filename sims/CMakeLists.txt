@@ -45,6 +45,7 @@ add_library(testbed_sims
   keepaway/skills.cpp
   keepaway/state_vars.cpp
   keepaway/transition_replay.cpp
+  keepaway/vision.cpp
   keepaway/world.cpp
   library_versions.cpp
   ode_world.cpp)

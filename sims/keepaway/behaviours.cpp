@@ -42,17 +42,34 @@ Command Behaviours::keeper_with_ball(const View& v, int action) const {
                          params_.pass_end_speed);
 }
 
-Command Behaviours::keeper_without_ball(const View& v, InterceptMemory& memory) const {
+Command Behaviours::keeper_without_ball(const View& v, SkillMemory& memory) const {
   if (params_.intercept_model == InterceptModel::framework) {
     // [FW] keeper: the fastest teammate intercepts; the others get open for a pass from
     // where the ball will be when it gets there, by its own cycle estimate (keeperSupport).
     const int fastest = skills_.fastest_teammate(v);
-    if (fastest == v.self) return skills_.intercept(v, memory);
-    return get_open(v, skills_.ball_after(v, skills_.cycles_to_ball(v, fastest)));
+    if (fastest == v.self) return looking(v, skills_.intercept(v, memory), Look::ball);
+    return looking(v, get_open(v, skills_.ball_after(v, skills_.cycles_to_ball(v, fastest))),
+                   Look::centre);
   }
   const Skills::Interception fastest = skills_.fastest_to_ball(v, 0, params_.keepers);
-  if (fastest.player == v.self) return skills_.intercept(v, memory);
-  return get_open(v, fastest.point);
+  if (fastest.player == v.self) return looking(v, skills_.intercept(v, memory), Look::ball);
+  return looking(v, get_open(v, fastest.point), Look::centre);
+}
+
+Command Behaviours::search(const View& v, SkillMemory& memory) const {
+  return looking(v, skills_.search(v, memory), Look::body);
+}
+
+Command Behaviours::looking(const View& v, const Command& body, Look look) const {
+  if (!params_.vision.restricted()) return body;
+  switch (look) {
+    case Look::ball:  // [UvA] turnNeckToObject(ball): where it will be next cycle
+      return skills_.turn_neck_to(v, body, v.ball.pos + v.ball.vel);
+    case Look::centre:  // the keepaway region's centre
+      return skills_.turn_neck_to(v, body, Vec2{});
+    default:
+      return skills_.align_neck(v, body);
+  }
 }
 
 Vec2 Behaviours::get_open_point(const View& v, Vec2 pass_from) const {
@@ -89,8 +106,8 @@ Command Behaviours::get_open(const View& v, Vec2 pass_from) const {
   return skills_.move_to(v, point);
 }
 
-Command Behaviours::taker(const View& v, InterceptMemory& memory) const {
-  if (ball_lost(v)) return skills_.search();
+Command Behaviours::taker(const View& v, SkillMemory& memory) const {
+  if (ball_lost(v)) return search(v, memory);
   // Takers ordered by their distance to the ball.
   std::array<int, kMaxTakers> order{};
   for (int t = 0; t < params_.takers; ++t) order[static_cast<std::size_t>(t)] = params_.keepers + t;
@@ -102,7 +119,8 @@ Command Behaviours::taker(const View& v, InterceptMemory& memory) const {
   if (skills_.kickable(v) && order[0] == v.self)
     return skills_.hold_ball(v, 0.3);  // [FW] holdBall(0.3)
   // (order[0] is the taker closest to the ball: the framework's "closest teammate".)
-  if (params_.takers > 2 && order[0] != v.self && order[1] != v.self) return mark(v, memory);
+  if (params_.takers > 2 && order[0] != v.self && order[1] != v.self)
+    return looking(v, mark(v, memory), Look::ball);
   // A teammate has it (it is the player closest to the ball, within kicking distance):
   // don't mess with it, face the ball.
   int closest = -1;
@@ -116,12 +134,13 @@ Command Behaviours::taker(const View& v, InterceptMemory& memory) const {
   }
   if (closest >= params_.keepers && closest != v.self &&
       closest_dist < params_.server.kickable_distance()) {
-    return skills_.turn_to_point(v, skills_.ball_after(v, 1));  // [UvA] turnBodyToObject(ball)
+    // [UvA] turnBodyToObject(ball)
+    return looking(v, skills_.turn_to_point(v, skills_.ball_after(v, 1)), Look::body);
   }
-  return skills_.intercept(v, memory);
+  return looking(v, skills_.intercept(v, memory), Look::ball);
 }
 
-Command Behaviours::mark(const View& v, InterceptMemory& memory) const {
+Command Behaviours::mark(const View& v, SkillMemory& memory) const {
   // The keeper nearest the ball holds it; mark the other keeper with the fewest takers in
   // the cone from the holder to it, 4 m from it towards the ball (AB05's BlockPass).
   int holder = 0;

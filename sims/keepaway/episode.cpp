@@ -72,10 +72,11 @@ void KeepawayEpisode::reset(std::span<const double> start, Rng rng) {
   const int taker_phase = (keeper_phase + 2) % 3;
   for (int i = 0; i < params_.num_players(); ++i) {
     models_[static_cast<std::size_t>(i)].reset(
-        i, SeeSchedule::synch(i < params_.keepers ? keeper_phase : taker_phase), Rng(rng_.next()));
+        i, SeeSchedule::synch(i < params_.keepers ? keeper_phase : taker_phase,
+                              params_.vision.see_interval_ticks()), Rng(rng_.next()));
   }
   for (Message& m : said_) m = Message{};
-  for (InterceptMemory& m : intercepts_) m = InterceptMemory{};
+  for (SkillMemory& m : intercepts_) m = SkillMemory{};
   std::fill(last_action_.begin(), last_action_.end(), 0);
   std::fill(last_action_at_.begin(), last_action_at_.end(), -2);
   // An episode that ends before its first decision shows the zero state, never the last
@@ -167,7 +168,7 @@ void KeepawayEpisode::advance() {
       }
       const auto k = static_cast<std::size_t>(scan_);
       if (behaviours_.ball_lost(v)) {
-        cmd = behaviours_.skills().search();
+        cmd = behaviours_.search(v, intercepts_[k]);
       } else if (!behaviours_.skills().kickable(v)) {
         cmd = behaviours_.keeper_without_ball(v, intercepts_[k]);
       } else {
@@ -223,6 +224,7 @@ void KeepawayEpisode::finish_cycle() {
       case Command::Kind::none:
         break;
     }
+    if (c.turns_neck) world_.turn_neck(i, c.neck_moment);
   }
   if (server_log_ != nullptr) {
     // The server counts every dash and turn it executes, and only kicks that reached the
@@ -233,6 +235,7 @@ void KeepawayEpisode::finish_cycle() {
       const Command::Kind kind = commands_[static_cast<std::size_t>(i)].kind;
       b.dashes += kind == Command::Kind::dash;
       b.turns += kind == Command::Kind::turn;
+      b.turn_necks += commands_[static_cast<std::size_t>(i)].turns_neck;
       b.flags = kind == Command::Kind::kick ? 0x7u : 0x1u;
     }
     for (int i : kickers_) {
@@ -291,6 +294,7 @@ void KeepawayEpisode::server_log_frame() {
     b.pos = p.pos;
     b.vel = p.vel;
     b.body_deg = p.body_deg;
+    b.neck_deg = p.neck_deg;
     if (!server_log_->frames.empty() && world_.collided(i)) {
       // The overlap rule does not say with whom; a player next to a ball that collided too
       // ran into the ball, else into a player.

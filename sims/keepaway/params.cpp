@@ -11,6 +11,29 @@ Params Params::noiseless() const {
   return p;
 }
 
+namespace {
+void read_vision(ConfigReader& config, Params& p) {
+  VisionParams& v = p.vision;
+  v.visible_angle = config.real("keepaway.visible_angle", v.visible_angle, 1.0, 360.0);
+  v.visible_distance = config.real("keepaway.visible_distance", v.visible_distance, 0.0, 100.0);
+  v.width = *kViewWidths.find(
+      config.choice("keepaway.view_width", kViewWidths.name(v.width), kViewWidths.names()));
+  v.quality = *kViewQualities.find(config.choice(
+      "keepaway.view_quality", kViewQualities.name(v.quality), kViewQualities.names()));
+  const char* keys[] = {"keepaway.visible_angle", "keepaway.visible_distance",
+                        "keepaway.view_width", "keepaway.view_quality"};
+  if (p.noise.perception == Perception::full) {
+    for (const char* key : keys) {
+      if (config.given(key)) {
+        throw ConfigError(std::string("'") + key +
+                          "' needs noisy perception (keepaway.noise = \"on\" and keepaway.perception "
+                          "= \"noisy\"): full perception sees the whole field every cycle");
+      }
+    }
+  }
+}
+}  // namespace
+
 // The defaults are Params' own (one source).
 Params read_params(ConfigReader& config) {
   Params p;
@@ -50,6 +73,7 @@ Params read_params(ConfigReader& config) {
       config.choice("keepaway.intercept_model", "runner", {"runner", "framework"}) == "framework"
           ? InterceptModel::framework
           : InterceptModel::runner;
+  read_vision(config, p);
   return p;
 }
 

@@ -2,6 +2,7 @@
 // Parameters of a keepaway task: region, teams, server profile, noise sources, and the
 // few behaviour constants the framework fixes.
 #include "sims/keepaway/server_params.hpp"
+#include "sims/keepaway/vision.hpp"
 
 namespace testbed {
 class ConfigReader;
@@ -48,6 +49,9 @@ struct Params {
   Profile profile = Profile::v19;
   ServerParams server = ServerParams::for_profile(Profile::v19);
   NoiseParams noise;
+  // What the players see (360 degrees unless restricted) and their view mode; used by
+  // noisy perception only (full perception sees everything every cycle).
+  VisionParams vision;
   // [FW] BasicPlayer: built-in pass_end_speed 1.2 m/cycle (the shipped player.conf says
   // 1.7, but the scripts never load it; spec section 6).
   double pass_end_speed = 1.2;
@@ -71,7 +75,9 @@ struct Params {
 // Reads keepaway.length, .width, .keepers, .takers, .profile ("v19" | "v15" | "classic"),
 // .min_dash_power (the profile's by default), .noise ("on" | "off"),
 // .movement_noise, .kick_noise, .turn_noise, .perception ("noisy" | "full"),
-// .pass_end_speed, .max_cycles and .intercept_model ("runner" | "framework").
+// .pass_end_speed, .max_cycles, .intercept_model ("runner" | "framework"),
+// .visible_angle (degrees), .visible_distance (m), .view_width ("narrow" | "normal" |
+// "wide") and .view_quality ("high" | "low").
 Params read_params(ConfigReader& config);
 
 }  // namespace testbed::keepaway

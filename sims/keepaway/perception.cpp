@@ -69,14 +69,15 @@ Belief observe(const View& self, Vec2 body, const Mover& obj, bool with_velocity
   return b;
 }
 
-Vec2 sensed_velocity(const Player& me, double believed_body_deg) {
+Vec2 sensed_velocity(const Player& me, double believed_head_deg) {
   // [RS] BodySenderPlayerV6::sendVelocity: the speed to 0.01 m/cycle, its direction to the
-  // degree relative to the body (these agents never turn the neck); the player turns it
-  // into a global velocity with the body direction it believes in.
+  // degree relative to the head; the player turns it into a global velocity with the head
+  // direction it believes in.
   const double speed = quantise(me.vel.norm(), 0.01);
   if (speed == 0.0) return Vec2{};
-  return Vec2::polar(speed,
-                     believed_body_deg + quantise(norm_deg(me.vel.dir_deg() - me.body_deg), 1.0));
+  return Vec2::polar(speed, believed_head_deg + quantise(norm_deg(me.vel.dir_deg() - me.body_deg -
+                                                                  me.neck_deg),
+                                                         1.0));
 }
 
 }  // namespace
@@ -207,8 +208,9 @@ void WorldModel::sense(const World& truth, long cycle, const Params& params) {
   // our belief only through the quantised body sense. A see then places us by the flags
   // ([UvA] particle filter: within centimetres, taken as exact; so is our place at the
   // start of an episode).
+  view_.neck_deg = me.neck_deg;
   const Vec2 last_pos = view_.pos;
-  const Vec2 sensed = sensed_velocity(me, view_.body_deg);
+  const Vec2 sensed = sensed_velocity(me, view_.body_deg + view_.neck_deg);
   view_.vel = first ? me.vel : sensed;
   view_.pos = first ? me.pos : last_pos + own_step_;
   // Then everything else predicted a cycle on, the ball corrected when the body sense shows
@@ -269,7 +271,21 @@ bool WorldModel::ball_nearer_than_players(const Params& params) const {
 void WorldModel::see(const World& truth, const Params& params) {
   const long now = view_.now;
   const ServerParams& s = params.server;
-  const Vec2 body = Vec2::polar(1.0, view_.body_deg);
+  const VisionParams& vision = params.vision;
+  const Player& me = truth.player(view_.self);
+  // Directions are reported relative to the head. At a see we know our own state exactly
+  // (see the header), so our frame is the server's.
+  const Vec2 head = Vec2::polar(1.0, view_.body_deg + view_.neck_deg);
+  // What the server sends of an object at `pos`: its cone is the true head's.
+  const Vec2 true_head = Vec2::polar(1.0, me.body_deg + me.neck_deg);
+  const auto sight_of = [&](Vec2 pos) {
+    if (!vision.restricted()) return Sight::full;
+    const Vec2 rel = pos - me.pos;
+    return sight(vision, std::atan2(true_head.cross(rel), true_head.dot(rel)) * kRadToDeg,
+                 rel.norm());
+  };
+  // [UvA] processNewObjectInfo ignores an object seen without its distance (low quality).
+  const bool placed = vision.quality == ViewQuality::high;
   // The rand values the server announces: its own, as this world's noise scales them.
   const double ball_rand = s.ball_rand * params.noise.movement;
   const double player_rand = s.player_rand * params.noise.movement;
@@ -283,13 +299,19 @@ void WorldModel::see(const World& truth, const Params& params) {
     const double p = (quantise_distance(d) - kUnumFarLength) / (kUnumTooFarLength - kUnumFarLength);
     return p >= 1.0 || (p > 0.0 && rng_.bernoulli(p));
   };
-  // [UvA] updateAfterSeeMessage: the players first, then the ball.
+  // [UvA] updateAfterSeeMessage: the players first, then the ball. An object outside the
+  // cone but within visible_distance comes under its close name: distance and direction
+  // only, as a far one without its velocity.
+  std::array<bool, kMaxPlayers> seen{};
   for (int i = 0; i < truth.num_players(); ++i) {
     if (i == view_.self) continue;
     const Player& p = truth.player(i);
+    const Sight sighted = sight_of(p.pos);
+    if (sighted == Sight::unseen || !placed) continue;
+    seen[static_cast<std::size_t>(i)] = true;
     Belief& slot = view_.players[static_cast<std::size_t>(i)];
-    const bool full = !without_velocity(p.pos.dist(view_.pos));
-    Belief b = observe(view_, body, p, full, p.body_deg, full, now);
+    const bool full = sighted == Sight::full && !without_velocity(p.pos.dist(view_.pos));
+    Belief b = observe(view_, head, p, full, p.body_deg, full, now);
     if (!full) {
       // [UvA] calculateStatePlayer: no change information, so the predicted velocity
       // stays, and so does the body direction. (A player seen without its number is
@@ -305,10 +327,98 @@ void WorldModel::see(const World& truth, const Params& params) {
     b.motion_time = full ? now : slot.motion_time;
     slot = b;
   }
-  const bool ball_velocity = !without_velocity(truth.ball().pos.dist(view_.pos));
-  Belief seen_ball = observe(view_, body, truth.ball(), ball_velocity, 0.0, false, now);
-  if (!ball_velocity) seen_ball.vel = view_.ball.vel;
-  view_.ball = see_ball(seen_ball, view_.ball.vel, ball_velocity, ball_rand, params);
+  const Sight ball_sighted = sight_of(truth.ball().pos);
+  const bool ball_seen = ball_sighted != Sight::unseen && placed;
+  if (ball_seen) {
+    const bool ball_velocity =
+        ball_sighted == Sight::full && !without_velocity(truth.ball().pos.dist(view_.pos));
+    Belief seen_ball = observe(view_, head, truth.ball(), ball_velocity, 0.0, false, now);
+    if (!ball_velocity) seen_ball.vel = view_.ball.vel;
+    view_.ball = see_ball(seen_ball, view_.ball.vel, ball_velocity, ball_rand, params);
+  }
+  if (vision.restricted()) remove_ghosts(seen, ball_seen, params);
+}
+
+void WorldModel::remove_ghosts(const std::array<bool, kMaxPlayers>& seen, bool ball_seen,
+                               const Params& params) {
+  // [UvA] removeGhosts, in the head's frame. The agent takes its cone from its view width
+  // alone (SoccerTypes::getHalfViewAngleValue: 22.5, 45 or 90 degrees each side), and
+  // trusts only 65 % of it.
+  const VisionParams& vision = params.vision;
+  const double half_view = vision.width == ViewWidth::narrow ? 22.5
+                           : vision.width == ViewWidth::wide ? 90.0
+                                                             : 45.0;
+  const double trusted = 0.65 * half_view;
+  const double head_deg = norm_deg(view_.body_deg + view_.neck_deg);
+  const auto relative = [&](Vec2 p) { return norm_deg((p - view_.pos).dir_deg() - head_deg); };
+  const auto forget = [](Belief& b) { b.time = Belief{}.time; };
+  const bool keeper = view_.self < params.keepers;
+  const int first_opponent = keeper ? params.keepers : 0;
+  const int opponents = keeper ? params.takers : params.keepers;
+  const auto confident = [&](const Belief& b) {
+    return view_.confidence(b) >= kPlayerConfidenceThreshold;
+  };
+  // The opponent believed (with player confidence) nearest the ball, and how near.
+  const auto nearest_to_ball = [&](double& dist) {
+    int best = -1;
+    dist = 1000.0;  // [UvA] getClosestInSetTo's start
+    for (int id = first_opponent; id < first_opponent + opponents; ++id) {
+      const Belief& o = view_.players[static_cast<std::size_t>(id)];
+      const double d = o.pos.dist(view_.ball.pos);
+      if (confident(o) && d < dist) {
+        dist = d;
+        best = id;
+      }
+    }
+    return best;
+  };
+  Belief& ball = view_.ball;
+  // A ball expected well inside the cone, or within the close range, but not seen: at the
+  // feet of a nearby opponent (also unseen, for the cone) if there is one, else forgotten.
+  if (!ball_seen && std::abs(relative(ball.pos)) < trusted) {
+    double dist = 0.0;
+    const int opp = nearest_to_ball(dist);
+    const Vec2 opp_pos = opp >= 0 ? view_.players[static_cast<std::size_t>(opp)].pos : Vec2{};
+    if (dist < 2.0 && view_.pos.dist(opp_pos) < 4.5 && !seen[static_cast<std::size_t>(opp)])
+      ball.pos = opp_pos;
+    else
+      forget(ball);
+  }
+  if (!ball_seen && view_.pos.dist(ball.pos) < 0.9 * vision.visible_distance) {
+    double dist = 0.0;
+    const int opp = nearest_to_ball(dist);
+    if (dist < 2.0)
+      ball.pos = view_.players[static_cast<std::size_t>(opp)].pos;
+    else
+      forget(ball);
+  }
+  // Opponents: one expected in the cone but not seen has moved; near the cone's edge it is
+  // put just outside it (if it could have got there), deeper inside it is forgotten. One
+  // expected within the close range is put at its edge.
+  for (int id = first_opponent; id < first_opponent + opponents; ++id) {
+    Belief& o = view_.players[static_cast<std::size_t>(id)];
+    if (!confident(o) || seen[static_cast<std::size_t>(id)]) continue;
+    const double rel = relative(o.pos);
+    const double dist = view_.pos.dist(o.pos);
+    if (std::abs(rel) < trusted) {
+      // Which edge: the side it lies on, or, straight ahead (within 10 degrees) and its body
+      // seen lately, the side it faces.
+      double side = rel;
+      if (std::abs(rel) < 10.0 && view_.now - o.motion_time < 4)
+        side = relative(o.pos + Vec2::polar(2.0, o.body_deg));
+      const double edge = head_deg + (side > 0.0 ? half_view : -half_view);
+      if (std::abs(rel) + 20.0 > trusted) {
+        const Vec2 moved = view_.pos + Vec2::polar(dist, edge);
+        const double reach =
+            static_cast<double>(view_.now - o.time) * params.server.player_speed_max;
+        if (moved.dist(o.pos) < reach) o.pos = moved;
+      } else {
+        forget(o);  // (its position still moves out of the close range below, as UvA's)
+      }
+    }
+    if (dist < vision.visible_distance)
+      o.pos = view_.pos + Vec2::polar(vision.visible_distance, (o.pos - view_.pos).dir_deg());
+  }
 }
 
 Belief WorldModel::see_ball(Belief seen, Vec2 predicted_vel, bool with_velocity, double ball_rand,

@@ -8,8 +8,10 @@
 //    own body read from the body sense; teammates roll out, opponents move as UvA moves
 //    them;
 //  - visual information arrives every 150 ms as the server's synchronous timer sends it
-//    (SeeSchedule: on 2 cycles out of 3, before the decision), 360 degrees wide, quantised as the
-//    server quantises it: distances as round_0.1(exp(round_0.1(ln d))), directions to 1 degree, the
+//    (SeeSchedule: on 2 cycles out of 3, before the decision; the view mode changes the
+//    interval), 360 degrees wide, or restricted to the server's view cone around the head
+//    with the close-range sense (vision.hpp), quantised as the server quantises it, in the
+//    head's frame: distances as round_0.1(exp(round_0.1(ln d))), directions to 1 degree, the
 //    relative distance change to 0.02 (times the reported distance) and the angular one to 0.1
 //    degree/cycle, body directions to 1 degree; beyond unum_far_length (20 m) velocities
 //    (and players' body directions) are left out as often as the server leaves them
@@ -21,7 +23,10 @@
 //  - confidence in a belief falls by 0.01 per cycle since its information was current;
 //    below 0.9 for the ball the player searches for it.
 //  - our own velocity is the body sense's (quantised speed and direction), and between
-//    sees our position moves on by the distance it says we travelled.
+//    sees our position moves on by the distance it says we travelled;
+//  - with restricted vision, what a see leaves out stays as predicted, and what the model
+//    expected in view but was not seen is dropped or moved out of view as UvA's removeGhosts
+//    does (it takes the cone to be 90 degrees whatever visible_angle is).
 // Simplifications, documented in docs/keepaway.md: at a see a player knows its own
 // position and body direction exactly (the framework's particle filter on some 50 flags
 // gets within centimetres; its body direction is 1 degree off in a quarter of its sees), and a
@@ -68,6 +73,7 @@ struct View {
   long now = 0;
   Vec2 pos, vel;  // own, exact
   double body_deg = 0.0;
+  double neck_deg = 0.0;  // own neck, relative to the body (the body sense reports it)
   Belief ball;
   std::array<Belief, kMaxPlayers> players{};
 
@@ -121,6 +127,9 @@ class WorldModel {
 
  private:
   void see(const World& truth, const Params& params);
+  // [UvA] removeGhosts, after a see that left out objects the model expected in view.
+  void remove_ghosts(const std::array<bool, kMaxPlayers>& seen, bool ball_seen,
+                     const Params& params);
   // Our own slot among the players: what we believe of our own state, as of now.
   void store_own_belief();
   // The ball's belief after a see, from what the see reports.

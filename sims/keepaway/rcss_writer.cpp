@@ -11,6 +11,8 @@ namespace testbed::keepaway {
 
 namespace {
 
+constexpr int kCounters = 4;  // per player: kicks, dashes, turns, turn_necks
+
 // rcssserver's monitor serialiser rounds positions and velocities to 1e-4 and angles to
 // 1e-3 degrees (SerializerMonitorStdv3::PREC, DPREC).
 void append_show(std::string& out, long time, const Params& p, const ServerFrame& f,
@@ -22,12 +24,16 @@ void append_show(std::string& out, long time, const Params& p, const ServerFrame
   for (int i = 0; i < p.num_players(); ++i) {
     const ServerFrame::Body& b = f.players[static_cast<std::size_t>(i)];
     const bool keeper = i < p.keepers;
-    const long* o = &offsets[static_cast<std::size_t>(3 * i)];
+    const long* o = &offsets[static_cast<std::size_t>(kCounters * i)];
+    // [RS] the view mode as the server logs it: quality, then Rad2IDegRound(visible angle).
     std::snprintf(buf, sizeof buf,
-                  " ((%c %d) 0 0x%x %.4f %.4f %.4f %.4f %.3f 0 (v h 360) (s 8000 1 1 130600) "
-                  "(c %ld %ld %ld 0 0 0 0 0 0 0 0))",
+                  " ((%c %d) 0 0x%x %.4f %.4f %.4f %.4f %.3f %.6g (v %c %d) (s 8000 1 1 130600) "
+                  "(c %ld %ld %ld 0 0 %ld 0 0 0 0 0))",
                   keeper ? 'l' : 'r', keeper ? i + 1 : i - p.keepers + 1, b.flags, b.pos.x, b.pos.y,
-                  b.vel.x, b.vel.y, b.body_deg, o[0] + b.kicks, o[1] + b.dashes, o[2] + b.turns);
+                  b.vel.x, b.vel.y, b.body_deg, b.neck_deg,
+                  p.vision.quality == ViewQuality::high ? 'h' : 'l',
+                  static_cast<int>(std::lround(p.vision.cone_deg())), o[0] + b.kicks,
+                  o[1] + b.dashes, o[2] + b.turns, o[3] + b.turn_necks);
     out += buf;
   }
   out += ")\n";
@@ -49,7 +55,7 @@ void write_rcssserver_logs(const std::filesystem::path& dir, const Params& p,
                 "simulator steps (100ms)\n# 5) (o)ut of bounds/(t)aken away\n#\n",
                 p.keepers, p.takers, p.length, p.width);
   std::string kwy = buf;
-  std::vector<long> offsets(static_cast<std::size_t>(3 * p.num_players()), 0);
+  std::vector<long> offsets(static_cast<std::size_t>(kCounters * p.num_players()), 0);
   long time = 0;
   for (std::size_t e = 0; e < episodes.size(); ++e) {
     const std::vector<ServerFrame>& frames = episodes[e].frames;
@@ -77,9 +83,11 @@ void write_rcssserver_logs(const std::filesystem::path& dir, const Params& p,
     if (e + 1 == episodes.size()) append_show(rcg, time + d, p, last, offsets);
     for (int i = 0; i < p.num_players(); ++i) {
       const ServerFrame::Body& b = last.players[static_cast<std::size_t>(i)];
-      offsets[static_cast<std::size_t>(3 * i)] += b.kicks;
-      offsets[static_cast<std::size_t>(3 * i + 1)] += b.dashes;
-      offsets[static_cast<std::size_t>(3 * i + 2)] += b.turns;
+      long* o = &offsets[static_cast<std::size_t>(kCounters * i)];
+      o[0] += b.kicks;
+      o[1] += b.dashes;
+      o[2] += b.turns;
+      o[3] += b.turn_necks;
     }
     time += d;
   }

@@ -4,7 +4,9 @@
 // executed dash, turn and kick commands) and the keepaway episode log (ka.kwy), so that
 // rcssmonitor's log player and the reference's compare.py read them as they read the
 // server's. As the server does, the show of the cycle an episode ends in is the next
-// episode's reset (the last episode's own last frame closes the file).
+// episode's reset (the last episode's own last frame closes the file). Each player's
+// neck and view mode ("(v h 90)": quality and the cone's width in degrees) are the
+// server's fields.
 #include <filesystem>
 #include <vector>
 
@@ -17,9 +19,11 @@ struct ServerFrame {
   struct Body {
     Vec2 pos, vel;
     double body_deg = 0.0;
+    double neck_deg = 0.0;  // relative to the body
     unsigned flags = 0x1;  // rcssserver state flags: STAND 0x1, KICK 0x2, BALL_COLLIDE 0x400,
                            // PLAYER_COLLIDE 0x800
-    long kicks = 0, dashes = 0, turns = 0;  // executed commands since the episode's start
+    // executed commands since the episode's start
+    long kicks = 0, dashes = 0, turns = 0, turn_necks = 0;
   };
   Vec2 ball_pos, ball_vel;
   std::vector<Body> players;  // keepers, then takers

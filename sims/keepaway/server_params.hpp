@@ -48,6 +48,12 @@ struct ServerParams {
   double min_dash_power = 0.0;
   double max_moment = 180.0;
   double min_moment = -180.0;
+  // The neck: turn_neck adds its moment, clamped to [min, max]_neck_moment, to the neck
+  // angle (relative to the body), which stays within [min, max]_neck_angle.
+  double max_neck_moment = 180.0;
+  double min_neck_moment = -180.0;
+  double max_neck_angle = 90.0;
+  double min_neck_angle = -90.0;
   int turnover_cycles = 4;  // since 10.0.4; classic 5
   // The drop-ball rule ([RS] BallStuckRef): after drop_ball_time cycles in which the ball
   // stays within ball_stuck_area of where it was, a drop ball clears every player from

@@ -423,7 +423,7 @@ constexpr double kSaferHalfLength = 50.0, kSaferHalfWidth = 32.0;
 constexpr int kNoInterception = 100;
 }  // namespace
 
-Command Skills::intercept(const View& v, InterceptMemory& memory) const {
+Command Skills::intercept(const View& v, SkillMemory& memory) const {
   // [FW] BasicPlayer::intercept: the close intercept when it applies within two cycles,
   // else WorldModel::predictCommandToInterceptBall: for each point of the ball's path
   // (up to 30 cycles, and 20 past the first reachable one) simulate moving there; take the
@@ -553,8 +553,35 @@ void Skills::predict_move(BodyState& b, const Command& c) const {
   b.vel *= s.player_decay;
 }
 
-// [FW/UvA] searchBall turns by the visible angle; with 360-degree vision a quarter turn.
-Command Skills::search() const { return Command::turn(90.0); }
+Command Skills::turn_neck_to(const View& v, const Command& body, Vec2 point) const {
+  // [UvA] turnNeckToPoint: the neck angle, relative to the body as the command leaves it,
+  // that faces the point from where the command leaves us, within the neck's range.
+  const ServerParams& s = params_.server;
+  BodyState b(v.pos, v.vel, v.body_deg);
+  predict_move(b, body);
+  const double wanted =
+      std::clamp(norm_deg((point - b.pos).dir_deg() - b.body_deg), s.min_neck_angle, s.max_neck_angle);
+  return body.with_neck(wanted - v.neck_deg);
+}
+
+Command Skills::align_neck(const View& v, const Command& body) const {
+  return body.with_neck(-v.neck_deg);  // [UvA] alignNeckWithBody
+}
+
+Command Skills::search(const View& v, SkillMemory& memory) const {
+  // With 360-degree vision a quarter turn, as the calibration was measured (the two differ
+  // only where a search happens at all: at 360 degrees, in an episode's first cycle).
+  if (!params_.vision.restricted()) return Command::turn(90.0);
+  if (memory.search_time == v.now) return memory.search;
+  if (v.now - memory.search_time > 3) {
+    // [UvA] isAngInInterval(angBall, angBody, angBody + 180): the ball lies anticlockwise.
+    const double to_ball = norm_deg((v.ball.pos - v.pos).dir_deg() - v.body_deg);
+    memory.search_sign = to_ball >= 0.0 ? 1 : -1;
+  }
+  memory.search = turn_to_point(v, v.pos + Vec2::polar(1.0, v.body_deg + 60.0 * memory.search_sign));
+  memory.search_time = v.now;
+  return memory.search;
+}
 
 double Skills::kick_rate(const View& v) const {
   return kick_geometry(params_.server, v.ball.pos - v.pos, v.body_deg).rate;

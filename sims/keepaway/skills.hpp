@@ -25,12 +25,16 @@ inline constexpr double kCloseKickRatio = 0.16;
 // Spec section 6: a taker closer than this to the ball makes the holder hide it.
 inline constexpr double kHoldOpponentRadius = 5.0;
 
-// What a player remembers of its last interception, so that it keeps heading for the
-// same point rather than turning after every small change of the prediction
-// ([FW] WorldModel::predictCommandToInterceptBall's "old interception point").
-struct InterceptMemory {
+// What a player's skills remember from one cycle to the next: its last interception, so
+// that it keeps heading for the same point rather than turning after every small change of
+// the prediction ([FW] WorldModel::predictCommandToInterceptBall's "old interception
+// point"), and its search for the ball ([UvA] searchBall's static time, side and command).
+struct SkillMemory {
   Vec2 point;
   long time = -100;  // cycle of the last interception
+  long search_time = -100;  // cycle of the last search
+  int search_sign = 1;      // which way it turns: +1 anticlockwise
+  Command search;           // the last search's command
 };
 
 // A player's predicted body state, for simulating its own moves.
@@ -79,7 +83,7 @@ class Skills {
   // [UvA] moveToPos: dash if the target lies within 7 degrees of the body direction, else
   // turn towards it, or stop first when facing it would take more than two turns.
   Command move_to(const View& v, Vec2 target) const;
-  Command intercept(const View& v, InterceptMemory& memory) const;
+  Command intercept(const View& v, SkillMemory& memory) const;
   // Move so as to arrive at `target` in `cycles` cycles, turning only when it lies well
   // off the body line (or behind, farther than dist_back).
   Command move_to_in(const BodyState& b, Vec2 target, int cycles, double dist_back) const;
@@ -89,7 +93,15 @@ class Skills {
   void predict_move(BodyState& b, const Command& c) const;
   // [UvA] interceptClose: a command that gets the ball within reach in one or two cycles.
   std::optional<Command> intercept_close(const View& v) const;
-  Command search() const;
+  // [UvA] searchBall: a turn of 60 degrees (as turnBodyToPoint turns) towards the side the
+  // ball was believed on when the last search is more than 3 cycles old, else the same way;
+  // twice in a cycle, the same command.
+  Command search(const View& v, SkillMemory& memory) const;
+  // `body` with a turn_neck that faces `point` after it ([UvA] turnNeckToPoint; the
+  // framework's turnNeckToObject aims at the object's place next cycle), or that lines the
+  // neck up with the body ([UvA] alignNeckWithBody).
+  Command turn_neck_to(const View& v, const Command& body, Vec2 point) const;
+  Command align_neck(const View& v, const Command& body) const;
 
   // Keeps the ball at player_size + ball_size + margin_fraction * kickable_margin from the
   // body, on the far side of the nearest opponent within 5 m ([FW] holdBall).

@@ -112,6 +112,7 @@ void World::place_player(int id, Vec2 pos, double body_deg) {
   p.vel = p.accel = Vec2{};
   p.body_deg = norm_deg(body_deg);
   p.acted = false;
+  p.neck_turned = false;
   push_body(id);
 }
 
@@ -149,6 +150,15 @@ void World::turn(int id, double moment_deg, Rng& rng) {
   const double noise = r > 0.0 ? rng.uniform(-r, r) : 0.0;
   p.body_deg =
       norm_deg(p.body_deg + (1.0 + noise) * moment / (1.0 + s.inertia_moment * p.vel.norm()));
+}
+
+void World::turn_neck(int id, double moment_deg) {
+  Player& p = players_[static_cast<std::size_t>(id)];
+  if (p.neck_turned) return;
+  p.neck_turned = true;
+  const ServerParams& s = params_.server;
+  p.neck_deg = std::clamp(p.neck_deg + std::clamp(moment_deg, s.min_neck_moment, s.max_neck_moment),
+                          s.min_neck_angle, s.max_neck_angle);
 }
 
 bool World::kick(int id, double power, double dir_deg, Rng& rng) {
@@ -302,6 +312,7 @@ void World::step(Rng& rng) {
   for (Player& p : players_) {
     p.vel *= s.player_decay;
     p.acted = false;
+    p.neck_turned = false;
   }
   ball_.vel *= s.ball_decay;
 }

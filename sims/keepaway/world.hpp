@@ -29,7 +29,9 @@ struct Mover {
 
 struct Player : Mover {
   double body_deg = 0.0;
+  double neck_deg = 0.0;  // the head's direction relative to the body
   bool acted = false;  // a body command (dash, turn, kick) was issued this cycle
+  bool neck_turned = false;  // a turn_neck was issued this cycle
 };
 
 // Ids: keepers 0..K-1, takers K..K+T-1.
@@ -71,6 +73,8 @@ class World {
   void turn(int id, double moment_deg, Rng& rng);
   // Returns false (and does nothing) when the ball is not kickable.
   bool kick(int id, double power, double dir_deg, Rng& rng);
+  // [RS] Player::turn_neck: at most one a cycle, besides the body command; no noise.
+  void turn_neck(int id, double moment_deg);
 
   // Advances one 100 ms cycle (spec section 3.1 steps 2 and 3).
   void step(Rng& rng);

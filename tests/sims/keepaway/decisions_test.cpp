@@ -37,7 +37,7 @@ struct Agreement {
 Agreement replay_taker_intercepts(const fs::path& log) {
   const Params p;
   const Skills skills(p);
-  std::map<int, InterceptMemory> memory;  // per taker (unum)
+  std::map<int, SkillMemory> memory;  // per taker (unum)
   Agreement a;
   std::istringstream lines(rcss::read_log_text(log));
   std::string line;
@@ -204,7 +204,7 @@ KeeperAgreement replay_keepers(const fs::path& log) {
   const Params p;
   const Behaviours rules(p);
   const Skills& skills = rules.skills();
-  std::map<int, InterceptMemory> memory;            // per keeper (unum)
+  std::map<int, SkillMemory> memory;            // per keeper (unum)
   std::map<int, std::pair<long, int>> last_action;  // per keeper: cycle and action of its last
   KeeperAgreement a;
   for (const Decision& d : read_decisions(log, p)) {
@@ -295,7 +295,7 @@ TEST(KeepawayDecisions, TakersDecideAsTheFrameworksDo) {
   // (86.6 % of the slice's) agreed.
   const Params p;
   const Behaviours rules(p);
-  std::map<int, InterceptMemory> memory;  // per taker
+  std::map<int, SkillMemory> memory;  // per taker
   long decisions = 0, same = 0, holds = 0, same_holds = 0;
   for (const Decision& d : read_decisions(
            fs::path(TESTBED_SOURCE_DIR) / "tests/data/keepaway-rcss-decisions/takers.td.xz", p)) {
