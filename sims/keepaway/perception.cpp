@@ -94,6 +94,20 @@ bool opponent_controls_ball(const View& v, Vec2 ball, const Params& params, bool
   return false;
 }
 
+NearestOpponent nearest_opponent(const View& v, Vec2 p, const Params& params) {
+  NearestOpponent n;
+  for (int id = 0; id < params.num_players(); ++id) {
+    const Belief& b = v.players[static_cast<std::size_t>(id)];
+    if (!params.opponents(v.self, id) || v.confidence(b) < kPlayerConfidenceThreshold) continue;
+    const double d = b.pos.dist(p);
+    if (d < n.dist) {
+      n.dist = d;
+      n.id = id;
+    }
+  }
+  return n;
+}
+
 void full_view(const World& truth, int self, long cycle, View& view) {
   true_view(truth, self, cycle, view);
   if (opponent_controls_ball(view, view.ball.pos, truth.params(), true)) view.ball.vel = Vec2{};
@@ -272,17 +286,15 @@ void WorldModel::see(const World& truth, const Params& params) {
   const long now = view_.now;
   const ServerParams& s = params.server;
   const VisionParams& vision = params.vision;
-  const Player& me = truth.player(view_.self);
-  // Directions are reported relative to the head. At a see we know our own state exactly
-  // (see the header), so our frame is the server's.
+  // Directions are reported relative to the head. At a see we know our own place, body
+  // and neck exactly (see the header), so our head is the true one the server's cone is
+  // centred on.
   const Vec2 head = Vec2::polar(1.0, view_.body_deg + view_.neck_deg);
-  // What the server sends of an object at `pos`: its cone is the true head's.
-  const Vec2 true_head = Vec2::polar(1.0, me.body_deg + me.neck_deg);
+  // What the server sends of an object at `pos`.
   const auto sight_of = [&](Vec2 pos) {
     if (!vision.restricted()) return Sight::full;
-    const Vec2 rel = pos - me.pos;
-    return sight(vision, std::atan2(true_head.cross(rel), true_head.dot(rel)) * kRadToDeg,
-                 rel.norm());
+    const Vec2 rel = pos - view_.pos;
+    return sight(vision, std::atan2(head.cross(rel), head.dot(rel)) * kRadToDeg, rel.norm());
   };
   // [UvA] processNewObjectInfo ignores an object seen without its distance (low quality).
   const bool placed = vision.quality == ViewQuality::high;
@@ -345,9 +357,9 @@ void WorldModel::remove_ghosts(const std::array<bool, kMaxPlayers>& seen, bool b
   // alone (SoccerTypes::getHalfViewAngleValue: 22.5, 45 or 90 degrees each side), and
   // trusts only 65 % of it.
   const VisionParams& vision = params.vision;
-  const double half_view = vision.width == ViewWidth::narrow ? 22.5
-                           : vision.width == ViewWidth::wide ? 90.0
-                                                             : 45.0;
+  VisionParams believed = vision;
+  believed.visible_angle = 90.0;
+  const double half_view = believed.cone_deg() * 0.5;
   const double trusted = 0.65 * half_view;
   const double head_deg = norm_deg(view_.body_deg + view_.neck_deg);
   const auto relative = [&](Vec2 p) { return norm_deg((p - view_.pos).dir_deg() - head_deg); };
@@ -355,40 +367,22 @@ void WorldModel::remove_ghosts(const std::array<bool, kMaxPlayers>& seen, bool b
   const bool keeper = view_.self < params.keepers;
   const int first_opponent = keeper ? params.keepers : 0;
   const int opponents = keeper ? params.takers : params.keepers;
-  const auto confident = [&](const Belief& b) {
-    return view_.confidence(b) >= kPlayerConfidenceThreshold;
-  };
-  // The opponent believed (with player confidence) nearest the ball, and how near.
-  const auto nearest_to_ball = [&](double& dist) {
-    int best = -1;
-    dist = 1000.0;  // [UvA] getClosestInSetTo's start
-    for (int id = first_opponent; id < first_opponent + opponents; ++id) {
-      const Belief& o = view_.players[static_cast<std::size_t>(id)];
-      const double d = o.pos.dist(view_.ball.pos);
-      if (confident(o) && d < dist) {
-        dist = d;
-        best = id;
-      }
-    }
-    return best;
-  };
   Belief& ball = view_.ball;
   // A ball expected well inside the cone, or within the close range, but not seen: at the
   // feet of a nearby opponent (also unseen, for the cone) if there is one, else forgotten.
   if (!ball_seen && std::abs(relative(ball.pos)) < trusted) {
-    double dist = 0.0;
-    const int opp = nearest_to_ball(dist);
-    const Vec2 opp_pos = opp >= 0 ? view_.players[static_cast<std::size_t>(opp)].pos : Vec2{};
-    if (dist < 2.0 && view_.pos.dist(opp_pos) < 4.5 && !seen[static_cast<std::size_t>(opp)])
-      ball.pos = opp_pos;
+    const NearestOpponent opp = nearest_opponent(view_, ball.pos, params);
+    if (opp.dist < 2.0 &&
+        view_.pos.dist(view_.players[static_cast<std::size_t>(opp.id)].pos) < 4.5 &&
+        !seen[static_cast<std::size_t>(opp.id)])
+      ball.pos = view_.players[static_cast<std::size_t>(opp.id)].pos;
     else
       forget(ball);
   }
   if (!ball_seen && view_.pos.dist(ball.pos) < 0.9 * vision.visible_distance) {
-    double dist = 0.0;
-    const int opp = nearest_to_ball(dist);
-    if (dist < 2.0)
-      ball.pos = view_.players[static_cast<std::size_t>(opp)].pos;
+    const NearestOpponent opp = nearest_opponent(view_, ball.pos, params);
+    if (opp.dist < 2.0)
+      ball.pos = view_.players[static_cast<std::size_t>(opp.id)].pos;
     else
       forget(ball);
   }
@@ -397,7 +391,8 @@ void WorldModel::remove_ghosts(const std::array<bool, kMaxPlayers>& seen, bool b
   // expected within the close range is put at its edge.
   for (int id = first_opponent; id < first_opponent + opponents; ++id) {
     Belief& o = view_.players[static_cast<std::size_t>(id)];
-    if (!confident(o) || seen[static_cast<std::size_t>(id)]) continue;
+    if (view_.confidence(o) < kPlayerConfidenceThreshold || seen[static_cast<std::size_t>(id)])
+      continue;
     const double rel = relative(o.pos);
     const double dist = view_.pos.dist(o.pos);
     if (std::abs(rel) < trusted) {

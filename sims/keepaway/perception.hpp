@@ -162,6 +162,14 @@ void true_view(const World& truth, int self, long cycle, View& view);
 // opponent's feet goes where the opponent kicks it next.
 bool opponent_controls_ball(const View& v, Vec2 ball, const Params& params, bool unless_mine);
 
+// [UvA] getClosestInSetTo(OBJECT_SET_OPPONENTS, p): the opponent of v's player nearest to p
+// among those believed with player confidence (id -1 when there is none).
+struct NearestOpponent {
+  int id = -1;
+  double dist = 1e300;
+};
+NearestOpponent nearest_opponent(const View& v, Vec2 p, const Params& params);
+
 // Full perception: the true state, read by the world model's rule above (the other rules
 // of a see are void with exact information). Without it, takers facing a holder chase
 // the true velocity of each side switch and can circle the holder for ever.

@@ -282,22 +282,6 @@ Command Skills::move_to(const View& v, Vec2 target) const {
   return Command::dash(power_for_dash(me, v.pos, 1));
 }
 
-Skills::Nearest Skills::nearest_opponent(const View& v, Vec2 p) const {
-  // [UvA] getClosestInSetTo(OBJECT_SET_OPPONENTS, ...): opponents believed with less than
-  // the player confidence threshold do not count.
-  Nearest n;
-  for (int id = 0; id < params_.num_players(); ++id) {
-    const Belief& b = v.players[static_cast<std::size_t>(id)];
-    if (!is_opponent(v, id) || v.confidence(b) < kPlayerConfidenceThreshold) continue;
-    const double d = b.pos.dist(p);
-    if (d < n.dist) {
-      n.dist = d;
-      n.id = id;
-    }
-  }
-  return n;
-}
-
 double Skills::power_for_dash(const BodyState& b, Vec2 target, int cycles) const {
   // [UvA] getPowerForDash: the first speed that covers the distance along the body in
   // `cycles` cycles, d (1 - decay) / (1 - decay^cycles) = d / roll(cycles), capped, less
@@ -382,7 +366,7 @@ std::optional<Command> Skills::intercept_close(const View& v) const {
   const double desired =
       v.pos.x * up.x > kPenaltyX - 5.0 ? (opponent_goal(v) - v.pos).dir_deg() : up.dir_deg();
   const std::optional<Command> dash = one_dash_intercept(v);
-  if (dash && nearest_opponent(v, v.pos).dist < 3.0) return dash;
+  if (dash && nearest_opponent(v, v.pos, params_).dist < 3.0) return dash;
 
   // A turn towards the desired heading, and a second one: acceptable if the ball stays
   // well within reach, taken at once if the heading is then within 25 degrees of it.
@@ -609,7 +593,7 @@ Command Skills::accelerate_ball_to(const View& v, Vec2 vel) const {
 
 Command Skills::hold_ball(const View& v, double margin_fraction) const {
   const ServerParams& s = params_.server;
-  const Nearest opp = nearest_opponent(v, v.ball.pos);
+  const NearestOpponent opp = nearest_opponent(v, v.ball.pos, params_);
   double angle = v.body_deg;
   if (opp.id >= 0 && opp.dist < kHoldOpponentRadius) {
     const Belief& o = v.players[static_cast<std::size_t>(opp.id)];
@@ -713,7 +697,7 @@ Command Skills::kick_to(const View& v, Vec2 target, double end_speed) const {
     if (rate > kWhenToKick * s.kick_power_rate) return freeze_ball(v);
     return kick_ball_to_spot(v, v.body_deg, kCloseKickRatio);
   }
-  const double opponent_dist = nearest_opponent(v, v.ball.pos).dist;
+  const double opponent_dist = nearest_opponent(v, v.ball.pos, params_).dist;
   const double needed = rate > 0.0 ? (vel - v.ball.vel).norm() / rate : 1e300;
   // 1.05: the kick cannot be exact anyway; 1.30 when an opponent is within 2 m of the ball.
   if (needed <= 1.05 * s.max_power || (opponent_dist < 2.0 && needed <= 1.30 * s.max_power))

@@ -130,12 +130,6 @@ class Skills {
   // `forward` is the unit vector of that own-frame +x axis, in global coordinates.
   Vec2 forward(const View& v) const;
   Command accelerate_ball_to(const View& v, Vec2 vel) const;
-  struct Nearest {
-    int id = -1;
-    double dist = 1e300;
-  };
-  // The opponent of v's player nearest to p among those believed with player confidence.
-  Nearest nearest_opponent(const View& v, Vec2 p) const;
   // Dash power that covers the distance to `target` along the body in `cycles` cycles.
   double power_for_dash(const BodyState& b, Vec2 target, int cycles) const;
   std::optional<Command> collide_with_ball(const View& v) const;
