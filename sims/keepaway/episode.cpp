@@ -13,7 +13,7 @@ KeepawayEpisode::KeepawayEpisode(const Params& params)
   views_.resize(n);
   said_.resize(k);
   commands_.resize(n);
-  intercepts_.resize(n);
+  skill_memory_.resize(n);
   last_action_.assign(k, 0);
   last_action_at_.assign(k, -2);
   kickers_.reserve(n);
@@ -76,7 +76,7 @@ void KeepawayEpisode::reset(std::span<const double> start, Rng rng) {
                               params_.vision.see_interval_ticks()), Rng(rng_.next()));
   }
   for (Message& m : said_) m = Message{};
-  for (SkillMemory& m : intercepts_) m = SkillMemory{};
+  for (SkillMemory& m : skill_memory_) m = SkillMemory{};
   std::fill(last_action_.begin(), last_action_.end(), 0);
   std::fill(last_action_at_.begin(), last_action_at_.end(), -2);
   // An episode that ends before its first decision shows the zero state, never the last
@@ -163,14 +163,14 @@ void KeepawayEpisode::advance() {
       const View& v = views_[static_cast<std::size_t>(scan_)];
       Command& cmd = commands_[static_cast<std::size_t>(scan_)];
       if (scan_ >= K) {
-        cmd = behaviours_.taker(v, intercepts_[static_cast<std::size_t>(scan_)]);
+        cmd = behaviours_.taker(v, skill_memory_[static_cast<std::size_t>(scan_)]);
         continue;
       }
       const auto k = static_cast<std::size_t>(scan_);
       if (behaviours_.ball_lost(v)) {
-        cmd = behaviours_.search(v, intercepts_[k]);
+        cmd = behaviours_.search(v, skill_memory_[k]);
       } else if (!behaviours_.skills().kickable(v)) {
-        cmd = behaviours_.keeper_without_ball(v, intercepts_[k]);
+        cmd = behaviours_.keeper_without_ball(v, skill_memory_[k]);
       } else {
         int action = 0;
         if (last_action_at_[k] == cycle_ - 1 && last_action_[k] > 0) {

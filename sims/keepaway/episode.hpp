@@ -101,7 +101,7 @@ class KeepawayEpisode final : public Episode {
   std::vector<View> views_;
   std::vector<Message> said_;  // keepers' messages of the previous cycle
   std::vector<Command> commands_;
-  std::vector<SkillMemory> intercepts_;
+  std::vector<SkillMemory> skill_memory_;  // per player: its interception and its search
   std::vector<int> last_action_;      // per keeper
   std::vector<long> last_action_at_;  // cycle of that action
   std::array<int, kMaxKeepers> slot_keeper_{};
