@@ -41,6 +41,9 @@ add_library(testbed_sims
   keepaway/rcss_log.cpp
   keepaway/rcss_writer.cpp
   keepaway/referee.cpp
+  keepaway/say.cpp
+  keepaway/see_crossval.cpp
+  keepaway/see_log.cpp
   keepaway/server_params.cpp
   keepaway/skills.cpp
   keepaway/state_vars.cpp

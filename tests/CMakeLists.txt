@@ -53,6 +53,7 @@ add_executable(testbed_tests
   sims/keepaway/decisions_test.cpp
   sims/keepaway/skills_test.cpp
   sims/keepaway/state_vars_test.cpp
+  sims/keepaway/see_crossval_test.cpp
   sims/keepaway/vision_test.cpp
   sims/keepaway/world_test.cpp
   sims/trajectory/acrobot_test.cpp

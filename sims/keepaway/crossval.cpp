@@ -142,6 +142,151 @@ double sd(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
+double mean_duration(const std::vector<EpisodeFrames>& eps) {
+  double total = 0;
+  for (const EpisodeFrames& e : eps) total += static_cast<double>(e.cycles()) * 0.1;
+  return eps.empty() ? 0.0 : total / static_cast<double>(eps.size());
+}
+
+double out_share(const std::vector<EpisodeFrames>& eps) {
+  long out = 0;
+  for (const EpisodeFrames& e : eps) out += e.out;
+  return eps.empty() ? 0.0 : static_cast<double>(out) / static_cast<double>(eps.size());
+}
+
+void add_agreement_checks(std::vector<Check>& checks, const std::string& policy,
+                          const std::vector<EpisodeFrames>& ref,
+                          const std::vector<EpisodeFrames>& mine) {
+  const double ref_mean = mean_duration(ref), our_mean = mean_duration(mine);
+  checks.push_back(check(policy + ": mean duration, relative difference",
+                         std::abs(our_mean / ref_mean - 1.0), Op::at_most, 0.10,
+                         "issue 37: durations within 10 % of the server's",
+                         fmt("ours %.3f s, rcssserver %.3f s", our_mean, ref_mean)));
+  const double ref_out = out_share(ref), our_out = out_share(mine);
+  checks.push_back(check(policy + ": out-of-bounds share, difference (points)",
+                         100.0 * std::abs(our_out - ref_out), Op::at_most, 10.0,
+                         "issue 37: out/taken within 10 points of the server's",
+                         fmt("ours %.1f %%, rcssserver %.1f %%", 100 * our_out, 100 * ref_out)));
+}
+
+// The baselines' episode statistics against the reference runs' (`refs`: policy, run),
+// judged together by Holm's correction; with restricted vision each mean duration and
+// out-of-bounds share is also held to the issue's 10 % and 10 points.
+void add_statistics(CrossvalReport& report,
+                    const std::vector<std::pair<std::string, const rcss::ReferenceRun*>>& refs,
+                    const OurEpisodes& ours, const CrossvalOptions& o) {
+  for (const auto& [policy, run] : refs) {
+    const std::vector<EpisodeFrames> ref = episodes_from_log(*run);
+    if (ref.size() < 2)
+      throw FileError(run->folder.string() + ": fewer than 2 complete episodes");
+    const std::vector<EpisodeFrames> mine = ours(policy, o.our_episodes);
+    const std::vector<StatisticValue> a = episode_statistics(ref), b = episode_statistics(mine);
+    for (std::size_t i = 0; i < a.size(); ++i)
+      report.statistics.push_back(compare(policy, a[i], b[i]));
+    // The distribution of durations (its median and spread), by the rank-sum test.
+    const std::vector<double> da = durations(ref), db = durations(mine);
+    const RankSumResult w = wilcoxon_rank_sum(db, da);
+    StatisticRow row;
+    row.policy = policy;
+    row.name = "duration median (rank-sum test)";
+    row.unit = "s";
+    row.ref = median(da);
+    row.ours = median(db);
+    row.z = w.z;
+    row.p = w.p;
+    row.note = fmt("sd %.2f s (rcssserver) and %.2f s (ours)", sd(da), sd(db));
+    report.statistics.push_back(row);
+    if (o.restricted) add_agreement_checks(report.checks, policy, ref, mine);
+  }
+  std::vector<double> p;
+  for (const StatisticRow& r : report.statistics) p.push_back(r.p);
+  const std::vector<double> adjusted = holm_adjust(p);
+  long failing = 0, large_z = 0;
+  std::string listed;
+  for (std::size_t i = 0; i < report.statistics.size(); ++i) {
+    StatisticRow& r = report.statistics[i];
+    r.p_holm = adjusted[i];
+    failing += r.p_holm < kFamilyAlpha;
+    if (std::abs(r.z) > 3) {
+      ++large_z;
+      listed += (listed.empty() ? "" : "; ") + r.policy + " " + r.name + fmt(" z = %+.1f", r.z);
+    }
+  }
+  report.checks.push_back(check(
+      "episode statistics failing Holm's correction", static_cast<double>(failing), Op::at_most, 0,
+      "Holm (1979) over every statistic of the three baselines, family-wise "
+      "alpha 0.01; z from each side's standard error (episodes as clusters)",
+      fmt("%.0f statistics, %.0f with |z| > 3", static_cast<double>(report.statistics.size()),
+          static_cast<double>(large_z)) +
+          (listed.empty() ? "" : ": " + listed)));
+}
+
+void add_see_checks(std::vector<Check>& checks, const CheckedSees& c) {
+  const SeeCheck& r = c.result;
+  const std::string label = "sees " + c.name;
+  const std::string source =
+      "rcssserver's see quantisation (log steps of 0.1 to 0.1 m, directions to the degree), "
+      "open only within the game log's rounding (1e-4 m, 1e-3 deg)";
+  checks.push_back(check(label + ": messages compared", static_cast<double>(r.messages),
+                         Op::at_least, 1, "a comparison must compare something",
+                         fmt("%.0f of cycle 0 and %.0f without a show not compared; %.0f "
+                             "receivers",
+                             static_cast<double>(r.before_play),
+                             static_cast<double>(r.without_show),
+                             static_cast<double>(r.receivers))));
+  checks.push_back(check(label + ": objects sent by one side only, or as another kind",
+                         static_cast<double>(r.set_violations), Op::at_most, 0,
+                         "rcssserver's view cone (|direction| < visible_angle / 2) and "
+                         "close range (distance <= visible_distance)",
+                         fmt("%.0f objects judged, %.0f ambiguous (within the log's rounding "
+                             "of the cone's edge or visible_distance: not judged)",
+                             static_cast<double>(r.objects), static_cast<double>(r.ambiguous))));
+  checks.push_back(check(label + ": distance violations", static_cast<double>(r.distance_violations),
+                         Op::at_most, 0, source,
+                         fmt("%.0f distances", static_cast<double>(r.distances))));
+  checks.push_back(check(label + ": direction violations",
+                         static_cast<double>(r.direction_violations), Op::at_most, 0, source,
+                         fmt("%.0f directions", static_cast<double>(r.directions))));
+  checks.push_back(check(label + ": players sent without their number within 20 m",
+                         static_cast<double>(r.anonymous_near), Op::at_most, 0,
+                         "rcssserver calcNoUnumProb: 0 up to unum_far_length (20 m)"));
+  checks.push_back(check(label + ": sees off two cycles of three", static_cast<double>(r.timing_violations),
+                         Op::at_most, 0,
+                         "rcssserver's synchronous visual timer: a see every 4 ticks of 37.5 ms "
+                         "at normal width and high quality"));
+}
+
+// The restricted-vision suite: every see of the three runs against our model, then the
+// baselines' statistics under our restricted vision.
+CrossvalReport run_restricted_crossval(const CrossvalOptions& o, const OurEpisodes& ours) {
+  if (o.params.vision.visible_angle != 90.0 || o.params.vision.width != ViewWidth::normal ||
+      o.params.vision.quality != ViewQuality::high)
+    throw ConfigError(
+        "crossval keepaway --vision restricted: the reference runs saw the server's 90-degree "
+        "cone at normal width and high quality; keepaway.visible_angle must be 90, view_width "
+        "normal and view_quality high");
+  CrossvalReport report;
+  const std::pair<const char*, const char*> policies[] = {
+      {"always-hold", "see-hold-20"}, {"random", "see-rand-20"}, {"hand-coded", "see-hand-20"}};
+  // Every file read before anything is compared or played.
+  std::vector<rcss::ReferenceRun> runs;
+  std::vector<std::vector<rcss::LoggedSee>> sees;
+  for (const auto& [policy, folder] : policies) {
+    runs.push_back(rcss::read_reference_run(o.reference / folder, false));
+    sees.push_back(rcss::read_see_log(rcss::find_log(o.reference / folder, "see.log", true)));
+  }
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    CheckedSees c{policies[i].second, check_sees(runs[i].game, sees[i], o.params.vision)};
+    add_see_checks(report.checks, c);
+    report.sees.push_back(std::move(c));
+  }
+  if (!o.statistics) return report;
+  std::vector<std::pair<std::string, const rcss::ReferenceRun*>> refs;
+  for (std::size_t i = 0; i < runs.size(); ++i) refs.emplace_back(policies[i].first, &runs[i]);
+  add_statistics(report, refs, ours, o);
+  return report;
+}
+
 }  // namespace
 
 long CrossvalReport::transition_cycles() const {
@@ -159,7 +304,10 @@ CrossvalReport run_keepaway_crossval(const CrossvalOptions& o, const OurEpisodes
   if (!fs::is_directory(o.reference, ec))
     throw FileError(o.reference.string() +
                     ": no reference folder (give --reference DIR, a folder of rcssserver runs "
-                    "such as shared/reference/keepaway-rcss/data)");
+                    "such as " +
+                    (o.restricted ? "results/rcss-restricted" : "shared/reference/keepaway-rcss/data") +
+                    ")");
+  if (o.restricted) return run_restricted_crossval(o, ours);
   if (!fs::is_directory(o.full_precision, ec))
     throw FileError(o.full_precision.string() +
                     ": no full-precision reference folder (give --full-precision DIR, a "
@@ -198,50 +346,10 @@ CrossvalReport run_keepaway_crossval(const CrossvalOptions& o, const OurEpisodes
   replay(quiet, kNoiseFreeRun, false);
   replay(noisy, kNoisyRun, true);
   if (!o.statistics) return report;
-  for (const auto& [policy, folder] : policies) {
-    const std::vector<EpisodeFrames> ref =
-        episodes_from_log(folder == std::string(kNoisyRun) ? noisy : others.at(folder));
-    if (ref.size() < 2)
-      throw FileError((o.reference / folder).string() + ": fewer than 2 complete episodes");
-    const std::vector<EpisodeFrames> mine = ours(policy, o.our_episodes);
-    const std::vector<StatisticValue> a = episode_statistics(ref), b = episode_statistics(mine);
-    for (std::size_t i = 0; i < a.size(); ++i)
-      report.statistics.push_back(compare(policy, a[i], b[i]));
-    // The distribution of durations (its median and spread), by the rank-sum test.
-    const std::vector<double> da = durations(ref), db = durations(mine);
-    const RankSumResult w = wilcoxon_rank_sum(db, da);
-    StatisticRow row;
-    row.policy = policy;
-    row.name = "duration median (rank-sum test)";
-    row.unit = "s";
-    row.ref = median(da);
-    row.ours = median(db);
-    row.z = w.z;
-    row.p = w.p;
-    row.note = fmt("sd %.2f s (rcssserver) and %.2f s (ours)", sd(da), sd(db));
-    report.statistics.push_back(row);
-  }
-  std::vector<double> p;
-  for (const StatisticRow& r : report.statistics) p.push_back(r.p);
-  const std::vector<double> adjusted = holm_adjust(p);
-  long failing = 0, large_z = 0;
-  std::string listed;
-  for (std::size_t i = 0; i < report.statistics.size(); ++i) {
-    StatisticRow& r = report.statistics[i];
-    r.p_holm = adjusted[i];
-    failing += r.p_holm < kFamilyAlpha;
-    if (std::abs(r.z) > 3) {
-      ++large_z;
-      listed += (listed.empty() ? "" : "; ") + r.policy + " " + r.name + fmt(" z = %+.1f", r.z);
-    }
-  }
-  report.checks.push_back(check(
-      "episode statistics failing Holm's correction", static_cast<double>(failing), Op::at_most, 0,
-      "Holm (1979) over every statistic of the three baselines, family-wise "
-      "alpha 0.01; z from each side's standard error (episodes as clusters)",
-      fmt("%.0f statistics, %.0f with |z| > 3", static_cast<double>(report.statistics.size()),
-          static_cast<double>(large_z)) +
-          (listed.empty() ? "" : ": " + listed)));
+  std::vector<std::pair<std::string, const rcss::ReferenceRun*>> refs;
+  for (const auto& [policy, folder] : policies)
+    refs.emplace_back(policy, folder == std::string(kNoisyRun) ? &noisy : &others.at(folder));
+  add_statistics(report, refs, ours, o);
   return report;
 }
 
@@ -280,8 +388,21 @@ Json to_json(const CrossvalReport& r) {
                      {"p", s.p},
                      {"p_holm", s.p_holm},
                      {"note", s.note}});
-  return Json{{"suite", "keepaway"},
+  Json sees = Json::array();
+  for (const CheckedSees& c : r.sees) {
+    const SeeCheck& s = c.result;
+    sees.push_back({{"run", c.name},
+                    {"messages", s.messages},
+                    {"objects", s.objects},
+                    {"ambiguous", s.ambiguous},
+                    {"distances", s.distances},
+                    {"directions", s.directions},
+                    {"violations", s.violations()},
+                    {"examples", s.examples}});
+  }
+  return Json{{"suite", r.sees.empty() ? "keepaway" : "keepaway restricted vision"},
               {"checks", checks},
+              {"sees", sees},
               {"transition_cycles", r.transition_cycles()},
               {"replays", replays},
               {"violations", violations.size()},

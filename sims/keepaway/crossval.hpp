@@ -12,6 +12,13 @@
 // fullprec-nonoise-hand-20 and fullprec-hand-20. Which side of a threshold (an overlap's
 // onset, the kickable distance) the server was on is decided there, not by the 1e-4
 // rounding of the published logs.
+//
+// The restricted-vision suite (`restricted`, issue 37) reads another reference folder:
+// see-hold-20, see-rand-20 and see-hand-20, runs of the server's 90-degree view cone by a
+// diagnostic player that logs every see (see.log): each see against our model, message by
+// message (see_crossval.hpp), and the three baselines' episode statistics under our
+// restricted vision, with each mean duration within 10 % of the server's and each share
+// of episodes ending out of bounds within 10 points.
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -20,6 +27,7 @@
 #include "sims/check.hpp"
 #include "sims/keepaway/episode_stats.hpp"
 #include "sims/keepaway/params.hpp"
+#include "sims/keepaway/see_crossval.hpp"
 #include "sims/keepaway/transition_replay.hpp"
 
 namespace testbed::keepaway {
@@ -31,6 +39,7 @@ struct CrossvalOptions {
   long max_transitions = 0;              // per replayed log; 0 = all
   long our_episodes = 1000;              // our episodes per baseline for the statistics
   bool statistics = true;
+  bool restricted = false;  // the restricted-vision suite (reference: its folder of runs)
   int threads = 1;
 };
 
@@ -39,6 +48,11 @@ struct StatisticRow {
   double ref = 0, ref_se = 0, ours = 0, ours_se = 0;
   double z = 0, p = 1, p_holm = 1;
   std::string note;
+};
+
+struct CheckedSees {
+  std::string name;  // the run's folder
+  SeeCheck result;
 };
 
 struct ReplayedLog {
@@ -50,6 +64,7 @@ struct ReplayedLog {
 struct CrossvalReport {
   std::vector<Check> checks;
   std::vector<ReplayedLog> replays;  // full precision (noise-free, noisy), then rounded
+  std::vector<CheckedSees> sees;     // the restricted suite's runs
   std::vector<StatisticRow> statistics;
   long transition_cycles() const;  // over every replayed log
   bool pass() const;

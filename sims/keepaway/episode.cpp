@@ -76,6 +76,7 @@ void KeepawayEpisode::reset(std::span<const double> start, Rng rng) {
                               params_.vision.see_interval_ticks()), Rng(rng_.next()));
   }
   for (Message& m : said_) m = Message{};
+  spoken_.clear();
   for (SkillMemory& m : skill_memory_) m = SkillMemory{};
   std::fill(last_action_.begin(), last_action_.end(), 0);
   std::fill(last_action_at_.begin(), last_action_at_.end(), -2);
@@ -133,7 +134,9 @@ void KeepawayEpisode::perceive() {
   for (int i = 0; i < n; ++i) {
     WorldModel& m = models_[static_cast<std::size_t>(i)];
     m.sense(world_, cycle_, params_);
-    if (i < params_.keepers) {
+    if (params_.vision.restricted()) {
+      hear_teammate(i);
+    } else if (i < params_.keepers) {
       // Hear capacity 1: one teammate's message per cycle, whichever reaches us first.
       int heard = -1, count = 0;
       for (int s = 0; s < params_.keepers; ++s) {
@@ -199,6 +202,37 @@ void KeepawayEpisode::advance() {
   }
 }
 
+void KeepawayEpisode::speak() {
+  // Every player says what the framework's rules let it say, after its command.
+  const int n = params_.num_players();
+  spoken_.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    spoken_[static_cast<std::size_t>(i)] = models_[static_cast<std::size_t>(i)].say_as_framework(
+        commands_[static_cast<std::size_t>(i)], params_);
+}
+
+void KeepawayEpisode::hear_teammate(int i) {
+  // One teammate's message of last cycle ([RS] hear capacity 1 a cycle: whichever reached
+  // the server first).
+  const bool keeper = i < params_.keepers;
+  const int first = keeper ? 0 : params_.keepers;
+  const int last = keeper ? params_.keepers : params_.num_players();
+  const auto said = [&](int s) {
+    return s != i && s < static_cast<int>(spoken_.size()) &&
+           !spoken_[static_cast<std::size_t>(s)].empty();
+  };
+  int count = 0;
+  for (int s = first; s < last; ++s) count += said(s);
+  if (count == 0) return;
+  int pick = static_cast<int>(rng_.below(static_cast<std::uint64_t>(count)));
+  for (int s = first; s < last; ++s) {
+    if (!said(s) || pick-- != 0) continue;
+    models_[static_cast<std::size_t>(i)].hear_as_framework(spoken_[static_cast<std::size_t>(s)],
+                                                           params_);
+    return;
+  }
+}
+
 void KeepawayEpisode::finish_cycle() {
   kickers_.clear();
   const bool noisy = params_.noise.perception == Perception::noisy;
@@ -208,6 +242,7 @@ void KeepawayEpisode::finish_cycle() {
       m.act(commands_[static_cast<std::size_t>(i)], params_);
       if (i < params_.keepers) said_[static_cast<std::size_t>(i)] = m.say(params_);
     }
+    if (params_.vision.restricted()) speak();
   }
   for (int i = 0; i < params_.num_players(); ++i) {
     const Command c = as_sent(commands_[static_cast<std::size_t>(i)]);

@@ -86,6 +86,9 @@ class KeepawayEpisode final : public Episode {
   void place_start();
   void advance();
   void perceive();
+  // Restricted vision: the framework's say and hear rules.
+  void speak();
+  void hear_teammate(int i);
   void finish_cycle();
   void record_frame();
   void server_log_frame();
@@ -100,6 +103,7 @@ class KeepawayEpisode final : public Episode {
   std::vector<WorldModel> models_;
   std::vector<View> views_;
   std::vector<Message> said_;  // keepers' messages of the previous cycle
+  std::vector<SayMessage> spoken_;  // restricted vision: every player's message this cycle
   std::vector<Command> commands_;
   std::vector<SkillMemory> skill_memory_;  // per player: its interception and its search
   std::vector<int> last_action_;      // per keeper

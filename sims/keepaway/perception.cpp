@@ -47,7 +47,7 @@ Belief observe(const View& self, Vec2 body, const Mover& obj, bool with_velocity
                         : quantise(std::exp(step * 0.1), 0.1);
   // The direction relative to the body, to the degree; the reported one is the body's
   // turned by that many degrees.
-  const double dir_q = quantise(std::atan2(body.cross(rel), body.dot(rel)) * kRadToDeg, 1.0);
+  const double dir_q = quantise(direction_from_head(body, rel), 1.0);
   const Vec2 turn = q.unit[static_cast<std::size_t>(dir_q + 180.0)];
   const Vec2 dir{body.x * turn.x - body.y * turn.y, body.x * turn.y + body.y * turn.x};
   Belief b;
@@ -294,7 +294,7 @@ void WorldModel::see(const World& truth, const Params& params) {
   const auto sight_of = [&](Vec2 pos) {
     if (!vision.restricted()) return Sight::full;
     const Vec2 rel = pos - view_.pos;
-    return sight(vision, std::atan2(head.cross(rel), head.dot(rel)) * kRadToDeg, rel.norm());
+    return sight(vision, direction_from_head(head, rel), rel.norm());
   };
   // [UvA] processNewObjectInfo ignores an object seen without its distance (low quality).
   const bool placed = vision.quality == ViewQuality::high;
@@ -346,7 +346,9 @@ void WorldModel::see(const World& truth, const Params& params) {
         ball_sighted == Sight::full && !without_velocity(truth.ball().pos.dist(view_.pos));
     Belief seen_ball = observe(view_, head, truth.ball(), ball_velocity, 0.0, false, now);
     if (!ball_velocity) seen_ball.vel = view_.ball.vel;
+    const long motion_time = ball_velocity ? now : view_.ball.motion_time;
     view_.ball = see_ball(seen_ball, view_.ball.vel, ball_velocity, ball_rand, params);
+    view_.ball.motion_time = motion_time;  // [UvA] getTimeChangeInformation (say.cpp)
   }
   if (vision.restricted()) remove_ghosts(seen, ball_seen, params);
 }

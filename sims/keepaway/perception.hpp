@@ -91,6 +91,22 @@ struct Message {
   Belief taker_belief;
 };
 
+// A say message as the framework makes it under restricted vision ([FW] KeepawayPlayer::
+// makeSayMessage, SayMsgTypes): the ball, when the speaker has just seen it well or is
+// kicking it away; the nearest opponent it saw this cycle within visible_distance.
+// Positions and velocities as the 10 characters carry them (one of 73 characters each:
+// 1.45 m in x, 0.93 m in y, 0.074 m/cycle).
+struct SayMessage {
+  long time = -1;  // cycle said (the teammates process it at their next update)
+  int speaker = -1;
+  bool has_ball = false;
+  Vec2 ball_pos, ball_vel;
+  int ball_cycles = 1;  // [FW] cycleno: 1 = as believed now, 0 = as after our kick
+  int opponent = -1;
+  Vec2 opponent_pos;
+  bool empty() const { return !has_ball && opponent < 0; }
+};
+
 // When a player's visual information arrives. [RS] SyncTimer::run (synch mode, the
 // framework's synch_offset of 80 ms): within each 300 ms window the server steps at 0,
 // 100 and 200 ms, sends visuals on the 10 ms tick at or after each 37.5 ms mark (40, 80,
@@ -123,6 +139,11 @@ class WorldModel {
   void hear(const Message& m, const Params& params);
   // What this player says this cycle: its ball belief and its nearest taker's.
   Message say(const Params& params) const;
+  // Under restricted vision, the framework's say and hear rules (say.cpp): what this
+  // player says after sending `c` (act() first), and a teammate's message of last cycle,
+  // heard at this cycle's update after the see ([UvA] updateAll).
+  SayMessage say_as_framework(const Command& c, const Params& params) const;
+  void hear_as_framework(const SayMessage& m, const Params& params);
   const View& view() const { return view_; }
 
  private:

@@ -12,17 +12,13 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "sims/keepaway/rcss_cursor.hpp"
 
 namespace testbed::keepaway::rcss {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-[[noreturn]] void fail(const fs::path& path, long line, const std::string& what) {
-  throw FileError(path.string() + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
-                  what);
-}
 
 // rcssserver writes its logs as ASCII text: any other byte is damage (a binary file, a
 // flipped bit), reported where it is rather than read as part of a number or name. Checked
@@ -85,96 +81,6 @@ std::string decompress_xz(const std::string& packed, const fs::path& path,
   return out;
 }
 
-// Cursor over one line: numbers and fixed tokens, failing with the file and line.
-class Cursor {
- public:
-  Cursor(const char* p, const char* end, const fs::path& path, long line)
-      : p_(p), end_(end), path_(path), line_(line) {}
-
-  void skip_spaces() {
-    while (p_ < end_ && (*p_ == ' ' || *p_ == '\t')) ++p_;
-  }
-  bool at(const char* token) const {
-    const std::size_t n = std::strlen(token);
-    return static_cast<std::size_t>(end_ - p_) >= n && std::memcmp(p_, token, n) == 0;
-  }
-  void expect(const char* token) {
-    skip_spaces();
-    if (!at(token)) fail(path_, line_, std::string("expected '") + token + "'");
-    p_ += std::strlen(token);
-  }
-  double number() {
-    skip_spaces();
-    char* stop = nullptr;
-    errno = 0;
-    const double v = std::strtod(p_, &stop);
-    if (stop == p_ || stop > end_ || errno == ERANGE || !std::isfinite(v))
-      fail(path_, line_, "expected a finite number");
-    p_ = stop;
-    return v;
-  }
-  // A logged position, velocity or angle: a number, and how finely it was printed (the
-  // digits after the point; an exponent counts as full precision).
-  double quantity() {
-    skip_spaces();
-    const char* start = p_;
-    const double v = number();
-    const char* dot =
-        static_cast<const char*>(std::memchr(start, '.', static_cast<std::size_t>(p_ - start)));
-    int digits = dot == nullptr ? 0 : static_cast<int>(p_ - dot - 1);
-    if (std::memchr(start, 'e', static_cast<std::size_t>(p_ - start)) != nullptr) digits = 17;
-    max_digits_ = std::max(max_digits_, digits);
-    return v;
-  }
-  int max_quantity_digits() const { return max_digits_; }
-  long integer(int base = 10) {
-    skip_spaces();
-    char* stop = nullptr;
-    errno = 0;
-    const long v = std::strtol(p_, &stop, base);
-    if (stop == p_ || stop > end_ || errno == ERANGE) fail(path_, line_, "expected an integer");
-    p_ = stop;
-    return v;
-  }
-  // Moves to just after the next occurrence of `token`; false (unmoved) if none.
-  bool seek(const char* token) {
-    const std::size_t n = std::strlen(token);
-    for (const char* q = p_; q + n <= end_; ++q) {
-      if (std::memcmp(q, token, n) == 0) {
-        p_ = q + n;
-        return true;
-      }
-    }
-    return false;
-  }
-  const char* pos() const { return p_; }
-  void set(const char* p) { p_ = p; }
-  bool done() const { return p_ >= end_; }
-
- private:
-  const char* p_;
-  const char* end_;
-  const fs::path& path_;
-  long line_;
-  int max_digits_ = 0;
-};
-
-// Calls f(line_number, begin, end) for every line of `text`.
-template <class F>
-void for_each_line(const std::string& text, F&& f) {
-  long number = 0;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    std::size_t stop = text.find('\n', start);
-    if (stop == std::string::npos) stop = text.size();
-    ++number;
-    std::size_t e = stop;
-    if (e > start && text[e - 1] == '\r') --e;
-    f(number, text.data() + start, text.data() + e);
-    start = stop + 1;
-  }
-}
-
 int player_index(char side, long unum, int keepers, int takers) {
   if (side == 'l' && unum >= 1 && unum <= keepers) return static_cast<int>(unum - 1);
   if (side == 'r' && unum >= 1 && unum <= takers) return keepers + static_cast<int>(unum - 1);
@@ -206,7 +112,7 @@ LoggedPlayer parse_player(Cursor& c, char* side, long* unum, const fs::path& pat
   p.vx = c.quantity();
   p.vy = c.quantity();
   p.body_deg = c.quantity();
-  c.number();  // neck
+  p.neck_deg = c.quantity();
   c.skip_spaces();
   if (!c.at("(")) {  // pointing: distance and direction
     c.number();
@@ -215,8 +121,9 @@ LoggedPlayer parse_player(Cursor& c, char* side, long* unum, const fs::path& pat
   c.expect("(v");
   c.skip_spaces();
   if (!c.at("h") && !c.at("l")) fail(path, line, "expected view quality 'h' or 'l'");
+  p.view_high = c.at("h");
   c.set(c.pos() + 1);
-  c.number();
+  p.view_width_deg = c.number();
   c.expect(")");
   c.expect("(s");
   for (int i = 0; i < 4; ++i) c.number();
@@ -236,6 +143,7 @@ LoggedPlayer parse_player(Cursor& c, char* side, long* unum, const fs::path& pat
   p.kicks = counts[0];
   p.dashes = counts[1];
   p.turns = counts[2];
+  p.turn_necks = counts[5];
   return p;
 }
 
@@ -450,7 +358,6 @@ EpisodeLog read_kwy(const fs::path& path) {
   return log;
 }
 
-namespace {
 fs::path find_log(const fs::path& folder, const std::string& stem, bool required) {
   for (const char* ext : {"", ".xz"}) {
     const fs::path p = folder / (stem + ext);
@@ -460,7 +367,6 @@ fs::path find_log(const fs::path& folder, const std::string& stem, bool required
   if (required) fail(folder / stem, 0, "missing (looked for " + stem + " and " + stem + ".xz)");
   return {};
 }
-}  // namespace
 
 ReferenceRun read_reference_run(const fs::path& folder, bool need_commands) {
   ReferenceRun run;

@@ -26,8 +26,11 @@ struct LoggedBall {
 struct LoggedPlayer {
   double x = 0, y = 0, vx = 0, vy = 0;
   double body_deg = 0;
-  unsigned state = 0;                     // the server's state flags
-  long kicks = 0, dashes = 0, turns = 0;  // command counters (executed commands)
+  double neck_deg = 0;  // relative to the body
+  unsigned state = 0;   // the server's state flags
+  bool view_high = true;        // view quality "(v h ...)" (else low)
+  double view_width_deg = 90;   // the view cone's width, "(v h WIDTH)"
+  long kicks = 0, dashes = 0, turns = 0, turn_necks = 0;  // command counters (executed)
 };
 
 // One cycle's show: the ball and the K keepers (left side, unums 1..K), then the T takers
@@ -96,6 +99,11 @@ struct ReferenceRun {
   bool has_commands = false;
   CommandLog commands;
 };
+
+// FOLDER/STEM or FOLDER/STEM.xz, whichever exists; when neither does, FileError if
+// `required`, else an empty path.
+std::filesystem::path find_log(const std::filesystem::path& folder, const std::string& stem,
+                               bool required);
 
 // `need_commands`: FileError when the folder has no .rcl.
 ReferenceRun read_reference_run(const std::filesystem::path& folder, bool need_commands);

@@ -13,6 +13,7 @@
 // The benchmark's players see 360 degrees (the framework's visible_angle 360); the server's
 // own default, 90, is the restricted vision of seed 000's "limited field of view".
 #include "core/named_enum.hpp"
+#include "sims/keepaway/vec2.hpp"
 
 namespace testbed::keepaway {
 
@@ -41,6 +42,12 @@ enum class Sight {
   close,   // outside the cone, within visible_distance: distance and direction only
   full,    // in the cone: everything the quality allows
 };
+
+// An object's direction (degrees, in [-180, 180]) from a head facing `head` (a unit
+// vector), the object at `rel` from the player: unrounded; sees report it to the degree.
+inline double direction_from_head(Vec2 head, Vec2 rel) {
+  return std::atan2(head.cross(rel), head.dot(rel)) * kRadToDeg;
+}
 
 // `dir_deg`: the object's direction from the head, unrounded, in (-180, 180];
 // `dist`: its true distance.

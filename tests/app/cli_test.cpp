@@ -257,6 +257,44 @@ TEST_F(Cli, CrossvalKeepawayAgainstTheReferenceSlice) {
                     {"crossval keepaway --episodes 1", "--episodes"}});
 }
 
+TEST_F(Cli, CrossvalKeepawayRestrictedVisionAgainstTheSeeSlice) {
+  // The restricted-vision reference's slice (tests/data/keepaway-rcss-restricted): every
+  // see message against our model must agree; the 40 episodes' statistics may or may not
+  // differ at this size (the full runs are in results/rcss-restricted).
+  const std::string slice =
+      "crossval keepaway --vision restricted --reference '" TESTBED_SOURCE_DIR
+      "/tests/data/keepaway-rcss-restricted'";
+  const Result r = run(slice + " --episodes 40 --json");
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  const Json j = Json::parse(r.out);
+  EXPECT_EQ(j["pass"].get<bool>(), r.code == 0);
+  ASSERT_EQ(j["sees"].size(), 3u);
+  for (const Json& s : j["sees"]) {
+    EXPECT_GT(s["messages"].get<long>(), 3000) << s["run"].get<std::string>();
+    EXPECT_EQ(s["violations"].get<long>(), 0) << s["run"].get<std::string>();
+  }
+  int see_checks = 0;
+  for (const Json& c : j["checks"]) {
+    if (c["name"].get<std::string>().rfind("sees ", 0) != 0) continue;
+    ++see_checks;
+    EXPECT_TRUE(c["pass"].get<bool>()) << c["name"].get<std::string>();
+  }
+  EXPECT_EQ(see_checks, 18);
+  EXPECT_FALSE(j["statistics"].empty());
+  // A close range of 2 m instead of the server's 3 m: the objects between are sent "close"
+  // by the server and not by us; the table names the run, cycle and receiver.
+  const Result near = run(slice + " --no-statistics --set keepaway.visible_distance=2");
+  EXPECT_EQ(near.code, 1);
+  EXPECT_NE(near.out.find("objects sent by one side only"), std::string::npos) << near.out;
+  EXPECT_NE(near.out.find("sees see-hold-20: "), std::string::npos) << near.out;
+  EXPECT_NE(near.out.find(", taker 1: "), std::string::npos) << near.out;
+  expect_bad_input(
+      {{slice + " --set keepaway.visible_angle=60", "keepaway.visible_angle must be 90"},
+       {slice + " --set keepaway.view_width=wide", "view_width normal"},
+       {"crossval keepaway --vision 180", "--vision: '180' is not one of 360, restricted"},
+       {"crossval keepaway --vision restricted --reference " + dir_.string(), "ka.kwy"}});
+}
+
 TEST_F(Cli, KeepawayEvalWritesRcssserverLogs) {
   const Result r = run("keepaway eval --policy hand-coded --episodes 5 --rcg logs");
   ASSERT_EQ(r.code, 0) << r.err;

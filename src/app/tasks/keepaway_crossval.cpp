@@ -20,6 +20,9 @@
 #ifndef TESTBED_DEFAULT_REFERENCE
 #define TESTBED_DEFAULT_REFERENCE "../shared/reference/keepaway-rcss/data"
 #endif
+#ifndef TESTBED_DEFAULT_RESTRICTED_REFERENCE
+#define TESTBED_DEFAULT_RESTRICTED_REFERENCE "results/rcss-restricted"
+#endif
 #ifndef TESTBED_DEFAULT_FULL_PRECISION
 #define TESTBED_DEFAULT_FULL_PRECISION "results/rcss-full-precision"
 #endif
@@ -56,6 +59,12 @@ void print_keepaway_details(const keepaway::CrossvalReport& r) {
                   v.object.c_str(), v.category.c_str(), v.quantity.c_str(), v.residual, v.bound);
     }
   }
+  for (const keepaway::CheckedSees& c : r.sees) {
+    if (c.result.examples.empty()) continue;
+    std::printf("\nsees %s: %ld violations (the first %zu):\n", c.name.c_str(),
+                c.result.violations(), c.result.examples.size());
+    for (const std::string& e : c.result.examples) std::printf("  %s\n", e.c_str());
+  }
   if (r.statistics.empty()) return;
   std::printf("\n%-12s %-42s %-8s %16s %16s %7s %8s\n", "policy", "statistic", "unit", "rcssserver",
               "ours", "z", "p (Holm)");
@@ -73,16 +82,33 @@ int keepaway_crossval(std::span<const std::string> args) {
   ArgParser parser("testbed crossval keepaway",
                    "Cross-validates keepaway against rcssserver 19's logs: the transition replay\n"
                    "of a noise-free and a noisy log, and the episode statistics of the three\n"
-                   "baselines. Prints each statistic with its bound and the bound's source. Exit\n"
-                   "1 if any check fails, 2 on bad input (a missing or malformed reference file).");
+                   "baselines. With --vision restricted: every see message of runs with the\n"
+                   "server's 90-degree view cone against our see model, and the baselines'\n"
+                   "statistics under restricted vision. Prints each statistic with its bound and\n"
+                   "the bound's source. Exit 1 if any check fails, 2 on bad input (a missing or\n"
+                   "malformed reference file).");
   bool json = false;
   parser.flag("--json", "print {\"checks\": [...], \"pass\": bool, ...} instead of a table", &json);
   keepaway::CrossvalOptions options;
-  options.reference = TESTBED_DEFAULT_REFERENCE;
+  bool reference_given = false;
   parser.option("--reference", "DIR",
                 "the folder of rcssserver runs (default the shared reference, " +
-                    options.reference.string() + ")",
-                [&](const std::string& v) { options.reference = v; });
+                    std::string(TESTBED_DEFAULT_REFERENCE) + "; with --vision restricted " +
+                    TESTBED_DEFAULT_RESTRICTED_REFERENCE + ")",
+                [&](const std::string& v) {
+                  options.reference = v;
+                  reference_given = true;
+                });
+  std::string vision = "360";
+  parser.option("--vision", "360|restricted",
+                "which suite: 360 (default, the benchmark's vision) or restricted (the "
+                "server's visible_angle 90, as the reference's VISION=restricted runs; sets "
+                "keepaway.visible_angle=90)",
+                [&](const std::string& v) {
+                  if (v != "360" && v != "restricted")
+                    throw UsageError("--vision: '" + v + "' is not one of 360, restricted");
+                  vision = v;
+                });
   options.full_precision = TESTBED_DEFAULT_FULL_PRECISION;
   parser.option("--full-precision", "DIR",
                 "the folder of full-precision rcssserver runs (default " +
@@ -106,7 +132,16 @@ int keepaway_crossval(std::span<const std::string> args) {
   task.add_to(parser);
   if (!parser.parse(args)) return 0;
   options.statistics = !no_statistics;
-  const Config config = task.build();
+  options.restricted = vision == "restricted";
+  if (!reference_given)
+    options.reference =
+        options.restricted ? TESTBED_DEFAULT_RESTRICTED_REFERENCE : TESTBED_DEFAULT_REFERENCE;
+
+  // Restricted vision is the server's own visible_angle unless a flag sets another (which
+  // the suite then refuses by name).
+  const Config config = options.restricted
+                            ? task.build({{"keepaway.visible_angle=90", "--vision restricted"}})
+                            : task.build();
   ConfigReader reader(config);
   options.params = keepaway::read_params(reader);
   reader.finish();
@@ -135,10 +170,18 @@ int keepaway_crossval(std::span<const std::string> args) {
   } else {
     print_checks(report.checks);
     print_keepaway_details(report);
-    std::printf(
-        "\nkeepaway cross-validation: %zu checks, %d failed; %ld cycles of %zu logs "
-        "replayed\n",
-        report.checks.size(), failed, report.transition_cycles(), report.replays.size());
+    if (options.restricted) {
+      long messages = 0;
+      for (const keepaway::CheckedSees& c : report.sees) messages += c.result.messages;
+      std::printf("\nkeepaway cross-validation, restricted vision: %zu checks, %d failed; %ld see "
+                  "messages of %zu runs compared\n",
+                  report.checks.size(), failed, messages, report.sees.size());
+    } else {
+      std::printf(
+          "\nkeepaway cross-validation: %zu checks, %d failed; %ld cycles of %zu logs "
+          "replayed\n",
+          report.checks.size(), failed, report.transition_cycles(), report.replays.size());
+    }
   }
   return failed == 0 ? 0 : 1;
 }
