@@ -18,6 +18,10 @@ inline constexpr Color kBall{255, 214, 40};
 inline constexpr Color kHolderRing{255, 255, 255};
 inline constexpr Color kBodyTick{14, 20, 30};
 inline constexpr Color kPass{255, 255, 255, 150};
+// View cones (restricted vision): a veil of the team's colour, the close range's outline.
+inline constexpr Color kKeeperCone{110, 170, 255, 46};
+inline constexpr Color kTakerCone{255, 120, 110, 46};
+inline constexpr Color kCloseRange{235, 240, 235, 70};
 inline constexpr Color kText{236, 238, 240};
 inline constexpr Color kTextDim{150, 156, 164};
 inline constexpr Color kLink1{80, 160, 240};

@@ -103,6 +103,18 @@ void Painter::disc(Point centre, double radius, Color c) {
   band(centre, solid, radius + kFeather, 0.0, kTurn, n, c, 1.0, 0.0);
 }
 
+void Painter::sector(Point centre, double radius, double from, double to, Color c) {
+  const int n = std::max(2, static_cast<int>(segments_for(radius) * std::abs(to - from) / kTurn));
+  const double solid = std::max(0.0, radius - kFeather);
+  for (int i = 0; i < n; ++i) {
+    const double t0 = from + (to - from) * i / n, t1 = from + (to - from) * (i + 1) / n;
+    vertex(centre.x, centre.y, c, 1.0);
+    vertex(centre.x + solid * std::cos(t0), centre.y + solid * std::sin(t0), c, 1.0);
+    vertex(centre.x + solid * std::cos(t1), centre.y + solid * std::sin(t1), c, 1.0);
+  }
+  band(centre, solid, radius + kFeather, from, to, n, c, 1.0, 0.0);
+}
+
 void Painter::ring(Point centre, double radius, double width, Color c) {
   arc(centre, radius, 0.0, kTurn, width, c);
 }

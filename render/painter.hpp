@@ -37,6 +37,8 @@ class Painter {
   // An arc of a circle from angle `from` to `to` (radians, screen orientation: clockwise
   // with y down), `width` pixels wide.
   void arc(Point centre, double radius, double from, double to, double width, Color c);
+  // A filled slice of a disc from angle `from` to `to` (as arc()), its round edge feathered.
+  void sector(Point centre, double radius, double from, double to, Color c);
   // The text's top-left corner at (x, y); `scale` screen pixels per font pixel.
   void text(double x, double y, std::string_view s, int scale, Color c);
   // Draws the shapes collected so far, in order.

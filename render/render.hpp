@@ -26,6 +26,8 @@ struct RenderSettings {
   double speed = 1.0;
   std::filesystem::path out_dir;
   std::optional<std::filesystem::path> video;
+  // Keepaway: draw the players' view cones (unset: when the episode's vision is restricted).
+  std::optional<bool> view_cones;
 };
 
 // Throws UsageError naming the flag (--size, --fps, --speed) and what is allowed.

@@ -18,13 +18,14 @@ SceneLayout keepaway_layout(const keepaway::KeepawayTrajectory& t, int width, in
 }
 
 KeepawayScene::KeepawayScene(keepaway::KeepawayTrajectory trajectory, int episode, int width,
-                             int height)
+                             int height, std::optional<bool> view_cones)
     : t_(std::move(trajectory)),
       episode_(episode),
       layout_(keepaway_layout(t_, width, height)),
       receivers_(t_.frames.size(), -1),
       // Spec section 4: 4 cycles of taker possession since rcssserver 10.0.4, 5 before.
-      turnover_limit_(t_.profile == "classic" ? 5 : 4) {
+      turnover_limit_(t_.profile == "classic" ? 5 : 4),
+      view_cones_(view_cones.value_or(t_.restricted())) {
   // A pass is in flight from the cycle it is kicked until another keeper controls the
   // ball or a taker touches it.
   int receiver = -1, passer = -1;
@@ -75,6 +76,7 @@ void KeepawayScene::draw(Painter& painter, std::size_t frame) const {
   painter.line(c2, c3, line_w, palette::kFieldLine);
   painter.line(c3, c0, line_w, palette::kFieldLine);
 
+  if (view_cones_) draw_view_cones(painter, f);
   const double pr = player_radius_px(), br = ball_radius_px();
   const Point ball = l.to_pixel(f.ball_x, f.ball_y);
   const int receiver = receivers_[frame];
@@ -101,6 +103,25 @@ void KeepawayScene::draw(Painter& painter, std::size_t frame) const {
   painter.flush();
 }
 
+void KeepawayScene::draw_view_cones(Painter& painter, const keepaway::KeepawayFrame& f) const {
+  // The cone has no far edge (the server sees to the pitch's diagonal): it is drawn a
+  // third of the region's side out, enough to read its direction.
+  const double reach = std::min(t_.length, t_.width) / 3.0 * layout_.pixels_per_m;
+  const double half = t_.view_cone_deg / 2.0 * M_PI / 180.0;
+  for (std::size_t i = 0; i < f.players.size(); ++i) {
+    const keepaway::PlayerPose& p = f.players[i];
+    const Point c = layout_.to_pixel(p.x, p.y);
+    const bool keeper = static_cast<int>(i) < t_.keepers;
+    // Screen angles turn clockwise (y down): the world's head angle, negated.
+    const double head = -(p.angle + p.neck);
+    if (t_.restricted())
+      painter.sector(c, reach, head - half, head + half,
+                     keeper ? palette::kKeeperCone : palette::kTakerCone);
+    if (t_.visible_distance > 0.0)
+      painter.ring(c, t_.visible_distance * layout_.pixels_per_m, 1.5, palette::kCloseRange);
+  }
+}
+
 void KeepawayScene::draw_status(Painter& painter, std::size_t frame) const {
   const keepaway::KeepawayFrame& f = t_.frames[frame];
   char line1[256], line2[256];
@@ -109,6 +130,11 @@ void KeepawayScene::draw_status(Painter& painter, std::size_t frame) const {
   std::snprintf(line2, sizeof line2, "%dv%d  %g x %g m  %s   takers' counter %d/%d", t_.keepers,
                 t_.takers, t_.length, t_.width, t_.profile.c_str(), f.counter, turnover_limit_);
   std::string second = line2;
+  if (t_.restricted()) {
+    char view[64];
+    std::snprintf(view, sizeof view, "   view %g deg", t_.view_cone_deg);
+    second += view;
+  }
   if (frame + 1 == t_.frames.size() && !t_.end_cause.empty()) second += "   end: " + t_.end_cause;
   draw_hud(painter, layout_, line1, second);
 }

@@ -2,7 +2,9 @@
 // Keepaway from above: the region and its border, keepers and takers as discs in their
 // team colours with a tick for the body direction, the ball, a ring round the holder,
 // the line of a pass in flight, and a HUD (episode, time, cycle, policy, the takers'
-// possession counter, the end cause on the last frame).
+// possession counter, the end cause on the last frame). With restricted vision each
+// player's view cone (round its head: body + neck) and close range are drawn beneath.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,8 +19,10 @@ SceneLayout keepaway_layout(const keepaway::KeepawayTrajectory& t, int width, in
 
 class KeepawayScene final : public Scene {
  public:
-  // `episode` is the number shown in the HUD (1-based).
-  KeepawayScene(keepaway::KeepawayTrajectory trajectory, int episode, int width, int height);
+  // `episode` is the number shown in the HUD (1-based); `view_cones`: draw the players'
+  // view cones (default: when the trajectory's vision is restricted).
+  KeepawayScene(keepaway::KeepawayTrajectory trajectory, int episode, int width, int height,
+                std::optional<bool> view_cones = std::nullopt);
   std::size_t frames() const override { return t_.frames.size(); }
   double frame_rate() const override { return 10.0; }  // one frame per 100 ms cycle
   void draw(Painter& painter, std::size_t frame) const override;
@@ -33,12 +37,14 @@ class KeepawayScene final : public Scene {
 
  private:
   void draw_status(Painter& painter, std::size_t frame) const;  // the HUD's two lines
+  void draw_view_cones(Painter& painter, const keepaway::KeepawayFrame& f) const;
 
   keepaway::KeepawayTrajectory t_;
   int episode_;
   SceneLayout layout_;
   std::vector<int> receivers_;
   int turnover_limit_;
+  bool view_cones_;
 };
 
 }  // namespace testbed::render

@@ -103,6 +103,8 @@ void KeepawayEpisode::reset(std::span<const double> start, Rng rng) {
     recording_->player_radius = params_.server.player_size;
     recording_->ball_radius = params_.server.ball_size;
     recording_->profile = std::string(profile_name(params_.profile));
+    recording_->view_cone_deg = std::min(360.0, params_.vision.cone_deg());
+    recording_->visible_distance = params_.vision.visible_distance;
     record_frame();
   }
   if (server_log_ != nullptr) {
@@ -300,7 +302,7 @@ void KeepawayEpisode::record_frame() {
   double nearest = params_.server.kickable_distance();
   for (int i = 0; i < params_.num_players(); ++i) {
     const Player& p = world_.player(i);
-    f.players.push_back({p.pos.x, p.pos.y, p.body_deg * kDegToRad});
+    f.players.push_back({p.pos.x, p.pos.y, p.body_deg * kDegToRad, p.neck_deg * kDegToRad});
     const double d = p.pos.dist(world_.ball().pos);
     if (i < params_.keepers && d <= nearest) {
       nearest = d;

@@ -39,7 +39,12 @@ Json to_json(const KeepawayTrajectory& t) {
   Json frames = Json::array();
   for (const KeepawayFrame& f : t.frames) {
     Json players = Json::array();
-    for (const PlayerPose& p : f.players) players.push_back({p.x, p.y, p.angle});
+    for (const PlayerPose& p : f.players) {
+      if (t.restricted())
+        players.push_back({p.x, p.y, p.angle, p.neck});
+      else
+        players.push_back({p.x, p.y, p.angle});
+    }
     frames.push_back({{"cycle", f.cycle},
                       {"ball", {f.ball_x, f.ball_y}},
                       {"players", players},
@@ -50,6 +55,10 @@ Json to_json(const KeepawayTrajectory& t) {
   }
   Json doc = trajectory::file_header("keepaway");
   doc.update(trajectory::fields_json(t, kFields));
+  if (t.restricted()) {
+    doc["view_cone_deg"] = t.view_cone_deg;
+    doc["visible_distance"] = t.visible_distance;
+  }
   doc["frames"] = std::move(frames);
   return doc;
 }
@@ -58,6 +67,15 @@ KeepawayTrajectory keepaway_trajectory_from_json(const Json& doc, std::string_vi
   trajectory::check_file_header(doc, "keepaway", source);
   KeepawayTrajectory t;
   trajectory::read_fields(doc, source, kFields, t);
+  // Restricted vision: the cone, the close range and every pose's neck, or none of them.
+  if (doc.contains("view_cone_deg") || doc.contains("visible_distance")) {
+    t.view_cone_deg = trajectory::finite_field(doc, "view_cone_deg", source, 1.0, 359.999);
+    t.visible_distance = trajectory::finite_field(doc, "visible_distance", source, 0.0, 100.0);
+  }
+  const std::size_t pose_size = t.restricted() ? 4 : 3;
+  const char* pose_form = t.restricted() ? "each player must be [x, y, angle, neck] (the file "
+                                           "has a view cone)"
+                                         : "each player must be [x, y, angle]";
   const Json& frames = json_field(doc, "frames", source);
   if (!frames.is_array() || frames.empty())
     json_error(source, "key 'frames' must be a non-empty array");
@@ -81,11 +99,11 @@ KeepawayTrajectory keepaway_trajectory_from_json(const Json& doc, std::string_vi
                  where + "'players' must hold keepers + takers = " + std::to_string(n) + " poses");
     }
     for (const Json& p : players) {
-      if (!p.is_array() || p.size() != 3)
-        json_error(source, where + "each player must be [x, y, angle]");
+      if (!p.is_array() || p.size() != pose_size) json_error(source, where + pose_form);
       fr.players.push_back({number(p[0], source, where + "player x"),
                             number(p[1], source, where + "player y"),
-                            number(p[2], source, where + "player angle")});
+                            number(p[2], source, where + "player angle"),
+                            pose_size == 4 ? number(p[3], source, where + "player neck") : 0.0});
     }
     fr.holder = integer(json_field(f, "holder", source, where), source, where + "'holder'", -1,
                         t.keepers - 1);

@@ -1,8 +1,9 @@
 #pragma once
 // A recorded keepaway episode: one frame per cycle (the reset and after every cycle's
 // movement), with what a renderer draws: positions, body directions, the ball, who holds
-// it, kicks, passes and the takers' possession counter. JSON with a format version;
-// loading validates every field. Positions in metres, angles in radians.
+// it, kicks, passes and the takers' possession counter; with restricted vision also each
+// player's neck and the view cone. JSON with a format version; loading validates every
+// field. Positions in metres, angles in radians.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,6 +14,7 @@ namespace testbed::keepaway {
 
 struct PlayerPose {
   double x = 0.0, y = 0.0, angle = 0.0;
+  double neck = 0.0;  // the head's angle to the body (restricted vision only)
 };
 
 struct KeepawayFrame {
@@ -31,6 +33,10 @@ struct KeepawayTrajectory {
   double player_radius = 0.3, ball_radius = 0.085;
   std::string profile, policy, end_cause;
   double duration_s = 0.0;
+  // The players' view cone, full width in degrees, and close range (m): written only when
+  // the cone is under 360 degrees (the benchmark's files have neither, nor necks).
+  double view_cone_deg = 360.0, visible_distance = 3.0;
+  bool restricted() const { return view_cone_deg < 360.0; }
   std::vector<KeepawayFrame> frames;
 };
 

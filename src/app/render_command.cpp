@@ -73,7 +73,7 @@ std::optional<RenderArgs> parse_render_args(std::span<const std::string> args) {
           baseline_choices() + " --task " + task_choices() +
           "\n"
           "                [--episodes N] [--seed S] [task flags] --out DIR [--video FILE.mp4]\n"
-          "                [--size WxH] [--fps F] [--speed X]\n"
+          "                [--size WxH] [--fps F] [--speed X] [--view-cones on|off]\n"
           "  testbed render --trajectory FILE --out DIR [...]");
   const auto playing = [&](const char* flag) {
     if (a.play_flag.empty()) a.play_flag = flag;
@@ -112,6 +112,14 @@ std::optional<RenderArgs> parse_render_args(std::span<const std::string> args) {
                 [&](const std::string& v) { a.settings.fps = parse_finite("--fps", v); });
   parser.option("--speed", "X", "playback speed, 1 = real time (default 1)",
                 [&](const std::string& v) { a.settings.speed = parse_finite("--speed", v); });
+  parser.option("--view-cones", "on|off",
+                "keepaway: draw each player's view cone and close range (default: on when "
+                "vision is restricted, keepaway.visible_angle under 360)",
+                [&](const std::string& v) {
+                  if (v != "on" && v != "off")
+                    throw UsageError("--view-cones: '" + v + "' is not one of on, off");
+                  a.settings.view_cones = v == "on";
+                });
   a.task.add_to(parser);
   if (!parser.parse(args)) return std::nullopt;
 

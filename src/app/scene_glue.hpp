@@ -4,23 +4,41 @@
 // environments. A task's file names its types and readers (src/app/tasks/<task>.cpp).
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "app/live_recording.hpp"
+#include "core/error.hpp"
 #include "app/task_commands.hpp"
 
 namespace testbed::cli {
+
+// SceneT drawing `trajectory` numbered `episode`, with the settings' view cones if SceneT
+// draws any (keepaway); another scene refuses --view-cones.
+template <class SceneT, class Trajectory>
+std::unique_ptr<SceneT> make_scene(Trajectory&& trajectory, int episode,
+                                   const render::RenderSettings& s) {
+  if constexpr (std::is_constructible_v<SceneT, Trajectory, int, int, int, std::optional<bool>>) {
+    return std::make_unique<SceneT>(std::forward<Trajectory>(trajectory), episode, s.width,
+                                    s.height, s.view_cones);
+  } else {
+    if (s.view_cones)
+      throw UsageError("testbed render: --view-cones: only keepaway scenes have view cones");
+    return std::make_unique<SceneT>(std::forward<Trajectory>(trajectory), episode, s.width,
+                                    s.height);
+  }
+}
 
 // The request's episodes as scenes: `record(i)` plays episode i and returns its
 // trajectory, which SceneT draws numbered i + 1.
 template <class SceneT, class Record>
 Scenes played_scenes(const RenderRequest& r, Record record) {
   Scenes scenes;
-  for (long i = 0; i < r.episodes; ++i) {
-    scenes.push_back(std::make_unique<SceneT>(record(static_cast<std::size_t>(i)),
-                                              static_cast<int>(i) + 1, r.settings.width,
-                                              r.settings.height));
-  }
+  for (long i = 0; i < r.episodes; ++i)
+    scenes.push_back(make_scene<SceneT>(record(static_cast<std::size_t>(i)),
+                                        static_cast<int>(i) + 1, r.settings));
   return scenes;
 }
 
@@ -29,7 +47,7 @@ template <class SceneT, auto read>
 Scenes trajectory_scene(const Json& doc, const std::string& path,
                         const render::RenderSettings& s) {
   Scenes scenes;
-  scenes.push_back(std::make_unique<SceneT>(read(doc, path), 1, s.width, s.height));
+  scenes.push_back(make_scene<SceneT>(read(doc, path), 1, s));
   return scenes;
 }
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <tuple>
 
 #include "core/error.hpp"
@@ -69,6 +70,39 @@ TEST(KeepawayScene, DrawsEachObjectInItsColourAtItsPosition) {
   const double ring = scene.holder_ring_radius_px();
   const Point holder = l.to_pixel(f.players[0].x, f.players[0].y);
   expect_colour(img, {holder.x, holder.y - ring}, palette::kHolderRing, "holder ring");
+}
+
+// Whether the pixel nearest p shows the grass as it is (no cone's veil over it).
+bool bare_grass(const Image& img, Point p) {
+  const std::uint8_t* px =
+      img.pixel(static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y)));
+  return px[0] == palette::kField.r && px[1] == palette::kField.g && px[2] == palette::kField.b;
+}
+
+TEST(KeepawayScene, DrawsViewConesRoundTheHeadWhenVisionIsRestricted) {
+  keepaway::KeepawayTrajectory t = known_keepaway();
+  t.view_cone_deg = 90.0;
+  t.visible_distance = 3.0;
+  // Keeper 0 faces +x (body 0); a point 3.5 m away at 45 degrees left is in its cone when
+  // its neck is turned 45 degrees left (the cone then spans 0 to 90), not when turned right.
+  const auto frame_with_neck = [&](double neck, std::optional<bool> cones) {
+    keepaway::KeepawayTrajectory u = t;
+    for (keepaway::KeepawayFrame& f : u.frames) f.players[0].neck = neck;
+    const KeepawayScene scene(u, 1, 640, 480, cones);
+    const SceneLayout& l = scene.layout();
+    const Point left = l.to_pixel(-6.5 + 3.5 * std::cos(M_PI / 4), -4.0 + 3.5 * std::sin(M_PI / 4));
+    return bare_grass(render_frame(scene, 0, 640, 480), left);
+  };
+  EXPECT_FALSE(frame_with_neck(M_PI / 4, std::nullopt));  // on by default: restricted
+  EXPECT_TRUE(frame_with_neck(-M_PI / 4, std::nullopt));
+  EXPECT_TRUE(frame_with_neck(M_PI / 4, false));           // --view-cones off
+  // At 360 degrees there is no cone to draw, unless asked for (then the close range only).
+  const KeepawayScene full(known_keepaway(), 1, 640, 480);
+  const SceneLayout& l = full.layout();
+  EXPECT_TRUE(bare_grass(render_frame(full, 0, 640, 480),
+                         l.to_pixel(-6.5 + 3.5 * std::cos(M_PI / 4), -4.0 + 3.5 * std::sin(M_PI / 4))));
+  const KeepawayScene ringed(known_keepaway(), 1, 640, 480, true);
+  EXPECT_FALSE(bare_grass(render_frame(ringed, 0, 640, 480), l.to_pixel(-6.5, -1.0)));
 }
 
 TEST(KeepawayScene, PassInFlightLastsUntilAnotherKeeperHasTheBall) {
