@@ -435,6 +435,9 @@ TEST_F(Cli, BenchKeepawayReportsTheRatio) {
   const Json j = Json::parse(r.out);
   EXPECT_GT(j["cycle_over_raw_best"].get<double>(), 0.0);
   EXPECT_GT(j["x_realtime_per_core"].get<double>(), 0.0);
+  // Restricted vision beside 360 degrees, in the same run.
+  EXPECT_GT(j["restricted_cycle_best_ns"].get<double>(), 0.0);
+  EXPECT_GT(j["restricted_over_full_median"].get<double>(), 0.0);
 }
 
 }  // namespace

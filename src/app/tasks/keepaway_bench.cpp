@@ -13,7 +13,9 @@ int keepaway_bench(std::span<const std::string> args) {
                    "Measures the cost of a whole keepaway cycle (physics, perception, five\n"
                    "behaviours, the referee; 3v2, 20 x 20 m, v19, all noise on, hand-coded\n"
                    "keepers) against raw Box2D stepping of the same bodies, interleaved in the\n"
-                   "same run, and prints simulated seconds per wall second per core.");
+                   "same run, and prints simulated seconds per wall second per core; also the\n"
+                   "same cycles under restricted vision (visible_angle 90) and their cost\n"
+                   "against 360 degrees.");
   keepaway::KeepawayBenchOptions options;
   options.repeats = 15;  // the command's default since it was written (docs/results.md's runs)
   bool json = false;
@@ -32,7 +34,11 @@ int keepaway_bench(std::span<const std::string> args) {
                       {"box2d_raw_median_ns", r.raw_median_ns},
                       {"cycle_over_raw_best", ratio_best},
                       {"cycle_over_raw_median", ratio_median},
-                      {"x_realtime_per_core", r.x_realtime_best}});
+                      {"x_realtime_per_core", r.x_realtime_best},
+                      {"restricted_cycle_best_ns", r.restricted_best_ns},
+                      {"restricted_cycle_median_ns", r.restricted_median_ns},
+                      {"restricted_over_full_best", r.restricted_over_full_best},
+                      {"restricted_over_full_median", r.restricted_over_full_median}});
     return 0;
   }
   std::printf("keepaway benchmark on %s: 3v2, 20 x 20 m, v19, all noise on, hand-coded keepers\n",
@@ -45,6 +51,10 @@ int keepaway_bench(std::span<const std::string> args) {
               r.raw_median_ns);
   std::printf("  cycle / raw Box2D: best %.2f, median %.2f (target <= 2)\n", ratio_best,
               ratio_median);
+  std::printf("  restricted vision (visible_angle 90): best %8.0f ns  median %8.0f ns\n",
+              r.restricted_best_ns, r.restricted_median_ns);
+  std::printf("  restricted / 360 degrees: best %.3f, median of chunk pairs %.3f\n",
+              r.restricted_over_full_best, r.restricted_over_full_median);
   return 0;
 }
 
