@@ -215,13 +215,15 @@ void KeepawayEpisode::speak() {
 
 void KeepawayEpisode::hear_teammate(int i) {
   // One teammate's message of last cycle ([RS] hear capacity 1 a cycle: whichever reached
-  // the server first).
+  // the server first). Every teammate speaks every cycle, its own place at least ([FW]
+  // OurPos, which no hearer uses), so a message that changes nothing takes the cycle's
+  // capacity as often as one with the ball in it.
   const bool keeper = i < params_.keepers;
   const int first = keeper ? 0 : params_.keepers;
   const int last = keeper ? params_.keepers : params_.num_players();
   const auto said = [&](int s) {
     return s != i && s < static_cast<int>(spoken_.size()) &&
-           !spoken_[static_cast<std::size_t>(s)].empty();
+           spoken_[static_cast<std::size_t>(s)].time >= 0;
   };
   int count = 0;
   for (int s = first; s < last; ++s) count += said(s);

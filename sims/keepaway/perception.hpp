@@ -104,7 +104,6 @@ struct SayMessage {
   int ball_cycles = 1;  // [FW] cycleno: 1 = as believed now, 0 = as after our kick
   int opponent = -1;
   Vec2 opponent_pos;
-  bool empty() const { return !has_ball && opponent < 0; }
 };
 
 // When a player's visual information arrives. [RS] SyncTimer::run (synch mode, the
