@@ -169,6 +169,11 @@ void WorldModel::reset(int self, SeeSchedule schedule, Rng rng) {
   own_step_ = Vec2{};
   turned_deg_ = 0.0;
   body_known_ = false;
+  ball_seen_pos_ = Vec2{};
+  ball_seen_time_ = Belief{}.time;
+  see_correction_ = Vec2{};
+  collided_ = false;
+  last_collision_ = Belief{}.time;
 }
 
 void WorldModel::act(const Command& c, const Params& params) {
@@ -230,8 +235,10 @@ void WorldModel::sense(const World& truth, long cycle, const Params& params) {
   // Then everything else predicted a cycle on, the ball corrected when the body sense shows
   // we ran into it; then, on 2 cycles of 3 (a see every 150 ms), the see.
   predict(params);
+  collided_ = !first && collision_sensed(params);
+  if (collided_) last_collision_ = cycle;
   if (!first) {
-    if (!collision_sensed(params)) {
+    if (!collided_) {
       view_.pos = last_pos + sensed * (1.0 / params.server.player_decay);
     } else if (ball_nearer_than_players(params)) {
       Belief& ball = view_.ball;
@@ -240,7 +247,10 @@ void WorldModel::sense(const World& truth, long cycle, const Params& params) {
       ball.vel *= -0.1;
     }
   }
-  if (sees) view_.pos = me.pos;
+  if (sees) {
+    see_correction_ = me.pos - view_.pos;  // [UvA] agent position difference
+    view_.pos = me.pos;
+  }
   store_own_belief();
   if (sees) see(truth, params);
 }
@@ -345,10 +355,12 @@ void WorldModel::see(const World& truth, const Params& params) {
     const bool ball_velocity =
         ball_sighted == Sight::full && !without_velocity(truth.ball().pos.dist(view_.pos));
     Belief seen_ball = observe(view_, head, truth.ball(), ball_velocity, 0.0, false, now);
-    if (!ball_velocity) seen_ball.vel = view_.ball.vel;
+    if (!ball_velocity) seen_ball.vel = velocity_from_positions(seen_ball.pos, view_.ball.vel, params);
     const long motion_time = ball_velocity ? now : view_.ball.motion_time;
     view_.ball = see_ball(seen_ball, view_.ball.vel, ball_velocity, ball_rand, params);
     view_.ball.motion_time = motion_time;  // [UvA] getTimeChangeInformation (say.cpp)
+    ball_seen_pos_ = view_.ball.pos;
+    ball_seen_time_ = now;
   }
   if (vision.restricted()) remove_ghosts(seen, ball_seen, params);
 }
@@ -416,6 +428,31 @@ void WorldModel::remove_ghosts(const std::array<bool, kMaxPlayers>& seen, bool b
     if (dist < vision.visible_distance)
       o.pos = view_.pos + Vec2::polar(vision.visible_distance, (o.pos - view_.pos).dir_deg());
   }
+}
+
+Vec2 WorldModel::velocity_from_positions(Vec2 seen_pos, Vec2 predicted,
+                                         const Params& params) const {
+  // [UvA] calculateStateBall: felt within visible_distance, seen 1 or 2 cycles before, the
+  // ball's travel between the two sees (less how far our own place was corrected) is its
+  // velocity, decayed; over two cycles only when no player was at it, we did not kick and
+  // had no collision for 3 cycles (a kick in between would fool it).
+  const double decay = params.server.ball_decay;
+  const long since = view_.now - ball_seen_time_;
+  if (seen_pos.dist(view_.pos) >= params.vision.visible_distance || since < 1 || since > 2 ||
+      collided_)
+    return predicted;
+  const Vec2 travel = seen_pos - ball_seen_pos_ - see_correction_;
+  if (since == 1) return travel * decay;
+  const Vec2 last = travel * (decay / (1.0 + decay));
+  const Vec2 from = seen_pos - last;
+  double nearest = 1e300;
+  for (int id = 0; id < params.num_players(); ++id) {
+    const Belief& b = view_.players[static_cast<std::size_t>(id)];
+    if (view_.confidence(b) >= kPlayerConfidenceThreshold) nearest = std::min(nearest, b.pos.dist(from));
+  }
+  if (nearest > params.server.kickable_distance() && !kicked_ && view_.now - last_collision_ > 3)
+    return last * decay;
+  return predicted;
 }
 
 Belief WorldModel::see_ball(Belief seen, Vec2 predicted_vel, bool with_velocity, double ball_rand,

@@ -155,6 +155,9 @@ class WorldModel {
   // The ball's belief after a see, from what the see reports.
   Belief see_ball(Belief seen, Vec2 predicted_vel, bool with_velocity, double ball_rand,
                   const Params& params) const;
+  // The velocity of a ball seen close by without change information, from two seen
+  // positions, or `predicted` when they do not give one.
+  Vec2 velocity_from_positions(Vec2 seen_pos, Vec2 predicted, const Params& params) const;
   void predict(const Params& params);
   void predict_players(const Params& params);
   // Whether the body sense shows that we ran into something last cycle, and whether it
@@ -171,6 +174,14 @@ class WorldModel {
   Vec2 own_step_;            // how far it should move us
   double turned_deg_ = 0.0;  // how far our last command turns us, by our own estimate
   bool body_known_ = false;  // whether we have had a body direction yet this episode
+  // For a ball felt close without its velocity ([UvA] calculateStateBall): where the last
+  // see that showed it placed it, and when; how far that see moved us off our prediction;
+  // whether the body sense showed a collision this cycle, and when it last did.
+  Vec2 ball_seen_pos_;
+  long ball_seen_time_ = -1000000;
+  Vec2 see_correction_;
+  bool collided_ = false;
+  long last_collision_ = -1000000;
 };
 
 // Fills `view` with the true state.
