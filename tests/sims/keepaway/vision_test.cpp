@@ -171,6 +171,75 @@ TEST_F(RestrictedSee, LowQualityGivesNoDistancesSoNothingIsPlaced) {
   EXPECT_LT(v.ball.time, 0);
 }
 
+TEST(KeepawayVision, ABallFeltCloseGetsItsVelocityFromTwoSeenPositions) {
+  // [UvA] calculateStateBall: behind the keeper, 2 m off, the ball comes as "(B)": no
+  // change information. Seen on two cycles in a row, its velocity is its travel between
+  // them, decayed; with only the prediction (nothing known yet) it would stay 0.
+  Params p;
+  p.vision = restricted();
+  p.noise.movement = 0.0;  // the ball rolls as the decay says
+  World w(p);
+  w.place_player(0, {0.0, 0.0}, 0.0);
+  for (int i = 1; i < w.num_players(); ++i) w.place_player(i, {-9.0, 9.0 - i}, 0.0);
+  w.place_ball({-2.0, 0.5}, {0.3, 0.0});
+  WorldModel m;
+  m.reset(0, SeeSchedule{}, Rng(1));  // sees on cycles 0 and 1
+  m.sense(w, 0, p);
+  EXPECT_DOUBLE_EQ(m.view().ball.vel.x, 0.0);
+  Rng rng(1);
+  w.step(rng);
+  m.sense(w, 1, p);
+  // The travel (0.3 m) from two positions quantised to 0.1 m in distance and a degree in
+  // direction at about 2 m: each within 0.05 + 0.02 m, so the velocity within 0.14.
+  const Vec2 truth = w.ball().vel;
+  EXPECT_NEAR(m.view().ball.vel.x, truth.x, 0.14);
+  EXPECT_NEAR(m.view().ball.vel.y, truth.y, 0.14);
+  EXPECT_GT(m.view().ball.vel.x, 0.1);
+}
+
+TEST(KeepawayVision, SayMessagesCarryWhatTheFrameworksRulesAllow) {
+  // [FW] makeSayMessage: the ball seen this cycle with its velocity within 20 m, the nearest
+  // opponent seen within visible_distance; positions as one of 73 characters over the
+  // pitch (the cell's lower edge: 106 / 73 m in x, 68 / 73 m in y).
+  Params p;
+  p.vision = restricted();
+  World w(p);
+  w.place_player(0, {0.0, 0.0}, 0.0);
+  w.place_player(1, {-9.0, 8.0}, 90.0);  // facing +y: the ball is out of its cone
+  w.place_player(2, {-9.0, 6.0}, 0.0);
+  w.place_player(3, {2.0, 1.0}, 0.0);   // a taker 2.2 m ahead: seen, and close enough
+  w.place_player(4, {-6.0, -6.0}, 0.0); // the other taker, unseen
+  w.place_ball({8.0, 1.0});
+  WorldModel m;
+  m.reset(0, SeeSchedule{}, Rng(1));
+  m.sense(w, 0, p);
+  m.act(Command::turn(0.0), p);
+  const SayMessage said = m.say_as_framework(Command::turn(0.0), p);
+  ASSERT_TRUE(said.has_ball);
+  EXPECT_EQ(said.ball_cycles, 1);
+  const double cell_x = 106.0 / 73.0, cell_y = 68.0 / 73.0;
+  const double kx = (said.ball_pos.x + 53.0) / cell_x, ky = (said.ball_pos.y + 34.0) / cell_y;
+  EXPECT_NEAR(kx, std::round(kx), 1e-9);  // on the grid
+  EXPECT_NEAR(ky, std::round(ky), 1e-9);
+  EXPECT_LE(said.ball_pos.x, m.view().ball.pos.x);  // the cell's lower edge
+  EXPECT_GT(said.ball_pos.x, m.view().ball.pos.x - cell_x);
+  EXPECT_EQ(said.opponent, 3);
+  // A teammate that has never seen the ball takes it; one that saw it this cycle does not.
+  WorldModel mate;
+  mate.reset(1, SeeSchedule{}, Rng(2));
+  mate.sense(w, 0, p);
+  ASSERT_LT(mate.view().ball.time, 0);
+  mate.hear_as_framework(said, p);
+  EXPECT_NEAR(mate.view().ball.pos.dist(said.ball_pos + said.ball_vel), 0.0, 1e-9);
+  EXPECT_EQ(mate.view().ball.time, -2);  // heard with confidence 0.98
+  WorldModel self_seen = m;
+  const Vec2 before = self_seen.view().ball.pos;
+  SayMessage other = said;
+  other.speaker = 2;
+  self_seen.hear_as_framework(other, p);
+  EXPECT_EQ(self_seen.view().ball.pos.x, before.x);
+}
+
 TEST(KeepawayVision, AtNormalWidth360DegreesEverythingIsSeen) {
   Params p;  // the benchmark's vision
   World w(p);
