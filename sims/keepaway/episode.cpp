@@ -244,7 +244,8 @@ void KeepawayEpisode::finish_cycle() {
     for (int i = 0; i < params_.num_players(); ++i) {
       WorldModel& m = models_[static_cast<std::size_t>(i)];
       m.act(commands_[static_cast<std::size_t>(i)], params_);
-      if (i < params_.keepers) said_[static_cast<std::size_t>(i)] = m.say(params_);
+      if (i < params_.keepers && !params_.vision.restricted())
+        said_[static_cast<std::size_t>(i)] = m.say(params_);
     }
     if (params_.vision.restricted()) speak();
   }

@@ -166,21 +166,21 @@ class Checker {
       return;
     }
     if (e.sights.size() > 1) ++out_.ambiguous;
-    ++out_.directions;
-    if (!direction_fits(e, o.dir_deg)) {
-      char buf[120];
-      std::snprintf(buf, sizeof buf, ": direction %g, the model %g..%g", o.dir_deg, e.dir_lo,
-                    e.dir_hi);
-      violation(out_.direction_violations, s, object_name(e) + buf);
-    }
-    if (!o.has_dist) return;
-    ++out_.distances;
-    if (!distance_fits(e, o.dist)) {
-      char buf[120];
-      std::snprintf(buf, sizeof buf, ": distance %g, the model %g..%g", o.dist, e.dist_lo,
-                    e.dist_hi);
-      violation(out_.distance_violations, s, object_name(e) + buf);
-    }
+    judge_value(out_.directions, out_.direction_violations, direction_fits(e, o.dir_deg), s, e,
+                "direction", o.dir_deg, e.dir_lo, e.dir_hi);
+    if (o.has_dist)
+      judge_value(out_.distances, out_.distance_violations, distance_fits(e, o.dist), s, e,
+                  "distance", o.dist, e.dist_lo, e.dist_hi);
+  }
+
+  // One sent value against the model's range.
+  void judge_value(long& count, long& violations, bool fits, const rcss::LoggedSee& s,
+                   const Expected& e, const char* what, double sent, double lo, double hi) {
+    ++count;
+    if (fits) return;
+    char buf[120];
+    std::snprintf(buf, sizeof buf, ": %s %g, the model %g..%g", what, sent, lo, hi);
+    violation(violations, s, object_name(e) + buf);
   }
 
   void violation(long& count, const rcss::LoggedSee& s, const std::string& what) {
