@@ -81,7 +81,8 @@ const TaskCommands kKeepawayCommands{.name = "keepaway",
                                      .crossval_summary =
                                          "against rcssserver 19's logs: transition replay of a "
                                          "noise-free and a noisy log, and episode statistics of "
-                                         "the three baselines",
+                                         "the three baselines (--vision restricted: every see "
+                                         "message under the server's 90-degree cone)",
                                      .bench = keepaway_bench,
                                      .bench_summary =
                                          "simulated seconds per wall second per core, "
