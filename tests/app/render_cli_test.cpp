@@ -184,6 +184,9 @@ TEST_F(RenderCli, RejectsBadInput) {
       // an empty frame folder).
       {"render hand-coded --out o --video . --size 160x120", "--video .: is a folder"},
       {"render hand-coded --out o --video nodir/v.mp4 --size 160x120", "'nodir' does not exist"},
+      // View cones are keepaway's: another task refuses the flag, as it does a bad value.
+      {"render pump --task acrobot --out o --view-cones on", "only keepaway scenes have view cones"},
+      {"render hand-coded --out o --view-cones maybe", "--view-cones: 'maybe' is not one of on, off"},
   });
   // Nothing was rendered by any of them.
   EXPECT_FALSE(fs::exists(dir_ / "o"));
