@@ -124,6 +124,8 @@ testbed_script_test(pump_agreement 120)
 testbed_script_test(batch_archive 300)
 # scripts/compare-runs (issue 31): what counts as a reproduced run.
 testbed_script_test(compare_runs 120)
+# scripts/gather-see-log and the slice's see.log cut (issue 37).
+testbed_script_test(see_log_scripts 60)
 # The behaviour lock (issue 33): golden hashes of tiny runs of every learner x task pair,
 # two tiny batches' reports and archived runs (about 13 s in Release).
 testbed_script_test(behaviour_lock 300)
