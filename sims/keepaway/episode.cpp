@@ -5,6 +5,24 @@
 
 namespace testbed::keepaway {
 
+namespace {
+
+// The teammate (of players [first, last), not `self`) whose message `self` hears this
+// cycle: [RS] hear capacity 1 a cycle, whichever reaches the server first, drawn uniformly
+// among those that `spoke`; -1 when none did.
+template <class Spoke>
+int heard_teammate(int self, int first, int last, Rng& rng, Spoke spoke) {
+  int count = 0;
+  for (int s = first; s < last; ++s) count += s != self && spoke(s);
+  if (count == 0) return -1;
+  int pick = static_cast<int>(rng.below(static_cast<std::uint64_t>(count)));
+  for (int s = first; s < last; ++s)
+    if (s != self && spoke(s) && pick-- == 0) return s;
+  return -1;
+}
+
+}  // namespace
+
 KeepawayEpisode::KeepawayEpisode(const Params& params)
     : params_(params), world_(params), drop_ball_(params), referee_(params), behaviours_(params) {
   const auto n = static_cast<std::size_t>(params.num_players());
@@ -139,18 +157,10 @@ void KeepawayEpisode::perceive() {
     if (params_.vision.restricted()) {
       hear_teammate(i);
     } else if (i < params_.keepers) {
-      // Hear capacity 1: one teammate's message per cycle, whichever reaches us first.
-      int heard = -1, count = 0;
-      for (int s = 0; s < params_.keepers; ++s) {
-        if (s != i && said_[static_cast<std::size_t>(s)].time >= 0) ++count;
-      }
-      if (count > 0) {
-        int pick = static_cast<int>(rng_.below(static_cast<std::uint64_t>(count)));
-        for (int s = 0; s < params_.keepers && heard < 0; ++s) {
-          if (s != i && said_[static_cast<std::size_t>(s)].time >= 0 && pick-- == 0) heard = s;
-        }
-        m.hear(said_[static_cast<std::size_t>(heard)], params_);
-      }
+      const int heard = heard_teammate(i, 0, params_.keepers, rng_, [&](int s) {
+        return said_[static_cast<std::size_t>(s)].time >= 0;
+      });
+      if (heard >= 0) m.hear(said_[static_cast<std::size_t>(heard)], params_);
     }
     views_[static_cast<std::size_t>(i)] = m.view();
   }
@@ -214,27 +224,19 @@ void KeepawayEpisode::speak() {
 }
 
 void KeepawayEpisode::hear_teammate(int i) {
-  // One teammate's message of last cycle ([RS] hear capacity 1 a cycle: whichever reached
-  // the server first). Every teammate speaks every cycle, its own place at least ([FW]
-  // OurPos, which no hearer uses), so a message that changes nothing takes the cycle's
-  // capacity as often as one with the ball in it.
+  // One teammate's message of last cycle. Every teammate speaks every cycle, its own place
+  // at least ([FW] OurPos, which no hearer uses), so a message that changes nothing takes
+  // the cycle's capacity as often as one with the ball in it.
   const bool keeper = i < params_.keepers;
-  const int first = keeper ? 0 : params_.keepers;
-  const int last = keeper ? params_.keepers : params_.num_players();
-  const auto said = [&](int s) {
-    return s != i && s < static_cast<int>(spoken_.size()) &&
-           spoken_[static_cast<std::size_t>(s)].time >= 0;
-  };
-  int count = 0;
-  for (int s = first; s < last; ++s) count += said(s);
-  if (count == 0) return;
-  int pick = static_cast<int>(rng_.below(static_cast<std::uint64_t>(count)));
-  for (int s = first; s < last; ++s) {
-    if (!said(s) || pick-- != 0) continue;
-    models_[static_cast<std::size_t>(i)].hear_as_framework(spoken_[static_cast<std::size_t>(s)],
-                                                           params_);
-    return;
-  }
+  const int heard = heard_teammate(
+      i, keeper ? 0 : params_.keepers, keeper ? params_.keepers : params_.num_players(), rng_,
+      [&](int s) {
+        return s < static_cast<int>(spoken_.size()) &&
+               spoken_[static_cast<std::size_t>(s)].time >= 0;
+      });
+  if (heard >= 0)
+    models_[static_cast<std::size_t>(i)].hear_as_framework(
+        spoken_[static_cast<std::size_t>(heard)], params_);
 }
 
 void KeepawayEpisode::finish_cycle() {
