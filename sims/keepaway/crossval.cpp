@@ -133,19 +133,18 @@ std::vector<double> durations(const std::vector<EpisodeFrames>& eps) {
   return d;
 }
 
-double sd(const std::vector<double>& v) {
-  if (v.size() < 2) return 0;
+double mean(const std::vector<double>& v) {
   double m = 0;
   for (double x : v) m += x / static_cast<double>(v.size());
+  return m;
+}
+
+double sd(const std::vector<double>& v) {
+  if (v.size() < 2) return 0;
+  const double m = mean(v);
   double s = 0;
   for (double x : v) s += (x - m) * (x - m);
   return std::sqrt(s / static_cast<double>(v.size() - 1));
-}
-
-double mean_duration(const std::vector<EpisodeFrames>& eps) {
-  double total = 0;
-  for (const EpisodeFrames& e : eps) total += static_cast<double>(e.cycles()) * 0.1;
-  return eps.empty() ? 0.0 : total / static_cast<double>(eps.size());
 }
 
 double out_share(const std::vector<EpisodeFrames>& eps) {
@@ -154,10 +153,12 @@ double out_share(const std::vector<EpisodeFrames>& eps) {
   return eps.empty() ? 0.0 : static_cast<double>(out) / static_cast<double>(eps.size());
 }
 
+// `ref_s`, `our_s`: the episodes' durations (durations()).
 void add_agreement_checks(std::vector<Check>& checks, const std::string& policy,
                           const std::vector<EpisodeFrames>& ref,
-                          const std::vector<EpisodeFrames>& mine) {
-  const double ref_mean = mean_duration(ref), our_mean = mean_duration(mine);
+                          const std::vector<EpisodeFrames>& mine,
+                          const std::vector<double>& ref_s, const std::vector<double>& our_s) {
+  const double ref_mean = mean(ref_s), our_mean = mean(our_s);
   checks.push_back(check(policy + ": mean duration, relative difference",
                          std::abs(our_mean / ref_mean - 1.0), Op::at_most, 0.10,
                          "issue 37: durations within 10 % of the server's",
@@ -196,7 +197,7 @@ void add_statistics(CrossvalReport& report,
     row.p = w.p;
     row.note = fmt("sd %.2f s (rcssserver) and %.2f s (ours)", sd(da), sd(db));
     report.statistics.push_back(row);
-    if (o.restricted) add_agreement_checks(report.checks, policy, ref, mine);
+    if (o.restricted) add_agreement_checks(report.checks, policy, ref, mine, da, db);
   }
   std::vector<double> p;
   for (const StatisticRow& r : report.statistics) p.push_back(r.p);

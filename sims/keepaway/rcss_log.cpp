@@ -81,12 +81,6 @@ std::string decompress_xz(const std::string& packed, const fs::path& path,
   return out;
 }
 
-int player_index(char side, long unum, int keepers, int takers) {
-  if (side == 'l' && unum >= 1 && unum <= keepers) return static_cast<int>(unum - 1);
-  if (side == 'r' && unum >= 1 && unum <= takers) return keepers + static_cast<int>(unum - 1);
-  return -1;
-}
-
 // One player of a show with every field checked, in rcssserver 19's v5 order: ((SIDE UNUM)
 // TYPE STATE X Y VX VY BODY NECK [POINT_DIST POINT_DIR] (v h|l WIDTH) (s STAMINA EFFORT
 // RECOVERY CAPACITY) [(f SIDE UNUM)] (c KICK DASH TURN CATCH MOVE TURN_NECK CHANGE_VIEW SAY
@@ -198,6 +192,12 @@ BodyCommand parse_body_command(const std::string& name, Cursor& c) {
 }
 
 }  // namespace
+
+int player_index(char side, long unum, int keepers, int takers) {
+  if (side == 'l' && unum >= 1 && unum <= keepers) return static_cast<int>(unum - 1);
+  if (side == 'r' && unum >= 1 && unum <= takers) return keepers + static_cast<int>(unum - 1);
+  return -1;
+}
 
 std::string read_log_text(const fs::path& path, std::uint64_t max_bytes) {
   std::string text = read_file(path, max_bytes);  // regular files only, at most max_bytes

@@ -53,6 +53,10 @@ struct GameLog {
   const Show* at(long t) const;
 };
 
+// The index in Show::players of the player on `side` ('l' keepers, 'r' takers) with
+// number `unum`, or -1 for one outside the K keepers and T takers read.
+int player_index(char side, long unum, int keepers, int takers);
+
 // A malformed show line is an error, except the file's last one, which a server stopped
 // mid-write leaves cut short: that one is dropped.
 GameLog read_rcg(const std::filesystem::path& path, int keepers, int takers);

@@ -89,8 +89,8 @@ class Checker {
       return;
     }
     const rcss::Show* show = game_.at(s.time);
-    const int self = s.keeper ? s.unum - 1 : game_.keepers + s.unum - 1;
-    if (show == nullptr || self < 0 || self >= static_cast<int>(show->players.size())) {
+    const int self = rcss::player_index(s.keeper ? 'l' : 'r', s.unum, game_.keepers, game_.takers);
+    if (show == nullptr || self < 0) {
       ++out_.without_show;
       return;
     }
