@@ -96,7 +96,7 @@ void WorldModel::hear_as_framework(const SayMessage& m, const Params& params) {
       vel *= params.server.ball_decay;
     }
     const double dist = ball.pos.dist(view_.pos);
-    const bool never_seen = ball.time < now - 100000;
+    const bool never_seen = ball.time == Belief{}.time;  // or forgotten by removeGhosts
     const bool stale = ball.motion_time < now - 3 && dist > 3.0;
     const bool moved = ball.motion_time < now - m.ball_cycles &&
                        vel.dist(ball.vel) > kVelocityJump && dist > 3.0;
